@@ -1,0 +1,82 @@
+"""MARVIN-Z message contracts: msgspec Structs, key expressions, and the one codec."""
+
+from schemas.common import SCHEMA_MAJOR, SCHEMA_MINOR, Header, Message
+from schemas.keys import Keys
+from schemas.mission import (
+    ChaserGuidance,
+    ChaserOutcome,
+    Docked,
+    Failed,
+    Frozen,
+    GuidanceRecord,
+    Hold,
+    InspectionOrbit,
+    MissionControl,
+    MissionEvent,
+    MissionSummary,
+    PhaseChanged,
+)
+from schemas.registry import (
+    SCHEMAS,
+    TOPICS,
+    SchemaError,
+    SchemaVersionError,
+    decode,
+    decode_checked,
+    decode_for_key,
+    encode,
+    schema_for_key,
+)
+from schemas.system import ClockTick, EStop, ServiceHealth
+from schemas.tello import CommandReply, DroneCommand, DroneStatus, Emergency, Go, Land, Stop, Takeoff, go_refusal
+from schemas.tracker import ChaserStates, RigidBodyState
+from schemas.vision import PART_CLASSES, CameraIntrinsics, Detection, RgbdFrame, TargetObservation, TargetPoint
+
+__all__ = [
+    "PART_CLASSES",
+    "SCHEMAS",
+    "SCHEMA_MAJOR",
+    "SCHEMA_MINOR",
+    "TOPICS",
+    "CameraIntrinsics",
+    "ChaserGuidance",
+    "ChaserOutcome",
+    "ChaserStates",
+    "ClockTick",
+    "CommandReply",
+    "Detection",
+    "Docked",
+    "DroneCommand",
+    "DroneStatus",
+    "EStop",
+    "Emergency",
+    "Failed",
+    "Frozen",
+    "Go",
+    "GuidanceRecord",
+    "Header",
+    "Hold",
+    "InspectionOrbit",
+    "Keys",
+    "Land",
+    "Message",
+    "MissionControl",
+    "MissionEvent",
+    "MissionSummary",
+    "PhaseChanged",
+    "RgbdFrame",
+    "RigidBodyState",
+    "SchemaError",
+    "SchemaVersionError",
+    "ServiceHealth",
+    "Stop",
+    "Takeoff",
+    "TargetObservation",
+    "TargetPoint",
+    "decode",
+    "decode_checked",
+    "decode_for_key",
+    "encode",
+    "go_refusal",
+    "schema_for_key",
+]

@@ -1,0 +1,86 @@
+"""Zenoh key expressions: the only place where topic strings are built.
+
+    marvin/<lab>/vision/<camera>/observation   TargetObservation
+    marvin/<lab>/sim/camera/<camera>/frame     RgbdFrame
+    marvin/<lab>/tracker/chasers               ChaserStates
+    marvin/<lab>/apf/cmd/<drone>               DroneCommand
+    marvin/<lab>/apf/events                    MissionEvent
+    marvin/<lab>/apf/guidance                  GuidanceRecord
+    marvin/<lab>/mission/control               MissionControl
+    marvin/<lab>/tello/<drone>/status          DroneStatus
+    marvin/<lab>/tello/<drone>/reply           CommandReply
+    marvin/<lab>/estop                         EStop
+    marvin/<lab>/health/<service>/<instance>   ServiceHealth
+    marvin/<lab>/clock                         ClockTick
+    marvin/<lab>/alive/<service>/<instance>    liveliness tokens (no payload)
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+ROOT = "marvin"
+_CHUNK = re.compile(r"^[A-Za-z0-9_.\-]+$")
+
+
+def _chunk(value: str, what: str) -> str:
+    if value != "*" and not _CHUNK.match(value):
+        raise ValueError(f"Expected {what} made of letters, digits, '_', '.', '-', got {value!r}")
+    return value
+
+
+@dataclass(frozen=True)
+class Keys:
+    """Key builders for one lab. `*` is accepted wherever a subscriber wants every instance."""
+
+    lab: str = "lab"
+
+    def __post_init__(self) -> None:
+        _chunk(self.lab, "lab")
+
+    @property
+    def prefix(self) -> str:
+        return f"{ROOT}/{self.lab}"
+
+    def observation(self, camera: str = "*") -> str:
+        return f"{self.prefix}/vision/{_chunk(camera, 'camera id')}/observation"
+
+    def camera_frame(self, camera: str = "*") -> str:
+        return f"{self.prefix}/sim/camera/{_chunk(camera, 'camera id')}/frame"
+
+    def chasers(self) -> str:
+        return f"{self.prefix}/tracker/chasers"
+
+    def command(self, drone: str = "*") -> str:
+        return f"{self.prefix}/apf/cmd/{_chunk(drone, 'drone id')}"
+
+    def events(self) -> str:
+        return f"{self.prefix}/apf/events"
+
+    def guidance(self) -> str:
+        return f"{self.prefix}/apf/guidance"
+
+    def mission_control(self) -> str:
+        return f"{self.prefix}/mission/control"
+
+    def status(self, drone: str = "*") -> str:
+        return f"{self.prefix}/tello/{_chunk(drone, 'drone id')}/status"
+
+    def reply(self, drone: str = "*") -> str:
+        return f"{self.prefix}/tello/{_chunk(drone, 'drone id')}/reply"
+
+    def estop(self) -> str:
+        return f"{self.prefix}/estop"
+
+    def health(self, service: str = "*", instance: str = "*") -> str:
+        return f"{self.prefix}/health/{_chunk(service, 'service')}/{_chunk(instance, 'instance')}"
+
+    def clock(self) -> str:
+        return f"{self.prefix}/clock"
+
+    def alive(self, service: str = "*", instance: str = "*") -> str:
+        return f"{self.prefix}/alive/{_chunk(service, 'service')}/{_chunk(instance, 'instance')}"
+
+    def everything(self) -> str:
+        return f"{self.prefix}/**"

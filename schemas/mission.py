@@ -1,0 +1,126 @@
+"""APF -> everyone: mission events, per-cycle guidance records, and mission control."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+import msgspec
+from msgspec import Meta
+
+from schemas.common import Finite, Id, Message, NonNegative, Text, Vec3
+
+Phase = Literal["waiting", "approaching", "docking", "docked", "inspection_orbit", "failed", "frozen"]
+Outcome = Literal["docked", "inspection_orbit", "failed", "unfinished"]
+
+
+class PhaseChanged(msgspec.Struct, tag="phase_changed", frozen=True, kw_only=True):
+    chaser_id: Id
+    previous: Phase
+    phase: Phase
+    reason: Text = ""
+
+
+class Docked(msgspec.Struct, tag="docked", frozen=True, kw_only=True):
+    chaser_id: Id
+    port: Annotated[int, Meta(ge=0)]
+    distance_m: NonNegative
+    time_to_dock_s: NonNegative
+
+
+class Frozen(msgspec.Struct, tag="frozen", frozen=True, kw_only=True):
+    """Every chaser in `chaser_ids` is held (no commands) while `by` docks."""
+
+    by: Id
+    chaser_ids: list[Id]
+
+
+class InspectionOrbit(msgspec.Struct, tag="inspection_orbit", frozen=True, kw_only=True):
+    chaser_id: Id
+    stuck_cycles: Annotated[int, Meta(ge=0)]
+    dt_s: NonNegative
+
+
+class Failed(msgspec.Struct, tag="failed", frozen=True, kw_only=True):
+    chaser_id: Id
+    reason: Text
+
+
+class Hold(msgspec.Struct, tag="hold", frozen=True, kw_only=True):
+    """Guidance sends nothing: inputs are stale or invalid."""
+
+    reason: Text
+    held: bool
+    """True when the hold starts, False when it ends."""
+
+
+class ChaserOutcome(msgspec.Struct, frozen=True, kw_only=True):
+    chaser_id: Id
+    outcome: Outcome
+    reason: Text = ""
+    time_to_dock_s: NonNegative | None = None
+    min_separation_m: NonNegative | None = None
+
+
+class MissionSummary(msgspec.Struct, tag="summary", frozen=True, kw_only=True):
+    mission_id: Id
+    duration_s: NonNegative
+    chasers: list[ChaserOutcome]
+
+
+Event = PhaseChanged | Docked | Frozen | InspectionOrbit | Failed | Hold | MissionSummary
+
+
+class MissionEvent(Message, kw_only=True, frozen=True):
+    mission_id: Id
+    event: Event
+
+
+class ChaserGuidance(msgspec.Struct, frozen=True, kw_only=True):
+    chaser_id: Id
+    phase: Phase
+    position_m: Vec3
+    acceleration_mps2: Vec3
+    dt_s: NonNegative
+    command: Annotated[tuple[int, int, int, int], Meta()] | None = None
+    """(x_cm, y_cm, z_cm, speed_cmps) of the `go` sent this cycle in drone axes, if any."""
+
+
+class GuidanceRecord(Message, kw_only=True, frozen=True):
+    """One guidance cycle, for plots and recordings (APF frame)."""
+
+    mission_id: Id
+    cycle: Annotated[int, Meta(ge=0)]
+    attractive_m: list[Vec3] = []
+    repulsive_m: list[Vec3] = []
+    ports_m: list[Vec3] = []
+    centroid_m: Vec3 | None = None
+    chasers: list[ChaserGuidance] = []
+
+
+class MissionControl(Message, kw_only=True, frozen=True):
+    """Starts or aborts a mission; the APF service answers with events."""
+
+    mission_id: Id
+    command: Literal["start", "abort"]
+    chaser_ids: list[Id] = []
+    preset: Literal["paper", "newer"] = "paper"
+    extra: dict[str, Finite] = {}
+
+
+__all__ = [
+    "ChaserGuidance",
+    "ChaserOutcome",
+    "Docked",
+    "Event",
+    "Failed",
+    "Frozen",
+    "GuidanceRecord",
+    "Hold",
+    "InspectionOrbit",
+    "MissionControl",
+    "MissionEvent",
+    "MissionSummary",
+    "Outcome",
+    "Phase",
+    "PhaseChanged",
+]

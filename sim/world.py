@@ -1,0 +1,163 @@
+"""The simulated lab's world: the target mock-up on its motion platform and the drones, no sockets.
+
+World frame ("lab"): origin at the target's centroid, x along the APF x axis (the target's velocity
+direction), y to the left, z up. It is the APF frame with y and z flipped, so APF = (x, -y, -z) of
+the world, and a drone yawed along +x moves in exactly the world axes when told `go x y z`.
+The floor lies at z = -floor_depth_m. Motive (Y-up) sees the world as (x, z, -y).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+from schemas.vision import PartClass
+
+WORLD_TO_APF = np.diag([1.0, -1.0, -1.0])
+"""p_apf = WORLD_TO_APF @ p_world (both origins at the target centroid)."""
+WORLD_TO_MOTIVE = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
+"""p_motive = WORLD_TO_MOTIVE @ p_world (Motive's default Y-up axes, origin shared)."""
+
+
+def rotation_zyx(yaw_rad: float, pitch_rad: float, roll_rad: float) -> np.ndarray:
+    """R = Rz(yaw) @ Ry(pitch) @ Rx(roll): target body -> world."""
+    cy, sy = np.cos(yaw_rad), np.sin(yaw_rad)
+    cp, sp = np.cos(pitch_rad), np.sin(pitch_rad)
+    cr, sr = np.cos(roll_rad), np.sin(roll_rad)
+    rz = np.array([[cy, -sy, 0.0], [sy, cy, 0.0], [0.0, 0.0, 1.0]])
+    ry = np.array([[cp, 0.0, sp], [0.0, 1.0, 0.0], [-sp, 0.0, cp]])
+    rx = np.array([[1.0, 0.0, 0.0], [0.0, cr, -sr], [0.0, sr, cr]])
+    return rz @ ry @ rx
+
+
+def quaternion_xyzw(rotation: np.ndarray) -> tuple[float, float, float, float]:
+    """Unit quaternion (qx, qy, qz, qw) of a rotation matrix, qw >= 0."""
+    m = rotation
+    trace = m[0, 0] + m[1, 1] + m[2, 2]
+    if trace > 0:
+        s = 2.0 * np.sqrt(trace + 1.0)
+        q = ((m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s, 0.25 * s)
+    elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
+        s = 2.0 * np.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
+        q = (0.25 * s, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s, (m[2, 1] - m[1, 2]) / s)
+    elif m[1, 1] > m[2, 2]:
+        s = 2.0 * np.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
+        q = ((m[0, 1] + m[1, 0]) / s, 0.25 * s, (m[1, 2] + m[2, 1]) / s, (m[0, 2] - m[2, 0]) / s)
+    else:
+        s = 2.0 * np.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
+        q = ((m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s, (m[1, 0] - m[0, 1]) / s)
+    qa = np.asarray(q, dtype=float)
+    qa /= np.linalg.norm(qa)
+    if qa[3] < 0:
+        qa = -qa
+    return (float(qa[0]), float(qa[1]), float(qa[2]), float(qa[3]))
+
+
+@dataclass(frozen=True)
+class Part:
+    """An oriented box of the mock-up, in the target's body frame (same axes as the world at zero attitude)."""
+
+    part: PartClass
+    center_m: tuple[float, float, float]
+    half_extents_m: tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class MockupGeometry:
+    """The lab's mock-up: a body box, two solar panels on the +-y sides, an antenna on top, a thruster below."""
+
+    body_size_m: tuple[float, float, float] = (0.5, 0.4, 0.4)
+    panel_size_m: tuple[float, float, float] = (0.3, 0.6, 0.02)
+    """Each panel: x depth, y span, z thickness; attached along y with a gap."""
+    panel_gap_m: float = 0.05
+    antenna_size_m: tuple[float, float, float] = (0.04, 0.04, 0.15)
+    thruster_size_m: tuple[float, float, float] = (0.1, 0.1, 0.08)
+    with_antenna: bool = True
+    with_thruster: bool = True
+
+    def parts(self) -> list[Part]:
+        bx, by, bz = (s / 2 for s in self.body_size_m)
+        px, py, pz = (s / 2 for s in self.panel_size_m)
+        parts = [Part("body", (0.0, 0.0, 0.0), (bx, by, bz))]
+        for side in (1.0, -1.0):
+            parts.append(Part("solar_panel", (0.0, side * (by + self.panel_gap_m + py), 0.0), (px, py, pz)))
+        if self.with_antenna:
+            ax, ay, az = (s / 2 for s in self.antenna_size_m)
+            parts.append(Part("antenna", (0.0, 0.0, bz + az), (ax, ay, az)))
+        if self.with_thruster:
+            tx, ty, tz = (s / 2 for s in self.thruster_size_m)
+            parts.append(Part("thruster", (0.0, 0.0, -bz - tz), (tx, ty, tz)))
+        return parts
+
+
+@dataclass
+class Target:
+    """The mock-up on its motion platform; the centroid stays at the world origin."""
+
+    geometry: MockupGeometry = field(default_factory=MockupGeometry)
+    yaw_rad: float = 0.0
+    pitch_rad: float = 0.0
+    roll_rad: float = 0.0
+    yaw_rate_dps: float = 0.0
+    pitch_rate_dps: float = 0.0
+    roll_rate_dps: float = 0.0
+
+    def step(self, dt_s: float) -> None:
+        self.yaw_rad += np.radians(self.yaw_rate_dps) * dt_s
+        self.pitch_rad += np.radians(self.pitch_rate_dps) * dt_s
+        self.roll_rad += np.radians(self.roll_rate_dps) * dt_s
+
+    @property
+    def rotation(self) -> np.ndarray:
+        return rotation_zyx(self.yaw_rad, self.pitch_rad, self.roll_rad)
+
+    def parts_world(self) -> list[tuple[Part, np.ndarray, np.ndarray]]:
+        """Each part with its centre (3,) and rotation (3, 3) in the world frame."""
+        rot = self.rotation
+        return [(p, rot @ np.asarray(p.center_m), rot) for p in self.geometry.parts()]
+
+    def foil_point_world(self) -> np.ndarray:
+        """A point on the body's reflective foil facing +x (where Motive sees the paper's ghost body)."""
+        return self.rotation @ np.array([self.geometry.body_size_m[0] / 2, 0.0, 0.0])
+
+
+class DroneBody(Protocol):
+    """What the world and every front-end (NatNet, camera) need of a simulated drone."""
+
+    drone_id: str
+
+    @property
+    def position_m(self) -> np.ndarray:
+        """True position (3,) in the world frame."""
+        ...
+
+    @property
+    def velocity_mps(self) -> np.ndarray: ...
+
+    @property
+    def orientation_xyzw(self) -> tuple[float, float, float, float]: ...
+
+    def step(self, dt_s: float) -> None: ...
+
+
+@dataclass
+class World:
+    """Advanced only by `step`; the caller owns the clock (real time or faster)."""
+
+    target: Target = field(default_factory=Target)
+    drones: dict[str, DroneBody] = field(default_factory=dict)
+    floor_depth_m: float = 1.0
+    time_s: float = 0.0
+
+    def step(self, dt_s: float) -> None:
+        if dt_s <= 0:
+            raise ValueError(f"Expected dt_s > 0, got {dt_s}")
+        self.target.step(dt_s)
+        for drone in self.drones.values():
+            drone.step(dt_s)
+        self.time_s += dt_s
+
+    def drone_positions_apf(self) -> dict[str, np.ndarray]:
+        return {k: WORLD_TO_APF @ d.position_m for k, d in self.drones.items()}
