@@ -27,6 +27,7 @@ Stamp = Annotated[int, Meta(ge=0)]
 Seq = Annotated[int, Meta(ge=0)]
 Id = Annotated[str, Meta(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.\-]+$")]
 Text = Annotated[str, Meta(max_length=1024)]
+SourceId = Annotated[str, Meta(min_length=1, max_length=128, pattern=r"^[A-Za-z0-9_.\-/]+$")]
 
 Vec3 = Annotated[tuple[Finite, Finite, Finite], Meta()]
 """(x, y, z); the frame is the message's `frame_id` unless the field name says otherwise."""
@@ -47,8 +48,8 @@ class Header(msgspec.Struct, kw_only=True, frozen=True):
     """Per-publisher sequence number, starting at 0."""
     frame_id: Annotated[str, Meta(max_length=32)] = ""
     """Frame of the spatial fields: `apf`, `camera`, `motive`, `drone`, or empty."""
-    source: Id
-    """`<service>/<instance>` style id of the publisher."""
+    source: SourceId
+    """`<service>/<instance>` of the publisher."""
 
 
 class Message(msgspec.Struct, kw_only=True, frozen=True):

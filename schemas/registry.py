@@ -33,7 +33,9 @@ class Topic:
     schema: type[Message]
 
     def matches(self, chunks: list[str]) -> bool:
-        return len(chunks) == len(self.pattern) and all(p == "*" or p == c for p, c in zip(self.pattern, chunks))
+        if len(chunks) != len(self.pattern):
+            return False
+        return all(p == "*" or p == c for p, c in zip(self.pattern, chunks, strict=True))
 
 
 def _topic(pattern: str, schema: type[Message]) -> Topic:

@@ -1,0 +1,1 @@
+"""The four MARVIN-Z services and their shared runtime."""

@@ -1,0 +1,48 @@
+"""`marvin`: the umbrella command. Each subcommand lives with the code it drives and is imported
+only when chosen, so a board with one service's extra installed can still run `marvin` for it."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+# name -> (module with `register(parser)`, one-line help)
+SUBCOMMANDS: dict[str, tuple[str, str]] = {
+    "sim": ("sim.cli", "run parts of the simulated lab (tello, natnet, camera, lab)"),
+    "campaign": ("sim.campaign.cli", "run the paper's Table 2 campaign in the simulated lab"),
+    "tracker": ("services.tracker_bridge.cli", "NatNet tools: decode captured packets"),
+    "vision": ("services.vision.cli", "run the detector on image files"),
+    "schemas": ("schemas.__main__", "export the message contracts as JSON Schema"),
+}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = list(sys.argv[1:] if argv is None else argv)
+    parser = argparse.ArgumentParser(prog="marvin", description="MARVIN-Z: swarm rendezvous and docking")
+    commands = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name, (_module, summary) in SUBCOMMANDS.items():
+        commands.add_parser(name, help=summary, add_help=False)
+    if not args or args[0] not in SUBCOMMANDS:
+        parser.parse_args(args or ["--help"])
+        return 2
+    name = args[0]
+    module_name, summary = SUBCOMMANDS[name]
+    try:
+        module = importlib.import_module(module_name)
+    except ImportError as exc:
+        print(f"marvin {name}: not available here ({exc}); install the extra that provides it", file=sys.stderr)
+        return 2
+    sub = argparse.ArgumentParser(prog=f"marvin {name}", description=summary)
+    module.register(sub)
+    parsed = sub.parse_args(args[1:])
+    func = getattr(parsed, "func", None)
+    if func is None:
+        sub.print_help()
+        return 2
+    return int(func(parsed) or 0)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,1 @@
+"""Shared runtime: configuration, clock, typed Zenoh bus, service lifecycle, logging."""

@@ -1,0 +1,212 @@
+"""Typed Zenoh publishers and subscribers over the schema registry.
+
+Bad payloads never raise into Zenoh's callback thread: they are dropped, counted in Health
+(`bad_messages` and `bad:<key>`), and logged at most once per key every few seconds.
+"""
+
+from __future__ import annotations
+
+import collections
+import json
+import logging
+import threading
+from collections.abc import Callable
+from typing import Any, Generic, TypeVar
+
+import zenoh
+
+from schemas.common import Header, Message
+from schemas.registry import SchemaError, decode_checked, encode, schema_for_key
+from services.common.clock import Clock
+from services.common.config import RuntimeConfig
+from services.common.health import Health
+from services.common.logs import RateLimitedLog
+
+M = TypeVar("M", bound=Message)
+Handler = Callable[[Any, str], None]
+
+log = logging.getLogger("marvin.bus")
+
+
+def zenoh_config(config: RuntimeConfig) -> zenoh.Config:
+    """The session's Zenoh config: an optional file first, the zenoh_* settings on top."""
+    conf = zenoh.Config.from_file(config.zenoh_config) if config.zenoh_config else zenoh.Config()
+    conf.insert_json5("mode", json.dumps(config.zenoh_mode))
+    if config.zenoh_connect:
+        conf.insert_json5("connect/endpoints", json.dumps(config.zenoh_connect))
+    if config.zenoh_listen:
+        conf.insert_json5("listen/endpoints", json.dumps(config.zenoh_listen))
+    conf.insert_json5("scouting/multicast/enabled", json.dumps(config.zenoh_multicast_scouting))
+    conf.insert_json5("transport/link/tx/lease", str(config.zenoh_lease_ms))
+    # Keep-alive a few times per lease so a frozen peer is noticed within one lease.
+    conf.insert_json5("transport/link/tx/keep_alive", "4")
+    return conf
+
+
+class TypedPublisher(Generic[M]):
+    """Publishes one schema on one key; owns that publisher's sequence numbers."""
+
+    def __init__(self, publisher: zenoh.Publisher, schema: type[M], source: str, clock: Clock, health: Health) -> None:
+        self._publisher = publisher
+        self.schema = schema
+        self._source = source
+        self._clock = clock
+        self._health = health
+        self._seq = 0
+        self._lock = threading.Lock()
+
+    def header(self, frame_id: str = "") -> Header:
+        with self._lock:
+            seq = self._seq
+            self._seq += 1
+        return Header(
+            stamp_mono_ns=self._clock.now_ns(),
+            stamp_wall_ns=self._clock.wall_ns(),
+            seq=seq,
+            frame_id=frame_id,
+            source=self._source,
+        )
+
+    def put(self, message: M) -> None:
+        if not isinstance(message, self.schema):
+            raise TypeError(f"Expected {self.schema.__name__}, got {type(message).__name__}")
+        self._publisher.put(encode(message))
+        self._health.incr("published")
+
+    def undeclare(self) -> None:
+        self._publisher.undeclare()
+
+
+class _Worker:
+    """Bounded drop-oldest queue drained by one thread, so slow handlers never block Zenoh."""
+
+    def __init__(self, name: str, capacity: int, deliver: Callable[[bytes, str], None], health: Health) -> None:
+        self._queue: collections.deque[tuple[bytes, str]] = collections.deque()
+        self._capacity = capacity
+        self._cond = threading.Condition()
+        self._deliver = deliver
+        self._health = health
+        self._closed = False
+        self._thread = threading.Thread(target=self._run, name=f"bus-{name}", daemon=True)
+        self._thread.start()
+
+    def push(self, payload: bytes, key: str) -> None:
+        with self._cond:
+            if len(self._queue) >= self._capacity:
+                self._queue.popleft()
+                self._health.incr("queue_dropped")
+            self._queue.append((payload, key))
+            self._cond.notify()
+
+    def _run(self) -> None:
+        while True:
+            with self._cond:
+                while not self._queue and not self._closed:
+                    self._cond.wait()
+                if self._closed:
+                    return
+                payload, key = self._queue.popleft()
+            self._deliver(payload, key)
+
+    def close(self) -> None:
+        with self._cond:
+            self._closed = True
+            self._cond.notify_all()
+        self._thread.join(timeout=2.0)
+
+
+class Subscription:
+    def __init__(self, subscriber: Any, worker: _Worker | None) -> None:
+        self._subscriber = subscriber
+        self._worker = worker
+
+    def undeclare(self) -> None:
+        self._subscriber.undeclare()
+        if self._worker is not None:
+            self._worker.close()
+
+
+class Bus:
+    """The service's view of Zenoh: typed publish/subscribe and liveliness, closed with the session."""
+
+    def __init__(self, session: zenoh.Session, source: str, clock: Clock, health: Health) -> None:
+        self.session = session
+        self.source = source
+        self.clock = clock
+        self.health = health
+        self._bad_log = RateLimitedLog(log)
+        self._declared: list[Any] = []
+
+    def publisher(self, key: str, schema: type[M], *, express: bool = False, block: bool = False) -> TypedPublisher[M]:
+        """`block=True` for commands that must not be dropped under congestion (e-stop, drone commands)."""
+        congestion = zenoh.CongestionControl.BLOCK if block else zenoh.CongestionControl.DROP
+        priority = zenoh.Priority.INTERACTIVE_HIGH if block else zenoh.Priority.DATA
+        raw = self.session.declare_publisher(key, congestion_control=congestion, priority=priority, express=express)
+        typed = TypedPublisher(raw, schema, self.source, self.clock, self.health)
+        self._declared.append(typed)
+        return typed
+
+    def subscribe(
+        self,
+        key_expr: str,
+        handler: Handler,
+        *,
+        schema: type[Message] | None = None,
+        queue: int | None = None,
+    ) -> Subscription:
+        """handler(message, key). Schema None: looked up per key in the registry."""
+
+        def deliver(payload: bytes, key: str) -> None:
+            try:
+                message = decode_checked(payload, schema or schema_for_key(key))
+            except (SchemaError, KeyError) as exc:
+                self.health.incr("bad_messages")
+                self.health.incr(f"bad:{key}")
+                self._bad_log.warning(f"bad:{key}", "dropped malformed message", key=key, error=str(exc))
+                return
+            try:
+                handler(message, key)
+            except Exception:
+                self.health.incr("handler_errors")
+                log.exception("handler failed for %s", key)
+
+        worker = _Worker(key_expr, queue, deliver, self.health) if queue else None
+
+        def on_sample(sample: zenoh.Sample) -> None:
+            key = str(sample.key_expr)
+            payload = sample.payload.to_bytes()
+            self.health.incr("received")
+            if worker is not None:
+                worker.push(payload, key)
+            else:
+                deliver(payload, key)
+
+        subscription = Subscription(self.session.declare_subscriber(key_expr, on_sample), worker)
+        self._declared.append(subscription)
+        return subscription
+
+    def liveliness_token(self, key: str) -> zenoh.LivelinessToken:
+        token = self.session.liveliness().declare_token(key)
+        self._declared.append(token)
+        return token
+
+    def watch_liveliness(self, key_expr: str, on_change: Callable[[str, bool], None]) -> Any:
+        """on_change(key, alive) for every token matching key_expr, including those already alive."""
+
+        def on_sample(sample: zenoh.Sample) -> None:
+            try:
+                on_change(str(sample.key_expr), sample.kind == zenoh.SampleKind.PUT)
+            except Exception:
+                log.exception("liveliness handler failed")
+
+        subscriber = self.session.liveliness().declare_subscriber(key_expr, on_sample, history=True)
+        self._declared.append(subscriber)
+        return subscriber
+
+    def close(self) -> None:
+        for item in reversed(self._declared):
+            try:
+                item.undeclare()
+            except Exception:  # an already-closed session undeclares everything itself
+                log.debug("undeclare failed", exc_info=True)
+        self._declared.clear()

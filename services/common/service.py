@@ -1,0 +1,179 @@
+"""The one shape of every service: config -> ServiceContext (session, bus, clock, health) -> body.
+
+The context owns the Zenoh session and closes it on every exit path: a callback subscriber that is
+never undeclared would otherwise keep the process alive (zenoh-python 1.x).
+"""
+
+from __future__ import annotations
+
+import logging
+import signal
+import sys
+import threading
+from collections.abc import Callable, Sequence
+from types import FrameType, TracebackType
+from typing import Generic, TypeVar
+
+import zenoh
+
+from schemas.keys import Keys
+from schemas.system import ClockTick, ServiceHealth
+from services.common.bus import Bus, zenoh_config
+from services.common.clock import BusClock, Clock, WallClock
+from services.common.config import ConfigError, RuntimeConfig, load_config
+from services.common.health import Health
+from services.common.logs import setup_logging
+
+C = TypeVar("C", bound=RuntimeConfig)
+
+EXIT_BAD_CONFIG = 2
+
+
+class ServiceContext(Generic[C]):
+    """Everything a service body needs; use as a context manager (`ServiceContext.open`)."""
+
+    def __init__(self, name: str, config: C, clock: Clock | None = None) -> None:
+        self.name = name
+        self.config = config
+        self.keys = Keys(config.lab)
+        self.source = f"{name}/{config.instance}"
+        self.stop = threading.Event()
+        self.health = Health()
+        self.log = logging.getLogger(f"marvin.{name}")
+        if clock is not None:
+            self.clock: Clock = clock
+        elif config.clock == "bus":
+            self.clock = BusClock()
+        else:
+            self.clock = WallClock()
+        self._session: zenoh.Session | None = None
+        self._bus: Bus | None = None
+        self._health_thread: threading.Thread | None = None
+        self._started_ns = 0
+
+    @classmethod
+    def open(cls, name: str, config: C, clock: Clock | None = None) -> ServiceContext[C]:
+        return cls(name, config, clock)
+
+    @property
+    def bus(self) -> Bus:
+        if self._bus is None:
+            raise RuntimeError("ServiceContext is not open: use it in a `with` block")
+        return self._bus
+
+    @property
+    def session(self) -> zenoh.Session:
+        if self._session is None:
+            raise RuntimeError("ServiceContext is not open: use it in a `with` block")
+        return self._session
+
+    def __enter__(self) -> ServiceContext[C]:
+        self._session = zenoh.open(zenoh_config(self.config))
+        try:
+            self._bus = Bus(self._session, self.source, self.clock, self.health)
+            if isinstance(self.clock, BusClock):
+                bus_clock = self.clock
+                self._bus.subscribe(
+                    self.keys.clock(), lambda tick, _key: bus_clock.update(tick.sim_time_ns), schema=ClockTick
+                )
+            self._bus.liveliness_token(self.keys.alive(self.name, self.config.instance))
+            self._health_pub = self._bus.publisher(self.keys.health(self.name, self.config.instance), ServiceHealth)
+            self._started_ns = self.clock.now_ns()
+            self._health_thread = threading.Thread(target=self._health_loop, name="health", daemon=True)
+            self._health_thread.start()
+            self.health.set_state("running")
+        except BaseException:
+            self._close()
+            raise
+        return self
+
+    def __exit__(
+        self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
+    ) -> None:
+        self._close()
+
+    def _close(self) -> None:
+        self.stop.set()
+        if self.health.state != "stopping":
+            self.health.set_state("stopping", self.health.detail)
+        if self._health_thread is not None:
+            self._health_thread.join(timeout=2.0)
+        if self._bus is not None:
+            try:
+                self.publish_health()
+            except Exception:
+                self.log.debug("final health not sent", exc_info=True)
+            self._bus.close()
+        if self._session is not None:
+            self._session.close()
+        self._bus = None
+        self._session = None
+
+    def publish_health(self) -> None:
+        state, detail, counters, gauges = self.health.snapshot()
+        uptime_s = max(0.0, (self.clock.now_ns() - self._started_ns) * 1e-9)
+        self._health_pub.put(
+            ServiceHealth(
+                header=self._health_pub.header(),
+                service=self.name,
+                instance=self.config.instance,
+                state=state,
+                uptime_s=uptime_s,
+                counters=counters,
+                gauges=gauges,
+                detail=detail[:1024],
+            )
+        )
+
+    def _health_loop(self) -> None:
+        # Health runs on wall time: a stalled simulated clock must not silence the service.
+        wall = WallClock()
+        while wall.sleep(self.config.health_period_s, self.stop):
+            try:
+                self.publish_health()
+            except Exception:
+                self.log.exception("health publish failed")
+
+    def wait(self) -> None:
+        """Block until shutdown is requested (signal, or ctx.stop set by the body)."""
+        while not self.stop.wait(0.5):
+            pass
+
+
+Body = Callable[[ServiceContext[C]], None]
+
+
+def _install_signal_handlers(stop: threading.Event) -> None:
+    if threading.current_thread() is not threading.main_thread():
+        return
+
+    def on_signal(signum: int, _frame: FrameType | None) -> None:
+        logging.getLogger("marvin").info("signal %s: shutting down", signal.Signals(signum).name)
+        stop.set()
+
+    signal.signal(signal.SIGINT, on_signal)
+    signal.signal(signal.SIGTERM, on_signal)
+
+
+def run_service(name: str, config_cls: type[C], body: Body[C], argv: Sequence[str] | None = None) -> int:
+    """Entry point shape shared by every service; returns the process exit code."""
+    prog = f"marvin-{name.replace('_', '-')}"
+    try:
+        config = load_config(config_cls, sys.argv[1:] if argv is None else argv, prog=prog)
+    except ConfigError as exc:
+        print(f"{prog}: {exc}", file=sys.stderr)
+        return EXIT_BAD_CONFIG
+    setup_logging(config.log_level, config.log_format)
+    context = ServiceContext(name, config)
+    _install_signal_handlers(context.stop)
+    try:
+        with context:
+            context.log.info("started", extra={"fields": {"lab": config.lab, "instance": config.instance}})
+            body(context)
+    except ConfigError as exc:
+        print(f"{prog}: {exc}", file=sys.stderr)
+        return EXIT_BAD_CONFIG
+    except KeyboardInterrupt:
+        pass
+    context.log.info("stopped")
+    return 0
