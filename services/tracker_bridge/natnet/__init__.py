@@ -1,22 +1,22 @@
 """NatNet (OptiTrack Motive) wire codec: one message per module, symmetric serialize/deserialize.
 
-    wire.py        bounds-checked Reader / Writer, NatNetDecodeError, Version
-    packet.py      message ids and the 4-byte header
-    commands.py    CONNECT, KEEPALIVE, REQUEST_MODELDEF, REQUEST / RESPONSE strings
-    server_info.py NAT_SERVERINFO
-    model_def.py   NAT_MODELDEF (data descriptions)
-    bodies.py      rigid bodies, skeletons, assets, markers (parts of a frame)
-    frame.py       NAT_FRAMEOFDATA for the 3.0, 3.1, 4.0 and 4.1 layouts
-    codec.py       decode(datagram, version) / encode(...) by message id
+wire.py        bounds-checked Reader / Writer, NatNetDecodeError, Version
+packet.py      message ids and the 4-byte header
+commands.py    CONNECT, KEEPALIVE, REQUEST_MODELDEF, REQUEST / RESPONSE strings
+server_info.py NAT_SERVERINFO
+model_def.py   NAT_MODELDEF (data descriptions)
+bodies.py      rigid bodies, skeletons, assets, markers (parts of a frame)
+frame.py       NAT_FRAMEOFDATA for the 3.0, 3.1, 4.0 and 4.1 layouts
+codec.py       decode(datagram, version) / encode(...) by message id
 """
 
+from services.tracker_bridge.natnet.bodies import RigidBody
 from services.tracker_bridge.natnet.codec import Empty, Message, Response, Text, decode, encode, to_json
 from services.tracker_bridge.natnet.commands import Connect
 from services.tracker_bridge.natnet.frame import FrameOfData, FrameSuffix
 from services.tracker_bridge.natnet.model_def import ModelDefinitions, RigidBodyDescription
 from services.tracker_bridge.natnet.packet import MessageId
 from services.tracker_bridge.natnet.server_info import ServerInfo
-from services.tracker_bridge.natnet.bodies import RigidBody
 from services.tracker_bridge.natnet.wire import SUPPORTED_VERSIONS, NatNetDecodeError, Version
 
 __all__ = [

@@ -83,7 +83,9 @@ def write_marker(w: Writer, marker: Marker) -> None:
 def read_skeleton(r: Reader, field: str) -> Skeleton:
     skeleton_id = r.i32(f"{field}.id")
     count = r.count(f"{field}.rigid_body_count", RIGID_BODY.size)
-    return Skeleton(id=skeleton_id, rigid_bodies=[read_rigid_body(r, f"{field}.rigid_bodies[{i}]") for i in range(count)])
+    return Skeleton(
+        id=skeleton_id, rigid_bodies=[read_rigid_body(r, f"{field}.rigid_bodies[{i}]") for i in range(count)]
+    )
 
 
 def write_skeleton(w: Writer, skeleton: Skeleton) -> None:

@@ -27,7 +27,7 @@ def serialize_connect(message: Connect) -> bytes:
         w.cstring(message.text)
         return w.bytes()
     block = bytearray(_CONNECT_BLOCK)
-    text = message.text.encode("utf-8")[:_CONNECT_VERSION_AT - 1]
+    text = message.text.encode("utf-8")[: _CONNECT_VERSION_AT - 1]
     block[: len(text)] = text
     block[_CONNECT_VERSION_AT : _CONNECT_VERSION_AT + 4] = bytes(message.requested_version)
     return bytes(block) + b"\x00"

@@ -90,9 +90,7 @@ class FrameOfData(msgspec.Struct, kw_only=True, frozen=True):
     suffix: FrameSuffix = FrameSuffix()
 
 
-def _read_section(
-    r: Reader, version: Version, name: str, min_item: int, read: Callable[[Reader, str], T]
-) -> list[T]:
+def _read_section(r: Reader, version: Version, name: str, min_item: int, read: Callable[[Reader, str], T]) -> list[T]:
     count_at = r.offset
     count = r.i32(f"{name}_count")
     if count < 0:

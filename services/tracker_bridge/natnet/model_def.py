@@ -86,9 +86,12 @@ def _read_rigid_body(r: Reader, version: Version, field: str) -> RigidBodyDescri
     positions = [r.vec3(f"{field}.markers[{i}].position") for i in range(n)]
     labels = [r.i32(f"{field}.markers[{i}].active_label") for i in range(n)]
     names = [r.cstring(f"{field}.markers[{i}].name") for i in range(n)] if version >= V4_0 else [""] * n
-    markers = [RigidBodyMarker(position=p, active_label=a, name=m) for p, a, m in zip(positions, labels, names)]
-    return RigidBodyDescription(name=name, id=body_id, parent_id=parent, offset=offset, orientation=orientation,
-                                markers=markers)
+    markers = [
+        RigidBodyMarker(position=p, active_label=a, name=m) for p, a, m in zip(positions, labels, names, strict=True)
+    ]
+    return RigidBodyDescription(
+        name=name, id=body_id, parent_id=parent, offset=offset, orientation=orientation, markers=markers
+    )
 
 
 def _write_rigid_body(w: Writer, d: RigidBodyDescription, version: Version) -> None:
