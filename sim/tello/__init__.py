@@ -1,0 +1,1 @@
+"""Simulated Tello drones over the real SDK: the UDP front-end (`simulator`) and its text codec (`sdk`)."""
