@@ -1,0 +1,207 @@
+"""Contract tests, run for every registered schema: round trip, golden bytes, JSON Schema export,
+evolution rules, and malformed input that must fail with an error naming the field."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import msgspec
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from schemas import SCHEMAS, SchemaError, SchemaVersionError, decode, decode_checked, encode
+from schemas.__main__ import DEFAULT_DIR, export_schemas
+from schemas.registry import TOPICS, decode_for_key
+from tests.contract.examples import EXAMPLES, golden_path
+from tests.contract.strategies import messages
+
+# RgbdFrame's byte lengths must match its intrinsics, which random generation almost never hits;
+# its round trip is covered by the golden example and the dedicated test below.
+GENERATED = [s for s in SCHEMAS if s.__name__ != "RgbdFrame"]
+ids = [s.__name__ for s in SCHEMAS]
+
+
+def as_builtins(schema: type) -> dict:
+    return msgspec.msgpack.decode(encode(EXAMPLES[schema]))
+
+
+def test_every_schema_has_an_example_and_golden_file() -> None:
+    assert set(EXAMPLES) == set(SCHEMAS)
+    for schema in SCHEMAS:
+        assert golden_path(schema).is_file(), f"missing golden file for {schema.__name__}"
+
+
+@pytest.mark.parametrize("schema", GENERATED, ids=[s.__name__ for s in GENERATED])
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow])
+@given(data=st.data())
+def test_round_trip(schema: type, data: st.DataObject) -> None:
+    message = data.draw(messages(schema))
+    assert decode(encode(message), schema) == message
+
+
+def test_rgbd_frame_round_trip_and_size_rule() -> None:
+    frame = EXAMPLES[next(s for s in SCHEMAS if s.__name__ == "RgbdFrame")]
+    schema = type(frame)
+    assert decode(encode(frame), schema) == frame
+    raw = as_builtins(schema)
+    raw["color_bgr8"] = raw["color_bgr8"][:-1]
+    with pytest.raises(SchemaError, match=r"Expected 24 colour bytes, got 23 - at `\$.color_bgr8`"):
+        decode(msgspec.msgpack.encode(raw), schema)
+
+
+@pytest.mark.parametrize("schema", SCHEMAS, ids=ids)
+def test_golden_bytes(schema: type) -> None:
+    golden = golden_path(schema).read_bytes()
+    assert encode(EXAMPLES[schema]) == golden, "wire format changed: bump the schema major and rewrite goldens"
+    assert decode_checked(golden, schema) == EXAMPLES[schema]
+
+
+def test_committed_json_schema_export_is_current() -> None:
+    exported = export_schemas()
+    on_disk = {p.name: p.read_text() for p in DEFAULT_DIR.glob("*.json")}
+    assert on_disk == exported, "run `python -m schemas export` and commit schemas/json/"
+    for text in exported.values():
+        assert json.loads(text)["x-marvin-key"].startswith("marvin/<lab>/")
+
+
+@pytest.mark.parametrize("schema", SCHEMAS, ids=ids)
+def test_newer_producer_with_extra_optional_fields_is_read(schema: type) -> None:
+    raw = as_builtins(schema)
+    raw["field_from_the_future"] = {"nested": [1, 2, 3]}
+    raw["header"]["minor"] = 7
+    raw["header"]["another_future_field"] = "x"
+    decoded = decode_checked(msgspec.msgpack.encode(raw), schema)
+    assert decoded.header.minor == 7
+    assert msgspec.structs.replace(decoded, header=EXAMPLES[schema].header) == EXAMPLES[schema]
+
+
+@pytest.mark.parametrize("schema", SCHEMAS, ids=ids)
+def test_older_producer_without_optional_fields_is_read(schema: type) -> None:
+    info = msgspec.inspect.type_info(schema)
+    raw = as_builtins(schema)
+    for field in info.fields:
+        if not field.required:
+            raw.pop(field.encode_name, None)
+    decoded = decode_checked(msgspec.msgpack.encode(raw), schema)
+    for field in info.fields:
+        if not field.required:
+            expected = field.default if field.default is not msgspec.NODEFAULT else field.default_factory()
+            assert getattr(decoded, field.name) == expected
+
+
+@pytest.mark.parametrize("schema", SCHEMAS, ids=ids)
+def test_unknown_major_version_is_rejected_clearly(schema: type) -> None:
+    raw = as_builtins(schema)
+    raw["header"]["major"] = 2
+    with pytest.raises(SchemaVersionError, match=r"Expected schema major 1, got 2 - at `\$.header.major`"):
+        decode_checked(msgspec.msgpack.encode(raw), schema)
+
+
+def test_unknown_major_wins_over_field_errors() -> None:
+    # A v2 producer may have changed fields too; the consumer must say "version", not "field".
+    schema = SCHEMAS[0]
+    raw = as_builtins(schema)
+    raw["header"]["major"] = 3
+    raw.pop("camera_id", None)
+    with pytest.raises(SchemaVersionError):
+        decode_checked(msgspec.msgpack.encode(raw), schema)
+
+
+@pytest.mark.parametrize("schema", SCHEMAS, ids=ids)
+@settings(max_examples=150, deadline=None)
+@given(payload=st.binary(max_size=256))
+def test_random_bytes_raise_schema_error_only(schema: type, payload: bytes) -> None:
+    try:
+        message = decode_checked(payload, schema)
+    except SchemaError:
+        return
+    assert isinstance(message, schema)
+
+
+@pytest.mark.parametrize("schema", SCHEMAS, ids=ids)
+def test_every_truncation_is_rejected(schema: type) -> None:
+    golden = golden_path(schema).read_bytes()
+    for cut in range(len(golden)):
+        with pytest.raises(SchemaError):
+            decode_checked(golden[:cut], schema)
+
+
+def _first_float_path(value: object, path: str = "$") -> str | None:
+    if isinstance(value, float):
+        return path
+    if isinstance(value, dict):
+        for key, item in value.items():
+            if key != "header" and (found := _first_float_path(item, f"{path}.{key}")):
+                return found
+    if isinstance(value, list):
+        for index, item in enumerate(value):
+            if found := _first_float_path(item, f"{path}[{index}]"):
+                return found
+    return None
+
+
+def _set_path(raw: dict, path: str, value: object) -> None:
+    target: object = raw
+    parts = path[2:].replace("[", ".[").split(".")
+    for part in parts[:-1]:
+        target = target[int(part[1:-1])] if part.startswith("[") else target[part]  # type: ignore[index]
+    last = parts[-1]
+    if last.startswith("["):
+        target[int(last[1:-1])] = value  # type: ignore[index]
+    else:
+        target[last] = value  # type: ignore[index]
+
+
+FLOAT_SCHEMAS = [s for s in SCHEMAS if _first_float_path(as_builtins(s))]
+
+
+@pytest.mark.parametrize("schema", FLOAT_SCHEMAS, ids=[s.__name__ for s in FLOAT_SCHEMAS])
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])
+def test_non_finite_numbers_are_rejected_naming_the_field(schema: type, bad: float) -> None:
+    raw = as_builtins(schema)
+    path = _first_float_path(raw)
+    assert path is not None
+    _set_path(raw, path, bad)
+    with pytest.raises(SchemaError) as err:
+        decode_checked(msgspec.msgpack.encode(raw), schema)
+    assert f"`{path}`" in str(err.value)
+
+
+@pytest.mark.parametrize("schema", SCHEMAS, ids=ids)
+def test_wrong_type_names_the_field(schema: type) -> None:
+    raw = as_builtins(schema)
+    raw["header"]["seq"] = "forty-two"
+    with pytest.raises(SchemaError, match=r"Expected `int`, got `str` - at `\$.header.seq`"):
+        decode_checked(msgspec.msgpack.encode(raw), schema)
+
+
+def test_empty_ids_and_out_of_range_values_are_rejected() -> None:
+    from schemas import DroneCommand, DroneStatus
+
+    raw = as_builtins(DroneCommand)
+    raw["drone_id"] = ""
+    with pytest.raises(SchemaError, match=r"\$.drone_id"):
+        decode_checked(msgspec.msgpack.encode(raw), DroneCommand)
+    raw = as_builtins(DroneCommand)
+    raw["action"]["x_cm"] = 501
+    with pytest.raises(SchemaError, match=r"<= 500 - at `\$.action.x_cm`"):
+        decode_checked(msgspec.msgpack.encode(raw), DroneCommand)
+    raw["action"].update(x_cm=19, y_cm=-19, z_cm=0)
+    with pytest.raises(SchemaError, match=r"at least one axis.*`\$.action`"):
+        decode_checked(msgspec.msgpack.encode(raw), DroneCommand)
+    raw = as_builtins(DroneStatus)
+    raw["battery_pct"] = 101
+    with pytest.raises(SchemaError, match=r"\$.battery_pct"):
+        decode_checked(msgspec.msgpack.encode(raw), DroneStatus)
+
+
+def test_registry_dispatches_by_key_and_refuses_unknown_keys() -> None:
+    for topic in TOPICS:
+        key = "marvin/lab1/" + "/".join("x1" if c == "*" else c for c in topic.pattern)
+        assert type(decode_for_key(key, encode(EXAMPLES[topic.schema]))) is topic.schema
+    with pytest.raises(SchemaError, match="No schema registered"):
+        decode_for_key("marvin/lab1/nowhere", b"")
+    with pytest.raises(SchemaError, match="Expected a key under"):
+        decode_for_key("other/lab1/estop", b"")
