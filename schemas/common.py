@@ -25,9 +25,11 @@ Unit = Annotated[float, Meta(ge=0.0, le=1.0)]
 Percent = Annotated[int, Meta(ge=0, le=100)]
 Stamp = Annotated[int, Meta(ge=0)]
 Seq = Annotated[int, Meta(ge=0)]
-Id = Annotated[str, Meta(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.\-]+$")]
+# Ids are checked for length only: a regex per string would double the decode cost, and every key
+# chunk is already validated where keys are built (schemas.keys).
+Id = Annotated[str, Meta(min_length=1, max_length=64)]
 Text = Annotated[str, Meta(max_length=1024)]
-SourceId = Annotated[str, Meta(min_length=1, max_length=128, pattern=r"^[A-Za-z0-9_.\-/]+$")]
+SourceId = Annotated[str, Meta(min_length=1, max_length=128)]
 
 Vec3 = Annotated[tuple[Finite, Finite, Finite], Meta()]
 """(x, y, z); the frame is the message's `frame_id` unless the field name says otherwise."""

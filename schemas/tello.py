@@ -47,9 +47,10 @@ class Go(msgspec.Struct, tag="go", frozen=True, kw_only=True):
     speed_cmps: GoSpeed
 
     def __post_init__(self) -> None:
-        refusal = go_refusal(self.x_cm, self.y_cm, self.z_cm, self.speed_cmps)
-        if refusal is not None:
-            raise ValueError(refusal)
+        # Field constraints already bound each axis and the speed; only the minimum-move rule is left.
+        m = GO_MIN_MOVE_CM
+        if -m < self.x_cm < m and -m < self.y_cm < m and -m < self.z_cm < m:
+            raise ValueError(go_refusal(self.x_cm, self.y_cm, self.z_cm, self.speed_cmps))
 
 
 class Stop(msgspec.Struct, tag="stop", frozen=True):
