@@ -1,0 +1,1 @@
+"""OptiTrack NatNet -> ChaserStates bridge."""
