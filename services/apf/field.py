@@ -1,0 +1,229 @@
+"""The paper's potential field (SPEC section 3, Eq. 1-3), vectorised over chasers and nodes.
+
+All vectors are in the APF frame (LVLH on the target centroid: x along the target's velocity, z nadir,
+which is down in the lab). For a chaser at r and a node at p, rho = r - p points from the node to the
+chaser; every scalar term multiplies rho_hat, so a positive scalar pushes the chaser away.
+
+Eq. 1 per node, written as one weight per (chaser, node) pair so that the sum is two matrix products:
+
+    -[alpha + beta * rho + c (v . rho)] rho_hat = -(alpha / rho + beta + c (v . rho) / rho) * rho
+
+with alpha = mu_R r_d, beta = -mu_R for a repulsive node and alpha = 0, beta = mu_A for an attractive
+one. Summing over nodes k: gamma = -(sum_k w_k) r + sum_k w_k p_k, so the (N, K, 3) difference tensor
+is never built; |r - p|^2 comes from |r|^2 + |p|^2 - 2 r.p.
+
+Bad input has defined behaviour: a chaser whose position or velocity is not finite gets zero
+acceleration and repels nobody; a node that is not finite is ignored; a node or chaser closer than
+COINCIDENT_M (rho = 0, no direction) contributes nothing.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+COINCIDENT_M = 1e-6
+"""Closer than this, rho_hat is undefined and the term is skipped."""
+
+DENSE_PAIR_LIMIT = 48
+"""Up to this many chasers the chaser-chaser term is a dense pairwise sum; beyond it, a cell list."""
+
+_MAX_GRID_CELLS = 1 << 60
+
+
+@dataclass(frozen=True)
+class Gains:
+    """Table 1 of the paper; r_cc (collision-avoidance radius) is not in it, 1.0 m is the SPEC default."""
+
+    mu_a: float = 0.1
+    mu_r: float = -0.015
+    r_d: float = 2.0
+    c: float = 0.08
+    mu_c: float = -2.5
+    r_cc: float = 1.0
+
+    def __post_init__(self) -> None:
+        for name in ("mu_a", "mu_r", "r_d", "c", "mu_c", "r_cc"):
+            value = getattr(self, name)
+            if not isinstance(value, int | float) or not math.isfinite(value):
+                raise ValueError(f"Expected a finite number, got {value!r} - at Gains.{name}")
+        if self.r_cc < 0:
+            raise ValueError(f"Expected r_cc >= 0, got {self.r_cc} - at Gains.r_cc")
+
+
+def _as_points(value: object, name: str) -> np.ndarray:
+    array = np.asarray(value, dtype=np.float64)
+    if array.size == 0:
+        return np.zeros((0, 3))
+    if array.ndim != 2 or array.shape[1] != 3:
+        raise ValueError(f"Expected {name} of shape (N, 3), got {array.shape}")
+    return array
+
+
+def _finite_nodes(nodes: np.ndarray) -> np.ndarray:
+    finite = np.isfinite(nodes).all(axis=1)
+    return nodes if finite.all() else nodes[finite]
+
+
+def _node_table(repulsive: np.ndarray, attractive: np.ndarray, gains: Gains) -> tuple[np.ndarray, ...]:
+    """Stacked nodes with per-node alpha and beta (see the module docstring)."""
+    nodes = (
+        np.concatenate((repulsive, attractive))
+        if len(attractive) and len(repulsive)
+        else (repulsive if len(repulsive) else attractive)
+    )
+    k = len(repulsive)
+    alpha = np.zeros(len(nodes))
+    alpha[:k] = gains.mu_r * gains.r_d
+    beta = np.full(len(nodes), gains.mu_a)
+    beta[:k] = -gains.mu_r
+    return nodes, alpha, beta
+
+
+def target_acceleration(
+    positions: np.ndarray, velocities: np.ndarray, nodes: np.ndarray, alpha: np.ndarray, beta: np.ndarray, c: float
+) -> np.ndarray:
+    """Eq. 1 without gamma_cc for finite chasers (N, 3) and finite nodes (K, 3)."""
+    if len(nodes) == 0 or len(positions) == 0:
+        return np.zeros_like(positions)
+    cross = positions @ nodes.T
+    d2 = np.einsum("ij,ij->i", positions, positions)[:, None] + np.einsum("ij,ij->i", nodes, nodes) - 2.0 * cross
+    np.maximum(d2, 0.0, out=d2)
+    rho = np.sqrt(d2)
+    coincident = rho < COINCIDENT_M
+    any_coincident = coincident.any()
+    if any_coincident:
+        rho[coincident] = 1.0
+    # v . rho = v . r - v . p, again without the difference tensor.
+    v_dot = np.einsum("ij,ij->i", velocities, positions)[:, None] - velocities @ nodes.T
+    weight = (alpha + c * v_dot) / rho
+    weight += beta
+    if any_coincident:
+        weight[coincident] = 0.0
+    return weight @ nodes - weight.sum(axis=1)[:, None] * positions
+
+
+def _pairs_dense(positions: np.ndarray, r_cc: float) -> tuple[np.ndarray, np.ndarray]:
+    diff = positions[:, None, :] - positions[None, :, :]
+    d2 = np.einsum("ijk,ijk->ij", diff, diff)
+    i, j = np.nonzero(d2 < r_cc * r_cc)
+    keep = i != j
+    return i[keep], j[keep]
+
+
+def _pairs_cell_list(positions: np.ndarray, r_cc: float) -> tuple[np.ndarray, np.ndarray] | None:
+    """Ordered candidate pairs (i, j) from the 27 cells around each chaser; None if the grid is too large."""
+    cells = np.floor(positions / r_cc).astype(np.int64)
+    cells -= cells.min(axis=0)
+    dims = cells.max(axis=0) + 3  # one empty cell of padding each side, so neighbour keys never wrap
+    if float(dims[0]) * float(dims[1]) * float(dims[2]) > _MAX_GRID_CELLS:
+        return None
+    key = ((cells[:, 0] + 1) * dims[1] + (cells[:, 1] + 1)) * dims[2] + (cells[:, 2] + 1)
+    order = np.argsort(key, kind="stable")
+    unique_keys, starts, counts = np.unique(key[order], return_index=True, return_counts=True)
+    steps = (-1, 0, 1)
+    offsets = np.array([(dx * dims[1] + dy) * dims[2] + dz for dx in steps for dy in steps for dz in steps])
+    neighbour = (key[:, None] + offsets[None, :]).ravel()
+    slot = np.searchsorted(unique_keys, neighbour)
+    slot_clipped = np.minimum(slot, len(unique_keys) - 1)
+    found = unique_keys[slot_clipped] == neighbour
+    owner = np.repeat(np.arange(len(positions)), len(offsets))[found]
+    first, size = starts[slot_clipped[found]], counts[slot_clipped[found]]
+    total = int(size.sum())
+    # Expand each (owner, cell) hit into one pair per member of that cell.
+    run_start = np.repeat(np.cumsum(size) - size, size)
+    member = order[np.repeat(first, size) + (np.arange(total) - run_start)]
+    i = np.repeat(owner, size)
+    keep = i != member
+    return i[keep], member[keep]
+
+
+def chaser_acceleration(positions: np.ndarray, gains: Gains) -> np.ndarray:
+    """Eq. 2 for finite chasers (N, 3): -mu_c e^(-rho) rho_hat from every other chaser inside r_cc."""
+    n = len(positions)
+    out = np.zeros((n, 3))
+    if n < 2 or gains.r_cc <= 0 or gains.mu_c == 0:
+        return out
+    pairs = _pairs_dense(positions, gains.r_cc) if n <= DENSE_PAIR_LIMIT else _pairs_cell_list(positions, gains.r_cc)
+    if pairs is None:
+        pairs = _pairs_dense(positions, gains.r_cc)
+    i, j = pairs
+    if len(i) == 0:
+        return out
+    diff = positions[i] - positions[j]
+    rho = np.sqrt(np.einsum("ij,ij->i", diff, diff))
+    inside = (rho < gains.r_cc) & (rho >= COINCIDENT_M)
+    i, diff, rho = i[inside], diff[inside], rho[inside]
+    scale = -gains.mu_c * np.exp(-rho) / rho
+    for axis in range(3):
+        out[:, axis] = np.bincount(i, weights=scale * diff[:, axis], minlength=n)
+    return out
+
+
+def field_acceleration(
+    positions: object,
+    velocities: object,
+    repulsive: object,
+    attractive: object,
+    gains: Gains | None = None,
+    active: object | None = None,
+) -> np.ndarray:
+    """Eq. 1 plus Eq. 2 for every chaser: (N, 3) in m/s^2, zero for inactive or non-finite chasers.
+
+    positions, velocities: (N, 3) chaser states in the APF frame; repulsive (K, 3) and attractive (L, 3)
+    node positions; active: optional (N,) boolean mask of chasers that take part (the others get zero
+    acceleration and do not repel).
+    """
+    gains = Gains() if gains is None else gains
+    r = _as_points(positions, "positions")
+    v = _as_points(velocities, "velocities")
+    if v.shape != r.shape:
+        raise ValueError(f"Expected velocities of shape {r.shape}, got {v.shape}")
+    usable = np.isfinite(r).all(axis=1) & np.isfinite(v).all(axis=1)
+    if active is not None:
+        mask = np.asarray(active, dtype=bool)
+        if mask.shape != (len(r),):
+            raise ValueError(f"Expected active of shape ({len(r)},), got {mask.shape}")
+        usable &= mask
+    all_usable = bool(usable.all())
+    if not all_usable:
+        r, v = r[usable], v[usable]
+    nodes, alpha, beta = _node_table(
+        _finite_nodes(_as_points(repulsive, "repulsive")), _finite_nodes(_as_points(attractive, "attractive")), gains
+    )
+    accel = target_acceleration(r, v, nodes, alpha, beta, gains.c)
+    accel += chaser_acceleration(r, gains)
+    # Finite but huge inputs can still overflow; such a chaser gets no command rather than a NaN one.
+    overflow = ~np.isfinite(accel).all(axis=1)
+    if overflow.any():
+        accel[overflow] = 0.0
+    if all_usable:
+        return accel
+    out = np.zeros((len(usable), 3))
+    out[usable] = accel
+    return out
+
+
+def hill_acceleration(positions: object, velocities: object, w: float, w_dot: float) -> np.ndarray:
+    """The Hill / Clohessy-Wiltshire part of Eq. 3 (add gamma for r_ddot); zero rows for non-finite chasers."""
+    r = _as_points(positions, "positions")
+    v = _as_points(velocities, "velocities")
+    if v.shape != r.shape:
+        raise ValueError(f"Expected velocities of shape {r.shape}, got {v.shape}")
+    if not (math.isfinite(w) and math.isfinite(w_dot)):
+        raise ValueError(f"Expected finite w and w_dot, got {w!r}, {w_dot!r}")
+    out = np.zeros_like(r)
+    if w == 0.0 and w_dot == 0.0:
+        return out
+    x, y, z = r[:, 0], r[:, 1], r[:, 2]
+    vx, vz = v[:, 0], v[:, 2]
+    out[:, 0] = 2.0 * w * vz + w_dot * z
+    out[:, 1] = -(w * w) * y
+    out[:, 2] = 3.0 * w * w * z - 2.0 * w * vx - w_dot * x
+    out[~(np.isfinite(out).all(axis=1))] = 0.0
+    return out
+
+
+__all__ = ["COINCIDENT_M", "Gains", "chaser_acceleration", "field_acceleration", "hill_acceleration"]

@@ -1,0 +1,409 @@
+"""The guidance core: latest inputs -> one cycle of commands, events and a record. No network, no clock.
+
+The service feeds it bus messages (`on_*`, with the receive time on its clock) and calls `cycle(now_s)`
+every cycle_s; tests and the closed-loop simulation drive it the same way with plain numbers.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from schemas.mission import ChaserGuidance, Event, Frozen, Hold, MissionSummary
+from schemas.tello import Action, CommandReply, DroneStatus, Go, Land, Takeoff
+from schemas.tracker import ChaserStates
+from schemas.vision import TargetObservation
+from services.apf.field import Gains, field_acceleration, hill_acceleration
+from services.apf.integrate import CommandSettings, displacement, go_commands
+from services.apf.mission import (
+    AIRBORNE,
+    ChaserProgress,
+    MissionSettings,
+    assign_ports,
+    check_orbit_exit,
+    dock_progress,
+    note_moved,
+    note_stuck,
+)
+from services.apf.model import ModelSettings, TargetModel, TargetModelError, build_target_model
+
+
+@dataclass(frozen=True)
+class GuidanceSettings:
+    gains: Gains = field(default_factory=Gains)
+    model: ModelSettings = field(default_factory=ModelSettings)
+    command: CommandSettings = field(default_factory=CommandSettings)
+    mission: MissionSettings = field(default_factory=MissionSettings)
+    w: float = 0.0
+    """Orbital rate for the Hill term (0 in the lab)."""
+    w_dot: float = 0.0
+    centroid_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    """Target centroid in the APF frame when the tracker does not report the target."""
+
+
+@dataclass(frozen=True)
+class OutgoingCommand:
+    drone_id: str
+    command_id: int
+    action: Action
+
+
+@dataclass
+class CycleOutput:
+    commands: list[OutgoingCommand] = field(default_factory=list)
+    events: list[Event] = field(default_factory=list)
+    chasers: list[ChaserGuidance] = field(default_factory=list)
+    model: TargetModel | None = None
+    cycle: int = 0
+    finished: bool = False
+
+
+@dataclass
+class Track:
+    position: np.ndarray
+    velocity: np.ndarray
+    usable: bool
+    received_s: float
+
+
+def compute_commands(
+    model: TargetModel,
+    positions: np.ndarray,
+    velocities: np.ndarray,
+    active: np.ndarray,
+    dt_s: np.ndarray,
+    settings: GuidanceSettings,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Eq. 1-3 and integration for every chaser: (acceleration (N, 3), commands (N, 4), has_command (N,))."""
+    accel = field_acceleration(positions, velocities, model.repulsive, model.attractive, settings.gains, active)
+    if settings.w or settings.w_dot:
+        accel += hill_acceleration(np.nan_to_num(positions), np.nan_to_num(velocities), settings.w, settings.w_dot)
+        accel[~active] = 0.0
+    commands, has_command = go_commands(displacement(velocities, accel, dt_s), dt_s, settings.command)
+    return accel, commands, has_command & active
+
+
+class Guidance:
+    """One mission at a time over the latest observations, tracks and drone statuses."""
+
+    def __init__(self, settings: GuidanceSettings, next_command_id: Callable[[], int] | Iterator[int]) -> None:
+        self.settings = settings
+        self._next_id = next_command_id if callable(next_command_id) else next_command_id.__next__
+        self.observations: dict[str, tuple[TargetObservation, float]] = {}
+        self.tracks: dict[str, Track] = {}
+        self.target_centroid: tuple[np.ndarray, float] | None = None
+        self.statuses: dict[str, tuple[DroneStatus, float]] = {}
+        self.link_down_since: dict[str, float] = {}
+        self.mission_id = ""
+        self.running = False
+        self.started_s = 0.0
+        self.chasers: dict[str, ChaserProgress] = {}
+        self.cycle_count = 0
+        self.hold_reason = ""
+        self.frozen_by: str | None = None
+        self.occupied: dict[int, str] = {}
+        self.last_model: TargetModel | None = None
+        self.summary: MissionSummary | None = None
+
+    # ---- inputs -------------------------------------------------------------------------------
+
+    def on_observation(self, observation: TargetObservation, now_s: float) -> None:
+        self.observations[observation.camera_id] = (observation, now_s)
+
+    def on_chasers(self, states: ChaserStates, now_s: float) -> None:
+        for body in states.chasers:
+            usable = body.tracking_valid and not body.stale
+            previous = self.tracks.get(body.id)
+            if not usable and previous is not None:
+                # Keep the last good pose (an obstacle for t_stale), but never fly on it.
+                previous.usable = False
+                continue
+            self.tracks[body.id] = Track(np.array(body.position_m), np.array(body.velocity_mps), usable, now_s)
+        target = states.target
+        if target is not None and target.tracking_valid and not target.stale:
+            self.target_centroid = (np.array(target.position_m), now_s)
+
+    def on_status(self, status: DroneStatus, now_s: float) -> None:
+        self.statuses[status.drone_id] = (status, now_s)
+        if status.link_up:
+            self.link_down_since.pop(status.drone_id, None)
+        else:
+            self.link_down_since.setdefault(status.drone_id, now_s)
+        progress = self.chasers.get(status.drone_id)
+        pending = None if progress is None else progress.pending_id
+        if progress is not None and pending is not None and not status.busy and status.last_command_id >= pending:
+            progress.pending_id = None
+
+    def on_reply(self, reply: CommandReply, now_s: float) -> list[Event]:
+        progress = self.chasers.get(reply.drone_id)
+        if progress is None:
+            return []
+        if progress.pending_id is not None and reply.command_id >= progress.pending_id:
+            progress.pending_id = None
+        if reply.outcome == "ok":
+            progress.command_errors = 0
+        elif reply.outcome in ("error", "timeout"):
+            progress.command_errors += 1
+            progress.last_error = f"{reply.outcome}: {reply.detail}".strip()
+        return []
+
+    # ---- mission control ----------------------------------------------------------------------
+
+    def start(self, mission_id: str, chaser_ids: list[str], now_s: float) -> CycleOutput:
+        """Reset and take off every chaser; guidance cycles follow once their status shows flying."""
+        cycle_s = self.settings.mission.cycle_s
+        self.mission_id, self.running, self.started_s = mission_id, True, now_s
+        self.chasers = {
+            c: ChaserProgress(chaser_id=c, dt_s=cycle_s, phase_since_s=now_s) for c in dict.fromkeys(chaser_ids)
+        }
+        self.cycle_count, self.hold_reason, self.frozen_by = 0, "", None
+        self.occupied, self.summary, self.last_model = {}, None, None
+        out = CycleOutput(commands=[self._send(p, Takeoff(), now_s) for p in self.chasers.values()])
+        if not self.chasers:
+            out.events.append(self._finish(now_s, "no chasers"))
+            out.finished = True
+        return out
+
+    def abort(self, now_s: float, reason: str = "aborted") -> CycleOutput:
+        """Land everything and close the mission with a summary."""
+        out = CycleOutput()
+        if not self.running:
+            return out
+        for progress in self.chasers.values():
+            out.commands.append(self._send(progress, Land(), now_s))
+            progress.landing_sent = True
+        out.events.append(self._finish(now_s, reason))
+        out.finished = True
+        return out
+
+    def _send(self, progress: ChaserProgress, action: Action, now_s: float) -> OutgoingCommand:
+        command = OutgoingCommand(progress.chaser_id, int(self._next_id()), action)
+        if isinstance(action, Go | Takeoff):
+            progress.pending_id, progress.pending_since_s = command.command_id, now_s
+        return command
+
+    def _finish(self, now_s: float, reason: str) -> MissionSummary:
+        self.running = False
+        self.summary = MissionSummary(
+            mission_id=self.mission_id,
+            duration_s=max(0.0, now_s - self.started_s),
+            chasers=[p.outcome(reason) for p in self.chasers.values()],
+        )
+        return self.summary
+
+    # ---- the cycle ----------------------------------------------------------------------------
+
+    def cycle(self, now_s: float) -> CycleOutput:
+        out = CycleOutput(cycle=self.cycle_count)
+        if not self.running:
+            return out
+        self.cycle_count += 1
+        for progress in self.chasers.values():
+            out.events += self._check_health(progress, now_s)
+            if progress.phase == "failed" and not progress.landing_sent:
+                out.commands.append(self._send(progress, Land(), now_s))
+                progress.landing_sent = True
+        model = self._model(now_s, out)
+        out.model = model
+        if model is not None:
+            self._guide(model, now_s, out)
+        self._record_separation(now_s)
+        if all(p.finished for p in self.chasers.values()):
+            self._end(now_s, out, "")
+        elif now_s - self.started_s >= self.settings.mission.mission_timeout_s:
+            self._end(now_s, out, "mission timeout")
+        return out
+
+    def _end(self, now_s: float, out: CycleOutput, reason: str) -> None:
+        if self.settings.mission.land_at_end:
+            for progress in self.chasers.values():
+                if not progress.landing_sent and self._flying(progress.chaser_id):
+                    out.commands.append(self._send(progress, Land(), now_s))
+                    progress.landing_sent = True
+        out.events.append(self._finish(now_s, reason))
+        out.finished = True
+
+    def _flying(self, chaser_id: str) -> bool:
+        entry = self.statuses.get(chaser_id)
+        return entry is None or entry[0].flying
+
+    def _check_health(self, progress: ChaserProgress, now_s: float) -> list[Event]:
+        """Failure rules (drone errors, link, battery, takeoff, tracking) and waiting -> approaching."""
+        if progress.finished:
+            return []
+        s = self.settings.mission
+        cid = progress.chaser_id
+        entry = self.statuses.get(cid)
+        if progress.command_errors >= s.max_command_errors:
+            return progress.fail(now_s, f"drone error ({progress.last_error})")
+        last_status_s = entry[1] if entry is not None else self.started_s
+        if now_s - last_status_s > s.t_fail_s:
+            return progress.fail(now_s, "no drone status")
+        down_since = self.link_down_since.get(cid)
+        if down_since is not None and now_s - down_since > s.t_fail_s:
+            return progress.fail(now_s, "drone link down")
+        if entry is not None and entry[0].state_packets > 0 and entry[0].battery_pct < s.battery_min_pct:
+            return progress.fail(now_s, f"battery low ({entry[0].battery_pct} %)")
+        if progress.phase == "waiting":
+            if entry is not None and entry[0].flying:
+                return progress.enter("approaching", now_s, "airborne")
+            if now_s - progress.phase_since_s > s.takeoff_timeout_s:
+                return progress.fail(now_s, "takeoff timeout")
+            return []
+        track = self.tracks.get(cid)
+        last_good_s = track.received_s if track is not None else progress.phase_since_s
+        if progress.phase in AIRBORNE and now_s - max(last_good_s, self.started_s) > s.t_fail_s:
+            return progress.fail(now_s, "lost tracking")
+        return []
+
+    def _model(self, now_s: float, out: CycleOutput) -> TargetModel | None:
+        """This cycle's target model, or None with a Hold event when the inputs cannot make one."""
+        t_stale = self.settings.mission.t_stale_s
+        fresh = [obs for obs, received_s in self.observations.values() if now_s - received_s <= t_stale]
+        centroid: np.ndarray | tuple[float, float, float] = self.settings.centroid_m
+        if self.target_centroid is not None and now_s - self.target_centroid[1] <= t_stale:
+            centroid = self.target_centroid[0]
+        model, reason = None, ""
+        if not fresh:
+            reason = f"no target observation for more than {t_stale} s"
+        else:
+            try:
+                model = build_target_model(fresh, centroid, self.settings.model)
+            except TargetModelError as exc:
+                reason = str(exc)
+        if reason and not self.hold_reason:
+            out.events.append(Hold(reason=reason[:1024], held=True))
+        elif not reason and self.hold_reason:
+            out.events.append(Hold(reason="target model rebuilt", held=False))
+        self.hold_reason = reason
+        if model is not None:
+            self.last_model = model
+        return model
+
+    def _snapshot(self, now_s: float) -> tuple[list[str], np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """ids, positions (NaN where unknown), velocities, obstacle mask, usable (may be flown on) mask."""
+        ids = list(self.chasers)
+        n = len(ids)
+        positions, velocities = np.full((n, 3), np.nan), np.zeros((n, 3))
+        obstacle, usable = np.zeros(n, dtype=bool), np.zeros(n, dtype=bool)
+        t_stale = self.settings.mission.t_stale_s
+        for k, cid in enumerate(ids):
+            track = self.tracks.get(cid)
+            if track is None or now_s - track.received_s > t_stale:
+                continue
+            positions[k], velocities[k] = track.position, track.velocity
+            # A chaser counts as an obstacle at its last known position for t_stale, while it flies.
+            obstacle[k] = self._flying(cid)
+            usable[k] = track.usable
+        return ids, positions, velocities, obstacle, usable
+
+    def _record_separation(self, now_s: float) -> None:
+        ids, positions, _, obstacle, _ = self._snapshot(now_s)
+        idx = np.flatnonzero(obstacle)
+        if len(idx) < 2:
+            return
+        p = positions[idx]
+        distance = np.linalg.norm(p[:, None, :] - p[None, :, :], axis=2)
+        np.fill_diagonal(distance, np.inf)
+        for k, nearest in zip(idx, distance.min(axis=1), strict=True):
+            progress = self.chasers[ids[k]]
+            progress.min_separation_m = min(progress.min_separation_m, float(nearest))
+
+    def _free_ports(self, model: TargetModel, positions: dict[str, np.ndarray]) -> list[bool]:
+        """Lab mode: a docked chaser's port is free again once it has left it; orbit mode: never."""
+        r_dock = self.settings.mission.r_dock_m
+        if self.settings.mission.mode == "lab":
+            for port, occupant in list(self.occupied.items()):
+                where = positions.get(occupant)
+                if where is None or not self._flying(occupant) or np.linalg.norm(where - model.ports[port]) > r_dock:
+                    del self.occupied[port]
+        return [port not in self.occupied for port in range(len(model.ports))]
+
+    def _dock(
+        self,
+        model: TargetModel,
+        ids: list[str],
+        positions: np.ndarray,
+        usable: np.ndarray,
+        now_s: float,
+        out: CycleOutput,
+    ) -> None:
+        s = self.settings.mission
+        known = {cid: positions[k] for k, cid in enumerate(ids) if np.isfinite(positions[k]).all()}
+        free = self._free_ports(model, known)
+        candidates = {
+            cid: positions[k]
+            for k, cid in enumerate(ids)
+            if usable[k] and not self.chasers[cid].finished and self.chasers[cid].phase in AIRBORNE
+        }
+        claims = assign_ports(candidates, model.ports, free, s.r_dock_m)
+        for cid in candidates:
+            progress = self.chasers[cid]
+            out.events += dock_progress(progress, claims.get(cid), now_s, self.started_s, s)
+            if progress.phase == "docked":
+                self.occupied[progress.docked_port or 0] = cid
+                if s.mode == "lab":
+                    out.commands.append(self._send(progress, Land(), now_s))
+                    progress.landing_sent = True
+        if s.mode == "orbit" and len(model.ports) and len(self.occupied) >= len(model.ports):
+            for progress in self.chasers.values():
+                if not progress.finished and progress.phase in AIRBORNE:
+                    out.events += progress.enter("inspection_orbit", now_s, "every docking port is taken")
+                    progress.settled = True
+        docking = [cid for cid in ids if self.chasers[cid].phase == "docking"]
+        by = docking[0] if docking else None
+        if by != self.frozen_by:
+            held = [c for c in ids if c != by and not self.chasers[c].finished] if by else []
+            out.events.append(Frozen(by=by or self.frozen_by or "none", chaser_ids=held))
+            self.frozen_by = by
+
+    def _commandable(self, progress: ChaserProgress, now_s: float) -> bool:
+        if progress.finished or progress.phase not in ("approaching", "inspection_orbit") or self.frozen_by:
+            return False
+        entry = self.statuses.get(progress.chaser_id)
+        if entry is None or not entry[0].flying or entry[0].busy:
+            return False
+        waited_s = now_s - progress.pending_since_s
+        return progress.pending_id is None or waited_s >= self.settings.mission.pending_timeout_s
+
+    def _guide(self, model: TargetModel, now_s: float, out: CycleOutput) -> None:
+        ids, positions, velocities, obstacle, usable = self._snapshot(now_s)
+        for k, cid in enumerate(ids):
+            if usable[k]:
+                self.chasers[cid].path.append((float(positions[k, 0]), float(positions[k, 1]), float(positions[k, 2])))
+                out.events += check_orbit_exit(self.chasers[cid], positions[k], now_s, self.settings.mission)
+        self._dock(model, ids, positions, usable, now_s, out)
+        dt = np.array([self.chasers[cid].dt_s for cid in ids])
+        accel, commands, has_command = compute_commands(model, positions, velocities, obstacle, dt, self.settings)
+        for k, cid in enumerate(ids):
+            progress = self.chasers[cid]
+            sent: tuple[int, int, int, int] | None = None
+            if usable[k] and self._commandable(progress, now_s):
+                if has_command[k]:
+                    x, y, z, speed = (int(v) for v in commands[k])
+                    out.commands.append(self._send(progress, Go(x_cm=x, y_cm=y, z_cm=z, speed_cmps=speed), now_s))
+                    reversal = progress.last_go == (-x, -y, -z)
+                    progress.last_go, sent = (x, y, z), (x, y, z, speed)
+                    if reversal and self.settings.mission.reversal_is_stuck:
+                        out.events += note_stuck(progress, positions[k], now_s, self.settings.mission)
+                    else:
+                        note_moved(progress)
+                else:
+                    out.events += note_stuck(progress, positions[k], now_s, self.settings.mission)
+            if np.isfinite(positions[k]).all():
+                frozen = self.frozen_by is not None and cid != self.frozen_by and not progress.finished
+                out.chasers.append(
+                    ChaserGuidance(
+                        chaser_id=cid,
+                        phase="frozen" if frozen else progress.phase,
+                        position_m=tuple(positions[k].tolist()),
+                        acceleration_mps2=tuple(accel[k].tolist()),
+                        dt_s=progress.dt_s,
+                        command=sent,
+                    )
+                )
+
+
+__all__ = ["CycleOutput", "Guidance", "GuidanceSettings", "OutgoingCommand", "Track", "compute_commands"]

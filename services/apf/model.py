@@ -1,0 +1,162 @@
+"""Target model: TargetObservation detections -> attractive nodes, repulsive nodes and docking ports.
+
+SPEC section 3, rebuilt every cycle from the latest detections (APF frame, z vertical pointing down):
+- body points -> attractive; solar panel points -> repulsive; antenna and thruster -> repulsive
+  (fragile) unless configured otherwise;
+- single view: every node is mirrored 180 deg about the target's vertical axis through the centroid,
+  and two attractive nodes are added on the unseen faces adjacent to the seen one;
+- every target node is inflated about the centroid by the safety scale (1.75);
+- docking ports are the two body face centres on the APF x axis, from the measured body size (the
+  paper's stationary docking ports), optionally two more at the solar-array arm roots (on y).
+
+The centroid is an input: the APF frame is centred on the target, so it is the origin unless the
+tracker reports the target body. Invalid or non-finite points are ignored; several cameras' points
+are merged (and then not mirrored, unless the settings say so).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from schemas.vision import TargetObservation
+
+MirrorRule = Literal["single_view", "always", "never"]
+
+
+class TargetModelError(ValueError):
+    """The observations cannot make a target model (e.g. no valid body point); the text says why."""
+
+
+@dataclass(frozen=True)
+class ModelSettings:
+    inflation: float = 1.75
+    mirror: MirrorRule = "single_view"
+    adjacent_nodes: bool = True
+    """Add the two attractive nodes on the unseen adjacent faces when mirroring."""
+    fragile_repulsive: bool = True
+    """Antenna and thruster points are repulsive; False ignores them."""
+    arm_root_ports: bool = False
+    """Two more docking ports at the solar-array arm roots (body faces on +-y)."""
+    min_confidence: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.inflation) and self.inflation > 0):
+            raise ValueError(f"Expected inflation > 0, got {self.inflation} - at ModelSettings.inflation")
+
+
+@dataclass(frozen=True)
+class TargetModel:
+    """Nodes (APF frame, metres) of one cycle. Ports are also attractive nodes."""
+
+    attractive: np.ndarray
+    repulsive: np.ndarray
+    ports: np.ndarray
+    centroid: np.ndarray
+    body_half_extents_m: np.ndarray
+    cameras: tuple[str, ...]
+
+
+_REPULSIVE_PARTS = ("solar_panel",)
+_FRAGILE_PARTS = ("antenna", "thruster")
+
+
+def _collect(observations: Sequence[TargetObservation], settings: ModelSettings) -> dict[str, np.ndarray]:
+    """Valid, finite points per role ('body', 'repulsive')."""
+    body: list[tuple[float, float, float]] = []
+    repulsive: list[tuple[float, float, float]] = []
+    repulsive_parts = _REPULSIVE_PARTS + (_FRAGILE_PARTS if settings.fragile_repulsive else ())
+    for observation in observations:
+        for detection in observation.detections:
+            if detection.confidence < settings.min_confidence:
+                continue
+            if detection.part == "body":
+                target = body
+            elif detection.part in repulsive_parts:
+                target = repulsive
+            else:
+                continue
+            target.extend((p.x_m, p.y_m, p.z_m) for p in detection.points if p.valid)
+    out = {}
+    for name, points in (("body", body), ("repulsive", repulsive)):
+        array = np.array(points, dtype=np.float64).reshape(-1, 3)
+        out[name] = array[np.isfinite(array).all(axis=1)]
+    return out
+
+
+def mirror_about_vertical(points: np.ndarray, centroid: np.ndarray) -> np.ndarray:
+    """Rotate 180 deg about the vertical (APF z) axis through the centroid: (x, y) -> (2c - x, 2c - y)."""
+    mirrored = points.copy()
+    mirrored[:, :2] = 2.0 * centroid[:2] - points[:, :2]
+    return mirrored
+
+
+def inflate(points: np.ndarray, centroid: np.ndarray, scale: float) -> np.ndarray:
+    return centroid + scale * (points - centroid)
+
+
+def _adjacent_face_nodes(relative_body: np.ndarray, half: np.ndarray) -> np.ndarray:
+    """Centres of the two faces beside the seen one (relative to the centroid), before inflation.
+
+    The seen face is the horizontal direction the observed body points lie in from the centroid; its
+    neighbours are the faces along the other horizontal axis.
+    """
+    mean = relative_body[:, :2].mean(axis=0)
+    if abs(mean[0]) >= abs(mean[1]):
+        return np.array([[0.0, half[1], 0.0], [0.0, -half[1], 0.0]])
+    return np.array([[half[0], 0.0, 0.0], [-half[0], 0.0, 0.0]])
+
+
+def build_target_model(
+    observations: Sequence[TargetObservation],
+    centroid: Sequence[float] | np.ndarray = (0.0, 0.0, 0.0),
+    settings: ModelSettings | None = None,
+) -> TargetModel:
+    """The nodes of one cycle from the latest observation of each camera; TargetModelError without a body."""
+    settings = ModelSettings() if settings is None else settings
+    center = np.asarray(centroid, dtype=np.float64).reshape(3)
+    if not np.isfinite(center).all():
+        raise TargetModelError(f"Expected a finite target centroid, got {center.tolist()}")
+    cameras = tuple(sorted({o.camera_id for o in observations}))
+    points = _collect(observations, settings)
+    body = points["body"]
+    if len(body) == 0:
+        raise TargetModelError(f"Expected at least one valid body point, got none - at cameras {list(cameras)}")
+    repulsive = points["repulsive"]
+    relative = body - center
+    mirrored = settings.mirror == "always" or (settings.mirror == "single_view" and len(cameras) <= 1)
+    # Half extents from the seen points; after the mirror the body is symmetric about the vertical axis.
+    half = np.abs(relative).max(axis=0)
+    attractive_parts = [body]
+    if mirrored:
+        attractive_parts.append(mirror_about_vertical(body, center))
+        repulsive = np.concatenate((repulsive, mirror_about_vertical(repulsive, center)))
+        if settings.adjacent_nodes:
+            attractive_parts.append(center + _adjacent_face_nodes(relative, half))
+    port_offsets = [(half[0], 0.0, 0.0), (-half[0], 0.0, 0.0)]
+    if settings.arm_root_ports:
+        port_offsets += [(0.0, half[1], 0.0), (0.0, -half[1], 0.0)]
+    ports_array = center + np.array(port_offsets)
+    attractive_parts.append(ports_array)
+    scale = settings.inflation
+    return TargetModel(
+        attractive=inflate(np.concatenate(attractive_parts), center, scale),
+        repulsive=inflate(repulsive, center, scale),
+        ports=inflate(ports_array, center, scale),
+        centroid=center,
+        body_half_extents_m=half,
+        cameras=cameras,
+    )
+
+
+__all__ = [
+    "ModelSettings",
+    "TargetModel",
+    "TargetModelError",
+    "build_target_model",
+    "inflate",
+    "mirror_about_vertical",
+]
