@@ -39,7 +39,7 @@ FLYING_MODES: frozenset[str] = frozenset({"taking_off", "hovering", "moving", "l
 GRAVITY_MPS2 = 9.81
 
 
-class DroneRefusal(Exception):
+class DroneRefusedError(Exception):
     """The drone answers this text instead of acting (e.g. `error motor stop`)."""
 
     def __init__(self, reply: str) -> None:
@@ -205,9 +205,9 @@ class TelloDrone:
 
     def takeoff(self) -> None:
         if self.flying:
-            raise DroneRefusal("error")
+            raise DroneRefusedError("error")
         if self.battery_pct < self.params.takeoff_min_pct:
-            raise DroneRefusal("error motor stop")
+            raise DroneRefusedError("error motor stop")
         goal = self._nominal.copy()
         goal[2] = self.floor_z_m + self.params.takeoff_height_m
         self._segments = deque([_Segment(self._nominal.copy(), goal, self.params.takeoff_speed_mps, 1.0)])
@@ -216,7 +216,7 @@ class TelloDrone:
 
     def go(self, x_cm: int, y_cm: int, z_cm: int, speed_cmps: int) -> None:
         if not self.flying:
-            raise DroneRefusal("error motor stop")
+            raise DroneRefusedError("error motor stop")
         delta = np.array([x_cm, y_cm, z_cm], dtype=float) / 100.0
         start = self._nominal.copy()
         goal = start + delta
@@ -243,7 +243,7 @@ class TelloDrone:
 
     def land(self) -> None:
         if not self.flying:
-            raise DroneRefusal("error")
+            raise DroneRefusedError("error")
         self._start_landing(reply=True)
 
     def emergency(self) -> None:

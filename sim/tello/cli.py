@@ -46,8 +46,9 @@ def drone_addresses(count: int, base: str, port: int = DEFAULT_PORT, prefix: str
     return {f"{prefix}{i + 1}": (str(first + i), port) for i in range(count)}
 
 
-def run_world(world: World, lock: threading.RLock, clock: ManualClock, dt_s: float, rate: float,
-              stop: threading.Event) -> None:
+def run_world(
+    world: World, lock: threading.RLock, clock: ManualClock, dt_s: float, rate: float, stop: threading.Event
+) -> None:
     """Step the world at `dt_s` simulated seconds, paced to `rate` x real time, until `stop`."""
     period = dt_s / rate
     next_wall = time.monotonic()

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 from schemas.tello import go_refusal
 from services.tello_gateway.sdk import MAX_DATAGRAM, TelloState
-from sim.drone import DroneRefusal, TelloDrone
+from sim.drone import DroneRefusedError, TelloDrone
 
 ACTS_WHILE_BUSY = frozenset({"stop", "emergency"})
 MOTIONS = frozenset({"takeoff", "land", "go"})
@@ -85,7 +85,7 @@ def answer(drone: TelloDrone, command: SdkCommand | BadCommand) -> str | None:
         return command.reply
     try:
         return _act(drone, command)
-    except DroneRefusal as refusal:
+    except DroneRefusedError as refusal:
         return refusal.reply
 
 

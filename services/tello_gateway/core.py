@@ -1,0 +1,164 @@
+"""The gateway's pure core: every drone's link plus the safety supervisor, on the caller's clock.
+
+Safety, on top of each `DroneLink`'s command rules:
+- watchdog: a flying drone that has had nothing to do and no command from guidance for `watchdog_s`
+  is told `stop` (hover), once per silence; the link's keep-alive then stops it landing itself;
+- guidance gone: once a guidance liveliness token has been seen, the last one vanishing lands every
+  flying drone (stopping a running move first);
+- e-stop: `emergency` to every drone at once, bypassing every queue; commands are refused until the
+  e-stop is released;
+- battery below `battery_land_pct`: the drone is landed and further moves refused, and its status says why.
+
+Datagrams from addresses that are not a configured drone are counted (`unknown_sources`) and ignored.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from schemas.tello import DroneCommand
+from services.tello_gateway.link import DroneLink, Effect, LinkSettings, Report
+
+_TEXT_MAX = 1024
+
+
+@dataclass(frozen=True)
+class SafetySettings:
+    watchdog_s: float = 2.0
+    """0 disables the watchdog."""
+
+
+class GatewayCore:
+    """Not thread-safe: the shell serialises calls (one lock)."""
+
+    def __init__(
+        self,
+        drone_ips: dict[str, str],
+        link_settings: LinkSettings | None = None,
+        safety: SafetySettings | None = None,
+    ) -> None:
+        settings = link_settings or LinkSettings()
+        self.safety = safety or SafetySettings()
+        self.links = {drone_id: DroneLink(drone_id, settings) for drone_id in drone_ips}
+        self.ip_of = dict(drone_ips)
+        self.drone_at: dict[str, str] = {}
+        for drone_id, ip in drone_ips.items():
+            if ip in self.drone_at:
+                raise ValueError(f"Expected one drone per IP, got {self.drone_at[ip]!r} and {drone_id!r} on {ip}")
+            self.drone_at[ip] = drone_id
+        self.last_guidance_s = dict.fromkeys(drone_ips, 0.0)
+        self.watchdog_fired = dict.fromkeys(drone_ips, False)
+        self.guidance_tokens: set[str] = set()
+        self.guidance_seen = False
+        self.counters: dict[str, int] = {
+            "unknown_sources": 0,
+            "unknown_drones": 0,
+            "watchdog_stops": 0,
+            "battery_landings": 0,
+            "guidance_lost_landings": 0,
+            "estops": 0,
+        }
+
+    # --- bus inputs -------------------------------------------------------------------------------
+    def submit(self, command: DroneCommand, now_s: float) -> list[Effect]:
+        link = self.links.get(command.drone_id)
+        if link is None:
+            self.counters["unknown_drones"] += 1
+            return [Report(command.drone_id, command.command_id, "rejected", f"unknown drone {command.drone_id!r}")]
+        self.last_guidance_s[command.drone_id] = now_s
+        self.watchdog_fired[command.drone_id] = False
+        return link.submit(command, now_s)
+
+    def estop(self, engaged: bool, reason: str, now_s: float) -> list[Effect]:
+        effects: list[Effect] = []
+        for link in self.links.values():
+            if engaged:
+                effects += link.emergency(now_s, reason or "e-stop")
+            link.estopped = engaged
+        if engaged:
+            self.counters["estops"] += 1
+        return effects
+
+    def guidance_liveliness(self, key: str, alive: bool, now_s: float) -> list[Effect]:
+        if alive:
+            self.guidance_tokens.add(key)
+            self.guidance_seen = True
+            return []
+        self.guidance_tokens.discard(key)
+        if not self.guidance_seen or self.guidance_tokens:
+            return []
+        effects: list[Effect] = []
+        for link in self.links.values():
+            if link.flying:
+                self.counters["guidance_lost_landings"] += 1
+                effects += link.force_land(now_s, "guidance gone")
+        return effects
+
+    # --- UDP inputs -------------------------------------------------------------------------------
+    def on_reply(self, drone_id: str, sender_ip: str, data: bytes, now_s: float) -> list[Effect]:
+        """A datagram on drone `drone_id`'s socket; one from any other address is not its reply."""
+        if self.ip_of.get(drone_id) != sender_ip:
+            self.counters["unknown_sources"] += 1
+            return []
+        return self.links[drone_id].on_reply(data, now_s)
+
+    def on_state(self, sender_ip: str, data: bytes, now_s: float) -> None:
+        drone_id = self.drone_at.get(sender_ip)
+        if drone_id is None:
+            self.counters["unknown_sources"] += 1
+            return
+        self.links[drone_id].on_state(data, now_s)
+
+    # --- timers -----------------------------------------------------------------------------------
+    def tick(self, now_s: float) -> list[Effect]:
+        effects: list[Effect] = []
+        for drone_id, link in self.links.items():
+            effects += link.tick(now_s)
+            effects += self._battery(link, now_s)
+            effects += self._watchdog(drone_id, link, now_s)
+        return effects
+
+    def _battery(self, link: DroneLink, now_s: float) -> list[Effect]:
+        if link.battery_low and link.flying and not link.forced_reason and not link.estopped:
+            self.counters["battery_landings"] += 1
+            return link.force_land(now_s, f"battery {link.battery_pct} % below {link.settings.battery_land_pct} %")
+        return []
+
+    def _watchdog(self, drone_id: str, link: DroneLink, now_s: float) -> list[Effect]:
+        limit = self.safety.watchdog_s
+        if limit <= 0 or self.watchdog_fired[drone_id] or not link.flying or link.forced_reason or link.estopped:
+            return []
+        busy = link.pending is not None or (link.in_flight is not None and link.in_flight.command_id is not None)
+        quiet_since = max(self.last_guidance_s[drone_id], link.idle_since_s)
+        if busy or now_s - quiet_since < limit:
+            return []
+        self.watchdog_fired[drone_id] = True
+        self.counters["watchdog_stops"] += 1
+        return link.hover(now_s, f"no command from guidance for {now_s - quiet_since:.1f} s")
+
+    # --- status -----------------------------------------------------------------------------------
+    def status_fields(self, drone_id: str) -> dict[str, object]:
+        """DroneStatus fields (no header), clamped into the schema's ranges."""
+        link = self.links[drone_id]
+        state = link.state
+        busy = link.in_flight is not None or link.pending is not None or link.quarantine_since_s is not None
+        return {
+            "drone_id": drone_id,
+            "link_up": link.link_up,
+            "sdk_mode": link.sdk_mode,
+            "flying": link.flying,
+            "busy": busy,
+            "battery_pct": _clamp(state.bat, 0, 100) if state else 0,
+            "height_cm": _clamp(state.h, -10000, 10000) if state else 0,
+            "tof_cm": _clamp(state.tof, -10000, 100000) if state else 0,
+            "flight_time_s": max(0, state.time) if state else 0,
+            "last_command_id": link.last_command_id,
+            "last_response": link.last_response[:_TEXT_MAX],
+            "last_error": link.last_error[:_TEXT_MAX],
+            "state_packets": link.counters["state_packets"],
+            "bad_packets": link.counters["bad_packets"],
+        }
+
+
+def _clamp(value: int, low: int, high: int) -> int:
+    return max(low, min(high, value))

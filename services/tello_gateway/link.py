@@ -1,0 +1,355 @@
+"""One drone's link: handshake, one command in flight, latest-wins pending slot, timeouts, retries.
+
+Pure: no sockets, no clock. Every method takes `now_s` and returns effects (`Send` a datagram,
+`Report` what became of a bus command) for the shell to carry out.
+
+Rules (the Tello's own behaviour dictates them):
+- The drone ignores commands that arrive while it moves, so only one command is ever in flight; a
+  bus command that arrives meanwhile waits in the pending slot, and a newer one replaces it
+  (the replaced one is reported `superseded`).
+- A reply is matched to the one command in flight, never to a later one: after a `go` or `takeoff`
+  times out its `ok` may still come, so the link waits (`quarantine`) until that late `ok` arrives
+  or the state stream shows the drone at rest, before sending anything else.
+- Only commands whose repetition cannot move the drone twice are re-sent on timeout (`command`,
+  queries, `stop`, `land`, `emergency`); a `go` or `takeoff` is never re-sent.
+- `stop` and `emergency` act mid-move: they are sent at once, and the command they interrupt is
+  reported `dropped`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from schemas.tello import Action, DroneCommand, Emergency, Go, Stop, Takeoff, go_refusal
+from services.tello_gateway.sdk import Malformed, TelloState, action_text, parse_reply, parse_state
+
+REPEAT_SAFE_VERBS = frozenset({"command", "stop", "land", "emergency", "battery?"})
+PREEMPTING_VERBS = frozenset({"stop", "emergency"})
+MOTION_VERBS = frozenset({"takeoff", "go"})
+
+
+@dataclass(frozen=True)
+class LinkSettings:
+    command_timeout_s: float = 1.0
+    takeoff_timeout_s: float = 20.0
+    land_timeout_s: float = 15.0
+    go_timeout_margin_s: float = 5.0
+    """A `go` may take distance / speed plus this long before it times out."""
+    max_retries: int = 2
+    handshake_retry_s: float = 1.0
+    keepalive_s: float = 5.0
+    link_timeout_s: float = 3.0
+    quarantine_s: float = 2.0
+    at_rest_s: float = 0.5
+    battery_land_pct: int = 15
+    """Below this the drone is landed and takeoff / go are refused."""
+
+
+@dataclass(frozen=True)
+class Send:
+    drone_id: str
+    text: str
+
+
+@dataclass(frozen=True)
+class Report:
+    """The fate of a bus command (`CommandReply` fields without the header)."""
+
+    drone_id: str
+    command_id: int
+    outcome: str
+    detail: str = ""
+    sent_attempts: int = 0
+    round_trip_s: float = 0.0
+
+
+Effect = Send | Report
+
+
+@dataclass
+class InFlight:
+    text: str
+    verb: str
+    command_id: int | None
+    """None for the gateway's own commands (handshake, keep-alive, safety)."""
+    first_sent_s: float
+    last_sent_s: float
+    timeout_s: float
+    attempts: int = 1
+
+    @property
+    def repeat_safe(self) -> bool:
+        return self.verb in REPEAT_SAFE_VERBS
+
+
+def go_timeout(go: Go, margin_s: float) -> float:
+    distance_cm = (go.x_cm**2 + go.y_cm**2 + go.z_cm**2) ** 0.5
+    return distance_cm / go.speed_cmps + margin_s
+
+
+@dataclass
+class DroneLink:
+    drone_id: str
+    settings: LinkSettings = field(default_factory=LinkSettings)
+
+    def __post_init__(self) -> None:
+        self.sdk_mode = False
+        self.link_up = False
+        self.ever_up = False
+        self.flying = False
+        self.in_flight: InFlight | None = None
+        self.pending: DroneCommand | None = None
+        self.internal_next: str | None = None
+        """A safety command (`land`) to send as soon as nothing is in flight, ahead of the pending slot."""
+        self.forced_reason = ""
+        """Set while the gateway lands the drone on its own (battery, guidance gone): bus moves are refused."""
+        self.estopped = False
+        self.quarantine_since_s: float | None = None
+        self.state: TelloState | None = None
+        self.last_rx_s: float | None = None
+        self.last_state_s: float | None = None
+        self.last_motion_s = -1e18
+        self.last_sent_s = -1e18
+        self.last_handshake_s = -1e18
+        self.last_command_id = -1
+        self.idle_since_s = 0.0
+        """When the last bus command finished (answered or timed out): the watchdog counts from here."""
+        self.last_response = ""
+        self.last_error = ""
+        self.counters: dict[str, int] = {"state_packets": 0, "bad_packets": 0, "bad_replies": 0, "late_replies": 0}
+
+    # --- from the bus ------------------------------------------------------------------------------
+    def submit(self, command: DroneCommand, now_s: float) -> list[Effect]:
+        refusal = self.refusal(command.action)
+        if refusal is not None:
+            return [Report(self.drone_id, command.command_id, "rejected", refusal)]
+        verb = action_text(command.action).split()[0]
+        if verb in PREEMPTING_VERBS:
+            return self._preempt(action_text(command.action), command.command_id, now_s)
+        effects: list[Effect] = []
+        if self.pending is not None:
+            effects.append(Report(self.drone_id, self.pending.command_id, "superseded", "a newer command arrived"))
+        self.pending = command
+        return effects + self._send_next(now_s)
+
+    def refusal(self, action: Action) -> str | None:
+        """Why the gateway will not send this action (the limit or state), or None."""
+        if isinstance(action, Go):
+            limit = go_refusal(action.x_cm, action.y_cm, action.z_cm, action.speed_cmps)
+            if limit is not None:
+                return limit
+        if isinstance(action, Emergency):
+            return None
+        if self.estopped:
+            return "e-stop engaged"
+        if self.ever_up and not self.link_up:
+            return "link lost"
+        if self.forced_reason and not isinstance(action, Stop):
+            return f"gateway is landing the drone: {self.forced_reason}"
+        if isinstance(action, Takeoff | Go) and self.battery_low:
+            return f"battery {self.battery_pct} % below {self.settings.battery_land_pct} %"
+        return None
+
+    @property
+    def battery_pct(self) -> int:
+        return self.state.bat if self.state is not None else 0
+
+    @property
+    def battery_low(self) -> bool:
+        return self.state is not None and self.state.bat < self.settings.battery_land_pct
+
+    # --- from the drone ---------------------------------------------------------------------------
+    def on_reply(self, data: bytes, now_s: float) -> list[Effect]:
+        reply = parse_reply(data)
+        if isinstance(reply, Malformed):
+            self.counters["bad_replies"] += 1
+            return []
+        self._heard(now_s)
+        flight = self.in_flight
+        if flight is None:
+            self.counters["late_replies"] += 1
+            if self.quarantine_since_s is not None:
+                self.quarantine_since_s = None  # the late `ok` we waited for: the drone is free
+                return self._send_next(now_s)
+            return []
+        self.in_flight = None
+        if flight.command_id is not None:
+            self.idle_since_s = now_s
+        self.last_response = reply.text
+        ok = reply.kind != "error"
+        self._after_reply(flight.verb, ok, reply.text)
+        effects: list[Effect] = []
+        if flight.command_id is not None:
+            outcome = "ok" if ok else "error"
+            rtt = max(0.0, now_s - flight.last_sent_s)
+            effects.append(Report(self.drone_id, flight.command_id, outcome, reply.text, flight.attempts, rtt))
+        return effects + self._send_next(now_s)
+
+    def _after_reply(self, verb: str, ok: bool, text: str) -> None:
+        if verb == "land":
+            self.forced_reason = ""  # landed, or it was not flying: either way the forced landing is over
+        if not ok:
+            self.last_error = f"{verb}: {text}"
+            return
+        if verb == "command":
+            self.sdk_mode = True
+        elif verb == "takeoff":
+            self.flying = True
+        elif verb == "land":
+            self.flying = False
+
+    def on_state(self, data: bytes, now_s: float) -> bool:
+        """Take one state datagram; False when it was malformed (counted)."""
+        state = parse_state(data)
+        if isinstance(state, Malformed):
+            self.counters["bad_packets"] += 1
+            return False
+        self.counters["state_packets"] += 1
+        previous = self.state
+        moving = state.vgx != 0 or state.vgy != 0 or state.vgz != 0
+        if moving or (previous is not None and abs(state.h - previous.h) > 2):
+            self.last_motion_s = now_s
+        if state.h > 0:
+            self.flying = True
+        elif previous is not None and previous.h > 0 and self.in_flight is None:
+            self.flying = False  # it landed by itself (auto-land, forced landing)
+        self.state = state
+        self.last_state_s = now_s
+        self._heard(now_s)
+        return True
+
+    def _heard(self, now_s: float) -> None:
+        self.last_rx_s = now_s
+        if not self.link_up:
+            self.link_up = True
+            self.ever_up = True
+
+    # --- timers -----------------------------------------------------------------------------------
+    def tick(self, now_s: float) -> list[Effect]:
+        effects = self._check_link(now_s)
+        flight = self.in_flight
+        if flight is not None and now_s - flight.last_sent_s >= flight.timeout_s:
+            effects += self._timed_out(flight, now_s)
+        if self.in_flight is None and self._quarantine_over(now_s):
+            self.quarantine_since_s = None
+        if self.in_flight is None and self.quarantine_since_s is None:
+            effects += self._send_next(now_s)
+            if self.in_flight is None and self._keepalive_due(now_s):
+                effects += self._send("battery?", None, now_s)
+        return effects
+
+    def _keepalive_due(self, now_s: float) -> bool:
+        period = self.settings.keepalive_s
+        return self.sdk_mode and period > 0 and now_s - self.last_sent_s >= period
+
+    def _check_link(self, now_s: float) -> list[Effect]:
+        silent_since = self.last_rx_s
+        if self.link_up and silent_since is not None and now_s - silent_since >= self.settings.link_timeout_s:
+            self.link_up = False
+            self.sdk_mode = False
+            self.last_error = f"link lost: no state and no reply for {now_s - silent_since:.1f} s"
+            effects: list[Effect] = []
+            if self.pending is not None:
+                effects.append(Report(self.drone_id, self.pending.command_id, "dropped", "link lost"))
+                self.pending = None
+            return effects
+        return []
+
+    def _timed_out(self, flight: InFlight, now_s: float) -> list[Effect]:
+        if flight.repeat_safe and flight.attempts <= self.settings.max_retries:
+            flight.attempts += 1
+            flight.last_sent_s = now_s
+            self.last_sent_s = now_s
+            return [Send(self.drone_id, flight.text)]
+        self.in_flight = None
+        if flight.command_id is not None:
+            self.idle_since_s = now_s
+        self.last_error = f"{flight.verb}: no reply after {flight.attempts} attempt(s)"
+        if flight.verb in MOTION_VERBS:
+            self.quarantine_since_s = now_s  # its `ok` may still come: send nothing until it is clear
+        if flight.command_id is None:
+            return []
+        detail = f"no reply within {flight.timeout_s:.1f} s"
+        return [Report(self.drone_id, flight.command_id, "timeout", detail, flight.attempts)]
+
+    def _quarantine_over(self, now_s: float) -> bool:
+        since = self.quarantine_since_s
+        if since is None:
+            return False
+        at_rest = now_s - self.last_motion_s >= self.settings.at_rest_s
+        return now_s - since >= self.settings.quarantine_s and at_rest
+
+    # --- sending ----------------------------------------------------------------------------------
+    def _send_next(self, now_s: float) -> list[Effect]:
+        if self.in_flight is not None or self.quarantine_since_s is not None:
+            return []
+        if not self.sdk_mode:
+            if now_s - self.last_handshake_s >= self.settings.handshake_retry_s:
+                self.last_handshake_s = now_s
+                return self._send("command", None, now_s)
+            return []
+        if self.internal_next is not None:
+            text, self.internal_next = self.internal_next, None
+            return self._send(text, None, now_s)
+        if self.pending is not None:
+            command, self.pending = self.pending, None
+            return self._send(action_text(command.action), command.command_id, now_s, command.action)
+        return []
+
+    def _send(self, text: str, command_id: int | None, now_s: float, action: Action | None = None) -> list[Effect]:
+        verb = text.split()[0]
+        self.in_flight = InFlight(text, verb, command_id, now_s, now_s, self._timeout_for(verb, action))
+        self.last_sent_s = now_s
+        if command_id is not None:
+            self.last_command_id = command_id
+        return [Send(self.drone_id, text)]
+
+    def _timeout_for(self, verb: str, action: Action | None) -> float:
+        if isinstance(action, Go):
+            return go_timeout(action, self.settings.go_timeout_margin_s)
+        if verb == "takeoff" or isinstance(action, Takeoff):
+            return self.settings.takeoff_timeout_s
+        if verb == "land":
+            return self.settings.land_timeout_s
+        return self.settings.command_timeout_s
+
+    def _preempt(self, text: str, command_id: int | None, now_s: float, reason: str = "") -> list[Effect]:
+        """Send `stop` / `emergency` now, whatever is in flight (the drone acts on them mid-move)."""
+        effects: list[Effect] = []
+        verb = text.split()[0]
+        interrupted = self.in_flight
+        if interrupted is not None and interrupted.command_id is not None:
+            detail = f"interrupted by {verb}" + (f" ({reason})" if reason else "")
+            effects.append(Report(self.drone_id, interrupted.command_id, "dropped", detail, interrupted.attempts))
+        self.in_flight = None
+        self.quarantine_since_s = None
+        if verb == "emergency":
+            if self.pending is not None:
+                effects.append(Report(self.drone_id, self.pending.command_id, "dropped", "emergency"))
+            self.pending = None
+            self.internal_next = None
+            self.flying = False
+        return effects + self._send(text, command_id, now_s)
+
+    # --- safety actions (the gateway's own) -------------------------------------------------------
+    def emergency(self, now_s: float, reason: str) -> list[Effect]:
+        self.last_error = f"emergency: {reason}"
+        return self._preempt("emergency", None, now_s, reason)
+
+    def hover(self, now_s: float, reason: str) -> list[Effect]:
+        return self._preempt("stop", None, now_s, reason)
+
+    def force_land(self, now_s: float, reason: str) -> list[Effect]:
+        """Land on the gateway's own authority: stop a running move first, then land; refuse bus moves."""
+        if self.forced_reason:
+            return []
+        self.forced_reason = reason
+        self.last_error = f"landing: {reason}"
+        effects: list[Effect] = []
+        if self.pending is not None:
+            effects.append(Report(self.drone_id, self.pending.command_id, "dropped", f"landing: {reason}"))
+            self.pending = None
+        self.internal_next = "land"
+        if self.in_flight is not None and self.in_flight.verb in MOTION_VERBS:
+            return effects + self._preempt("stop", None, now_s, reason)
+        return effects + self._send_next(now_s)

@@ -1,0 +1,241 @@
+"""The gateway's shell: UDP sockets, bus subscriptions and publishers, two threads, around `GatewayCore`.
+
+Threads: one selector thread receives on every drone's command socket and on the shared state
+socket; one timer thread (on `ctx.clock`) ticks the core and publishes each drone's DroneStatus.
+Bus callbacks (commands, e-stop, guidance liveliness) act inline, so a command or an e-stop reaches
+the drones' sockets without waiting for either thread. One lock serialises the core; UDP sends never
+block, so one slow drone never holds up another.
+"""
+
+from __future__ import annotations
+
+import logging
+import selectors
+import socket
+import threading
+from typing import Any
+
+from schemas.keys import Keys
+from schemas.system import EStop
+from schemas.tello import CommandReply, DroneCommand, DroneStatus
+from services.common.bus import Bus, TypedPublisher
+from services.common.clock import Clock
+from services.common.config import ConfigError
+from services.common.health import Health
+from services.tello_gateway.config import GatewayConfig
+from services.tello_gateway.core import GatewayCore
+from services.tello_gateway.link import Effect, Report, Send
+
+log = logging.getLogger("marvin.tello_gateway")
+
+_RECV_BYTES = 2048
+_STATE_KEY = "__state__"
+
+
+class TelloGateway:
+    def __init__(self, config: GatewayConfig, clock: Clock, bus: Bus, keys: Keys, health: Health) -> None:
+        self.config = config
+        self.clock = clock
+        self.bus = bus
+        self.keys = keys
+        self.health = health
+        self.addresses = config.drone_addresses()
+        for drone_id in self.addresses:
+            try:
+                keys.status(drone_id)
+            except ValueError as exc:
+                raise ConfigError(f"setting `drones`: {exc}") from None
+        ips = {drone_id: host for drone_id, (host, _port) in self.addresses.items()}
+        self.core = GatewayCore(ips, config.link_settings(), config.safety_settings())
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        self._sockets: dict[str, socket.socket] = {}
+        self._state_socket: socket.socket | None = None
+        self._selector = selectors.DefaultSelector()
+        self._threads: list[threading.Thread] = []
+        self._reply_pubs: dict[str, TypedPublisher[CommandReply]] = {}
+        self._status_pubs: dict[str, TypedPublisher[DroneStatus]] = {}
+        self._reported: dict[str, int] = {}
+        self._closed = False
+
+    # --- lifecycle ------------------------------------------------------------------------------
+    def start(self) -> None:
+        try:
+            self._open_sockets()
+        except OSError as exc:
+            self.close()
+            raise ConfigError(f"setting `listen_host`/`state_port`: cannot bind: {exc.strerror}") from None
+        for drone_id in self.addresses:
+            self._reply_pubs[drone_id] = self.bus.publisher(self.keys.reply(drone_id), CommandReply, block=True)
+            self._status_pubs[drone_id] = self.bus.publisher(self.keys.status(drone_id), DroneStatus)
+        self.bus.subscribe(self.keys.command("*"), self._on_command, schema=DroneCommand)
+        self.bus.subscribe(self.keys.estop(), self._on_estop, schema=EStop)
+        self.bus.watch_liveliness(self.keys.alive(self.config.guidance_service, "*"), self._on_guidance)
+        for name, target in (("gateway-rx", self._receive_loop), ("gateway-timer", self._timer_loop)):
+            thread = threading.Thread(target=target, name=name, daemon=True)
+            thread.start()
+            self._threads.append(thread)
+
+    def _open_sockets(self) -> None:
+        state = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self._state_socket = state
+        state.bind((self.config.listen_host, self.config.state_port))
+        state.setblocking(False)
+        self._selector.register(state, selectors.EVENT_READ, _STATE_KEY)
+        for drone_id in self.addresses:
+            sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            self._sockets[drone_id] = sock
+            sock.bind((self.config.listen_host, 0))
+            sock.setblocking(False)
+            self._selector.register(sock, selectors.EVENT_READ, drone_id)
+
+    @property
+    def state_address(self) -> tuple[str, int]:
+        """Where the state socket is bound (its port, when `state_port` is 0)."""
+        if self._state_socket is None:
+            raise RuntimeError("TelloGateway is not started")
+        host, port = self._state_socket.getsockname()[:2]
+        return host, port
+
+    def close(self) -> None:
+        if self._closed:
+            return
+        self._closed = True
+        self._stop.set()
+        for thread in self._threads:
+            thread.join(timeout=2.0)
+        for sock in [*self._sockets.values(), self._state_socket]:
+            if sock is not None:
+                sock.close()
+        self._selector.close()
+
+    # --- bus callbacks --------------------------------------------------------------------------
+    def _on_command(self, command: DroneCommand, key: str) -> None:
+        if key.rsplit("/", 1)[-1] != command.drone_id:
+            self.health.incr("command_key_mismatch")
+            return
+        self.health.incr("commands_in")
+        with self._lock:
+            effects = self.core.submit(command, self.clock.now_s())
+        self._apply(effects)
+
+    def _on_estop(self, estop: EStop, _key: str) -> None:
+        with self._lock:
+            effects = self.core.estop(estop.engaged, estop.reason, self.clock.now_s())
+        self._apply(effects)
+        if estop.engaged:
+            log.warning("e-stop: emergency sent to %d drones (%s)", len(self.addresses), estop.reason)
+
+    def _on_guidance(self, key: str, alive: bool) -> None:
+        with self._lock:
+            effects = self.core.guidance_liveliness(key, alive, self.clock.now_s())
+        if effects:
+            log.warning("guidance %s gone: landing every flying drone", key)
+        self._apply(effects)
+
+    # --- effects --------------------------------------------------------------------------------
+    def _apply(self, effects: list[Effect]) -> None:
+        # Datagrams first: a report must never delay a command on its way to a drone.
+        for effect in effects:
+            if isinstance(effect, Send):
+                self._send(effect)
+        for effect in effects:
+            if isinstance(effect, Report):
+                self._publish_reply(effect)
+
+    def _send(self, effect: Send) -> None:
+        try:
+            self._sockets[effect.drone_id].sendto(effect.text.encode("ascii"), self.addresses[effect.drone_id])
+            self.health.incr("udp_tx")
+        except OSError as exc:
+            self.health.incr("udp_tx_errors")
+            log.warning("send to %s failed: %s", effect.drone_id, exc)
+
+    def _publish_reply(self, report: Report) -> None:
+        publisher = self._reply_pubs.get(report.drone_id)
+        if publisher is None:  # a command for a drone we do not have: answered on its own key
+            try:
+                publisher = self.bus.publisher(self.keys.reply(report.drone_id), CommandReply, block=True)
+            except ValueError:
+                return
+            self._reply_pubs[report.drone_id] = publisher
+        publisher.put(
+            CommandReply(
+                header=publisher.header(frame_id="drone"),
+                drone_id=report.drone_id,
+                command_id=report.command_id,
+                outcome=report.outcome,  # type: ignore[arg-type]
+                detail=report.detail[:1024],
+                sent_attempts=report.sent_attempts,
+                round_trip_s=report.round_trip_s,
+            )
+        )
+        self.health.incr(f"replies_{report.outcome}")
+
+    # --- threads --------------------------------------------------------------------------------
+    def _receive_loop(self) -> None:
+        while not self._stop.is_set():
+            try:
+                events = self._selector.select(timeout=0.1)
+            except (OSError, ValueError):
+                return
+            for key, _mask in events:
+                self._drain(key.data, key.fileobj)
+
+    def _drain(self, which: str, sock: Any) -> None:
+        while True:
+            try:
+                data, sender = sock.recvfrom(_RECV_BYTES)
+            except (BlockingIOError, InterruptedError):
+                return
+            except OSError:
+                self.health.incr("udp_rx_errors")
+                return
+            try:
+                with self._lock:
+                    now = self.clock.now_s()
+                    if which == _STATE_KEY:
+                        self.core.on_state(sender[0], data, now)
+                        effects: list[Effect] = []
+                    else:
+                        effects = self.core.on_reply(which, sender[0], data, now)
+                self._apply(effects)
+            except Exception:  # the receiver must outlive any one datagram
+                self.health.incr("handler_errors")
+                log.exception("gateway: failed on a datagram")
+
+    def _timer_loop(self) -> None:
+        period = 1.0 / self.config.status_rate_hz
+        next_status = self.clock.now_s()
+        while self.clock.sleep(self.config.tick_s, self._stop):
+            try:
+                now = self.clock.now_s()
+                with self._lock:
+                    effects = self.core.tick(now)
+                self._apply(effects)
+                if now >= next_status:
+                    next_status = max(next_status + period, now)
+                    self.publish_status()
+            except Exception:
+                self.health.incr("handler_errors")
+                log.exception("gateway: timer step failed")
+
+    def publish_status(self) -> None:
+        with self._lock:
+            fields = {drone_id: self.core.status_fields(drone_id) for drone_id in self.addresses}
+            counters = self._counter_totals()
+        for drone_id, values in fields.items():
+            publisher = self._status_pubs[drone_id]
+            publisher.put(DroneStatus(header=publisher.header(frame_id="drone"), **values))  # type: ignore[arg-type]
+        for name, total in counters.items():
+            delta = total - self._reported.get(name, 0)
+            if delta > 0:
+                self.health.incr(name, delta)
+                self._reported[name] = total
+
+    def _counter_totals(self) -> dict[str, int]:
+        totals = dict(self.core.counters)
+        for link in self.core.links.values():
+            for name, value in link.counters.items():
+                totals[name] = totals.get(name, 0) + value
+        return totals

@@ -1,0 +1,122 @@
+"""The gateway against three simulated drones over real UDP on loopback, commands over real Zenoh."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+from schemas.system import EStop
+from schemas.tello import DroneCommand, Go, Land, Takeoff
+from tests.tello.conftest import DRONES, Lab, wait_until
+
+_ids = itertools.count(1)
+
+
+def send(lab: Lab, drone_id: str, action: object) -> int:
+    publisher = lab.ctx.bus.publisher(lab.ctx.keys.command(drone_id), DroneCommand)
+    command_id = next(_ids)
+    publisher.put(DroneCommand(header=publisher.header(), drone_id=drone_id, command_id=command_id, action=action))
+    return command_id
+
+
+def take_off_all(lab: Lab) -> None:
+    ids = [send(lab, d, Takeoff()) for d in DRONES]
+    for command_id in ids:
+        assert lab.wait_reply(command_id).outcome == "ok"
+
+
+def height(lab: Lab, drone_id: str) -> float:
+    with lab.lock:
+        return lab.sim.drones[drone_id].height_m
+
+
+def test_takeoff_then_busy_burst_flies_only_the_newest(lab: Lab) -> None:
+    take_off_all(lab)
+    assert all(0.7 < height(lab, d) < 0.9 for d in DRONES)
+    start = lab.sim.drones["d1"].position_m
+    first = send(lab, "d1", Go(x_cm=100, y_cm=0, z_cm=0, speed_cmps=50))
+    burst = [send(lab, "d1", Go(x_cm=0, y_cm=50, z_cm=0, speed_cmps=50)) for _ in range(3)]
+    newest = send(lab, "d1", Go(x_cm=0, y_cm=-40, z_cm=0, speed_cmps=100))
+    assert lab.wait_reply(first).outcome == "ok"
+    assert lab.wait_reply(newest).outcome == "ok"
+    assert [lab.wait_reply(c).outcome for c in burst] == ["superseded"] * 3
+    moved = lab.sim.drones["d1"].position_m - start
+    np.testing.assert_allclose(moved, [1.0, -0.4, 0.0], atol=0.02)
+
+
+def test_refused_commands_are_reported(lab: Lab) -> None:
+    # On the floor the drone itself refuses a move; the gateway reports its words.
+    reply = lab.wait_reply(send(lab, "d2", Go(x_cm=50, y_cm=0, z_cm=0, speed_cmps=50)))
+    assert (reply.outcome, reply.detail) == ("error", "error motor stop")
+    # A malformed command on the bus is dropped and counted; the gateway keeps serving.
+    lab.ctx.session.put(lab.ctx.keys.command("d2"), b"\x81\xa3bad\xc0")
+    assert lab.wait_reply(send(lab, "d2", Takeoff())).outcome == "ok"
+    assert wait_until(lambda: lab.ctx.health.count("bad_messages") >= 1)
+
+
+def test_battery_low_lands_and_refuses_takeoff(lab: Lab) -> None:
+    take_off_all(lab)
+    with lab.lock:
+        lab.sim.drones["d3"].battery_pct = 12
+    assert wait_until(lambda: not lab.sim.drones["d3"].flying, 15.0)
+    assert wait_until(lambda: "battery 12 % below 15 %" in lab.statuses["d3"].last_error)
+    reply = lab.wait_reply(send(lab, "d3", Takeoff()))
+    assert reply.outcome == "rejected" and "battery" in reply.detail
+    assert lab.sim.drones["d1"].flying and lab.sim.drones["d2"].flying
+
+
+def test_estop_reaches_every_drone_at_once(lab: Lab) -> None:
+    take_off_all(lab)
+    long_move = send(lab, "d1", Go(x_cm=300, y_cm=0, z_cm=0, speed_cmps=20))
+    assert wait_until(lambda: lab.sim.drones["d1"].mode == "moving")
+    publisher = lab.ctx.bus.publisher(lab.ctx.keys.estop(), EStop, block=True)
+    sent_s = lab.clock.now_s()
+    publisher.put(EStop(header=publisher.header(), reason="test"))
+    assert wait_until(lambda: all(lab.sim.drones[d].mode in ("falling", "landed") for d in DRONES), 5.0)
+    # Simulated time runs 5x faster than real time here: 0.5 s simulated is 100 ms real, a generous bound.
+    reached_s = lab.clock.now_s() - sent_s
+    assert reached_s < 0.5, f"e-stop took {reached_s:.3f} s of simulated time"
+    assert lab.wait_reply(long_move).outcome == "dropped"
+    assert lab.wait_reply(send(lab, "d2", Takeoff())).detail == "e-stop engaged"
+
+
+def test_lost_link_is_reported_for_that_drone_only(lab: Lab) -> None:
+    with lab.lock:
+        lab.sim.drones["d2"].faults.link_lost = True
+    assert wait_until(lambda: not lab.statuses["d2"].link_up, 10.0)
+    assert "link lost" in lab.statuses["d2"].last_error
+    assert lab.statuses["d1"].link_up and lab.statuses["d3"].link_up
+    assert lab.wait_reply(send(lab, "d2", Takeoff())).outcome == "rejected"
+    with lab.lock:
+        lab.sim.drones["d2"].faults.link_lost = False
+    assert wait_until(lambda: lab.statuses["d2"].link_up and lab.statuses["d2"].sdk_mode, 10.0)
+
+
+@pytest.mark.parametrize("lab", [{"watchdog_s": 1.0}], indirect=True)
+def test_watchdog_hovers_and_keepalive_stops_self_landing(lab: Lab) -> None:
+    take_off_all(lab)
+    assert wait_until(lambda: lab.gateway.core.counters["watchdog_stops"] == 3, 5.0)
+    # 20 simulated seconds without guidance: the Tello would land itself after 15 s, keep-alive prevents it.
+    until = lab.clock.now_s() + 20.0
+    assert wait_until(lambda: lab.clock.now_s() > until, 15.0)
+    assert all(lab.sim.drones[d].flying and lab.sim.drones[d].auto_landings == 0 for d in DRONES)
+    assert lab.gateway.core.counters["watchdog_stops"] == 3
+
+
+def test_guidance_gone_lands_every_drone(lab: Lab) -> None:
+    take_off_all(lab)
+    token = lab.ctx.session.liveliness().declare_token(lab.ctx.keys.alive("apf", "0"))
+    assert wait_until(lambda: lab.gateway.core.guidance_seen)
+    send(lab, "d1", Go(x_cm=200, y_cm=0, z_cm=0, speed_cmps=20))
+    assert wait_until(lambda: lab.sim.drones["d1"].mode == "moving")
+    token.undeclare()
+    assert wait_until(lambda: not any(lab.sim.drones[d].flying for d in DRONES), 15.0)
+    assert lab.gateway.core.counters["guidance_lost_landings"] == 3
+
+
+def test_land_answers_ok(lab: Lab) -> None:
+    take_off_all(lab)
+    assert lab.wait_reply(send(lab, "d1", Land())).outcome == "ok"
+    assert not lab.sim.drones["d1"].flying
