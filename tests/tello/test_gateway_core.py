@@ -1,0 +1,105 @@
+"""The gateway's pure core, driven with explicit times (no sockets, no bus)."""
+
+from __future__ import annotations
+
+from schemas.common import Header
+from schemas.tello import DroneCommand, Go, Stop, Takeoff
+from services.tello_gateway.core import GatewayCore, SafetySettings
+from services.tello_gateway.link import LinkSettings, Report, Send
+from services.tello_gateway.sdk import TelloState, format_state
+
+HEADER = Header(stamp_mono_ns=0, stamp_wall_ns=0, seq=0, source="apf/0")
+IP = "10.0.0.2"
+
+
+def cmd(command_id: int, action: object, drone_id: str = "d1") -> DroneCommand:
+    return DroneCommand(header=HEADER, drone_id=drone_id, command_id=command_id, action=action)
+
+
+def ready_core(link_timeout_s: float = 1000.0, **safety: float) -> GatewayCore:
+    settings = LinkSettings(link_timeout_s=link_timeout_s)
+    core = GatewayCore({"d1": IP, "d2": "10.0.0.3"}, settings, SafetySettings(**{"watchdog_s": 0.0, **safety}))
+    assert Send("d1", "command") in core.tick(0.0)
+    core.on_reply("d1", IP, b"ok", 0.01)
+    core.on_reply("d2", "10.0.0.3", b"ok", 0.01)
+    return core
+
+
+def sends(effects: list) -> list[str]:
+    return [e.text for e in effects if isinstance(e, Send) and e.drone_id == "d1"]
+
+
+def test_go_is_never_resent_and_its_late_ok_is_not_taken_for_the_next_command() -> None:
+    core = ready_core()
+    go = Go(x_cm=50, y_cm=0, z_cm=0, speed_cmps=50)
+    assert sends(core.submit(cmd(1, go), 1.0)) == ["go 50 0 0 50"]
+    timeout_at = 1.0 + 1.0 + LinkSettings().go_timeout_margin_s
+    effects = core.tick(timeout_at + 0.01)
+    assert sends(effects) == [] and Report("d1", 1, "timeout", "no reply within 6.0 s", 1) in effects
+    # Quarantine: the next command waits for the late `ok` instead of swallowing it.
+    assert sends(core.submit(cmd(2, go), timeout_at + 0.1)) == []
+    assert sends(core.on_reply("d1", IP, b"ok", timeout_at + 0.2)) == ["go 50 0 0 50"]
+    assert core.links["d1"].counters["late_replies"] == 1
+    replies = core.on_reply("d1", IP, b"ok", timeout_at + 1.2)
+    assert [r.command_id for r in replies if isinstance(r, Report)] == [2]
+
+
+def test_quarantine_ends_when_the_drone_is_at_rest() -> None:
+    core = ready_core()
+    core.submit(cmd(1, Takeoff()), 0.0)
+    core.tick(25.0)
+    rest = format_state(TelloState(bat=80, h=80))
+    core.on_state(IP, rest, 25.5)
+    assert sends(core.submit(cmd(2, Go(x_cm=20, y_cm=0, z_cm=0, speed_cmps=20)), 26.0)) == []
+    assert sends(core.tick(27.1)) == ["go 20 0 0 20"]
+
+
+def test_safe_commands_are_retried_a_bounded_number_of_times() -> None:
+    core = ready_core()
+    core.submit(cmd(1, Takeoff()), 0.0)
+    core.on_reply("d1", IP, b"ok", 3.0)
+    assert sends(core.submit(cmd(2, Stop()), 4.0)) == ["stop"]
+    assert sends(core.tick(5.01)) == ["stop"]
+    assert sends(core.tick(6.02)) == ["stop"]
+    final = core.tick(7.03)
+    assert Report("d1", 2, "timeout", "no reply within 1.0 s", 3) in final
+
+
+def test_replies_from_other_addresses_and_garbage_are_counted_and_ignored() -> None:
+    core = ready_core()
+    core.submit(cmd(1, Takeoff()), 0.0)
+    assert core.on_reply("d1", "10.0.0.3", b"ok", 1.0) == []
+    assert core.on_reply("d1", IP, b"\xff\x00", 1.0) == []
+    core.on_state("10.9.9.9", b"junk", 1.0)
+    core.on_state(IP, b"pitch:x;", 1.0)
+    assert core.counters["unknown_sources"] == 2
+    assert core.links["d1"].counters["bad_replies"] == 1 and core.links["d1"].counters["bad_packets"] == 1
+    assert [r.outcome for r in core.on_reply("d1", IP, b"ok", 2.0) if isinstance(r, Report)] == ["ok"]
+
+
+def test_unknown_drone_and_link_state_rejections() -> None:
+    core = ready_core(link_timeout_s=3.0)
+    assert core.submit(cmd(1, Takeoff(), drone_id="d9"), 0.0)[0].outcome == "rejected"  # type: ignore[union-attr]
+    core.tick(10.0)  # nothing heard for 10 s: link lost
+    assert not core.links["d1"].link_up
+    assert core.submit(cmd(2, Takeoff()), 10.1) == [Report("d1", 2, "rejected", "link lost")]
+
+
+def test_watchdog_stops_an_idle_flying_drone_once() -> None:
+    core = ready_core(watchdog_s=2.0)
+    core.submit(cmd(1, Takeoff()), 0.0)
+    core.on_reply("d1", IP, b"ok", 3.0)
+    assert "stop" not in sends(core.tick(4.9))
+    assert "stop" in sends(core.tick(5.0))
+    core.on_reply("d1", IP, b"ok", 5.01)
+    assert "stop" not in sends(core.tick(8.0))
+    assert core.counters["watchdog_stops"] == 1
+
+
+def test_estop_bypasses_everything_and_drops_the_queue() -> None:
+    core = ready_core()
+    core.submit(cmd(1, Takeoff()), 0.0)
+    core.submit(cmd(2, Go(x_cm=50, y_cm=0, z_cm=0, speed_cmps=50)), 0.1)
+    effects = core.estop(True, "test", 0.2)
+    assert [(e.drone_id, e.text) for e in effects if isinstance(e, Send)] == [("d1", "emergency"), ("d2", "emergency")]
+    assert {(r.command_id, r.outcome) for r in effects if isinstance(r, Report)} == {(1, "dropped"), (2, "dropped")}
