@@ -1,0 +1,159 @@
+"""YOLOv5-format detector on the OpenVINO CPU plugin, letterbox folded into the graph.
+
+`load_model` reads an ONNX or IR file and refuses, with a message saying what it expected, any
+model whose input is not 1 x 3 x H x W or whose output is not 1 x N x (5 + 4 classes).
+`build_detector_model` folds the whole preprocessing into the graph with PrePostProcessor, so a
+frame goes in as it comes from the camera (u8, NHWC, BGR) and the CPU plugin does the rest in
+one pass: u8 -> f32, BGR -> RGB, linear resize to the letterboxed size, grey (114) padding,
+scaling to 0..1 and NHWC -> NCHW. The padding step exists only on the float tensor, which is why
+the conversion comes first.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+import openvino as ov
+from openvino.preprocess import ColorFormat, PaddingMode, PrePostProcessor, ResizeAlgorithm
+
+from services.vision.postprocess import NUM_CLASSES, ROW_WIDTH, Letterbox
+
+PAD_VALUE = 114.0
+"""YOLOv5's letterbox grey, in 0..255 units."""
+
+Hint = Literal["latency", "throughput", "cumulative_throughput"]
+Precision = Literal["f32", "bf16", "f16", "auto"]
+
+
+class ModelError(ValueError):
+    """A model file that cannot be used as a YOLOv5-format detector; the text says why."""
+
+
+@dataclass(frozen=True)
+class OvSettings:
+    """CPU plugin knobs. `threads`/`streams` 0 = the plugin's choice; `precision` auto = plugin default."""
+
+    hint: Hint = "latency"
+    threads: int = 0
+    streams: int = 0
+    precision: Precision = "f32"
+    device: str = "CPU"
+
+    def properties(self) -> dict[str, Any]:
+        props: dict[str, Any] = {"PERFORMANCE_HINT": self.hint.upper()}
+        if self.threads > 0:
+            props["INFERENCE_NUM_THREADS"] = self.threads
+        if self.streams > 0:
+            props["NUM_STREAMS"] = self.streams
+        if self.precision != "auto":
+            props["INFERENCE_PRECISION_HINT"] = self.precision
+        return props
+
+
+@dataclass(frozen=True)
+class LoadedModel:
+    model: ov.Model
+    path: Path
+    input_wh: tuple[int, int]
+    num_rows: int
+
+
+def _static_dims(shape: ov.PartialShape) -> list[int] | None:
+    if shape.rank.is_dynamic:
+        return None
+    return [d.get_length() if d.is_static else -1 for d in shape]
+
+
+def load_model(core: ov.Core, path: Path | str, input_size: int = 0) -> LoadedModel:
+    """Read and check a YOLOv5-format model. `input_size` fixes a dynamic H x W (0: take it from the model)."""
+    path = Path(path)
+    if not path.is_file():
+        raise ModelError(f"Expected a model file (.onnx or .xml), got {str(path)!r}: no such file")
+    try:
+        model = core.read_model(str(path))
+    except RuntimeError as exc:
+        raise ModelError(f"Expected an ONNX or OpenVINO IR model, got {str(path)!r}: {exc}") from None
+    if len(model.inputs) != 1:
+        raise ModelError(f"Expected one input (images), got {len(model.inputs)} - at {path}")
+    dims = _static_dims(model.inputs[0].get_partial_shape())
+    if dims is None or len(dims) != 4 or dims[1] not in (3, -1):
+        raise ModelError(f"Expected input 1 x 3 x H x W, got {model.inputs[0].get_partial_shape()} - at {path}")
+    height, width = dims[2], dims[3]
+    if input_size > 0 and (height == -1 or width == -1):
+        model.reshape({model.inputs[0].get_any_name(): [1, 3, input_size, input_size]})
+        height = width = input_size
+    elif height == -1 or width == -1:
+        raise ModelError(f"Expected a fixed input size, got {model.inputs[0].get_partial_shape()}: set input_size")
+    model.reshape({model.inputs[0].get_any_name(): [1, 3, height, width]})
+    out = _static_dims(model.outputs[0].get_partial_shape())
+    if out is None or len(out) != 3 or out[0] != 1 or out[2] != ROW_WIDTH or out[1] < 1:
+        raise ModelError(
+            f"Expected output 1 x N x {ROW_WIDTH} (cx, cy, w, h, obj + {NUM_CLASSES} class scores: "
+            f"body, solar_panel, antenna, thruster), got {model.outputs[0].get_partial_shape()} - at {path}"
+        )
+    return LoadedModel(model, path, (width, height), out[1])
+
+
+def build_detector_model(loaded: LoadedModel, frame_wh: tuple[int, int]) -> tuple[ov.Model, Letterbox]:
+    """A copy of the model that takes one u8 BGR frame of `frame_wh` and letterboxes it in-graph."""
+    letterbox = Letterbox.fit(frame_wh, loaded.input_wh)
+    model = loaded.model.clone()
+    ppp = PrePostProcessor(model)
+    tensor = ppp.input().tensor()
+    tensor.set_element_type(ov.Type.u8).set_layout(ov.Layout("NHWC")).set_color_format(ColorFormat.BGR)
+    tensor.set_shape([1, frame_wh[1], frame_wh[0], 3])
+    ppp.input().model().set_layout(ov.Layout("NCHW"))
+    steps = ppp.input().preprocess()
+    steps.convert_element_type(ov.Type.f32).convert_color(ColorFormat.RGB)
+    steps.resize(ResizeAlgorithm.RESIZE_LINEAR, letterbox.resized_wh[1], letterbox.resized_wh[0])
+    if letterbox.pad_left or letterbox.pad_top or letterbox.pad_right or letterbox.pad_bottom:
+        # Pads follow the tensor layout (N, H, W, C).
+        steps.pad(
+            [0, letterbox.pad_top, letterbox.pad_left, 0],
+            [0, letterbox.pad_bottom, letterbox.pad_right, 0],
+            PAD_VALUE,
+            PaddingMode.CONSTANT,
+        )
+    steps.scale(255.0)
+    ppp.output().tensor().set_element_type(ov.Type.f32)
+    return ppp.build(), letterbox
+
+
+class CompiledDetector:
+    """One compiled graph per frame size (a second camera resolution compiles once more)."""
+
+    def __init__(self, core: ov.Core, loaded: LoadedModel, settings: OvSettings) -> None:
+        self.core = core
+        self.loaded = loaded
+        self.settings = settings
+        self._compiled: dict[tuple[int, int], tuple[ov.CompiledModel, Letterbox]] = {}
+
+    def compiled_for(self, frame_wh: tuple[int, int]) -> tuple[ov.CompiledModel, Letterbox]:
+        entry = self._compiled.get(frame_wh)
+        if entry is None:
+            model, letterbox = build_detector_model(self.loaded, frame_wh)
+            entry = (self.core.compile_model(model, self.settings.device, self.settings.properties()), letterbox)
+            self._compiled[frame_wh] = entry
+        return entry
+
+    def infer(self, color_bgr: np.ndarray) -> tuple[np.ndarray, Letterbox]:
+        """Synchronous single inference: rows (N, 5 + nc) in model pixels and the letterbox used."""
+        frame = check_color(color_bgr)
+        compiled, letterbox = self.compiled_for((frame.shape[1], frame.shape[0]))
+        result = compiled(frame[None])
+        return np.asarray(result[0])[0], letterbox
+
+    def runtime_properties(self, frame_wh: tuple[int, int]) -> Mapping[str, str]:
+        compiled, _ = self.compiled_for(frame_wh)
+        names = ("INFERENCE_PRECISION_HINT", "NUM_STREAMS", "INFERENCE_NUM_THREADS", "OPTIMAL_NUMBER_OF_INFER_REQUESTS")
+        return {name: str(compiled.get_property(name)) for name in names}
+
+
+def check_color(color_bgr: np.ndarray) -> np.ndarray:
+    if color_bgr.dtype != np.uint8 or color_bgr.ndim != 3 or color_bgr.shape[2] != 3:
+        raise ValueError(f"Expected a colour image H x W x 3 uint8 (BGR), got {color_bgr.shape} {color_bgr.dtype}")
+    return np.ascontiguousarray(color_bgr)

@@ -1,0 +1,156 @@
+"""Boxes + aligned depth -> five labelled 3-D points per detection, in the APF frame.
+
+Per box: P1 the centroid, P2..P5 the corners (top-left, top-right, bottom-right, bottom-left)
+moved inwards by `inset` of the box's width and height so they land on the part, not on the
+background. Depth of a point is the median of the valid pixels in a small square window around it;
+0 is a hole, and readings outside [min_depth_m, max_depth_m] are not valid either. A point with too
+few valid pixels is marked invalid (its coordinates are zeros that no consumer may use).
+Everything is vectorised over all points of a frame.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from schemas.vision import PART_CLASSES, CameraIntrinsics, Detection, TargetPoint
+from services.vision.deproject import deproject
+from services.vision.postprocess import Boxes
+
+
+@dataclass(frozen=True)
+class DepthPolicy:
+    inset: float = 0.15
+    window_px: int = 5
+    """Side of the square median window (odd)."""
+    min_valid_px: int = 3
+    min_depth_m: float = 0.3
+    max_depth_m: float = 6.0
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.inset < 0.5:
+            raise ValueError(f"Expected inset in [0, 0.5), got {self.inset}")
+        if self.window_px < 1 or self.window_px % 2 == 0:
+            raise ValueError(f"Expected an odd window_px >= 1, got {self.window_px}")
+        if not 1 <= self.min_valid_px <= self.window_px**2:
+            raise ValueError(f"Expected min_valid_px in [1, {self.window_px**2}], got {self.min_valid_px}")
+        if not 0.0 < self.min_depth_m < self.max_depth_m:
+            raise ValueError(f"Expected 0 < min_depth_m < max_depth_m, got {self.min_depth_m}, {self.max_depth_m}")
+
+
+_INVALID = TargetPoint(0.0, 0.0, 0.0, False)
+"""The schema's invalid point: the flag says so, the zeros are placeholders never to be used."""
+
+
+class Extrinsics:
+    """camera -> APF rigid transform: p_apf = R @ p_camera + t."""
+
+    def __init__(self, rotation: np.ndarray, translation_m: np.ndarray) -> None:
+        r = np.asarray(rotation, dtype=np.float64)
+        t = np.asarray(translation_m, dtype=np.float64).reshape(-1)
+        if r.shape != (3, 3) or t.shape != (3,):
+            raise ValueError(f"Expected a 3x3 rotation and a 3-vector, got {r.shape} and {t.shape}")
+        if not np.all(np.isfinite(r)) or not np.all(np.isfinite(t)):
+            raise ValueError("Expected finite extrinsics, got NaN or inf")
+        if not np.allclose(r @ r.T, np.eye(3), atol=1e-4) or np.linalg.det(r) < 0:
+            raise ValueError(f"Expected a proper rotation (R R^T = I, det +1), got {r.tolist()}")
+        self.rotation = r
+        self.translation_m = t
+
+    @classmethod
+    def identity(cls) -> Extrinsics:
+        return cls(np.eye(3), np.zeros(3))
+
+    @classmethod
+    def from_matrix(cls, matrix: list[list[float]] | np.ndarray) -> Extrinsics:
+        m = np.asarray(matrix, dtype=np.float64)
+        if m.shape != (4, 4):
+            raise ValueError(f"Expected a 4x4 camera->APF matrix, got shape {m.shape}")
+        if not np.allclose(m[3], [0.0, 0.0, 0.0, 1.0]):
+            raise ValueError(f"Expected the last row 0 0 0 1, got {m[3].tolist()}")
+        return cls(m[:3, :3], m[:3, 3])
+
+    @classmethod
+    def from_translation_quaternion(
+        cls, translation_m: tuple[float, ...], quaternion_xyzw: tuple[float, ...]
+    ) -> Extrinsics:
+        q = np.asarray(quaternion_xyzw, dtype=np.float64)
+        norm = float(np.linalg.norm(q)) if q.shape == (4,) else 0.0
+        if norm < 1e-9 or abs(norm - 1.0) > 1e-3:
+            raise ValueError(f"Expected a unit quaternion (qx, qy, qz, qw), got {list(quaternion_xyzw)}")
+        x, y, z, w = q / norm
+        rotation = np.array(
+            [
+                [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+            ]
+        )
+        return cls(rotation, np.asarray(translation_m, dtype=np.float64))
+
+    def apply(self, points_camera: np.ndarray) -> np.ndarray:
+        return points_camera @ self.rotation.T + self.translation_m
+
+
+def image_points(xyxy: np.ndarray, inset: float) -> np.ndarray:
+    """Boxes (N, 4) -> (N, 5, 2) pixel coordinates of P1..P5 (continuous, pixel edges at integers)."""
+    x1, y1, x2, y2 = (xyxy[:, i] for i in range(4))
+    dx, dy = inset * (x2 - x1), inset * (y2 - y1)
+    left, right, top, bottom = x1 + dx, x2 - dx, y1 + dy, y2 - dy
+    cx, cy = (x1 + x2) / 2.0, (y1 + y2) / 2.0
+    xs = np.stack([cx, left, right, right, left], axis=1)
+    ys = np.stack([cy, top, top, bottom, bottom], axis=1)
+    return np.stack([xs, ys], axis=2)
+
+
+def window_depth_m(depth: np.ndarray, depth_scale_m: float, pixels: np.ndarray, policy: DepthPolicy) -> np.ndarray:
+    """Median valid depth (metres) around each pixel (M, 2) given as integer-centred (u, v); NaN: none valid."""
+    h, w = depth.shape
+    half = policy.window_px // 2
+    offsets = np.arange(-half, half + 1)
+    cols = np.clip(np.rint(pixels[:, 0]).astype(np.int64)[:, None] + offsets[None, :], 0, w - 1)
+    rows = np.clip(np.rint(pixels[:, 1]).astype(np.int64)[:, None] + offsets[None, :], 0, h - 1)
+    values = depth[rows[:, :, None], cols[:, None, :]].reshape(len(pixels), -1).astype(np.float64) * depth_scale_m
+    valid = (values >= policy.min_depth_m) & (values <= policy.max_depth_m)  # a hole (0) fails the lower bound
+    count = valid.sum(axis=1)
+    ordered = np.sort(np.where(valid, values, np.inf), axis=1)
+    idx = np.arange(len(pixels))
+    lo, hi = np.maximum(count - 1, 0) // 2, np.maximum(count, 1) // 2
+    median = (ordered[idx, lo] + ordered[idx, np.minimum(hi, ordered.shape[1] - 1)]) / 2.0
+    return np.where(count >= policy.min_valid_px, median, np.nan)
+
+
+def localise(
+    boxes: Boxes,
+    depth: np.ndarray | None,
+    depth_scale_m: float,
+    intrinsics: CameraIntrinsics,
+    extrinsics: Extrinsics,
+    policy: DepthPolicy,
+) -> list[Detection]:
+    """One Detection per box with its five points in the APF frame."""
+    n = len(boxes)
+    if n == 0:
+        return []
+    # Box coordinates put pixel edges on integers; librealsense puts pixel centres there.
+    uv = image_points(boxes.xyxy, policy.inset).reshape(-1, 2) - 0.5
+    z = np.full(n * 5, np.nan) if depth is None else window_depth_m(depth, depth_scale_m, uv, policy)
+    valid = np.isfinite(z)
+    points = np.zeros((n * 5, 3))
+    if valid.any():
+        points[valid] = extrinsics.apply(deproject(intrinsics, uv[valid], z[valid]))
+    points = points.reshape(n, 5, 3)
+    valid = valid.reshape(n, 5)
+    return [
+        Detection(
+            part=PART_CLASSES[int(boxes.classes[i])],  # type: ignore[arg-type]
+            confidence=float(min(1.0, max(0.0, boxes.scores[i]))),
+            box_px=tuple(float(v) for v in boxes.xyxy[i]),  # type: ignore[arg-type]
+            points=[
+                TargetPoint(float(p[0]), float(p[1]), float(p[2]), True) if ok else _INVALID
+                for p, ok in zip(points[i], valid[i], strict=True)
+            ],
+        )
+        for i in range(n)
+    ]

@@ -1,0 +1,146 @@
+"""Frame -> detections -> 3-D points, synchronously or through an AsyncInferQueue.
+
+Async: `submit` hands the frame to a free infer request (blocking only when every request is
+busy, so capture, inference and post-processing of consecutive frames overlap); the request's
+callback decodes, suppresses, localises and calls `sink` on OpenVINO's callback thread.
+With more than one request in flight results may complete out of order; each carries its frame
+sequence and capture stamp, so consumers order by those.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+import openvino as ov
+
+from schemas.vision import Detection
+from services.vision.detector import CompiledDetector, check_color
+from services.vision.frames import Frame
+from services.vision.localise import DepthPolicy, Extrinsics, localise
+from services.vision.postprocess import Boxes, Letterbox, decode, nms_opencv
+
+log = logging.getLogger("marvin.vision.pipeline")
+
+
+@dataclass(frozen=True)
+class Thresholds:
+    conf: float = 0.25
+    iou: float = 0.45
+    max_detections: int = 100
+
+
+@dataclass
+class StageTimes:
+    """Per-frame stage durations in nanoseconds (`inference` is OpenVINO's own request latency)."""
+
+    preprocess_ns: int = 0
+    inference_ns: int = 0
+    nms_ns: int = 0
+    localise_ns: int = 0
+    publish_ns: int = 0
+
+
+@dataclass(frozen=True)
+class FrameResult:
+    frame: Frame
+    boxes: Boxes
+    detections: list[Detection]
+    times: StageTimes = field(default_factory=StageTimes)
+
+
+Sink = Callable[[FrameResult], None]
+"""Receives every processed frame; its own duration is recorded as the publish stage by the caller."""
+
+
+class Pipeline:
+    def __init__(
+        self,
+        detector: CompiledDetector,
+        thresholds: Thresholds,
+        policy: DepthPolicy,
+        extrinsics: Extrinsics,
+        *,
+        perf_ns: Callable[[], int] = time.perf_counter_ns,
+    ) -> None:
+        # perf_ns only measures stage durations for health and the bench; no decision depends on it.
+        self.detector = detector
+        self.thresholds = thresholds
+        self.policy = policy
+        self.extrinsics = extrinsics
+        self._perf_ns = perf_ns
+
+    def finish(self, frame: Frame, rows: np.ndarray, letterbox: Letterbox, times: StageTimes) -> FrameResult:
+        """Decode + NMS + undo letterbox, then localise: the post-inference half of both paths."""
+        t0 = self._perf_ns()
+        candidates = decode(rows, self.thresholds.conf)
+        kept = nms_opencv(candidates, self.thresholds.iou, self.thresholds.max_detections)
+        boxes = Boxes(letterbox.to_source(kept.xyxy), kept.scores, kept.classes)
+        t1 = self._perf_ns()
+        detections = localise(boxes, frame.depth, frame.depth_scale_m, frame.intrinsics, self.extrinsics, self.policy)
+        times.nms_ns, times.localise_ns = t1 - t0, self._perf_ns() - t1
+        return FrameResult(frame, boxes, detections, times)
+
+    def process(self, frame: Frame) -> FrameResult:
+        """Synchronous: one request, one frame, nothing overlapped."""
+        t0 = self._perf_ns()
+        rows, letterbox = self.detector.infer(frame.color_bgr)
+        times = StageTimes(inference_ns=self._perf_ns() - t0)
+        return self.finish(frame, rows, letterbox, times)
+
+
+class AsyncPipeline:
+    """The overlapped path the service runs; `close` waits for requests in flight."""
+
+    def __init__(self, pipeline: Pipeline, sink: Sink, jobs: int = 0, on_error: Callable[[str], None] | None = None):
+        self.pipeline = pipeline
+        self._sink = sink
+        self._jobs = jobs
+        self._on_error = on_error or (lambda _msg: None)
+        self._queues: dict[tuple[int, int], tuple[ov.AsyncInferQueue, Letterbox]] = {}
+        self._lock = threading.Lock()
+
+    def _queue_for(self, frame_wh: tuple[int, int]) -> tuple[ov.AsyncInferQueue, Letterbox]:
+        entry = self._queues.get(frame_wh)
+        if entry is None:
+            compiled, letterbox = self.pipeline.detector.compiled_for(frame_wh)
+            jobs = self._jobs or int(compiled.get_property("OPTIMAL_NUMBER_OF_INFER_REQUESTS"))
+            queue = ov.AsyncInferQueue(compiled, max(2, jobs))
+            queue.set_callback(self._on_done)
+            entry = (queue, letterbox)
+            self._queues[frame_wh] = entry
+        return entry
+
+    def submit(self, frame: Frame) -> None:
+        perf = self.pipeline._perf_ns
+        t0 = perf()
+        color = check_color(frame.color_bgr)
+        queue, letterbox = self._queue_for((color.shape[1], color.shape[0]))
+        times = StageTimes(preprocess_ns=perf() - t0)
+        queue.start_async({0: color[None]}, (frame, letterbox, times))
+
+    def _on_done(self, request: ov.InferRequest, userdata: tuple[Frame, Letterbox, StageTimes]) -> None:
+        frame, letterbox, times = userdata
+        try:
+            times.inference_ns = int(request.latency * 1e6)
+            rows = np.array(request.get_output_tensor(0).data[0], copy=True)
+            result = self.pipeline.finish(frame, rows, letterbox, times)
+            t0 = self.pipeline._perf_ns()
+            with self._lock:
+                self._sink(result)
+            times.publish_ns = self.pipeline._perf_ns() - t0
+        except Exception as exc:  # a callback that raises would be swallowed by OpenVINO
+            log.exception("post-processing failed for frame %s", frame.seq)
+            self._on_error(f"{type(exc).__name__}: {exc}")
+
+    def wait_all(self) -> None:
+        for queue, _ in list(self._queues.values()):
+            queue.wait_all()
+
+    def close(self) -> None:
+        self.wait_all()
+        self._queues.clear()

@@ -1,0 +1,160 @@
+"""The vision service shell: config -> model -> source -> async pipeline -> TargetObservation on Zenoh.
+
+A bad model or setting stops the start with one line naming it (exit 2). A lost camera, a stalled
+synthetic stream or the end of a recording is reported (health `degraded`, a log line) while the
+bus stays up; a live camera is reopened every `reconnect_s`.
+"""
+
+from __future__ import annotations
+
+import threading
+
+import openvino as ov
+
+from schemas.vision import TargetObservation
+from services.common.bus import TypedPublisher
+from services.common.clock import Clock, WallClock
+from services.common.config import ConfigError
+from services.common.health import Health
+from services.common.service import ServiceContext
+from services.vision.config import (
+    VisionConfig,
+    depth_policy_of,
+    extrinsics_of,
+    ov_settings_of,
+    resolve_model_path,
+)
+from services.vision.detector import CompiledDetector, ModelError, load_model
+from services.vision.frames import FrameSource, SourceEndedError, SourceError
+from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline, Thresholds
+
+SERVICE_NAME = "vision"
+
+
+def build_pipeline(config: VisionConfig) -> Pipeline:
+    """Everything that can refuse the start: model shape, extrinsics, depth settings."""
+    core = ov.Core()
+    try:
+        loaded = load_model(core, resolve_model_path(config), config.input_size)
+    except ModelError as exc:
+        raise ConfigError(f"setting `model_path`: {exc}") from None
+    detector = CompiledDetector(core, loaded, ov_settings_of(config))
+    thresholds = Thresholds(config.conf_threshold, config.iou_threshold, config.max_detections)
+    return Pipeline(detector, thresholds, depth_policy_of(config), extrinsics_of(config))
+
+
+class ObservationSink:
+    """FrameResult -> one TargetObservation on the camera's observation key; health figures."""
+
+    def __init__(self, publisher: TypedPublisher[TargetObservation], clock: Clock, health: Health) -> None:
+        self._publisher = publisher
+        self._clock = clock
+        self._health = health
+
+    def __call__(self, result: FrameResult) -> None:
+        frame = result.frame
+        now = self._clock.now_ns()
+        latency_ns = max(0, now - frame.capture_stamp_ns)
+        self._publisher.put(
+            TargetObservation(
+                header=self._publisher.header(frame_id="apf"),
+                camera_id=frame.camera_id,
+                frame_seq=frame.seq,
+                capture_stamp_ns=frame.capture_stamp_ns,
+                latency_ns=latency_ns,
+                detections=result.detections[:300],
+            )
+        )
+        h, t = self._health, result.times
+        h.incr("observations")
+        h.incr("detections", len(result.detections))
+        h.incr("invalid_points", sum(not p.valid for d in result.detections for p in d.points))
+        if frame.depth is None:
+            h.incr("frames_without_depth")
+        h.gauge("latency_ms", latency_ns * 1e-6)
+        h.gauge("inference_ms", t.inference_ns * 1e-6)
+        h.gauge("nms_ms", t.nms_ns * 1e-6)
+        h.gauge("localise_ms", t.localise_ns * 1e-6)
+
+
+def make_source(ctx: ServiceContext[VisionConfig]) -> FrameSource:
+    config = ctx.config
+    if config.source == "synthetic":
+        from services.vision.sources.synthetic import BusFrameSource
+
+        def on_stall(stalled: bool, detail: str) -> None:
+            ctx.health.set_state("degraded" if stalled else "running", detail)
+
+        key = ctx.keys.camera_frame(config.camera_id)
+        return BusFrameSource(ctx.bus, key, ctx.clock, stall_s=config.stall_s, on_stall=on_stall)
+    if config.source == "playback" and not config.playback_path:
+        raise ConfigError("setting `playback_path`: Expected a .bag or .db3 file for source=playback, got none")
+    try:
+        from services.vision.sources.realsense import RealSenseSettings, RealSenseSource
+    except ImportError as exc:
+        raise ConfigError(f"setting `source`: {config.source} needs pyrealsense2: {exc}") from None
+    settings = RealSenseSettings(
+        width=config.realsense_width,
+        height=config.realsense_height,
+        fps=config.realsense_fps,
+        serial=config.realsense_serial,
+        playback_path=config.playback_path if config.source == "playback" else "",
+        record_path=config.record_path,
+        spatial_filter=config.spatial_filter,
+        temporal_filter=config.temporal_filter,
+        hole_filling=config.hole_filling,
+    )
+    return RealSenseSource(settings, config.camera_id, ctx.clock)
+
+
+def run_frames(ctx: ServiceContext[VisionConfig], source: FrameSource, pipeline: AsyncPipeline) -> None:
+    """Feed the pipeline until stop; report source trouble and retry a live source."""
+    wall: Clock = WallClock()  # reconnect pacing is about the real device, not simulated time
+    stop: threading.Event = ctx.stop
+    while not stop.is_set():
+        try:
+            source.open()
+            ctx.health.set_state("running", f"reading {source.name}")
+            for frame in source.frames(stop):
+                ctx.health.incr("frames")
+                pipeline.submit(frame)
+        except SourceEndedError as exc:
+            pipeline.wait_all()
+            ctx.log.warning("%s; the service stays up", exc)
+            ctx.health.set_state("degraded", str(exc))
+            ctx.health.incr("source_ended")
+            ctx.wait()
+        except SourceError as exc:
+            ctx.log.warning("source trouble: %s; retrying in %.1f s", exc, ctx.config.reconnect_s)
+            ctx.health.set_state("degraded", str(exc))
+            ctx.health.incr("source_errors")
+            source.close()
+            if not source.live:
+                ctx.wait()
+            wall.sleep(ctx.config.reconnect_s, stop)
+        finally:
+            if stop.is_set():
+                source.close()
+
+
+def body(ctx: ServiceContext[VisionConfig]) -> None:
+    pipeline = build_pipeline(ctx.config)
+    publisher = ctx.bus.publisher(ctx.keys.observation(ctx.config.camera_id), TargetObservation)
+    sink = ObservationSink(publisher, ctx.clock, ctx.health)
+
+    def on_error(detail: str) -> None:
+        ctx.health.incr("postprocess_errors")
+
+    overlapped = AsyncPipeline(pipeline, sink, jobs=ctx.config.ov_jobs, on_error=on_error)
+    source = make_source(ctx)
+    ctx.log.info(
+        "model %s input %s, source %s",
+        pipeline.detector.loaded.path,
+        pipeline.detector.loaded.input_wh,
+        source.name,
+    )
+    try:
+        run_frames(ctx, source, overlapped)
+    finally:
+        source.close()
+        overlapped.close()

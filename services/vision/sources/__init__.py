@@ -1,0 +1,1 @@
+"""Frame sources. Only `sources.realsense` imports pyrealsense2, and only when it is chosen."""

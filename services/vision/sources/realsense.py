@@ -1,0 +1,279 @@
+"""Intel RealSense (D435i) frames through pyrealsense2: live camera, or playback of a recording.
+
+The only module that imports pyrealsense2, and only when a RealSense source is built, so the
+service runs from synthetic frames where no wheel exists (aarch64 + Python 3.11).
+
+Live: colour (bgr8) and depth (z16) at the configured size and rate; optional depth filters in
+Intel's order (depth -> disparity, spatial, temporal, disparity -> depth, hole filling), then depth
+aligned to colour; optional recording (librealsense 2.59 writes rosbag2 `.db3`).
+Playback (`.bag` or `.db3`): not real time, every frame, no repeat; the end raises SourceEndedError.
+Depth scale comes from each depth frame (`get_units`), intrinsics with distortion from the colour
+stream profile. A lost camera raises SourceError; the service reports it and calls `open` again.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from schemas.vision import CameraIntrinsics
+from services.common.clock import Clock
+from services.vision.frames import Frame, SourceEndedError, SourceError
+
+try:
+    import pyrealsense2 as rs
+except ImportError as exc:  # libusb-1.0 missing, or no wheel for this platform
+    raise ImportError(f"pyrealsense2 not importable ({exc}); install the `realsense` extra and libusb-1.0-0") from exc
+
+log = logging.getLogger("marvin.vision.realsense")
+
+_MODELS = {
+    rs.distortion.none: "none",
+    rs.distortion.brown_conrady: "brown_conrady",
+    rs.distortion.inverse_brown_conrady: "inverse_brown_conrady",
+    rs.distortion.modified_brown_conrady: "modified_brown_conrady",
+}
+
+
+@dataclass(frozen=True)
+class RealSenseSettings:
+    width: int = 848
+    height: int = 480
+    fps: int = 60
+    serial: str = ""
+    """Empty: the first camera found."""
+    playback_path: str = ""
+    """A `.bag` or `.db3` file: play it instead of opening a camera."""
+    record_path: str = ""
+    """Live only: also record the raw streams here (`.db3`)."""
+    spatial_filter: bool = False
+    temporal_filter: bool = False
+    hole_filling: bool = False
+    timeout_ms: int = 1000
+
+
+def intrinsics_from_rs(intr: Any) -> CameraIntrinsics:
+    model = _MODELS.get(intr.model)
+    if model is None:
+        raise SourceError(f"Expected a Brown-Conrady family colour distortion, got {intr.model}")
+    return CameraIntrinsics(
+        width=intr.width,
+        height=intr.height,
+        fx=intr.fx,
+        fy=intr.fy,
+        ppx=intr.ppx,
+        ppy=intr.ppy,
+        model=model,  # type: ignore[arg-type]
+        coeffs=tuple(float(c) for c in intr.coeffs[:5]),  # type: ignore[arg-type]
+    )
+
+
+def _depth_filters(settings: RealSenseSettings) -> list[Any]:
+    chain: list[Any] = []
+    if settings.spatial_filter or settings.temporal_filter:
+        chain.append(rs.disparity_transform(True))
+        if settings.spatial_filter:
+            chain.append(rs.spatial_filter())
+        if settings.temporal_filter:
+            chain.append(rs.temporal_filter())
+        chain.append(rs.disparity_transform(False))
+    if settings.hole_filling:
+        chain.append(rs.hole_filling_filter())
+    return chain
+
+
+class RealSenseSource:
+    def __init__(self, settings: RealSenseSettings, camera_id: str, clock: Clock) -> None:
+        self.settings = settings
+        self.camera_id = camera_id
+        self.live = not settings.playback_path
+        self.name = f"playback:{settings.playback_path}" if not self.live else f"realsense:{settings.serial or 'any'}"
+        self._clock = clock
+        self._pipeline: Any = None
+        self._align = rs.align(rs.stream.color)
+        self._filters = _depth_filters(settings)
+        self._seq = 0
+        self._intrinsics: CameraIntrinsics | None = None
+        self._playback: Any = None
+
+    def _live_config(self) -> Any:
+        config = rs.config()
+        s = self.settings
+        if s.serial:
+            config.enable_device(s.serial)
+        config.enable_stream(rs.stream.color, s.width, s.height, rs.format.bgr8, s.fps)
+        config.enable_stream(rs.stream.depth, s.width, s.height, rs.format.z16, s.fps)
+        if s.record_path:
+            config.enable_record_to_file(s.record_path)
+        return config
+
+    def open(self) -> None:
+        self.close()
+        try:
+            self._open_live() if self.live else self._open_playback()
+        except RuntimeError as exc:
+            self.close()
+            raise SourceError(f"cannot start {self.name}: {exc}") from None
+        log.info("opened %s: colour %s", self.name, self._intrinsics)
+
+    def _open_live(self) -> None:
+        pipeline = rs.pipeline()
+        profile = pipeline.start(self._live_config())
+        self._pipeline = pipeline
+        color = profile.get_stream(rs.stream.color).as_video_stream_profile()
+        self._intrinsics = intrinsics_from_rs(color.get_intrinsics())
+
+    def _open_playback(self) -> None:
+        path = Path(self.settings.playback_path)
+        if not path.is_file():
+            raise SourceError(f"Expected a .bag or .db3 recording, got {str(path)!r}: no such file")
+        pipeline, config = rs.pipeline(), rs.config()
+        config.enable_device_from_file(str(path), repeat_playback=False)
+        # Resolve first and pause: started directly, the file plays while the pipeline is still
+        # starting its sensors one by one, and a short recording lost its first frames. The
+        # pipeline reuses the resolved (paused, non-real-time) device; resumed, every frame arrives.
+        resolved = config.resolve(rs.pipeline_wrapper(pipeline))
+        playback = resolved.get_device().as_playback()
+        playback.set_real_time(False)
+        playback.pause()
+        profile = pipeline.start(config)
+        self._pipeline = pipeline
+        self._playback = profile.get_device().as_playback()
+        self._playback.set_real_time(False)
+        color = profile.get_stream(rs.stream.color).as_video_stream_profile()
+        self._intrinsics = intrinsics_from_rs(color.get_intrinsics())
+        self._playback.resume()
+
+    def frames(self, stop: threading.Event) -> Iterator[Frame]:
+        if self._pipeline is None:
+            raise SourceError(f"Expected an open source, got a closed one - at {self.name}")
+        while not stop.is_set():
+            try:
+                ok, frameset = self._pipeline.try_wait_for_frames(self.settings.timeout_ms)
+            except RuntimeError as exc:
+                raise SourceError(f"{self.name}: {exc}") from None
+            if ok:
+                frame = self._to_frame(frameset)
+                if frame is not None:
+                    yield frame
+            elif self.live:
+                raise SourceError(f"{self.name}: no frame for {self.settings.timeout_ms} ms (camera unplugged?)")
+            elif self._playback.current_status() == rs.playback_status.stopped:
+                raise SourceEndedError(f"{self.name}: end of recording after {self._seq} frames")
+
+    def _to_frame(self, frameset: Any) -> Frame | None:
+        # A processing block given a frameset filters its depth frame and returns a frameset again,
+        # so the filtered depth is what gets aligned.
+        for step in self._filters:
+            frameset = step.process(frameset).as_frameset()
+        aligned = self._align.process(frameset)
+        color = aligned.get_color_frame()
+        if not color:
+            return None
+        intrinsics = intrinsics_from_rs(color.get_profile().as_video_stream_profile().get_intrinsics())
+        image = np.asanyarray(color.get_data())
+        if color.get_profile().format() == rs.format.rgb8:
+            image = image[:, :, ::-1]
+        depth = aligned.get_depth_frame()
+        depth_image = np.array(np.asanyarray(depth.get_data()), dtype=np.uint16) if depth else None
+        scale = float(depth.get_units()) if depth else 0.001
+        frame = Frame(
+            camera_id=self.camera_id,
+            seq=self._seq,
+            capture_stamp_ns=self._clock.now_ns(),
+            color_bgr=np.ascontiguousarray(image),
+            depth=depth_image,
+            depth_scale_m=scale,
+            intrinsics=intrinsics,
+        )
+        self._seq += 1
+        return frame
+
+    def close(self) -> None:
+        if self._pipeline is not None:
+            try:
+                self._pipeline.stop()
+            except RuntimeError:
+                log.debug("pipeline stop failed", exc_info=True)
+        self._pipeline, self._playback = None, None
+
+
+def _rs_intrinsics(intr: CameraIntrinsics) -> Any:
+    out = rs.intrinsics()
+    out.width, out.height, out.fx, out.fy, out.ppx, out.ppy = (
+        intr.width,
+        intr.height,
+        intr.fx,
+        intr.fy,
+        intr.ppx,
+        intr.ppy,
+    )
+    out.model = {v: k for k, v in _MODELS.items()}[intr.model]
+    out.coeffs = list(intr.coeffs)
+    return out
+
+
+def _video_stream(kind: Any, fmt: Any, uid: int, bpp: int, intr: CameraIntrinsics, fps: int) -> Any:
+    stream = rs.video_stream()
+    stream.type, stream.index, stream.uid, stream.fmt, stream.bpp, stream.fps = kind, 0, uid, fmt, bpp, fps
+    stream.width, stream.height, stream.intrinsics = intr.width, intr.height, _rs_intrinsics(intr)
+    return stream
+
+
+def write_recording(
+    path: Path | str,
+    colors_bgr: list[np.ndarray],
+    depths: list[np.ndarray],
+    color_intrinsics: CameraIntrinsics,
+    depth_intrinsics: CameraIntrinsics,
+    depth_to_color_m: tuple[float, float, float] = (0.015, 0.0, 0.0),
+    depth_units_m: float = 0.001,
+    fps: int = 30,
+) -> Path:
+    """Record synthetic frames through a pyrealsense2 software device (a D435-shaped pair of
+    sensors, unaligned depth with its own intrinsics) into a `.db3` that playback reads like a camera's.
+    Used by the tests and the bench; the file goes through librealsense's own recorder."""
+    device = rs.software_device()
+    depth_sensor, color_sensor = device.add_sensor("Stereo Module"), device.add_sensor("RGB Camera")
+    depth_profile = depth_sensor.add_video_stream(
+        _video_stream(rs.stream.depth, rs.format.z16, 0, 2, depth_intrinsics, fps)
+    )
+    color_profile = color_sensor.add_video_stream(
+        _video_stream(rs.stream.color, rs.format.bgr8, 1, 3, color_intrinsics, fps)
+    )
+    depth_sensor.add_read_only_option(rs.option.depth_units, depth_units_m)
+    extrinsics = rs.extrinsics()
+    extrinsics.rotation, extrinsics.translation = [1, 0, 0, 0, 1, 0, 0, 0, 1], list(depth_to_color_m)
+    depth_profile.register_extrinsics_to(color_profile, extrinsics)
+    device.create_matcher(rs.matchers.default)
+    recorder = rs.recorder(str(path), device)
+    syncer = rs.syncer()
+    depth_sensor.open(depth_profile)
+    color_sensor.open(color_profile)
+    depth_sensor.start(syncer)
+    color_sensor.start(syncer)
+    for n, (color, depth) in enumerate(zip(colors_bgr, depths, strict=True)):
+        for sensor, profile, pixels, bpp in (
+            (depth_sensor, depth_profile, np.ascontiguousarray(depth, dtype=np.uint16), 2),
+            (color_sensor, color_profile, np.ascontiguousarray(color, dtype=np.uint8), 3),
+        ):
+            frame = rs.software_video_frame()
+            frame.pixels, frame.bpp, frame.stride = pixels, bpp, pixels.shape[1] * bpp
+            frame.timestamp, frame.frame_number = n * 1000.0 / fps, n
+            frame.domain = rs.timestamp_domain.hardware_clock
+            frame.profile = profile.as_video_stream_profile()
+            if bpp == 2:
+                frame.depth_units = depth_units_m
+            sensor.on_video_frame(frame)
+        syncer.wait_for_frames(1000)
+    for sensor in (depth_sensor, color_sensor):
+        sensor.stop()
+        sensor.close()
+    del recorder  # the recorder writes and closes the file when released
+    return Path(path)
