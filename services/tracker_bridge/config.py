@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import Annotated
 
+import msgspec
 import numpy as np
 from msgspec import Meta
 
@@ -36,13 +37,17 @@ class TrackerConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     keepalive_period_s: Positive = 1.0
     model_request_interval_s: Positive = 1.0
     """Least time between model-definition requests triggered by unknown rigid body ids."""
-    bodies: dict[str, str] = {"d1": "d1", "d2": "d2", "d3": "d3"}
+    bodies: dict[str, str] = msgspec.field(default_factory=lambda: {"d1": "d1", "d2": "d2", "d3": "d3"})
     """Motive rigid body name -> chaser id."""
     target_body: str = ""
     """Motive rigid body name published as the target; empty = none."""
-    motive_to_apf_rotation: Annotated[list[float], Meta(min_length=9, max_length=9)] = DEFAULT_MOTIVE_TO_APF
+    motive_to_apf_rotation: Annotated[list[float], Meta(min_length=9, max_length=9)] = msgspec.field(
+        default_factory=lambda: list(DEFAULT_MOTIVE_TO_APF)
+    )
     """Row-major 3x3 rotation, p_apf = R @ p_motive + t."""
-    motive_to_apf_translation_m: Annotated[list[float], Meta(min_length=3, max_length=3)] = [0.0, 0.0, 0.0]
+    motive_to_apf_translation_m: Annotated[list[float], Meta(min_length=3, max_length=3)] = msgspec.field(
+        default_factory=lambda: [0.0, 0.0, 0.0]
+    )
     v_max_mps: Positive = 3.0
     """Jump gate: a sample farther than v_max * dt + jump_margin_m from the last good one is rejected."""
     jump_margin_m: Annotated[float, Meta(ge=0.0, le=10.0)] = 0.05

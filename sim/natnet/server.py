@@ -153,9 +153,10 @@ class NatNetServer:
     def build_frame(self) -> bytes:
         """One NAT_FRAMEOFDATA datagram of the world now (also used by REQUEST_FRAMEOFDATA)."""
         with self.lock:
+            # Read the clock under the lock: the lab steps the world and advances time together.
+            exposure_ns = self.clock.now_ns()
             bodies = snapshot(self.world, self.include_target)
             foil = np.array(self.world.target.foil_point_world(), dtype=float)
-        exposure_ns = self.clock.now_ns()
         rigid_bodies = self._builder.rigid_bodies(bodies, foil)
         ids = frozenset(b.id for b in rigid_bodies)
         params = PARAM_MODELS_CHANGED if ids != self._known_ids else 0

@@ -1,0 +1,68 @@
+"""The pure core: transform, finite-difference velocity on mocap time, and the guards."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from services.tracker_bridge.config import TrackerConfig, motive_to_apf
+from services.tracker_bridge.core import CoreSettings, TrackerCore
+from services.tracker_bridge.natnet.bodies import RigidBody
+from services.tracker_bridge.natnet.frame import FrameOfData
+from services.tracker_bridge.natnet.model_def import ModelDefinitions, RigidBodyDescription
+from sim.world import WORLD_TO_APF, WORLD_TO_MOTIVE
+
+
+def _core(**overrides: object) -> TrackerCore:
+    config = TrackerConfig(**overrides)  # type: ignore[arg-type]
+    core = TrackerCore(CoreSettings.from_config(config, *motive_to_apf(config)))
+    core.set_model_definitions(ModelDefinitions(datasets=[RigidBodyDescription(name="d1", id=1)]))
+    return core
+
+
+def _frame(n: int, world_p: np.ndarray, valid: bool = True, body_id: int = 1) -> FrameOfData:
+    p = WORLD_TO_MOTIVE @ world_p
+    body = RigidBody(id=body_id, position=tuple(p), orientation=(0.0, 0.0, 0.0, 1.0), params=int(valid))  # type: ignore[arg-type]
+    return FrameOfData(frame_number=n, rigid_bodies=[body])
+
+
+def test_default_transform_maps_the_simulated_lab_into_apf_and_velocity_follows_mocap_time() -> None:
+    core = _core(confirm_frames=3)
+    v_world = np.array([0.5, -0.25, 0.1])
+    state = None
+    for n in range(40):
+        t = n / 120.0
+        state = core.process(_frame(n, np.array([1.0, 2.0, 0.5]) + v_world * t), t, n).chasers
+    assert state is not None and len(state) == 1
+    expected_p = WORLD_TO_APF @ (np.array([1.0, 2.0, 0.5]) + v_world * 39 / 120.0)
+    np.testing.assert_allclose(state[0].position_m, expected_p, atol=1e-5)
+    np.testing.assert_allclose(state[0].velocity_mps, WORLD_TO_APF @ v_world, atol=1e-3)
+    assert state[0].tracking_valid and not state[0].stale and state[0].orientation_xyzw == (0.0, 0.0, 0.0, 1.0)
+
+
+def test_ghost_jump_rejected_invalid_flag_honoured_stale_marked_and_far_reappearance_confirmed() -> None:
+    core = _core(confirm_frames=4, t_stale_s=0.2)
+    home = np.array([-2.0, 0.5, 0.0])
+    for n in range(10):
+        core.process(_frame(n, home), n / 100, n)
+    ghost = core.process(_frame(10, np.array([0.25, 0.0, 0.0])), 0.10, 10).chasers[0]
+    assert core.stats["jump_rejected"] == 1 and not ghost.tracking_valid
+    np.testing.assert_allclose(ghost.position_m, WORLD_TO_APF @ home, atol=1e-6)
+    invalid = core.process(_frame(11, home, valid=False), 0.11, 11).chasers[0]
+    assert core.stats["invalid"] == 1 and not invalid.tracking_valid and not invalid.stale
+    stale = core.process(FrameOfData(frame_number=40), 0.40, 40).chasers[0]
+    assert stale.stale and stale.velocity_mps == (0.0, 0.0, 0.0)
+    far = np.array([2.0, 2.0, 0.0])
+    accepted = [core.process(_frame(41 + k, far), 0.41 + k / 100, 41 + k).chasers[0].tracking_valid for k in range(4)]
+    assert accepted == [False, False, False, True]
+    assert core.stats["reacquired"] == 1
+
+
+def test_unknown_ids_are_reported_and_rotation_must_be_proper() -> None:
+    core = _core()
+    assert core.process(_frame(0, np.zeros(3), body_id=9), 0.0, 0).unknown_ids == {9}
+    import pytest
+
+    from services.common.config import ConfigError
+
+    with pytest.raises(ConfigError, match="motive_to_apf_rotation"):
+        motive_to_apf(TrackerConfig(motive_to_apf_rotation=[1.0, 0, 0, 0, 1, 0, 0, 0, -1]))
