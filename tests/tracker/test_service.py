@@ -1,0 +1,65 @@
+"""The service shell end to end: simulator -> UDP -> marvin-tracker-bridge body -> Zenoh ChaserStates."""
+
+from __future__ import annotations
+
+import json
+import struct
+import threading
+import time
+import uuid
+
+import numpy as np
+
+from schemas.tracker import ChaserStates
+from services.cli import main as marvin
+from services.common.service import ServiceContext
+from services.tracker_bridge.config import TrackerConfig
+from services.tracker_bridge.natnet import Version
+from services.tracker_bridge.service import NAME, body
+from sim.natnet import NatNetServer
+from sim.world import WORLD_TO_APF, World
+from tests.tracker.helpers import KinematicBody, SteppedLab, free_udp_port, loopback_address
+from tests.tracker.test_codec import hand_built_frame
+
+
+def test_service_publishes_chaser_states_with_latency_gauge() -> None:
+    world = World()
+    world.drones["d1"] = KinematicBody("d1", np.array([-1.0, 0.5, 0.2]))
+    lab = SteppedLab(world)
+    with NatNetServer(world, lab.lock, lab.clock, command_address=(loopback_address(), 0),
+                      data_port=free_udp_port(), multicast=False) as server:  # fmt: skip
+        config = TrackerConfig(
+            lab=f"t{uuid.uuid4().hex[:8]}", zenoh_multicast_scouting=False, server_address=server.command_address[0],
+            command_port=server.command_address[1], multicast=False, local_address="127.0.0.1",
+            confirm_frames=2, decimation=2,
+        )  # fmt: skip
+        received: list[ChaserStates] = []
+        with ServiceContext.open(NAME, config, clock=lab.clock) as ctx:
+            ctx.bus.subscribe(ctx.keys.chasers(), lambda m, _k: received.append(m), schema=ChaserStates)
+            runner = threading.Thread(target=body, args=(ctx,))
+            runner.start()
+            try:
+                lab.run(0.5)
+                time.sleep(0.1)
+            finally:
+                ctx.stop.set()
+                runner.join(timeout=5)
+            _, _, counters, gauges = ctx.health.snapshot()
+    assert not runner.is_alive()
+    assert len(received) > 10
+    d1 = received[-1].chasers[0]
+    assert received[-1].header.frame_id == "apf" and d1.id == "d1" and d1.tracking_valid
+    np.testing.assert_allclose(d1.position_m, WORLD_TO_APF @ np.array([-1.0, 0.5, 0.2]), atol=1e-5)
+    assert "latency_ms" in gauges and gauges["latency_ms"] >= 0
+    assert counters.get("rx:frameofdata", 0) >= 2 * len(received) - 2  # decimation 2
+
+
+def test_decode_cli_prints_every_field(tmp_path, capsys) -> None:
+    path = tmp_path / "frame.bin"
+    path.write_bytes(hand_built_frame(Version(3, 0)))
+    assert marvin(["tracker", "decode", str(path), "--natnet-version", "3.0", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["message"] == "FRAMEOFDATA" and out["body"]["rigid_bodies"][0]["id"] == 7
+    path.write_bytes(struct.pack("<HH", 7, 2) + b"\x01\x00")
+    assert marvin(["tracker", "decode", str(path), "--natnet-version", "3.0"]) == 1
+    assert "frame_number" in capsys.readouterr().err
