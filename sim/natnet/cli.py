@@ -18,7 +18,7 @@ from sim.world import World
 
 @dataclass
 class ParkedBody:
-    """A drone that stays where it is put (satisfies sim.world.DroneBody)."""
+    """A drone that holds its velocity (zero by default: parked); satisfies sim.world.DroneBody."""
 
     drone_id: str
     position_m: np.ndarray = field(default_factory=lambda: np.zeros(3))

@@ -7,12 +7,12 @@ import os
 import socket
 import threading
 import time
-from dataclasses import dataclass, field
-
-import numpy as np
 
 from services.common.clock import ManualClock
+from sim.natnet.cli import ParkedBody as KinematicBody  # constant-velocity DroneBody
 from sim.world import World
+
+__all__ = ["KinematicBody", "SteppedLab", "free_udp_port", "loopback_address"]
 
 _counter = itertools.count(2 + os.getpid() % 200)
 
@@ -26,19 +26,6 @@ def free_udp_port() -> int:
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
-
-
-@dataclass
-class KinematicBody:
-    """Constant-velocity drone satisfying sim.world.DroneBody."""
-
-    drone_id: str
-    position_m: np.ndarray = field(default_factory=lambda: np.zeros(3))
-    velocity_mps: np.ndarray = field(default_factory=lambda: np.zeros(3))
-    orientation_xyzw: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
-
-    def step(self, dt_s: float) -> None:
-        self.position_m = self.position_m + self.velocity_mps * dt_s
 
 
 class SteppedLab:
