@@ -12,7 +12,7 @@ with alpha = mu_R r_d, beta = -mu_R for a repulsive node and alpha = 0, beta = m
 one. Summing over nodes k: gamma = -(sum_k w_k) r + sum_k w_k p_k, so the (N, K, 3) difference tensor
 is never built; |r - p|^2 comes from |r|^2 + |p|^2 - 2 r.p.
 
-Bad input has defined behaviour: a chaser whose position or velocity is not finite gets zero
+Bad input has defined behaviour: a chaser whose position or velocity is not finite (or beyond MAX_COORDINATE) gets zero
 acceleration and repels nobody; a node that is not finite is ignored; a node or chaser closer than
 COINCIDENT_M (rho = 0, no direction) contributes nothing.
 """
@@ -26,6 +26,9 @@ import numpy as np
 
 COINCIDENT_M = 1e-6
 """Closer than this, rho_hat is undefined and the term is skipped."""
+
+MAX_COORDINATE = 1e12
+"""Inputs beyond this (metres, m/s) are treated like non-finite ones, so squares never overflow."""
 
 DENSE_PAIR_LIMIT = 48
 """Up to this many chasers the chaser-chaser term is a dense pairwise sum; beyond it, a cell list."""
@@ -62,8 +65,13 @@ def _as_points(value: object, name: str) -> np.ndarray:
     return array
 
 
+def _bounded(array: np.ndarray) -> np.ndarray:
+    """Rows that are finite and within MAX_COORDINATE (NaN compares False)."""
+    return (np.abs(array) < MAX_COORDINATE).all(axis=1)
+
+
 def _finite_nodes(nodes: np.ndarray) -> np.ndarray:
-    finite = np.isfinite(nodes).all(axis=1)
+    finite = _bounded(nodes)
     return nodes if finite.all() else nodes[finite]
 
 
@@ -181,7 +189,7 @@ def field_acceleration(
     v = _as_points(velocities, "velocities")
     if v.shape != r.shape:
         raise ValueError(f"Expected velocities of shape {r.shape}, got {v.shape}")
-    usable = np.isfinite(r).all(axis=1) & np.isfinite(v).all(axis=1)
+    usable = _bounded(r) & _bounded(v)
     if active is not None:
         mask = np.asarray(active, dtype=bool)
         if mask.shape != (len(r),):

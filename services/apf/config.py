@@ -1,0 +1,125 @@
+"""marvin-apf settings (TOML, env MARVIN_<FIELD>, or --field-name flags) and their core settings."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+import msgspec
+from msgspec import Meta
+
+from services.apf.field import Gains
+from services.apf.guidance import GuidanceSettings
+from services.apf.integrate import CommandSettings
+from services.apf.mission import MissionSettings
+from services.apf.model import ModelSettings
+from services.common.config import ConfigError, RuntimeConfig
+
+Seconds = Annotated[float, Meta(gt=0.0, le=1e5)]
+Gain = Annotated[float, Meta(ge=-1e6, le=1e6)]
+ChaserId = Annotated[str, Meta(pattern=r"^[A-Za-z0-9_.\-]+$", min_length=1, max_length=64)]
+
+
+class ApfConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
+    """APF guidance: observations + chaser states + drone status -> drone commands and mission events."""
+
+    cycle_s: Annotated[float, Meta(ge=0.01, le=10.0)] = 0.25
+    preset: Literal["paper", "newer"] = "paper"
+    """Docking checker: paper 0.5 m / 2 cycles, newer 0.3 m / 10 cycles (MissionControl may override)."""
+    mode: Literal["lab", "orbit"] = "lab"
+    """lab: a docked chaser lands and frees its port; orbit: it stays and occupies the port."""
+    command_mode: Literal["paper", "proportional"] = "paper"
+    deadband_m: Annotated[float, Meta(ge=0.0, le=1.0)] = 0.002
+    t_stale_s: Seconds = 1.0
+    t_fail_s: Seconds = 3.0
+    chaser_ids: list[ChaserId] = msgspec.field(default_factory=lambda: ["d1", "d2", "d3"])
+    """Used when a MissionControl start names no chasers, and by auto_start."""
+    auto_start: bool = False
+    """Start a mission at once (deployments without an orchestrator)."""
+    plot_dir: str = "runs/apf"
+    """Figure 9 PNGs go here (`<mission_id>.png`); empty = no plot."""
+    battery_min_pct: Annotated[int, Meta(ge=0, le=100)] = 10
+    mission_timeout_s: Seconds = 420.0
+    takeoff_timeout_s: Seconds = 20.0
+    stuck_cycles: Annotated[int, Meta(ge=1, le=10000)] = 8
+    stuck_timeout_s: Seconds = 15.0
+    stuck_reset_m: Annotated[float, Meta(ge=0.0, le=100.0)] = 0.4
+    max_dt_doublings: Annotated[int, Meta(ge=0, le=10)] = 3
+    max_command_errors: Annotated[int, Meta(ge=1, le=1000)] = 2
+    pending_timeout_s: Seconds = 10.0
+    land_at_end: bool = True
+    mu_a: Gain = 0.1
+    mu_r: Gain = -0.015
+    r_d_m: Annotated[float, Meta(ge=0.0, le=1e4)] = 2.0
+    c_damping: Gain = 0.08
+    mu_c: Gain = -2.5
+    r_cc_m: Annotated[float, Meta(ge=0.0, le=1e4)] = 1.0
+    w_radps: Gain = 0.0
+    """Orbital rate for the Hill term (0 in the lab)."""
+    w_dot_radps2: Gain = 0.0
+    inflation: Annotated[float, Meta(gt=0.0, le=100.0)] = 1.75
+    mirror: Literal["single_view", "always", "never"] = "single_view"
+    adjacent_nodes: bool = True
+    fragile_repulsive: bool = True
+    arm_root_ports: bool = False
+    min_confidence: Annotated[float, Meta(ge=0.0, le=1.0)] = 0.0
+    centroid_m: Annotated[list[Gain], Meta(min_length=3, max_length=3)] = msgspec.field(
+        default_factory=lambda: [0.0, 0.0, 0.0]
+    )
+    """Target centroid in the APF frame when the tracker does not report the target body."""
+    record_guidance: bool = True
+    """Publish a GuidanceRecord every cycle."""
+
+
+# MissionControl.extra may override these (numbers only), e.g. {"mission_timeout_s": 120}.
+EXTRA_OVERRIDES = frozenset(
+    {"mission_timeout_s", "stuck_timeout_s", "stuck_cycles", "t_stale_s", "t_fail_s", "takeoff_timeout_s"}
+)
+
+
+def guidance_settings(
+    config: ApfConfig, preset: str | None = None, extra: dict[str, float] | None = None
+) -> GuidanceSettings:
+    """The core settings of one mission; ConfigError naming the key for a bad override."""
+    mission_fields = dict(
+        cycle_s=config.cycle_s,
+        preset=preset or config.preset,
+        mode=config.mode,
+        stuck_cycles=config.stuck_cycles,
+        stuck_timeout_s=config.stuck_timeout_s,
+        stuck_reset_m=config.stuck_reset_m,
+        max_dt_doublings=config.max_dt_doublings,
+        t_stale_s=config.t_stale_s,
+        t_fail_s=config.t_fail_s,
+        takeoff_timeout_s=config.takeoff_timeout_s,
+        battery_min_pct=config.battery_min_pct,
+        max_command_errors=config.max_command_errors,
+        pending_timeout_s=config.pending_timeout_s,
+        mission_timeout_s=config.mission_timeout_s,
+        land_at_end=config.land_at_end,
+    )
+    for key, value in (extra or {}).items():
+        if key not in EXTRA_OVERRIDES:
+            raise ConfigError(f"MissionControl.extra: Expected one of {sorted(EXTRA_OVERRIDES)}, got {key!r}")
+        mission_fields[key] = int(value) if key == "stuck_cycles" else float(value)
+    try:
+        return GuidanceSettings(
+            gains=Gains(config.mu_a, config.mu_r, config.r_d_m, config.c_damping, config.mu_c, config.r_cc_m),
+            model=ModelSettings(
+                inflation=config.inflation,
+                mirror=config.mirror,
+                adjacent_nodes=config.adjacent_nodes,
+                fragile_repulsive=config.fragile_repulsive,
+                arm_root_ports=config.arm_root_ports,
+                min_confidence=config.min_confidence,
+            ),
+            command=CommandSettings(mode=config.command_mode, deadband_m=config.deadband_m),
+            mission=MissionSettings(**mission_fields),
+            w=config.w_radps,
+            w_dot=config.w_dot_radps2,
+            centroid_m=(config.centroid_m[0], config.centroid_m[1], config.centroid_m[2]),
+        )
+    except ValueError as exc:
+        raise ConfigError(f"bad setting: {exc}") from None
+
+
+__all__ = ["EXTRA_OVERRIDES", "ApfConfig", "guidance_settings"]

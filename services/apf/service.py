@@ -1,0 +1,230 @@
+"""marvin-apf: the shell around the Guidance core (config, Zenoh I/O, cycle timing, plots).
+
+Subscribes: keys.observation('*') TargetObservation, keys.chasers() ChaserStates, keys.status('*')
+DroneStatus, keys.reply('*') CommandReply, keys.mission_control() MissionControl.
+Publishes: keys.command(<drone>) DroneCommand (Takeoff / Go / Land), keys.events() MissionEvent,
+keys.guidance() GuidanceRecord (one per cycle while a mission runs).
+
+A MissionControl `start` resets the mission and takes every chaser off; guidance cycles run every
+cycle_s on ctx.clock (simulated time in the lab) and command only drones that are flying and idle.
+The mission ends when every chaser is docked, in a final inspection orbit or failed (or at
+mission_timeout_s): a MissionSummary event follows and the Figure 9 PNG is written to plot_dir.
+`abort` lands every chaser and closes the mission the same way.
+Health: counters `cycles`, `commands`, `events`, `holds`, `missions`, `plot_errors`, `bad_control`;
+gauges `cycle_ms`, `chasers_active`.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from pathlib import Path
+
+from schemas.common import Header
+from schemas.mission import Event, GuidanceRecord, MissionControl, MissionEvent
+from schemas.tello import CommandReply, DroneCommand, DroneStatus
+from schemas.tracker import ChaserStates
+from schemas.vision import TargetObservation
+from services.apf.config import ApfConfig, guidance_settings
+from services.apf.guidance import CycleOutput, Guidance, GuidanceSettings
+from services.apf.model import TargetModel
+from services.apf.plot import write_mission_plot
+from services.common.bus import TypedPublisher
+from services.common.config import ConfigError
+from services.common.service import ServiceContext
+
+NAME = "apf"
+
+
+class CommandIds:
+    """Unique, increasing command ids, also across restarts: they start at the wall clock in ms."""
+
+    def __init__(self, start: int) -> None:
+        self._next = start
+        self._lock = threading.Lock()
+
+    def __call__(self) -> int:
+        with self._lock:
+            value = self._next
+            self._next += 1
+            return value
+
+
+class ApfService:
+    def __init__(self, ctx: ServiceContext[ApfConfig]) -> None:
+        self.ctx = ctx
+        config = ctx.config
+        self.ids = CommandIds(ctx.clock.wall_ns() // 1_000_000)
+        self.guidance = Guidance(guidance_settings(config), self.ids)
+        self.lock = threading.Lock()
+        self.missions_started = 0
+        bus, keys = ctx.bus, ctx.keys
+        self._events = bus.publisher(keys.events(), MissionEvent, block=True)
+        self._record = bus.publisher(keys.guidance(), GuidanceRecord)
+        self._commands: dict[str, TypedPublisher[DroneCommand]] = {}
+        bus.subscribe(keys.observation("*"), self._on_observation, schema=TargetObservation, queue=16)
+        bus.subscribe(keys.chasers(), self._on_chasers, schema=ChaserStates, queue=16)
+        bus.subscribe(keys.status("*"), self._on_status, schema=DroneStatus, queue=64)
+        bus.subscribe(keys.reply("*"), self._on_reply, schema=CommandReply, queue=64)
+        bus.subscribe(keys.mission_control(), self._on_control, schema=MissionControl, queue=8)
+
+    # ---- inputs (worker threads) ---------------------------------------------------------------
+
+    def _on_observation(self, message: TargetObservation, _key: str) -> None:
+        with self.lock:
+            self.guidance.on_observation(message, self.ctx.clock.now_s())
+
+    def _on_chasers(self, message: ChaserStates, _key: str) -> None:
+        with self.lock:
+            self.guidance.on_chasers(message, self.ctx.clock.now_s())
+
+    def _on_status(self, message: DroneStatus, _key: str) -> None:
+        with self.lock:
+            self.guidance.on_status(message, self.ctx.clock.now_s())
+
+    def _on_reply(self, message: CommandReply, _key: str) -> None:
+        with self.lock:
+            self.guidance.on_reply(message, self.ctx.clock.now_s())
+        if message.outcome == "rejected":
+            # Guidance never builds a command the drone refuses; a rejection means a limit mismatch.
+            self.ctx.health.incr("rejected_commands")
+            self.ctx.log.warning("command %s to %s rejected: %s", message.command_id, message.drone_id, message.detail)
+
+    def _on_control(self, message: MissionControl, _key: str) -> None:
+        if message.command == "abort":
+            self.abort("aborted by mission control")
+            return
+        chaser_ids = list(message.chaser_ids) or list(self.ctx.config.chaser_ids)
+        try:
+            settings = guidance_settings(self.ctx.config, message.preset, dict(message.extra))
+        except ConfigError as exc:
+            self.ctx.health.incr("bad_control")
+            self.ctx.log.warning("mission %s not started: %s", message.mission_id, exc)
+            return
+        self.start(message.mission_id, chaser_ids, settings)
+
+    # ---- mission control ----------------------------------------------------------------------
+
+    def start(self, mission_id: str, chaser_ids: list[str], settings: GuidanceSettings | None = None) -> None:
+        self.abort("superseded by a new mission")
+        with self.lock:
+            if settings is not None:
+                self.guidance.settings = settings
+            out = self.guidance.start(mission_id, chaser_ids, self.ctx.clock.now_s())
+            self.missions_started += 1
+        self.ctx.health.incr("missions")
+        self.ctx.log.info("mission %s started with %s", mission_id, chaser_ids)
+        self._publish(out)
+
+    def abort(self, reason: str) -> None:
+        with self.lock:
+            if not self.guidance.running:
+                return
+            out = self.guidance.abort(self.ctx.clock.now_s(), reason)
+        self.ctx.log.info("mission %s aborted: %s", self.guidance.mission_id, reason)
+        self._publish(out)
+
+    # ---- output ---------------------------------------------------------------------------------
+
+    def _command_publisher(self, drone_id: str) -> TypedPublisher[DroneCommand]:
+        publisher = self._commands.get(drone_id)
+        if publisher is None:
+            publisher = self.ctx.bus.publisher(self.ctx.keys.command(drone_id), DroneCommand, block=True)
+            self._commands[drone_id] = publisher
+        return publisher
+
+    def _publish(self, out: CycleOutput) -> None:
+        mission_id = self.guidance.mission_id
+        for command in out.commands:
+            publisher = self._command_publisher(command.drone_id)
+            publisher.put(
+                DroneCommand(
+                    header=publisher.header(frame_id="drone"),
+                    drone_id=command.drone_id,
+                    command_id=command.command_id,
+                    action=command.action,
+                )
+            )
+            self.ctx.health.incr("commands")
+        for event in out.events:
+            self._publish_event(mission_id, event)
+        if out.cycle and self.ctx.config.record_guidance:
+            self._publish_record(mission_id, out)
+        if out.finished:
+            self._write_plot()
+
+    def _publish_event(self, mission_id: str, event: Event) -> None:
+        self._events.put(MissionEvent(header=self._events.header(frame_id="apf"), mission_id=mission_id, event=event))
+        self.ctx.health.incr("events")
+        if type(event).__name__ == "Hold":
+            self.ctx.health.incr("holds")
+
+    def _publish_record(self, mission_id: str, out: CycleOutput) -> None:
+        self._record.put(guidance_record(self._record.header(frame_id="apf"), mission_id, out))
+
+    def _write_plot(self) -> None:
+        plot_dir = self.ctx.config.plot_dir
+        if not plot_dir:
+            return
+        with self.lock:
+            paths = {cid: list(p.path) for cid, p in self.guidance.chasers.items()}
+            model, summary = self.guidance.last_model, self.guidance.summary
+        try:
+            path = write_mission_plot(Path(plot_dir) / f"{self.guidance.mission_id}.png", paths, model, summary)
+            self.ctx.log.info("mission plot written to %s", path)
+        except Exception as exc:  # a plot must never take guidance down
+            self.ctx.health.incr("plot_errors")
+            self.ctx.log.warning("mission plot not written: %s", exc)
+
+    # ---- the loop -------------------------------------------------------------------------------
+
+    def run(self) -> None:
+        config, clock, stop = self.ctx.config, self.ctx.clock, self.ctx.stop
+        if config.auto_start:
+            self.start(f"auto-{clock.wall_ns() // 1_000_000}", list(config.chaser_ids))
+        next_s = clock.now_s()
+        while not stop.is_set():
+            next_s += config.cycle_s
+            if not clock.sleep(max(0.0, next_s - clock.now_s()), stop):
+                break
+            next_s = max(next_s, clock.now_s() - config.cycle_s)  # never try to catch up on missed cycles
+            self.cycle()
+        self.abort("service stopping")
+
+    def cycle(self) -> None:
+        started = time.perf_counter()
+        with self.lock:
+            if not self.guidance.running:
+                return
+            out = self.guidance.cycle(self.ctx.clock.now_s())
+            active = sum(1 for p in self.guidance.chasers.values() if not p.finished)
+        self._publish(out)
+        self.ctx.health.incr("cycles")
+        self.ctx.health.gauge("cycle_ms", (time.perf_counter() - started) * 1e3)
+        self.ctx.health.gauge("chasers_active", float(active))
+
+
+def _points(array: object) -> list[tuple[float, float, float]]:
+    return [(float(x), float(y), float(z)) for x, y, z in array.tolist()]  # type: ignore[attr-defined]
+
+
+def guidance_record(header: Header, mission_id: str, out: CycleOutput) -> GuidanceRecord:
+    """The per-cycle record (nodes, chaser states, accelerations, commands) for plots and recordings."""
+    model: TargetModel | None = out.model
+    return GuidanceRecord(
+        header=header,
+        mission_id=mission_id,
+        cycle=out.cycle,
+        attractive_m=_points(model.attractive) if model else [],
+        repulsive_m=_points(model.repulsive) if model else [],
+        ports_m=_points(model.ports) if model else [],
+        centroid_m=tuple(float(v) for v in model.centroid) if model else None,  # type: ignore[arg-type]
+        chasers=out.chasers,
+    )
+
+
+def body(ctx: ServiceContext[ApfConfig]) -> None:
+    ApfService(ctx).run()
+
+
+__all__ = ["NAME", "ApfService", "CommandIds", "body", "guidance_record"]
