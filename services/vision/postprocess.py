@@ -60,8 +60,8 @@ class Letterbox:
         out = np.empty_like(boxes_xyxy, dtype=np.float64)
         out[:, [0, 2]] = (boxes_xyxy[:, [0, 2]] - self.pad_left) / sx
         out[:, [1, 3]] = (boxes_xyxy[:, [1, 3]] - self.pad_top) / sy
-        np.clip(out[:, [0, 2]], 0.0, self.source_wh[0], out=out[:, [0, 2]])
-        np.clip(out[:, [1, 3]], 0.0, self.source_wh[1], out=out[:, [1, 3]])
+        out[:, [0, 2]] = np.clip(out[:, [0, 2]], 0.0, self.source_wh[0])
+        out[:, [1, 3]] = np.clip(out[:, [1, 3]], 0.0, self.source_wh[1])
         return out
 
 

@@ -1,0 +1,121 @@
+"""OpenVINO detector: model checks, in-graph letterbox against OpenCV's, real inference on drawn parts."""
+
+from __future__ import annotations
+
+import re
+import threading
+from pathlib import Path
+
+import cv2
+import numpy as np
+import openvino as ov
+import pytest
+
+from schemas.vision import CameraIntrinsics
+from services.vision.detector import CompiledDetector, ModelError, OvSettings, load_model
+from services.vision.frames import Frame
+from services.vision.localise import DepthPolicy, Extrinsics
+from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline, Thresholds
+from services.vision.postprocess import Letterbox
+from tests.vision.grid_model import write_grid_model
+
+K = CameraIntrinsics(width=848, height=480, fx=615.0, fy=615.0, ppx=424.0, ppy=240.0)
+RED, BLUE = (0, 0, 255), (255, 0, 0)
+
+
+def scene(squares: list[tuple[int, int, int, tuple[int, int, int]]]) -> np.ndarray:
+    image = np.zeros((480, 848, 3), np.uint8)
+    for x, y, size, colour in squares:
+        image[y : y + size, x : x + size] = colour
+    return image
+
+
+def test_input_size_is_read_from_the_model(detector: CompiledDetector) -> None:
+    assert detector.loaded.input_wh == (320, 320) and detector.loaded.num_rows == 400
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "got"), [({"num_classes": 2}, "[1,100,7]"), ({"transpose_output": True}, "[1,9,100]")]
+)
+def test_unexpected_output_shape_is_refused(tmp_path: Path, kwargs: dict[str, object], got: str) -> None:
+    path = write_grid_model(tmp_path / "bad.onnx", size_hw=(160, 160), **kwargs)
+    with pytest.raises(ModelError, match=r"Expected output 1 x N x 9 .* got " + re.escape(got)):
+        load_model(ov.Core(), path)
+
+
+def test_missing_or_garbage_model_is_refused(tmp_path: Path) -> None:
+    with pytest.raises(ModelError, match="no such file"):
+        load_model(ov.Core(), tmp_path / "none.onnx")
+    (tmp_path / "junk.onnx").write_bytes(b"not a model")
+    with pytest.raises(ModelError, match="Expected an ONNX or OpenVINO IR model"):
+        load_model(ov.Core(), tmp_path / "junk.onnx")
+
+
+def test_ir_model_loads_like_onnx(tmp_path: Path, grid_model_path: Path) -> None:
+    ov.save_model(ov.convert_model(str(grid_model_path)), str(tmp_path / "grid.xml"))
+    core = ov.Core()
+    ir = CompiledDetector(core, load_model(core, tmp_path / "grid.xml"), OvSettings(threads=1))
+    image = scene([(400, 200, 64, RED)])
+    onnx_rows, _ = CompiledDetector(core, load_model(core, grid_model_path), OvSettings(threads=1)).infer(image)
+    ir_rows, _ = ir.infer(image)
+    assert np.allclose(onnx_rows, ir_rows, atol=2e-2)  # IR weights are FP16 by default
+
+
+def test_in_graph_letterbox_matches_opencv_letterbox(detector: CompiledDetector, grid_model_path: Path) -> None:
+    rng = np.random.default_rng(0)
+    image = cv2.resize(rng.integers(0, 256, (60, 106, 3), dtype=np.uint8), (848, 480), interpolation=cv2.INTER_NEAREST)
+    rows, lb = detector.infer(image)
+    # Reference: OpenCV letterbox on the host, raw model without preprocessing.
+    resized = cv2.resize(image, lb.resized_wh, interpolation=cv2.INTER_LINEAR)
+    padded = cv2.copyMakeBorder(
+        resized, lb.pad_top, lb.pad_bottom, lb.pad_left, lb.pad_right, cv2.BORDER_CONSTANT, value=(114, 114, 114)
+    )
+    tensor = padded[:, :, ::-1].transpose(2, 0, 1)[None].astype(np.float32) / 255.0
+    raw = ov.Core().compile_model(str(grid_model_path), "CPU", {"INFERENCE_PRECISION_HINT": "f32"})
+    reference = raw(tensor)[0][0]
+    assert np.abs(rows[:, 4:] - reference[:, 4:]).max() < 0.05
+
+
+def test_drawn_parts_are_found_where_they_are(detector: CompiledDetector) -> None:
+    pipeline = Pipeline(detector, Thresholds(), DepthPolicy(), Extrinsics.identity())
+    image = scene([(400, 170, 130, RED), (100, 300, 130, BLUE)])
+    frame = Frame("cam0", 0, 0, image, np.full((480, 848), 2000, np.uint16), 0.001, K)
+    result = pipeline.process(frame)
+    parts = {d.part for d in result.detections}
+    assert parts == {"body", "solar_panel"}
+    # The grid model answers one box per covered cell; each must lie on its own square.
+    half_cell_px = 8 / Letterbox.fit((848, 480), (320, 320)).scale_xy[0]
+    for det in result.detections:
+        x0, y0 = (400, 170) if det.part == "body" else (100, 300)
+        bx, by = (det.box_px[0] + det.box_px[2]) / 2, (det.box_px[1] + det.box_px[3]) / 2
+        assert x0 - half_cell_px < bx < x0 + 130 + half_cell_px and y0 - half_cell_px < by < y0 + 130 + half_cell_px
+        assert det.points[0].valid and det.points[0].z_m == pytest.approx(2.0)
+
+
+def test_async_pipeline_gives_the_sync_results(detector: CompiledDetector) -> None:
+    pipeline = Pipeline(detector, Thresholds(), DepthPolicy(), Extrinsics.identity())
+    frames = [
+        Frame("cam0", i, i, scene([(50 + 60 * i, 100, 100, RED)]), np.full((480, 848), 1500, np.uint16), 0.001, K)
+        for i in range(6)
+    ]
+    results: dict[int, FrameResult] = {}
+    lock = threading.Lock()
+
+    def sink(result: FrameResult) -> None:
+        with lock:
+            results[result.frame.seq] = result
+
+    overlapped = AsyncPipeline(pipeline, sink, jobs=2)
+    for frame in frames:
+        overlapped.submit(frame)
+    overlapped.close()
+    assert sorted(results) == list(range(6))
+    for frame in frames:
+        expected = pipeline.process(frame)
+        assert results[frame.seq].detections == expected.detections
+        assert results[frame.seq].times.inference_ns > 0
+
+
+def test_rejects_a_non_bgr_image(detector: CompiledDetector) -> None:
+    with pytest.raises(ValueError, match="H x W x 3 uint8"):
+        detector.infer(np.zeros((480, 848), np.uint8))
