@@ -1,0 +1,108 @@
+"""Camera pose and pinhole projection for the synthetic RGB-D camera.
+
+Camera axes are OpenCV / RealSense: x right, y down, z forward (optical axis). A `CameraPose` holds the
+camera -> world transform: p_world = rotation @ p_camera + position_m. The world frame is sim.world's
+("lab": x along APF x, y left, z up, origin at the target centroid).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from schemas.vision import CameraIntrinsics
+from sim.world import WORLD_TO_APF
+
+D435I_COLOR_848X480 = CameraIntrinsics(width=848, height=480, fx=615.0, fy=615.0, ppx=424.0, ppy=240.0)
+"""A D435i colour stream at 848x480 (about 69 x 42 deg field of view), no distortion."""
+
+RECOMMENDED_CAMERA_POSITION_M = (-3.0, 0.0, 1.2)
+"""Campaign camera: 3.2 m from the centroid on the -x side, 1.2 m above it (2.2 m above the floor)."""
+
+
+class PoseError(ValueError):
+    """A camera pose that cannot be built (degenerate look-at, not a rotation)."""
+
+
+@dataclass(frozen=True)
+class CameraPose:
+    """Camera -> world extrinsics: p_world = rotation @ p_camera + position_m."""
+
+    rotation: np.ndarray
+    position_m: np.ndarray
+
+    def __post_init__(self) -> None:
+        rot = np.asarray(self.rotation, dtype=float)
+        pos = np.asarray(self.position_m, dtype=float)
+        if rot.shape != (3, 3) or not np.allclose(rot.T @ rot, np.eye(3), atol=1e-6) or np.linalg.det(rot) < 0:
+            raise PoseError(f"Expected a 3x3 proper rotation, got {rot.tolist()} - at `rotation`")
+        if pos.shape != (3,) or not np.all(np.isfinite(pos)):
+            raise PoseError(f"Expected 3 finite metres, got {pos.tolist()} - at `position_m`")
+        object.__setattr__(self, "rotation", rot)
+        object.__setattr__(self, "position_m", pos)
+
+    @classmethod
+    def look_at(
+        cls,
+        eye_m: tuple[float, float, float] | np.ndarray,
+        target_m: tuple[float, float, float] | np.ndarray = (0.0, 0.0, 0.0),
+        up: tuple[float, float, float] = (0.0, 0.0, 1.0),
+    ) -> CameraPose:
+        """A camera at `eye_m` whose optical axis points at `target_m`, image 'up' towards world `up`."""
+        eye = np.asarray(eye_m, dtype=float)
+        forward = np.asarray(target_m, dtype=float) - eye
+        if np.linalg.norm(forward) < 1e-9:
+            raise PoseError(f"Expected target_m away from eye_m, got both at {eye.tolist()} - at `look_at`")
+        z_axis = forward / np.linalg.norm(forward)
+        x_axis = np.cross(z_axis, np.asarray(up, dtype=float))
+        if np.linalg.norm(x_axis) < 1e-9:
+            raise PoseError(f"Expected an up vector not parallel to the view direction, got {up} - at `look_at`")
+        x_axis /= np.linalg.norm(x_axis)
+        y_axis = np.cross(z_axis, x_axis)
+        return cls(np.column_stack([x_axis, y_axis, z_axis]), eye)
+
+    def world_to_camera(self, points_world: np.ndarray) -> np.ndarray:
+        """(N, 3) world points -> (N, 3) camera points."""
+        return (np.asarray(points_world, dtype=float) - self.position_m) @ self.rotation
+
+    def camera_to_apf_matrix(self) -> np.ndarray:
+        """4x4 homogeneous transform p_apf = T @ p_camera: the vision service's extrinsics for this pose."""
+        transform = np.eye(4)
+        transform[:3, :3] = WORLD_TO_APF @ self.rotation
+        transform[:3, 3] = WORLD_TO_APF @ self.position_m
+        return transform
+
+
+def recommended_pose() -> CameraPose:
+    """The campaign camera: sees the whole mock-up and about +-2 m around it."""
+    return CameraPose.look_at(RECOMMENDED_CAMERA_POSITION_M, (0.0, 0.0, 0.0))
+
+
+def project(points_camera: np.ndarray, intrinsics: CameraIntrinsics) -> np.ndarray:
+    """(N, 3) camera points (z > 0) -> (N, 2) pixel coordinates, pinhole, pixel centres on integers."""
+    pts = np.asarray(points_camera, dtype=float)
+    u = intrinsics.fx * pts[:, 0] / pts[:, 2] + intrinsics.ppx
+    v = intrinsics.fy * pts[:, 1] / pts[:, 2] + intrinsics.ppy
+    return np.column_stack([u, v])
+
+
+def scaled_intrinsics(intrinsics: CameraIntrinsics, width: int, height: int) -> CameraIntrinsics:
+    """The same field of view at another resolution (pixel centres on integers in both)."""
+    sx, sy = width / intrinsics.width, height / intrinsics.height
+    return CameraIntrinsics(
+        width=width,
+        height=height,
+        fx=intrinsics.fx * sx,
+        fy=intrinsics.fy * sy,
+        ppx=(intrinsics.ppx + 0.5) * sx - 0.5,
+        ppy=(intrinsics.ppy + 0.5) * sy - 0.5,
+        model=intrinsics.model,
+        coeffs=intrinsics.coeffs,
+    )
+
+
+def box_corners(center: np.ndarray, rotation: np.ndarray, half_extents: np.ndarray) -> np.ndarray:
+    """The 8 corners (8, 3) of an oriented box."""
+    signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], dtype=float)
+    return np.asarray(center) + (signs * np.asarray(half_extents)) @ np.asarray(rotation).T

@@ -1,0 +1,80 @@
+"""D435i-like depth model: holes are 0, nothing below 0.3 m, error grows with range squared, faults act."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from sim.camera.depth_model import D435I_SIGMA_PER_M2, DepthModel
+from sim.camera.geometry import D435I_COLOR_848X480, CameraPose
+from sim.camera.rig import LabCameraRig
+from sim.world import Target
+
+W, H = 160, 120
+
+
+def _plane(distance_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    depth = np.full((H, W), distance_m, np.float32)
+    return depth, np.zeros((H, W), np.int16), np.zeros((H, W), np.float32)
+
+
+def _measured(model: DepthModel, distance_m: float) -> np.ndarray:
+    out = model.apply(*_plane(distance_m)).astype(float) * model.config.depth_scale_m
+    return out[out > 0]
+
+
+def test_error_grows_with_range_squared() -> None:
+    model = DepthModel(W, H, seed=3)
+    near, far = _measured(model, 1.0), _measured(model, 4.0)
+    ratio = far.std() / near.std()
+    assert 10.0 < ratio < 25.0  # 16 for a range-squared law
+    assert abs(far.std() - D435I_SIGMA_PER_M2 * 16) < 0.3 * D435I_SIGMA_PER_M2 * 16
+
+
+def test_depth_error_scale_and_bias_faults() -> None:
+    model = DepthModel(W, H, seed=4)
+    clean = _measured(model, 3.0)
+    model.faults.depth_error_scale = 5.0
+    model.faults.depth_bias_m = 0.2
+    faulty = _measured(model, 3.0)
+    assert 3.5 < faulty.std() / clean.std() < 6.5
+    assert abs(np.median(faulty) - np.median(clean) - 0.2) < 0.02
+
+
+def test_nothing_below_minimum_range_and_no_surface_is_zero() -> None:
+    model = DepthModel(W, H, seed=5)
+    depth, ids, holes = _plane(0.25)
+    depth[:, : W // 2] = 0.0  # no surface at all on the left
+    out = model.apply(depth, ids, holes)
+    assert out.max() == 0
+    # Across a real scene too: every non-zero value is at least the minimum range.
+    rig = LabCameraRig(D435I_COLOR_848X480, CameraPose.look_at((-0.8, 0.0, 0.0)), seed=5)
+    shot = rig.capture(Target(), [], 0.0)
+    valid = shot.depth_u16[shot.depth_u16 > 0]
+    assert valid.size > 0 and valid.min() >= 300
+
+
+def test_camera_inside_minimum_range_sees_holes_only() -> None:
+    rig = LabCameraRig(D435I_COLOR_848X480, CameraPose.look_at((-0.27, 0.0, 0.0)), floor_depth_m=None, seed=6)
+    shot = rig.capture(Target(), [], 0.0)  # the body face fills the view 2 cm away
+    assert shot.depth_u16[200:280, 380:460].max() == 0
+
+
+def test_edges_and_dark_surfaces_have_holes() -> None:
+    model = DepthModel(W, H, seed=7)
+    depth, ids, hole_prob = _plane(2.0)
+    ids[:, W // 2 :] = 1  # an object boundary down the middle
+    hole_prob[: H // 2, :] = 0.35  # a dark surface on the top half
+    out = model.apply(depth, ids, hole_prob)
+    edge = out[H // 2 :, W // 2 - 2 : W // 2 + 2]
+    bright = out[H // 2 :, : W // 4]
+    dark = out[: H // 2, : W // 4]
+    assert (edge == 0).mean() > 0.4
+    assert (bright == 0).mean() < 0.02
+    assert 0.25 < (dark == 0).mean() < 0.45
+
+
+def test_hole_rate_fault() -> None:
+    model = DepthModel(W, H, seed=8)
+    model.faults.hole_rate = 0.5
+    out = model.apply(*_plane(2.0))
+    assert 0.4 < (out == 0).mean() < 0.6

@@ -1,0 +1,110 @@
+"""SyntheticCamera publishes valid RgbdFrames over real Zenoh, following the simulated clock."""
+
+from __future__ import annotations
+
+import threading
+import uuid
+
+import numpy as np
+
+from schemas.vision import RgbdFrame
+from services.common.clock import ManualClock
+from services.common.config import RuntimeConfig
+from services.common.service import ServiceContext
+from sim.camera.frame_io import frame_arrays, read_depth_png, write_frame_png
+from sim.camera.frontend import SyntheticCamera
+from sim.camera.geometry import D435I_COLOR_848X480
+from sim.world import World
+
+RATE_HZ = 15.0
+
+
+def _collect_frames(
+    camera: SyntheticCamera, clock: ManualClock, frames: list, arrived: threading.Condition, want: int
+) -> None:
+    # Peers discover each other by scouting: frames before that are lost, so keep time moving until enough arrive.
+    for _ in range(400):
+        with arrived:
+            if len(frames) >= want:
+                return
+        clock.advance(1.0 / RATE_HZ)
+        with arrived:
+            arrived.wait_for(lambda: len(frames) >= want, timeout=0.05)
+    raise AssertionError(f"Expected {want} frames, got {len(frames)}; camera stats {dict(camera.stats)}")
+
+
+def test_camera_publishes_rgbd_frames_over_zenoh(tmp_path) -> None:
+    lab = f"t{uuid.uuid4().hex[:8]}"
+    clock = ManualClock()
+    world, lock = World(), threading.RLock()
+    frames: list[RgbdFrame] = []
+    arrived = threading.Condition()
+
+    def on_frame(frame: RgbdFrame, _key: str) -> None:
+        with arrived:
+            frames.append(frame)
+            arrived.notify_all()
+
+    with (
+        ServiceContext.open("sim-camera", RuntimeConfig(lab=lab), clock=clock) as cam_ctx,
+        ServiceContext.open("vision-probe", RuntimeConfig(lab=lab), clock=clock) as probe,
+    ):
+        probe.bus.subscribe(probe.keys.camera_frame("cam0"), on_frame, schema=RgbdFrame, queue=4)
+        camera = SyntheticCamera(world, lock, clock, cam_ctx, "cam0", rate_hz=RATE_HZ)
+        camera.start()
+        try:
+            _collect_frames(camera, clock, frames, arrived, 3)
+            camera.faults.disconnected = True
+            published = camera.stats["published"]
+            for _ in range(3):
+                clock.advance(1.0 / RATE_HZ)
+            camera.faults.disconnected = False
+        finally:
+            camera.close()
+    assert camera.stats["published"] >= published
+    frame = frames[-1]
+    assert frame.camera_id == "cam0" and frame.intrinsics == D435I_COLOR_848X480
+    assert frame.depth_scale_m == 0.001 and frame.header.frame_id == "camera"
+    seqs = [f.frame_seq for f in frames]
+    assert seqs == sorted(seqs) and len(set(seqs)) == len(seqs)
+    period_ns = round(1e9 / RATE_HZ)
+    assert all(
+        f.capture_stamp_ns % period_ns < 1000 or period_ns - f.capture_stamp_ns % period_ns < 1000 for f in frames
+    )
+    color, depth = frame_arrays(frame)
+    assert color.shape == (480, 848, 3) and depth.shape == (480, 848)
+    # The mock-up is in view near the image centre with depth about 3.2 m.
+    centre = depth[200:280, 384:464]
+    assert np.median(centre[centre > 0]) == np.clip(np.median(centre[centre > 0]), 2900, 3300)
+    write_frame_png(frame, tmp_path / "c.png", tmp_path / "d.png")
+    assert np.array_equal(read_depth_png(tmp_path / "d.png"), depth)
+
+
+def test_disconnected_camera_publishes_nothing() -> None:
+    clock = ManualClock()
+    sent: list[RgbdFrame] = []
+
+    class Recorder:
+        """The TypedPublisher interface, recording instead of sending (this test is about the fault only)."""
+
+        def header(self, frame_id: str = ""):
+            from schemas.common import Header
+
+            return Header(stamp_mono_ns=clock.now_ns(), stamp_wall_ns=0, seq=0, frame_id=frame_id, source="t/0")
+
+        def put(self, message: RgbdFrame) -> None:
+            sent.append(message)
+
+    camera = SyntheticCamera(World(), threading.RLock(), clock, Recorder(), rate_hz=RATE_HZ)
+    camera.faults.disconnected = True
+    camera.start()
+    try:
+        pause = threading.Event()
+        for _ in range(200):  # one period at a time, so no frame is skipped as late
+            if camera.stats["suppressed"] >= 3:
+                break
+            clock.advance(1.0 / RATE_HZ)
+            pause.wait(0.02)
+    finally:
+        camera.close()
+    assert camera.stats["suppressed"] >= 3 and not sent

@@ -1,0 +1,107 @@
+"""mAP@0.5 per class of the shipped model with OpenVINO (f32), on the held-out set and on campaign renders.
+
+    python -m tools.eval_detector --model services/vision/models/marvin_det.xml --data /tmp/marvin_ds
+
+Held-out: tools/gen_dataset.py --split heldout (own seeds, other geometry ranges). Campaign: the lab's
+mock-up (sim.world defaults) through sim.camera's LabCameraRig at 1-4 m around the recommended pose with
+the target at 24 yaw angles: renders the training set never contained.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import numpy as np
+
+from schemas.vision import PART_CLASSES
+from sim.camera.geometry import D435I_COLOR_848X480, RECOMMENDED_CAMERA_POSITION_M, CameraPose
+from sim.camera.rig import LabCameraRig
+from sim.world import Target
+from tools.detect_utils import INPUT_HW, average_precision, decode, letterbox, to_input_tensor
+from tools.gen_dataset import MIN_VISIBLE_PX
+
+
+def compile_model(model_path: Path):
+    import openvino as ov
+
+    core = ov.Core()
+    return core.compile_model(str(model_path), "CPU", {"INFERENCE_PRECISION_HINT": "f32", "INFERENCE_NUM_THREADS": 2})
+
+
+def detect_all(compiled, images: np.ndarray, conf: float) -> tuple[list[np.ndarray], float]:
+    request = compiled.create_infer_request()
+    out, total = [], 0.0
+    for image in images:
+        tensor = to_input_tensor(image)
+        t0 = time.perf_counter()
+        request.infer({0: tensor})
+        total += time.perf_counter() - t0
+        out.append(decode(request.get_output_tensor(0).data, conf=conf))
+    return out, 1000.0 * total / max(len(images), 1)
+
+
+def heldout_set(data_dir: Path) -> tuple[np.ndarray, list[np.ndarray]]:
+    images = np.load(data_dir / "heldout_images.npy", mmap_mode="r")
+    labels = np.load(data_dir / "heldout_labels.npy")
+    return images, [labels[labels[:, 0] == i, 1:] for i in range(len(images))]
+
+
+def campaign_set() -> tuple[np.ndarray, list[np.ndarray]]:
+    """The lab mock-up at the campaign camera's direction, 1-4 m away, 24 yaw angles each."""
+    images, truths = [], []
+    direction = np.asarray(RECOMMENDED_CAMERA_POSITION_M) / np.linalg.norm(RECOMMENDED_CAMERA_POSITION_M)
+    for distance in (1.0, 2.0, 3.2, 4.0):
+        rig = LabCameraRig(D435I_COLOR_848X480, CameraPose.look_at(direction * distance), seed=7)
+        for k in range(24):
+            target = Target(yaw_rad=2 * np.pi * k / 24)
+            capture = rig.capture(target, [], time_s=k * 1.7, with_boxes=True)
+            canvas, scale, (px, py) = letterbox(capture.color_bgr8, INPUT_HW)
+            rows = [
+                (b.class_index, *(np.asarray(b.box_px) * scale + (px, py, px, py)))
+                for b in capture.boxes
+                if b.visible_px >= MIN_VISIBLE_PX
+            ]
+            images.append(canvas)
+            truths.append(np.array(rows, np.float32).reshape(-1, 5))
+    return np.stack(images), truths
+
+
+def report(name: str, detections: list[np.ndarray], truths: list[np.ndarray]) -> dict[str, float]:
+    aps = {}
+    for c, cls in enumerate(PART_CLASSES):
+        n = int(sum((t[:, 0] == c).sum() for t in truths))
+        if n:
+            aps[cls] = average_precision(detections, truths, c)
+        print(f"  {name:9s} {cls:12s} AP@0.5 {aps.get(cls, float('nan')):.3f}  ({n} boxes)")
+    mean = float(np.mean(list(aps.values())))
+    print(f"  {name:9s} mAP@0.5 {mean:.3f} over {len(aps)} classes, {len(truths)} images")
+    return aps
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--model", type=Path, default=Path("services/vision/models/marvin_det.xml"))
+    parser.add_argument("--data", type=Path, default=Path("/tmp/marvin_ds"))
+    parser.add_argument(
+        "--conf", type=float, default=0.001, help="score floor for the PR curve (YOLOv5 val uses 0.001)"
+    )
+    parser.add_argument("--skip-heldout", action="store_true")
+    args = parser.parse_args(argv)
+    compiled = compile_model(args.model)
+    print(f"model {args.model}, input {compiled.input(0).get_partial_shape()}, OpenVINO CPU f32")
+    if not args.skip_heldout:
+        images, truths = heldout_set(args.data)
+        dets, ms = detect_all(compiled, images, args.conf)
+        print(f"held-out ({ms:.1f} ms/inference):")
+        report("held-out", dets, truths)
+    images, truths = campaign_set()
+    dets, ms = detect_all(compiled, images, args.conf)
+    print(f"campaign ({ms:.1f} ms/inference):")
+    report("campaign", dets, truths)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

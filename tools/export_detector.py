@@ -1,0 +1,77 @@
+"""Export a trained checkpoint to ONNX and OpenVINO IR for services/vision.
+
+    python -m tools.export_detector --checkpoint /tmp/marvin_ds/detector.pt --out services/vision/models
+
+Writes marvin_det.onnx (opset 17, legacy TorchScript exporter) and marvin_det.xml/.bin (OpenVINO IR,
+FP16-compressed weights). Input `images` 1x3xHxW RGB float 0..1, letterboxed; output `output0`
+1xNx9 rows (cx, cy, w, h, obj, body, solar_panel, antenna, thruster), input pixels, sigmoid applied.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import torch
+
+from schemas.vision import PART_CLASSES
+from tools.yolo_model import TinyYolo
+
+MODEL_NAME = "marvin_det"
+
+
+def load_model(checkpoint: Path) -> tuple[TinyYolo, dict]:
+    state = torch.load(checkpoint, map_location="cpu", weights_only=False)
+    meta = state["meta"]
+    model = TinyYolo(len(PART_CLASSES), meta["anchors"])
+    model.load_state_dict(state["state_dict"])
+    model.eval()
+    model.export_mode = True
+    return model, meta
+
+
+def export(checkpoint: Path, out_dir: Path) -> tuple[Path, Path]:
+    import onnx
+    import openvino as ov
+
+    model, meta = load_model(checkpoint)
+    height, width = meta["input_hw"]
+    out_dir.mkdir(parents=True, exist_ok=True)
+    onnx_path = out_dir / f"{MODEL_NAME}.onnx"
+    dummy = torch.zeros(1, 3, height, width)
+    torch.onnx.export(
+        model,
+        (dummy,),
+        str(onnx_path),
+        opset_version=17,
+        dynamo=False,
+        input_names=["images"],
+        output_names=["output0"],
+    )
+    proto = onnx.load(str(onnx_path))
+    names = {i: name for i, name in enumerate(PART_CLASSES)}
+    # The same metadata keys YOLOv5's exporter writes, so generic loaders find the class names.
+    for key, value in (("names", str(names)), ("stride", "32"), ("marvin_meta", json.dumps(meta))):
+        entry = proto.metadata_props.add()
+        entry.key, entry.value = key, value
+    onnx.save(proto, str(onnx_path))
+    ov_model = ov.convert_model(str(onnx_path))
+    ov_model.set_rt_info(json.dumps(names), ["model_info", "labels"])
+    xml_path = out_dir / f"{MODEL_NAME}.xml"
+    ov.save_model(ov_model, str(xml_path))
+    return onnx_path, xml_path
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--checkpoint", type=Path, default=Path("/tmp/marvin_ds/detector.pt"))
+    parser.add_argument("--out", type=Path, default=Path("services/vision/models"))
+    args = parser.parse_args(argv)
+    for path in export(args.checkpoint, args.out):
+        print(f"wrote {path} ({path.stat().st_size / 1e6:.2f} MB)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

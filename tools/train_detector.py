@@ -1,0 +1,248 @@
+"""Train the shipped detector on CPU from a dataset written by tools/gen_dataset.py.
+
+    python -m tools.train_detector --data /tmp/marvin_ds --minutes 22 --out /tmp/marvin_ds/detector.pt
+
+YOLOv5's recipe, shortened: anchors from k-means on the training boxes, targets assigned to the cell and
+its two nearest neighbours for every anchor within a 4x shape ratio, CIoU box loss, objectness with the
+IoU as target, BCE class loss, AdamW with a time-based cosine schedule, and an EMA of the weights
+(the EMA is what gets saved). Training stops at the time budget (2 threads: the machine is shared).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import time
+from copy import deepcopy
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import nn
+
+from schemas.vision import PART_CLASSES
+from tools.yolo_model import STRIDES, TinyYolo, initialise_biases
+
+BALANCE = (4.0, 1.0, 0.4)
+"""Objectness loss weight per level (stride 8, 16, 32), as in YOLOv5."""
+GAIN_BOX, GAIN_OBJ, GAIN_CLS = 0.05, 0.7, 0.3
+ANCHOR_RATIO = 4.0
+
+
+def kmeans_anchors(wh: np.ndarray, k: int = 9, seed: int = 0, iters: int = 60) -> list[list[tuple[float, float]]]:
+    """k-means on box shapes with 1 - IoU as the distance; 3 anchors per level, smallest first."""
+    rng = np.random.default_rng(seed)
+    centres = wh[rng.choice(len(wh), k, replace=False)]
+    for _ in range(iters):
+        inter = np.minimum(wh[:, None, :], centres[None]).prod(axis=2)
+        iou = inter / (wh.prod(axis=1)[:, None] + centres.prod(axis=1)[None] - inter)
+        assign = iou.argmax(axis=1)
+        centres = np.array(
+            [np.median(wh[assign == j], axis=0) if np.any(assign == j) else centres[j] for j in range(k)]
+        )
+    centres = centres[np.argsort(centres.prod(axis=1))]
+    return [[tuple(float(v) for v in c) for c in centres[i : i + 3]] for i in (0, 3, 6)]
+
+
+def bbox_ciou(pred: torch.Tensor, target: torch.Tensor, eps: float = 1e-7) -> torch.Tensor:
+    """Complete IoU of (n, 4) xywh boxes."""
+    p1, p2 = pred[:, :2] - pred[:, 2:] / 2, pred[:, :2] + pred[:, 2:] / 2
+    t1, t2 = target[:, :2] - target[:, 2:] / 2, target[:, :2] + target[:, 2:] / 2
+    inter = (torch.min(p2, t2) - torch.max(p1, t1)).clamp(0).prod(dim=1)
+    union = pred[:, 2:].prod(dim=1) + target[:, 2:].prod(dim=1) - inter + eps
+    iou = inter / union
+    enclose = torch.max(p2, t2) - torch.min(p1, t1)
+    c2 = (enclose**2).sum(dim=1) + eps
+    rho2 = ((pred[:, :2] - target[:, :2]) ** 2).sum(dim=1)
+    v = (4 / math.pi**2) * (
+        torch.atan(target[:, 2] / (target[:, 3] + eps)) - torch.atan(pred[:, 2] / (pred[:, 3] + eps))
+    ) ** 2
+    with torch.no_grad():
+        alpha = v / (v - iou + (1 + eps))
+    return iou - (rho2 / c2 + v * alpha)
+
+
+class YoloLoss:
+    def __init__(self, model: TinyYolo) -> None:
+        self.model = model
+        self.bce = nn.BCEWithLogitsLoss()
+        offsets = [[0, 0], [1, 0], [0, 1], [-1, 0], [0, -1]]
+        self.offsets = torch.tensor(offsets, dtype=torch.float32) * 0.5
+
+    def __call__(self, maps: list[torch.Tensor], targets: torch.Tensor) -> tuple[torch.Tensor, dict[str, float]]:
+        """targets: (M, 6) rows (image, class, cx, cy, w, h) in input pixels."""
+        loss_box = torch.zeros(())
+        loss_obj = torch.zeros(())
+        loss_cls = torch.zeros(())
+        for level, raw in enumerate(maps):
+            b, a, _, _, j_img, anchor_grid, tbox, tcls = self._assign(raw, targets, level)
+            obj_target = torch.zeros(raw.shape[:4])
+            if b.numel():
+                ps = raw[b, a, j_img[:, 1], j_img[:, 0]]
+                pxy = ps[:, :2].sigmoid() * 2 - 0.5
+                pwh = (ps[:, 2:4].sigmoid() * 2) ** 2 * anchor_grid
+                ciou = bbox_ciou(torch.cat([pxy, pwh], dim=1), tbox)
+                loss_box = loss_box + (1.0 - ciou).mean()
+                obj_target[b, a, j_img[:, 1], j_img[:, 0]] = ciou.detach().clamp(0).to(obj_target.dtype)
+                onehot = torch.zeros_like(ps[:, 5:])
+                onehot[torch.arange(len(tcls)), tcls] = 1.0
+                loss_cls = loss_cls + self.bce(ps[:, 5:], onehot)
+            loss_obj = loss_obj + BALANCE[level] * self.bce(raw[..., 4], obj_target)
+        total = GAIN_BOX * loss_box + GAIN_OBJ * loss_obj + GAIN_CLS * loss_cls
+        return total, {
+            "box": float(loss_box.detach()),
+            "obj": float(loss_obj.detach()),
+            "cls": float(loss_cls.detach()),
+        }
+
+    def _assign(self, raw: torch.Tensor, targets: torch.Tensor, level: int) -> tuple:
+        stride = STRIDES[level]
+        _, na, gh, gw, _ = raw.shape
+        anchors = self.model.anchors[level] / stride  # (na, 2) grid units
+        t = targets.clone()
+        t[:, 2:6] /= stride
+        nt = len(t)
+        if nt == 0:
+            empty = torch.zeros(0, dtype=torch.long)
+            return (
+                empty,
+                empty,
+                gh,
+                gw,
+                torch.zeros((0, 2), dtype=torch.long),
+                torch.zeros((0, 2)),
+                torch.zeros((0, 4)),
+                empty,
+            )
+        ai = torch.arange(na).view(na, 1).repeat(1, nt)
+        tt = torch.cat([t.repeat(na, 1, 1), ai[..., None].float()], dim=2)  # (na, nt, 7)
+        ratio = tt[..., 4:6] / anchors[:, None]
+        keep = torch.max(ratio, 1 / ratio).max(dim=2).values < ANCHOR_RATIO
+        tt = tt[keep]
+        gxy = tt[:, 2:4]
+        gxi = torch.tensor([gw, gh], dtype=torch.float32) - gxy
+        j, k = ((gxy % 1 < 0.5) & (gxy > 1)).T
+        left, m = ((gxi % 1 < 0.5) & (gxi > 1)).T
+        sel = torch.stack([torch.ones_like(j), j, k, left, m])
+        tt = tt.repeat(5, 1, 1)[sel]
+        offs = (torch.zeros_like(gxy)[None] + self.offsets[:, None])[sel]
+        gxy = tt[:, 2:4]
+        gij = (gxy - offs).long()
+        gij[:, 0].clamp_(0, gw - 1)
+        gij[:, 1].clamp_(0, gh - 1)
+        a = tt[:, 6].long()
+        tbox = torch.cat([gxy - gij, tt[:, 4:6]], dim=1)
+        return tt[:, 0].long(), a, gh, gw, gij, anchors[a], tbox, tt[:, 1].long()
+
+
+class Ema:
+    """Exponential moving average of the weights, ramped in over the first iterations (YOLOv5's ModelEMA)."""
+
+    def __init__(self, model: nn.Module, decay: float = 0.999, tau: float = 500.0) -> None:
+        self.model = deepcopy(model).eval()
+        self.decay, self.tau, self.updates = decay, tau, 0
+        for p in self.model.parameters():
+            p.requires_grad_(False)
+
+    def update(self, model: nn.Module) -> None:
+        self.updates += 1
+        d = self.decay * (1 - math.exp(-self.updates / self.tau))
+        with torch.no_grad():
+            src = model.state_dict()
+            for name, value in self.model.state_dict().items():
+                if value.dtype.is_floating_point:
+                    value.mul_(d).add_(src[name].detach(), alpha=1 - d)
+
+
+class Batches:
+    """Random batches from the memory-mapped dataset, with horizontal flips and colour-channel jitter."""
+
+    def __init__(self, data_dir: Path, split: str, seed: int) -> None:
+        self.images = np.load(data_dir / f"{split}_images.npy", mmap_mode="r")
+        labels = np.load(data_dir / f"{split}_labels.npy")
+        self.by_image = [labels[labels[:, 0] == i, 1:] for i in range(len(self.images))]
+        self.rng = np.random.default_rng(seed)
+
+    def sample(self, batch: int) -> tuple[torch.Tensor, torch.Tensor]:
+        idx = np.sort(self.rng.choice(len(self.images), batch, replace=False))
+        imgs = self.images[idx][..., ::-1].astype(np.float32) / 255.0  # BGR -> RGB
+        width = imgs.shape[2]
+        rows = []
+        for b, i in enumerate(idx):
+            lab = self.by_image[i].copy()
+            if self.rng.random() < 0.5:
+                imgs[b] = imgs[b, :, ::-1]
+                lab[:, [1, 3]] = width - lab[:, [3, 1]]
+            imgs[b] *= self.rng.uniform(0.85, 1.15, 3).astype(np.float32)
+            cxcy = (lab[:, 1:3] + lab[:, 3:5]) / 2
+            wh = lab[:, 3:5] - lab[:, 1:3]
+            rows.append(np.column_stack([np.full(len(lab), b), lab[:, 0], cxcy, wh]))
+        x = torch.from_numpy(np.ascontiguousarray(np.clip(imgs, 0, 1).transpose(0, 3, 1, 2)))
+        return x, torch.from_numpy(np.concatenate(rows).astype(np.float32))
+
+
+def train(data_dir: Path, out: Path, minutes: float, batch: int, lr: float, seed: int) -> None:
+    torch.set_num_threads(2)
+    torch.manual_seed(seed)
+    data = Batches(data_dir, "train", seed)
+    labels = np.load(data_dir / "train_labels.npy")
+    anchors = kmeans_anchors(labels[:, 4:6] - labels[:, 2:4], seed=seed)
+    height, width = data.images.shape[1:3]
+    model = TinyYolo(len(PART_CLASSES), anchors)
+    initialise_biases(model, height * width)
+    ema = Ema(model)
+    loss_fn = YoloLoss(model)
+    decay, no_decay = [], []
+    for name, p in model.named_parameters():
+        (no_decay if p.ndim <= 1 or name.endswith(".bias") else decay).append(p)
+    opt = torch.optim.AdamW([{"params": decay, "weight_decay": 5e-4}, {"params": no_decay, "weight_decay": 0.0}], lr=lr)
+    budget_s, start, step = minutes * 60.0, time.perf_counter(), 0
+    print(f"anchors {anchors}; {sum(p.numel() for p in model.parameters())} parameters; input {height}x{width}")
+    while (elapsed := time.perf_counter() - start) < budget_s:
+        frac = elapsed / budget_s
+        scale = min(1.0, (step + 1) / 100) * (0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * frac)))
+        for group in opt.param_groups:
+            group["lr"] = lr * scale
+        x, targets = data.sample(batch)
+        model.train()
+        loss, parts = loss_fn(model(x), targets)
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        nn.utils.clip_grad_norm_(model.parameters(), 10.0)
+        opt.step()
+        ema.update(model)
+        step += 1
+        if step % 50 == 0:
+            print(
+                f"step {step} {elapsed:.0f}s loss {float(loss):.4f} "
+                + " ".join(f"{k} {v:.4f}" for k, v in parts.items()),
+                flush=True,
+            )
+            _save(out, ema.model, anchors, (height, width), step, elapsed, batch)
+    _save(out, ema.model, anchors, (height, width), step, time.perf_counter() - start, batch)
+    print(f"done: {step} steps x {batch} images in {time.perf_counter() - start:.0f} s -> {out}")
+
+
+def _save(
+    out: Path, model: nn.Module, anchors: list, input_hw: tuple[int, int], steps: int, seconds: float, batch: int
+) -> None:
+    out.parent.mkdir(parents=True, exist_ok=True)
+    meta = {"anchors": anchors, "input_hw": input_hw, "steps": steps, "train_seconds": seconds, "batch": batch}
+    torch.save({"state_dict": model.state_dict(), "meta": meta}, out)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--data", type=Path, default=Path("/tmp/marvin_ds"))
+    parser.add_argument("--out", type=Path, default=Path("/tmp/marvin_ds/detector.pt"))
+    parser.add_argument("--minutes", type=float, default=22.0)
+    parser.add_argument("--batch", type=int, default=32)
+    parser.add_argument("--lr", type=float, default=3e-3)
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args(argv)
+    train(args.data, args.out, args.minutes, args.batch, args.lr, args.seed)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,124 @@
+"""A small YOLOv5-style detector (CSP backbone, SPPF, top-down FPN, 3 anchor-based heads at stride 8/16/32).
+
+The exported graph ends like YOLOv5's: one tensor 1 x N x (5 + nc) whose rows are
+(cx, cy, w, h, obj, cls_0..cls_nc-1) in input pixels with the sigmoid already applied, so any YOLOv5
+loader (services/vision) reads it unchanged. In training mode the heads return raw per-level maps.
+"""
+
+from __future__ import annotations
+
+import torch
+from torch import nn
+
+STRIDES = (8, 16, 32)
+
+
+class ConvBnAct(nn.Module):
+    def __init__(self, c_in: int, c_out: int, k: int = 1, s: int = 1) -> None:
+        super().__init__()
+        self.conv = nn.Conv2d(c_in, c_out, k, s, k // 2, bias=False)
+        self.bn = nn.BatchNorm2d(c_out, eps=1e-3, momentum=0.03)
+        self.act = nn.SiLU()
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return self.act(self.bn(self.conv(x)))
+
+
+class Bottleneck(nn.Module):
+    def __init__(self, c: int, shortcut: bool = True) -> None:
+        super().__init__()
+        self.cv1 = ConvBnAct(c, c, 1)
+        self.cv2 = ConvBnAct(c, c, 3)
+        self.add = shortcut
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        y = self.cv2(self.cv1(x))
+        return x + y if self.add else y
+
+
+class C3(nn.Module):
+    """YOLOv5's CSP block: half the channels through n bottlenecks, half straight, then merged."""
+
+    def __init__(self, c_in: int, c_out: int, n: int = 1, shortcut: bool = True) -> None:
+        super().__init__()
+        hidden = c_out // 2
+        self.cv1 = ConvBnAct(c_in, hidden)
+        self.cv2 = ConvBnAct(c_in, hidden)
+        self.m = nn.Sequential(*(Bottleneck(hidden, shortcut) for _ in range(n)))
+        self.cv3 = ConvBnAct(2 * hidden, c_out)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return self.cv3(torch.cat([self.m(self.cv1(x)), self.cv2(x)], dim=1))
+
+
+class SPPF(nn.Module):
+    def __init__(self, c_in: int, c_out: int) -> None:
+        super().__init__()
+        hidden = c_in // 2
+        self.cv1 = ConvBnAct(c_in, hidden)
+        self.cv2 = ConvBnAct(hidden * 4, c_out)
+        self.pool = nn.MaxPool2d(5, 1, 2)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        x = self.cv1(x)
+        y1 = self.pool(x)
+        y2 = self.pool(y1)
+        return self.cv2(torch.cat([x, y1, y2, self.pool(y2)], dim=1))
+
+
+class TinyYolo(nn.Module):
+    """Widths (16, 32, 48, 96, 128): about 0.4 M parameters."""
+
+    def __init__(self, num_classes: int, anchors_px: list[list[tuple[float, float]]]) -> None:
+        super().__init__()
+        self.nc = num_classes
+        self.no = num_classes + 5
+        self.register_buffer("anchors", torch.tensor(anchors_px, dtype=torch.float32))  # (3 levels, 3, 2)
+        self.stem = nn.Sequential(ConvBnAct(3, 16, 3, 2), ConvBnAct(16, 32, 3, 2), C3(32, 32, 1))
+        self.down3 = nn.Sequential(ConvBnAct(32, 48, 3, 2), C3(48, 48, 2))
+        self.down4 = nn.Sequential(ConvBnAct(48, 96, 3, 2), C3(96, 96, 2))
+        self.down5 = nn.Sequential(ConvBnAct(96, 128, 3, 2), C3(128, 128, 1), SPPF(128, 128))
+        self.lat5 = ConvBnAct(128, 64)
+        self.up = nn.Upsample(scale_factor=2, mode="nearest")
+        self.merge4 = C3(64 + 96, 64, 1, shortcut=False)
+        self.lat4 = ConvBnAct(64, 48)
+        self.merge3 = C3(48 + 48, 48, 1, shortcut=False)
+        self.heads = nn.ModuleList(nn.Conv2d(c, 3 * self.no, 1) for c in (48, 64, 128))
+        self.export_mode = False
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor | list[torch.Tensor]:
+        p3 = self.down3(self.stem(x))
+        p4 = self.down4(p3)
+        p5 = self.down5(p4)
+        top5 = self.lat5(p5)
+        n4 = self.merge4(torch.cat([self.up(top5), p4], dim=1))
+        n3 = self.merge3(torch.cat([self.up(self.lat4(n4)), p3], dim=1))
+        maps = []
+        for head, feat in zip(self.heads, (n3, n4, p5), strict=True):
+            y = head(feat)
+            b, _, h, w = y.shape
+            maps.append(y.view(b, 3, self.no, h, w).permute(0, 1, 3, 4, 2).contiguous())
+        if not self.export_mode:
+            return maps
+        return torch.cat([self._decode(m, i) for i, m in enumerate(maps)], dim=1)
+
+    def _decode(self, raw: torch.Tensor, level: int) -> torch.Tensor:
+        """YOLOv5 decode: xy = (2 s - 0.5 + grid) * stride, wh = (2 s)^2 * anchor, scores sigmoid."""
+        b, na, h, w, no = raw.shape
+        s = raw.sigmoid()
+        gy, gx = torch.meshgrid(torch.arange(h, dtype=s.dtype), torch.arange(w, dtype=s.dtype), indexing="ij")
+        grid = torch.stack((gx, gy), dim=-1).view(1, 1, h, w, 2)
+        xy = (s[..., 0:2] * 2.0 - 0.5 + grid) * STRIDES[level]
+        wh = (s[..., 2:4] * 2.0) ** 2 * self.anchors[level].view(1, na, 1, 1, 2)
+        return torch.cat([xy, wh, s[..., 4:]], dim=-1).view(b, na * h * w, no)
+
+
+def initialise_biases(model: TinyYolo, image_area_px: float) -> None:
+    """YOLOv5's prior: about 8 objects per 640^2 image for objectness, balanced classes."""
+    import math
+
+    for head, stride in zip(model.heads, STRIDES, strict=True):
+        bias = head.bias.view(3, -1).detach()
+        bias[:, 4] += math.log(8 / (image_area_px / stride**2))
+        bias[:, 5:] += math.log(0.6 / (model.nc - 0.99))
+        head.bias = nn.Parameter(bias.view(-1), requires_grad=True)
