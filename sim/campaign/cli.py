@@ -1,0 +1,130 @@
+"""`marvin campaign`: the paper's Table 2 (or a Monte Carlo set) in the simulated lab."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import time
+from datetime import datetime
+from pathlib import Path
+
+import numpy as np
+
+from sim.campaign.report import format_table, monte_carlo_stats, plot_time_to_dock, write_summary
+from sim.campaign.runner import CampaignOptions, TestResult, TestRun, run_test
+from sim.campaign.scenarios import DRONE_IDS, TABLE_2, random_scenario, scenario_for
+
+
+def register(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--tests", default="all", help="comma list of Table 2 tests, e.g. 1,5,11 (default all 13)")
+    parser.add_argument(
+        "--faults", default="paper", help="paper (Table 2's failures) | none | list: imu:d3,depth,ghost:d3,link:d2"
+    )
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--out", type=Path, default=None, help="output folder (default runs/<timestamp>)")
+    parser.add_argument("--preset", choices=("paper", "newer"), default="paper", help="docking 0.5 m/2 or 0.3 m/10")
+    parser.add_argument("--rate", type=float, default=4.0, help="simulated seconds per real second")
+    parser.add_argument("--timeout", type=float, default=300.0, help="simulated seconds before a test is aborted")
+    parser.add_argument("--monte-carlo", type=int, default=0, metavar="N", help="N randomised runs instead of Table 2")
+    parser.add_argument("--mc-faults", action="store_true", help="Monte Carlo: inject random faults in half the runs")
+    parser.add_argument("--no-record", action="store_true", help="skip the MCAP recording")
+    parser.add_argument("--quiet", action="store_true", help="no live progress display")
+    parser.set_defaults(func=run)
+
+
+def _selected(args: argparse.Namespace) -> list:
+    if args.monte_carlo:
+        rng = np.random.default_rng(args.seed)
+        return [random_scenario(i + 1, rng, with_faults=args.mc_faults) for i in range(args.monte_carlo)]
+    if args.tests == "all":
+        numbers = [s.test for s in TABLE_2]
+    else:
+        try:
+            numbers = [int(t) for t in args.tests.split(",") if t.strip()]
+        except ValueError:
+            raise SystemExit(f"marvin campaign: Expected --tests like 1,5,11, got {args.tests!r}") from None
+    return [scenario_for(n, faults=args.faults, seed=args.seed) for n in numbers]
+
+
+def _progress_table(runs: list[TestRun], started: float):
+    from rich.table import Table
+
+    table = Table(title=f"MARVIN-Z campaign, {time.monotonic() - started:.0f} s")
+    for column in ("Test", "Layout", "Yaw", "State", "Sim t", *DRONE_IDS):
+        table.add_column(column)
+    for run in runs:
+        s = run.scenario
+        table.add_row(
+            str(s.test),
+            s.layout,
+            f"{s.yaw_dps:g}",
+            run.state,
+            f"{run.sim_time_s:.0f} s" if run.state != "pending" else "",
+            *(run.phases[d] for d in DRONE_IDS),
+        )
+    return table
+
+
+def run(args: argparse.Namespace) -> int:
+    try:
+        scenarios = _selected(args)
+    except ValueError as exc:
+        print(f"marvin campaign: {exc}")
+        return 2
+    out = args.out or Path("runs") / datetime.now().strftime("%Y%m%d-%H%M%S")
+    out.mkdir(parents=True, exist_ok=True)
+    logging.basicConfig(
+        level=logging.WARNING,
+        filename=out / "campaign.log",
+        format="%(asctime)s %(levelname)s %(name)s: %(message)s",
+    )
+    options = CampaignOptions(
+        out_dir=out, rate=args.rate, preset=args.preset, timeout_sim_s=args.timeout, record=not args.no_record
+    )
+    runs = [TestRun(s) for s in scenarios]
+    results: list[TestResult] = []
+    started = time.monotonic()
+    live = None
+    if not args.quiet:
+        from rich.live import Live
+
+        live = Live(_progress_table(runs, started), refresh_per_second=2, transient=False)
+        live.start()
+    try:
+        for run_state in runs:
+            if live is not None:
+                live.update(_progress_table(runs, started))
+            import threading
+
+            done = threading.Event()
+
+            def refresh(done: threading.Event = done) -> None:
+                while not done.wait(0.5):
+                    if live is not None:
+                        live.update(_progress_table(runs, started))
+
+            refresher = threading.Thread(target=refresh, daemon=True)
+            refresher.start()
+            results.append(run_test(run_state.scenario, options, run_state))
+            done.set()
+            refresher.join()
+            if args.quiet:
+                outcomes = ", ".join(f"{d.id} {d.outcome}" for d in results[-1].drones)
+                print(f"test {run_state.scenario.test}: {outcomes}")
+    finally:
+        if live is not None:
+            live.update(_progress_table(runs, started))
+            live.stop()
+    wall_s = time.monotonic() - started
+    extra = {"wall_s": round(wall_s, 1), "rate": args.rate, "preset": args.preset, "seed": args.seed}
+    if args.monte_carlo:
+        stats = monte_carlo_stats(results)
+        extra["monte_carlo"] = stats
+        plot_time_to_dock(out / "time_to_dock.png", results)
+        print(json.dumps(stats, indent=2))
+    else:
+        print(format_table(results))
+    write_summary(out / "summary.json", results, extra)
+    print(f"campaign wall time {wall_s:.0f} s; outputs in {out}")
+    return 0 if all(not r.error for r in results) else 1

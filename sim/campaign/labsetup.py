@@ -1,0 +1,138 @@
+"""Builds the simulated lab for one scenario: world, drones, Tello SDK simulator, NatNet server,
+synthetic camera, and the fault schedule. The addresses here are the ones the services are given."""
+
+from __future__ import annotations
+
+import ipaddress
+from dataclasses import dataclass
+
+import numpy as np
+
+from services.common.config import RuntimeConfig
+from sim.camera.frontend import SyntheticCamera
+from sim.camera.geometry import D435I_COLOR_848X480, CameraPose, recommended_pose, scaled_intrinsics
+from sim.campaign.scenarios import DRONE_IDS, FLOOR_DEPTH_M, Scenario
+from sim.drone import DroneParams, TelloDrone
+from sim.lab import SimLab
+from sim.natnet.server import NatNetServer
+from sim.tello.simulator import TelloSimulator
+from sim.world import WORLD_TO_APF, Target, World
+
+TELLO_PORT = 8889
+CAMERA_ID = "cam0"
+CAMERA_RATE_HZ = 5.0
+"""Simulated frames per second: above the 4 Hz guidance cycle, cheap enough for a 2-core machine."""
+CAMERA_INTRINSICS = scaled_intrinsics(D435I_COLOR_848X480, 424, 240)
+NATNET_RATE_HZ = 60.0
+
+IMU_DRIFT_MPS = 0.05
+DEPTH_ERROR_SCALE = 6.0
+DEPTH_BIAS_M = 0.3
+GHOST_START_S, GHOST_ON_S, GHOST_PERIOD_S = 8.0, 2.5, 4.0
+LINK_LOSS_START_S = 15.0
+
+
+@dataclass(frozen=True)
+class LabAddresses:
+    drones: dict[str, tuple[str, int]]
+    natnet_host: str
+    natnet_command_port: int = 1510
+    natnet_data_port: int = 1511
+
+
+def addresses(drone_base: str = "127.0.0.2", natnet_host: str = "127.0.0.1") -> LabAddresses:
+    first = ipaddress.ip_address(drone_base)
+    drones = {drone_id: (str(first + index), TELLO_PORT) for index, drone_id in enumerate(DRONE_IDS)}
+    return LabAddresses(drones=drones, natnet_host=natnet_host)
+
+
+def camera_to_apf(pose: CameraPose) -> np.ndarray:
+    """4x4 camera -> APF extrinsics for the vision service."""
+    matrix = np.eye(4)
+    matrix[:3, :3] = WORLD_TO_APF @ pose.rotation
+    matrix[:3, 3] = WORLD_TO_APF @ pose.position_m
+    return matrix
+
+
+def build_world(scenario: Scenario) -> World:
+    world = World(target=Target(yaw_rate_dps=scenario.yaw_dps), floor_depth_m=FLOOR_DEPTH_M)
+    rng = np.random.default_rng(scenario.seed)
+    for drone_id, (x, y, hover_z) in scenario.start_positions().items():
+        params = DroneParams(takeoff_height_m=max(0.3, hover_z + FLOOR_DEPTH_M))
+        world.drones[drone_id] = TelloDrone(
+            drone_id,
+            (x, y, -FLOOR_DEPTH_M),
+            np.random.default_rng(rng.integers(2**32)),
+            floor_z_m=-FLOOR_DEPTH_M,
+            params=params,
+        )
+    return world
+
+
+def build_lab(
+    scenario: Scenario,
+    config: RuntimeConfig,
+    *,
+    rate: float,
+    drone_base: str = "127.0.0.2",
+    natnet_address: str = "127.0.0.1",
+) -> SimLab:
+    world = build_world(scenario)
+    lab = SimLab(world, config, rate=rate)
+    lab.open()
+    where = addresses(drone_base, natnet_address)
+    tello = lab.add(TelloSimulator(world, lab.lock, lab.clock, where.drones, seed=scenario.seed))
+    natnet = lab.add(
+        NatNetServer(
+            world,
+            lab.lock,
+            lab.clock,
+            command_address=(where.natnet_host, where.natnet_command_port),
+            data_port=where.natnet_data_port,
+            multicast=False,
+            rate_hz=NATNET_RATE_HZ,
+            seed=scenario.seed,
+        )
+    )
+    camera = lab.add(
+        SyntheticCamera(
+            world,
+            lab.lock,
+            lab.clock,
+            lab.context,
+            CAMERA_ID,
+            recommended_pose(),
+            CAMERA_INTRINSICS,
+            CAMERA_RATE_HZ,
+            seed=scenario.seed,
+        )
+    )
+    lab.step_hooks.append(FaultSchedule(scenario, world, tello, natnet, camera).apply)
+    return lab
+
+
+class FaultSchedule:
+    """Turns the scenario's faults on (and, for the intermittent ones, off) on simulated time."""
+
+    def __init__(
+        self, scenario: Scenario, world: World, tello: TelloSimulator, natnet: NatNetServer, camera: SyntheticCamera
+    ) -> None:
+        self.world, self.natnet = world, natnet
+        self.ghosts = [f.drone for f in scenario.faults if f.kind == "ghost"]
+        self.links = [f.drone for f in scenario.faults if f.kind == "link"]
+        for fault in scenario.faults:
+            if fault.kind == "imu":
+                world.drones[fault.drone].faults.imu_drift_mps = IMU_DRIFT_MPS  # type: ignore[attr-defined]
+            elif fault.kind == "depth":
+                camera.faults.depth_error_scale = DEPTH_ERROR_SCALE
+                camera.faults.depth_bias_m = DEPTH_BIAS_M
+
+    def apply(self) -> None:
+        t = self.world.time_s
+        if self.ghosts:
+            phase = (t - GHOST_START_S) % GHOST_PERIOD_S
+            self.natnet.faults.ghost_drone = self.ghosts[0]
+            self.natnet.faults.ghost_body = t >= GHOST_START_S and phase < GHOST_ON_S
+        if self.links and t >= LINK_LOSS_START_S:
+            for drone_id in self.links:
+                self.world.drones[drone_id].faults.link_lost = True  # type: ignore[attr-defined]

@@ -1,0 +1,111 @@
+"""The campaign's outputs: a table like the paper's Table 2, summary.json, Monte Carlo statistics."""
+
+from __future__ import annotations
+
+import json
+import statistics
+from collections.abc import Sequence
+from pathlib import Path
+
+from sim.campaign.runner import TestResult
+
+SHORT = {"docked": "D", "inspection_orbit": "IO", "failed": "F", "unfinished": "?"}
+LONG = {"docked": "Docked", "inspection_orbit": "Inspection Orbit", "failed": "Failed", "unfinished": "Unfinished"}
+
+
+def success_rate(results: Sequence[TestResult]) -> float:
+    """Share of chasers that docked or hold an inspection orbit (the paper counts both as success)."""
+    drones = [d for r in results for d in r.drones]
+    return sum(d.outcome in ("docked", "inspection_orbit") for d in drones) / len(drones) if drones else 0.0
+
+
+def docking_rate(results: Sequence[TestResult]) -> float:
+    drones = [d for r in results for d in r.drones]
+    return sum(d.outcome == "docked" for d in drones) / len(drones) if drones else 0.0
+
+
+def outcome_cell(outcome: str, reason: str) -> str:
+    text = LONG.get(outcome, outcome)
+    return f"{text} ({reason})" if outcome == "failed" and reason else text
+
+
+def table_rows(results: Sequence[TestResult]) -> list[list[str]]:
+    rows = []
+    for r in results:
+        row = [str(r.test), r.layout, f"{r.yaw_dps:g}"]
+        row += [outcome_cell(d.outcome, d.reason) for d in r.drones]
+        row += [" ".join(r.paper_outcome) if r.paper_outcome else "", ",".join(r.faults) or "-"]
+        row.append(str(len(r.contacts)))
+        rows.append(row)
+    return rows
+
+
+HEADERS = ["Test", "Layout", "Yaw deg/s", "Drone 1", "Drone 2", "Drone 3", "Paper", "Faults", "Contacts"]
+
+
+def format_table(results: Sequence[TestResult]) -> str:
+    rows = [HEADERS, *table_rows(results)]
+    widths = [max(len(row[i]) for row in rows) for i in range(len(HEADERS))]
+    lines = [" | ".join(cell.ljust(w) for cell, w in zip(row, widths, strict=True)) for row in rows]
+    lines.insert(1, "-+-".join("-" * w for w in widths))
+    lines.append(
+        f"success (docked or inspection orbit): {100 * success_rate(results):.0f} %, "
+        f"docked: {100 * docking_rate(results):.0f} %, paper: 70 %"
+    )
+    return "\n".join(lines)
+
+
+def write_summary(path: Path, results: Sequence[TestResult], extra: dict | None = None) -> dict:
+    summary = {
+        "tests": [r.to_json() for r in results],
+        "success_rate": round(success_rate(results), 4),
+        "docking_rate": round(docking_rate(results), 4),
+        "contacts": sum(len(r.contacts) for r in results),
+        **(extra or {}),
+    }
+    path.write_text(json.dumps(summary, indent=2) + "\n")
+    return summary
+
+
+def monte_carlo_stats(results: Sequence[TestResult]) -> dict:
+    drones = [d for r in results for d in r.drones]
+    times = [d.time_to_dock_s for d in drones if d.outcome == "docked" and d.time_to_dock_s is not None]
+    seps = [d.min_sep_m for d in drones if d.min_sep_m is not None]
+    panels = [d.min_panel_m for d in drones if d.min_panel_m is not None]
+    failures: dict[str, int] = {}
+    for d in drones:
+        if d.outcome in ("failed", "unfinished"):
+            failures[d.reason or d.outcome] = failures.get(d.reason or d.outcome, 0) + 1
+    return {
+        "runs": len(results),
+        "chasers": len(drones),
+        "docking_rate": round(docking_rate(results), 4),
+        "inspection_orbit_rate": round(sum(d.outcome == "inspection_orbit" for d in drones) / max(1, len(drones)), 4),
+        "failure_rate": round(sum(d.outcome in ("failed", "unfinished") for d in drones) / max(1, len(drones)), 4),
+        "min_chaser_separation_m": round(min(seps), 3) if seps else None,
+        "min_panel_separation_m": round(min(panels), 3) if panels else None,
+        "contacts": sum(len(r.contacts) for r in results),
+        "time_to_dock_s": {
+            "median": round(statistics.median(times), 2) if times else None,
+            "p90": round(sorted(times)[int(0.9 * (len(times) - 1))], 2) if times else None,
+            "max": round(max(times), 2) if times else None,
+        },
+        "failure_reasons": failures,
+    }
+
+
+def plot_time_to_dock(path: Path, results: Sequence[TestResult]) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    times = [d.time_to_dock_s for r in results for d in r.drones if d.outcome == "docked" and d.time_to_dock_s]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.hist(times, bins=30, color="#3b6ea8")
+    ax.set_xlabel("time to dock (s, simulated)")
+    ax.set_ylabel("chasers")
+    ax.set_title(f"Time to dock, {len(results)} Monte Carlo runs")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)

@@ -1,0 +1,286 @@
+"""One campaign test end to end: the simulated lab in this process, the four services as separate
+processes on the same Zenoh bus (peer mode, loopback), real Tello UDP, real NatNet, real RGB-D frames.
+
+The campaign is the lab's operator: it sets the scenario up, waits for every service's liveliness
+token, lets simulated time run, starts the mission with MissionControl, and takes the outcome from
+the APF's MissionSummary, judged against the world's truth (separations, contacts).
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import threading
+import time
+import uuid
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from schemas.mission import Docked, Failed, MissionControl, MissionEvent, MissionSummary, PhaseChanged
+from services.common.config import RuntimeConfig
+from sim.camera.geometry import recommended_pose
+from sim.campaign.labsetup import CAMERA_ID, addresses, build_lab, camera_to_apf
+from sim.campaign.processes import ServiceProcess, ServiceSet
+from sim.campaign.recorder import McapRecorder
+from sim.campaign.scenarios import DRONE_IDS, Scenario
+from sim.campaign.truth import TruthRecorder
+
+log = logging.getLogger("marvin.campaign")
+
+SERVICES = ("tello_gateway", "tracker_bridge", "vision", "apf")
+
+
+@dataclass
+class CampaignOptions:
+    out_dir: Path
+    rate: float = 4.0
+    preset: str = "paper"
+    timeout_sim_s: float = 300.0
+    startup_timeout_s: float = 90.0
+    record: bool = True
+    drone_base: str = "127.0.0.2"
+    natnet_address: str = "127.0.0.1"
+    chaos: Callable[[TestRun], None] | None = None
+    """Called once a second (real time) while the mission runs: the reliability checks' hook."""
+
+
+@dataclass
+class DroneResult:
+    id: str
+    outcome: str
+    reason: str = ""
+    time_to_dock_s: float | None = None
+    min_sep_m: float | None = None
+    min_panel_m: float | None = None
+
+
+@dataclass
+class TestResult:
+    test: int
+    layout: str
+    yaw_dps: float
+    faults: list[str]
+    drones: list[DroneResult]
+    contacts: list[str]
+    sim_duration_s: float
+    wall_s: float
+    paper_outcome: list[str]
+    messages_recorded: int = 0
+    service_restarts: dict[str, int] = field(default_factory=dict)
+    error: str = ""
+
+    def to_json(self) -> dict:
+        return {
+            "test": self.test,
+            "layout": self.layout,
+            "yaw_dps": self.yaw_dps,
+            "faults": self.faults,
+            "drones": [vars(d) for d in self.drones],
+            "contacts": self.contacts,
+            "sim_duration_s": round(self.sim_duration_s, 2),
+            "wall_s": round(self.wall_s, 2),
+            "paper_outcome": self.paper_outcome,
+            "messages_recorded": self.messages_recorded,
+            "service_restarts": self.service_restarts,
+            "error": self.error,
+        }
+
+
+def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions) -> dict[str, str]:
+    where = addresses(options.drone_base, options.natnet_address)
+    common = {
+        "MARVIN_LAB": lab,
+        "MARVIN_INSTANCE": "0",
+        "MARVIN_CLOCK": "bus",
+        "MARVIN_LOG_LEVEL": "INFO",
+    }
+    specific: dict[str, dict[str, str]] = {
+        "tello_gateway": {
+            "MARVIN_DRONES": ",".join(f"{k}={h}:{p}" for k, (h, p) in where.drones.items()),
+            "MARVIN_LISTEN_HOST": "127.0.0.1",
+        },
+        "tracker_bridge": {
+            "MARVIN_SERVER_ADDRESS": where.natnet_host,
+            "MARVIN_COMMAND_PORT": str(where.natnet_command_port),
+            "MARVIN_LOCAL_ADDRESS": "127.0.0.1",
+            "MARVIN_MULTICAST": "false",
+            "MARVIN_DECIMATION": "2",
+            # A body reappearing far away must hold still for 10 s before it is believed: a foil
+            # ghost (the paper's test 11) is then rejected and the chaser goes stale instead.
+            "MARVIN_CONFIRM_FRAMES": "600",
+        },
+        "vision": {
+            "MARVIN_SOURCE": "synthetic",
+            "MARVIN_CAMERA_ID": CAMERA_ID,
+            "MARVIN_EXTRINSICS": json.dumps(camera_to_apf(recommended_pose()).round(6).tolist()),
+        },
+        "apf": {
+            "MARVIN_PRESET": options.preset,
+            "MARVIN_PLOT_DIR": str(test_dir),
+            "MARVIN_CHASER_IDS": ",".join(DRONE_IDS),
+        },
+    }
+    return {**common, **specific[name]}
+
+
+class TestRun:
+    """Live state of one test, read by the progress display."""
+
+    def __init__(self, scenario: Scenario) -> None:
+        self.scenario = scenario
+        self.state = "pending"
+        self.phases: dict[str, str] = dict.fromkeys(DRONE_IDS, "waiting")
+        self.summary: MissionSummary | None = None
+        self.docked: dict[str, Docked] = {}
+        self.failures: dict[str, str] = {}
+        self.sim_time_s = 0.0
+        self.done = threading.Event()
+        self.services: ServiceSet | None = None
+        self.lab = None
+        self.events: list[str] = []
+
+    def on_event(self, message: MissionEvent, _key: str) -> None:
+        event = message.event
+        if isinstance(event, PhaseChanged):
+            self.phases[event.chaser_id] = event.phase
+            self.events.append(f"{event.chaser_id}: {event.previous} -> {event.phase} {event.reason}".rstrip())
+        elif isinstance(event, Docked):
+            self.docked[event.chaser_id] = event
+        elif isinstance(event, Failed):
+            self.failures[event.chaser_id] = event.reason
+        elif isinstance(event, MissionSummary):
+            self.summary = event
+            self.done.set()
+
+
+def _wait_for_services(lab, names: tuple[str, ...], timeout_s: float, services: ServiceSet) -> None:
+    alive: set[str] = set()
+    seen = threading.Event()
+
+    def on_change(key: str, is_alive: bool) -> None:
+        service = key.split("/")[3]
+        if is_alive:
+            alive.add(service)
+        else:
+            alive.discard(service)
+        if alive >= set(names):
+            seen.set()
+
+    lab.context.bus.watch_liveliness(lab.context.keys.alive("*", "*"), on_change)
+    deadline = time.monotonic() + timeout_s
+    while not seen.wait(0.2):
+        dead = services.dead()
+        if dead:
+            raise RuntimeError(f"service(s) {', '.join(dead)} exited during start-up; see their logs")
+        if time.monotonic() > deadline:
+            raise RuntimeError(f"services not up after {timeout_s:.0f} s: missing {sorted(set(names) - alive)}")
+
+
+def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None = None) -> TestResult:
+    run = run or TestRun(scenario)
+    test_dir = options.out_dir / f"test-{scenario.test:02d}"
+    test_dir.mkdir(parents=True, exist_ok=True)
+    lab_name = f"c{scenario.test}x{uuid.uuid4().hex[:8]}"
+    started = time.monotonic()
+    run.state = "starting"
+    lab = build_lab(
+        scenario,
+        RuntimeConfig(lab=lab_name, instance="lab"),
+        rate=options.rate,
+        drone_base=options.drone_base,
+        natnet_address=options.natnet_address,
+    )
+    run.lab = lab
+    truth = TruthRecorder(lab.world)
+    lab.step_hooks.append(truth.sample)
+    services = ServiceSet(
+        [ServiceProcess(n, service_env(n, lab_name, test_dir, options), test_dir / f"{n}.log") for n in SERVICES]
+    )
+    run.services = services
+    recorder: McapRecorder | None = None
+    error = ""
+    try:
+        lab.start()
+        bus, keys = lab.context.bus, lab.context.keys
+        if options.record:
+            recorder = McapRecorder(test_dir / "bus.mcap", bus, keys.everything())
+        bus.subscribe(keys.events(), run.on_event, schema=MissionEvent)
+        control = bus.publisher(keys.mission_control(), MissionControl, block=True)
+        services.start()
+        _wait_for_services(lab, SERVICES, options.startup_timeout_s, services)
+        lab.resume()
+        lab.clock.sleep(1.0)  # let links, streams and the first frames settle in simulated time
+        mission_id = f"test-{scenario.test:02d}"
+        control.put(
+            MissionControl(
+                header=control.header(),
+                mission_id=mission_id,
+                command="start",
+                chaser_ids=list(DRONE_IDS),
+                preset=options.preset,  # type: ignore[arg-type]
+            )
+        )
+        run.state = "running"
+        last_chaos = time.monotonic()
+        while not run.done.wait(0.2):
+            run.sim_time_s = lab.time_s
+            if options.chaos is not None and time.monotonic() - last_chaos >= 1.0:
+                last_chaos = time.monotonic()
+                options.chaos(run)
+            if lab.time_s > options.timeout_sim_s:
+                control.put(
+                    MissionControl(header=control.header(), mission_id=mission_id, command="abort")
+                )
+                if not run.done.wait(15.0):
+                    error = f"no mission summary within {options.timeout_sim_s:.0f} s of simulated time"
+                break
+        run.sim_time_s = lab.time_s
+    except Exception as exc:
+        log.exception("test %d failed to run", scenario.test)
+        error = str(exc)
+    finally:
+        run.state = "stopping"
+        if recorder is not None:
+            recorder.close()
+        services.stop()
+        lab.close()
+    result = _result(scenario, run, truth, error, time.monotonic() - started)
+    result.messages_recorded = recorder.messages if recorder else 0
+    result.service_restarts = {n: s.restarts for n, s in services.services.items() if s.restarts}
+    run.state = "done"
+    (test_dir / "result.json").write_text(json.dumps(result.to_json(), indent=2) + "\n")
+    return result
+
+
+def _result(scenario: Scenario, run: TestRun, truth: TruthRecorder, error: str, wall_s: float) -> TestResult:
+    outcomes = {c.chaser_id: c for c in run.summary.chasers} if run.summary else {}
+    drones = []
+    for drone_id in DRONE_IDS:
+        outcome = outcomes.get(drone_id)
+        drones.append(
+            DroneResult(
+                id=drone_id,
+                outcome=outcome.outcome if outcome else "unfinished",
+                reason=(outcome.reason if outcome else error or "no summary"),
+                time_to_dock_s=outcome.time_to_dock_s if outcome else None,
+                min_sep_m=_rounded(truth.min_pair_m.get(drone_id)),
+                min_panel_m=_rounded(truth.min_panel_m.get(drone_id)),
+            )
+        )
+    return TestResult(
+        test=scenario.test,
+        layout=scenario.layout,
+        yaw_dps=scenario.yaw_dps,
+        faults=[f.label() for f in scenario.faults],
+        drones=drones,
+        contacts=list(truth.contacts),
+        sim_duration_s=run.sim_time_s,
+        wall_s=wall_s,
+        paper_outcome=list(scenario.paper_outcome),
+        error=error,
+    )
+
+
+def _rounded(value: float | None) -> float | None:
+    return None if value is None or value == float("inf") else round(value, 3)

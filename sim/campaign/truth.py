@@ -1,0 +1,73 @@
+"""Ground truth the campaign judges by (not what the services believe): separations and contacts."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from sim.world import World
+
+CONTACT_CHASER_M = 0.25
+"""Two chasers closer than this (centre to centre) have touched."""
+DRONE_RADIUS_M = 0.1
+PANEL_CONTACT_M = DRONE_RADIUS_M
+"""A chaser centre this close to a solar panel's box has touched it."""
+AIRBORNE_M = 0.05
+
+
+def _distance_to_box(point: np.ndarray, center: np.ndarray, rotation: np.ndarray, half: np.ndarray) -> float:
+    local = rotation.T @ (point - center)
+    outside = np.maximum(np.abs(local) - half, 0.0)
+    return float(np.linalg.norm(outside))
+
+
+@dataclass
+class TruthRecorder:
+    """Called under the world lock after steps; samples every `period_s` of simulated time."""
+
+    world: World
+    period_s: float = 0.05
+    min_pair_m: dict[str, float] = field(default_factory=dict)
+    min_panel_m: dict[str, float] = field(default_factory=dict)
+    contacts: list[str] = field(default_factory=list)
+    paths: dict[str, list[tuple[float, float, float, float]]] = field(default_factory=dict)
+    _next_s: float = 0.0
+
+    def sample(self) -> None:
+        if self.world.time_s < self._next_s:
+            return
+        self._next_s = self.world.time_s + self.period_s
+        floor = -self.world.floor_depth_m
+        airborne = {
+            k: np.asarray(d.position_m, dtype=float)
+            for k, d in self.world.drones.items()
+            if d.position_m[2] - floor > AIRBORNE_M
+        }
+        for drone_id, position in airborne.items():
+            self.paths.setdefault(drone_id, []).append((self.world.time_s, *map(float, position)))
+        ids = sorted(airborne)
+        for i, a in enumerate(ids):
+            for b in ids[i + 1 :]:
+                gap = float(np.linalg.norm(airborne[a] - airborne[b]))
+                for k in (a, b):
+                    self.min_pair_m[k] = min(self.min_pair_m.get(k, math.inf), gap)
+                if gap < CONTACT_CHASER_M:
+                    self._contact(f"{a}-{b} {gap:.2f} m at t={self.world.time_s:.1f} s")
+        panels = [
+            (c, r, np.asarray(p.half_extents_m))
+            for p, c, r in self.world.target.parts_world()
+            if p.part == "solar_panel"
+        ]
+        for drone_id, position in airborne.items():
+            gap = min((_distance_to_box(position, c, r, h) for c, r, h in panels), default=math.inf)
+            self.min_panel_m[drone_id] = min(self.min_panel_m.get(drone_id, math.inf), gap)
+            if gap < PANEL_CONTACT_M:
+                self._contact(f"{drone_id}-panel {gap:.2f} m at t={self.world.time_s:.1f} s")
+
+    def _contact(self, text: str) -> None:
+        # One line per pair is enough; a hover next to a panel would otherwise flood the list.
+        pair = text.split(" ", 1)[0]
+        if not any(c.startswith(pair + " ") for c in self.contacts):
+            self.contacts.append(text)

@@ -1,0 +1,174 @@
+"""The simulated lab in one process: one World, its lock, the master clock, and the device front-ends.
+
+The stepping thread advances the world by `step_s` of simulated time, then the ManualClock that
+every front-end sleeps on, and publishes ClockTick so services started with `clock=bus` follow it.
+Pacing holds simulated time to `rate` x real time; a machine that cannot keep up simply runs slower
+(simulated time stays consistent, nothing is skipped).
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import threading
+import time
+from typing import Protocol
+
+from schemas.system import ClockTick
+from services.common.clock import ManualClock
+from services.common.config import RuntimeConfig
+from services.common.service import ServiceContext
+from sim.world import World
+
+log = logging.getLogger("marvin.sim.lab")
+
+
+class Frontend(Protocol):
+    """A simulated device speaking a real wire protocol (Tello UDP, NatNet, RGB-D frames)."""
+
+    def start(self) -> None: ...
+
+    def close(self) -> None: ...
+
+
+class SimLab:
+    """Owns the world and the clock; front-ends are added before `start` and closed with the lab."""
+
+    def __init__(
+        self,
+        world: World,
+        config: RuntimeConfig,
+        *,
+        rate: float = 1.0,
+        step_s: float = 0.01,
+        tick_period_s: float = 0.01,
+    ) -> None:
+        if not 0.01 <= rate <= 1000.0:
+            raise ValueError(f"Expected rate in [0.01, 1000], got {rate}")
+        if step_s <= 0 or tick_period_s < step_s:
+            raise ValueError(f"Expected 0 < step_s <= tick_period_s, got {step_s} and {tick_period_s}")
+        self.world = world
+        self.lock = threading.RLock()
+        self.clock = ManualClock()
+        self.rate = rate
+        self.step_s = step_s
+        self.tick_every = max(1, round(tick_period_s / step_s))
+        self.context: ServiceContext[RuntimeConfig] = ServiceContext("sim", config, clock=self.clock)
+        self.frontends: list[Frontend] = []
+        self.step_hooks: list = []
+        """Callables run under the lock after every step (the campaign's truth recorder)."""
+        self._running = threading.Event()
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+        self._entered = False
+
+    def add(self, frontend: Frontend) -> Frontend:
+        self.frontends.append(frontend)
+        return frontend
+
+    def open(self) -> SimLab:
+        """Opens the bus (front-ends that publish need it) without starting time."""
+        if not self._entered:
+            self.context.__enter__()
+            self._entered = True
+            self._tick_pub = self.context.bus.publisher(self.context.keys.clock(), ClockTick, express=True)
+        return self
+
+    def start(self) -> None:
+        self.open()
+        for frontend in self.frontends:
+            frontend.start()
+        self._thread = threading.Thread(target=self._run, name="sim-step", daemon=True)
+        self._thread.start()
+
+    def resume(self) -> None:
+        self._running.set()
+
+    def pause(self) -> None:
+        self._running.clear()
+
+    @property
+    def time_s(self) -> float:
+        return self.clock.now_s()
+
+    def _publish_tick(self) -> None:
+        self._tick_pub.put(ClockTick(header=self._tick_pub.header(), sim_time_ns=self.clock.now_ns(), rate=self.rate))
+
+    def _run(self) -> None:
+        steps = 0
+        anchor_real = time.monotonic()
+        anchor_sim = self.clock.now_s()
+        while not self._stop.is_set():
+            if not self._running.is_set():
+                self._publish_tick()  # paused services still see time (standing still)
+                self._running.wait(0.1)
+                anchor_real, anchor_sim = time.monotonic(), self.clock.now_s()
+                continue
+            with self.lock:
+                self.world.step(self.step_s)
+                for hook in self.step_hooks:
+                    hook()
+            self.clock.advance(self.step_s)
+            steps += 1
+            if steps % self.tick_every == 0:
+                self._publish_tick()
+            ahead_s = (self.clock.now_s() - anchor_sim) / self.rate - (time.monotonic() - anchor_real)
+            if ahead_s > 0:
+                time.sleep(ahead_s)
+            elif ahead_s < -1.0:
+                # Far behind (a loaded machine): re-anchor instead of sprinting to catch up.
+                anchor_real, anchor_sim = time.monotonic(), self.clock.now_s()
+
+    def close(self) -> None:
+        self._stop.set()
+        self._running.set()
+        if self._thread is not None:
+            self._thread.join(timeout=5.0)
+        for frontend in reversed(self.frontends):
+            try:
+                frontend.close()
+            except Exception:
+                log.exception("front-end close failed")
+        if self._entered:
+            self.context.__exit__(None, None, None)
+            self._entered = False
+
+    def __enter__(self) -> SimLab:
+        self.start()
+        return self
+
+    def __exit__(self, *_exc: object) -> None:
+        self.close()
+
+
+def register(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--lab", default="lab", help="key-expression prefix (MARVIN_LAB of the services)")
+    parser.add_argument("--rate", type=float, default=1.0, help="simulated seconds per real second")
+    parser.add_argument("--test", type=int, default=1, help="Table 2 test whose layout and spin to set up")
+    parser.add_argument("--bind-base", default="127.0.0.2", help="first drone's address (one per drone)")
+    parser.add_argument("--natnet-address", default="127.0.0.1", help="NatNet server address (ports 1510/1511)")
+    parser.add_argument("--faults", default="none", help="paper | none | comma list (see marvin campaign)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.set_defaults(func=_run_cli)
+
+
+def _run_cli(args: argparse.Namespace) -> int:
+    from sim.campaign.scenarios import build_lab, scenario_for
+
+    scenario = scenario_for(args.test, faults=args.faults, seed=args.seed)
+    lab = build_lab(
+        scenario,
+        RuntimeConfig(lab=args.lab, instance="lab"),
+        rate=args.rate,
+        drone_base=args.bind_base,
+        natnet_address=args.natnet_address,
+    )
+    with lab:
+        lab.resume()
+        print(f"simulated lab running test {args.test} ({scenario.layout}, yaw {scenario.yaw_dps} deg/s); Ctrl-C stops")
+        try:
+            while True:
+                time.sleep(1.0)
+        except KeyboardInterrupt:
+            pass
+    return 0
