@@ -1,0 +1,278 @@
+"""The mission state machine on scripted inputs: docking freeze, inspection orbit, holds, failures."""
+
+from __future__ import annotations
+
+import itertools
+
+import msgspec
+import numpy as np
+import pytest
+
+from schemas.mission import Docked, Failed, Frozen, Hold, InspectionOrbit, MissionSummary, PhaseChanged
+from schemas.tello import CommandReply, Go, Land, Takeoff
+from schemas.vision import TargetObservation
+from services.apf.guidance import CycleOutput, Guidance, GuidanceSettings
+from services.apf.integrate import CommandSettings
+from services.apf.mission import MissionSettings
+from tests.apf.scene import chaser_states, header, mockup_observation, status
+
+PORT = np.array([0.4375, 0.0, 0.0])
+FAR = {"d1": (2.0, 0.0, -0.5), "d2": (-2.0, 0.5, -0.5), "d3": (0.5, -2.0, -1.0)}
+
+
+class Script:
+    """Drives a Guidance with hand-set positions at 0.25 s per cycle; replies `ok` to every command."""
+
+    def __init__(self, positions=None, *, mission: MissionSettings | None = None, command=None, **kw) -> None:
+        settings = GuidanceSettings(mission=mission or MissionSettings(), command=command or CommandSettings(), **kw)
+        self.guidance = Guidance(settings, itertools.count(100))
+        self.positions = {k: np.array(v, dtype=float) for k, v in (positions or FAR).items()}
+        self.now = 0.0
+        self.flying = dict.fromkeys(self.positions, True)
+        self.observation: TargetObservation | None = mockup_observation()
+        self.outputs: list[CycleOutput] = []
+        self.start = self.guidance.start("m1", list(self.positions), 0.0)
+        self.all_commands = list(self.start.commands)
+        self.reply(self.start)
+
+    def reply(self, out: CycleOutput, outcome: str = "ok", detail: str = "") -> None:
+        for c in out.commands:
+            message = CommandReply(
+                header=header(), drone_id=c.drone_id, command_id=c.command_id, outcome=outcome, detail=detail
+            )
+            self.guidance.on_reply(message, self.now)
+
+    def feed(self) -> None:
+        g = self.guidance
+        if self.observation is not None:
+            g.on_observation(self.observation, self.now)
+        g.on_chasers(chaser_states(self.positions), self.now)
+        for cid, flying in self.flying.items():
+            g.on_status(status(cid, flying=flying), self.now)
+
+    def step(self, n: int = 1, *, feed: bool = True, reply: bool = True) -> CycleOutput:
+        for _ in range(n):
+            self.now += 0.25
+            if feed:
+                self.feed()
+            out = self.guidance.cycle(self.now)
+            self.outputs.append(out)
+            self.all_commands += out.commands
+            if reply:
+                self.reply(out)
+        return out
+
+    def events(self, kind=None) -> list:
+        found = [e for out in self.outputs for e in out.events]
+        return [e for e in found if kind is None or isinstance(e, kind)]
+
+    def phase(self, cid: str) -> str:
+        return self.guidance.chasers[cid].phase
+
+
+def goes(out: CycleOutput) -> dict[str, Go]:
+    return {c.drone_id: c.action for c in out.commands if isinstance(c.action, Go)}
+
+
+def test_start_takes_off_every_chaser_and_waits_for_flying() -> None:
+    script = Script()
+    assert [type(c.action) for c in script.start.commands] == [Takeoff] * 3
+    script.flying = dict.fromkeys(script.positions, False)
+    out = script.step()
+    assert not goes(out) and script.phase("d1") == "waiting"
+    script.flying["d1"] = True
+    out = script.step()
+    assert script.phase("d1") == "approaching" and set(goes(out)) == {"d1"}
+
+
+def test_docking_freezes_the_others_then_lands_the_docked_chaser() -> None:
+    script = Script({**FAR, "d1": tuple(PORT + np.array((0.3, 0.0, 0.0)))})
+    out = script.step()
+    assert script.phase("d1") == "docking"
+    assert not goes(out), "everyone is frozen while d1 docks"
+    assert script.events(Frozen)[0] == Frozen(by="d1", chaser_ids=["d2", "d3"])
+    assert {c.phase for c in out.chasers if c.chaser_id != "d1"} == {"frozen"}
+    out = script.step()  # n_dock = 2 (paper preset)
+    assert script.phase("d1") == "docked"
+    assert [e.chaser_id for e in script.events(Docked)] == ["d1"]
+    assert (out.commands[0].drone_id, type(out.commands[0].action)) == ("d1", Land)
+    assert "d1" not in goes(out), "the others move again at once; the docked one only lands"
+    assert script.events(Frozen)[-1] == Frozen(by="d1", chaser_ids=[])
+    script.flying["d1"] = False
+    script.positions["d1"] = PORT + np.array((0.3, 0.0, 1.0))
+    out = script.step()
+    assert set(goes(out)) == {"d2", "d3"}
+    assert script.guidance.occupied == {}, "lab mode: the port is free once the docked drone has left"
+
+
+def test_newer_preset_needs_ten_cycles_within_0_3_m() -> None:
+    script = Script({"d1": tuple(PORT + np.array((0.35, 0, 0)))}, mission=MissionSettings(preset="newer"))
+    script.step(3)
+    assert script.phase("d1") == "approaching"
+    script.positions["d1"] = PORT + np.array((0.25, 0, 0))
+    script.flying["d1"] = True
+    script.step(9)
+    assert script.phase("d1") == "docking"
+    script.step()
+    assert script.phase("d1") == "docked"
+
+
+def test_leaving_the_docking_range_resets_the_count() -> None:
+    script = Script({"d1": tuple(PORT + np.array((0.3, 0, 0)))}, mission=MissionSettings(preset="newer"))
+    script.step(5)
+    script.positions["d1"] = PORT + np.array((0.6, 0, 0))
+    script.step()
+    assert script.phase("d1") == "approaching" and script.guidance.chasers["d1"].dock_cycles == 0
+
+
+def test_stuck_streak_starts_an_inspection_orbit_doubles_dt_and_ends_there() -> None:
+    mission = MissionSettings(stuck_cycles=4, stuck_timeout_s=5.0)
+    script = Script({"d1": (1.5, 0.0, -0.5)}, mission=mission, command=CommandSettings(deadband_m=5.0))
+    script.step(3)
+    assert script.phase("d1") == "approaching"
+    script.step()
+    assert script.phase("d1") == "inspection_orbit"
+    assert script.events(InspectionOrbit) == [InspectionOrbit(chaser_id="d1", stuck_cycles=4, dt_s=0.5)]
+    script.step(4)
+    assert script.guidance.chasers["d1"].dt_s == 1.0
+    script.step(30)
+    summary = script.events(MissionSummary)[-1]
+    assert [(c.chaser_id, c.outcome) for c in summary.chasers] == [("d1", "inspection_orbit")]
+    assert isinstance(script.all_commands[-1].action, Land), "land_at_end"
+    assert not script.guidance.running
+
+
+def test_movement_ends_the_inspection_orbit_and_resets_dt() -> None:
+    mission = MissionSettings(stuck_cycles=2)
+    script = Script({"d1": (1.5, 0.0, -0.5)}, mission=mission, command=CommandSettings(deadband_m=5.0))
+    script.step(2)
+    assert script.phase("d1") == "inspection_orbit" and script.guidance.chasers["d1"].dt_s == 0.5
+    script.positions["d1"] = np.array([1.0, 0.0, -0.5])
+    script.step()
+    assert script.phase("d1") == "approaching" and script.guidance.chasers["d1"].dt_s == 0.25
+
+
+def test_stale_observation_holds_and_fresh_ones_resume() -> None:
+    script = Script({"d1": (1.5, 0.0, -0.5)})
+    assert goes(script.step())
+    script.observation = None  # the camera goes quiet
+    script.step(4)  # 1 s: still fresh at the edge
+    out = script.step()
+    assert not goes(out)
+    assert script.events(Hold) == [Hold(reason="no target observation for more than 1.0 s", held=True)]
+    script.observation = mockup_observation()
+    out = script.step()
+    assert goes(out) and script.events(Hold)[-1].held is False
+
+
+def test_observation_without_a_body_holds_with_a_clear_reason() -> None:
+    script = Script({"d1": (1.5, 0.0, -0.5)})
+    obs = mockup_observation()
+    script.observation = msgspec.structs.replace(obs, detections=[d for d in obs.detections if d.part != "body"])
+    out = script.step()
+    assert not goes(out)
+    assert "body" in script.events(Hold)[0].reason
+
+
+def test_stale_tracking_is_not_flown_on_and_then_fails() -> None:
+    script = Script({"d1": (1.5, 0.0, -0.5), "d2": (-1.5, 0.0, -0.5)})
+    script.step()
+    g = script.guidance
+    for _ in range(14):
+        script.now += 0.25
+        g.on_observation(mockup_observation(), script.now)
+        g.on_chasers(chaser_states({"d1": script.positions["d1"]}, valid=False), script.now)
+        g.on_chasers(chaser_states({"d2": script.positions["d2"]}), script.now)
+        for cid in ("d1", "d2"):
+            g.on_status(status(cid), script.now)
+        out = g.cycle(script.now)
+        assert "d1" not in goes(out)
+        script.reply(out)
+        script.outputs.append(out)
+    failed = script.events(Failed)
+    assert failed == [Failed(chaser_id="d1", reason="lost tracking")]
+    assert any(c.drone_id == "d1" and isinstance(c.action, Land) for out in script.outputs for c in out.commands)
+
+
+@pytest.mark.parametrize(
+    ("status_kw", "reason"),
+    [({"battery": 5}, "battery low (5 %)"), ({"link_up": False}, "drone link down")],
+)
+def test_battery_and_link_failures(status_kw, reason) -> None:
+    script = Script({"d1": (1.5, 0.0, -0.5)})
+    g = script.guidance
+    for _ in range(16):
+        script.now += 0.25
+        g.on_observation(mockup_observation(), script.now)
+        g.on_chasers(chaser_states(script.positions), script.now)
+        g.on_status(status("d1", **status_kw), script.now)
+        script.outputs.append(g.cycle(script.now))
+    assert script.events(Failed) == [Failed(chaser_id="d1", reason=reason)]
+    assert script.events(MissionSummary)[0].chasers[0].outcome == "failed"
+
+
+def test_drone_error_replies_fail_the_chaser() -> None:
+    script = Script({"d1": (1.5, 0.0, -0.5)})
+    g = script.guidance
+    for _ in range(2):
+        script.reply(script.step(reply=False), "error", "error No valid imu")
+    script.step()
+    del g
+    assert script.events(Failed) == [Failed(chaser_id="d1", reason="drone error (error: error No valid imu)")]
+
+
+def test_busy_or_unanswered_drones_are_not_commanded_and_ids_increase() -> None:
+    script = Script({"d1": (1.5, 0.0, -0.5)})
+    g = script.guidance
+    script.now += 0.25
+    script.feed()
+    first = goes(g.cycle(script.now))
+    assert "d1" in first
+    script.now += 0.25
+    script.feed()
+    assert not goes(g.cycle(script.now)), "no reply yet: the last go is still in flight"
+    g.on_status(
+        status("d1", busy=False, last_command_id=max(c.command_id for c in script.all_commands) + 1), script.now
+    )
+    script.now += 0.25
+    g.on_observation(mockup_observation(), script.now)
+    g.on_status(status("d1", busy=True), script.now)
+    assert not goes(g.cycle(script.now)), "busy drone"
+    script.step(3)
+    ids = [c.command_id for c in script.all_commands]
+    assert ids == sorted(set(ids))
+
+
+def test_orbit_mode_keeps_ports_taken_and_the_rest_orbit() -> None:
+    at_ports = {
+        "d1": tuple(PORT + np.array((0.2, 0, 0))),
+        "d2": tuple(-PORT - np.array((0.2, 0, 0))),
+        "d3": (0.0, 1.8, -1.5),
+    }
+    script = Script(at_ports, mission=MissionSettings(mode="orbit"))
+    script.step(3)
+    assert script.phase("d1") == script.phase("d2") == "docked"
+    assert not any(isinstance(c.action, Land) and c.drone_id in ("d1", "d2") for c in script.all_commands[:-3])
+    summary = script.events(MissionSummary)[0]
+    outcomes = {c.chaser_id: (c.outcome, c.reason) for c in summary.chasers}
+    assert outcomes["d3"] == ("inspection_orbit", "every docking port is taken")
+
+
+def test_zero_chasers_end_at_once_and_abort_lands_everyone() -> None:
+    g = Guidance(GuidanceSettings(), itertools.count(1))
+    out = g.start("empty", [], 0.0)
+    assert out.finished and out.events == [MissionSummary(mission_id="empty", duration_s=0.0, chasers=[])]
+    script = Script()
+    script.step()
+    out = script.guidance.abort(script.now)
+    assert sorted(c.drone_id for c in out.commands if isinstance(c.action, Land)) == ["d1", "d2", "d3"]
+    summary = out.events[-1]
+    assert {c.outcome for c in summary.chasers} == {"unfinished"} and summary.chasers[0].reason == "aborted"
+    assert script.guidance.cycle(script.now + 1).commands == []
+
+
+def test_phase_changes_are_reported() -> None:
+    script = Script({"d1": tuple(PORT + np.array((0.3, 0, 0)))})
+    script.step(2)
+    phases = [(e.previous, e.phase) for e in script.events(PhaseChanged)]
+    assert phases == [("waiting", "approaching"), ("approaching", "docking"), ("docking", "docked")]
