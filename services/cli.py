@@ -15,7 +15,11 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "tracker": ("services.tracker_bridge.cli", "NatNet tools: decode captured packets"),
     "vision": ("services.vision.cli", "run the detector on image files"),
     "schemas": ("schemas.__main__", "export the message contracts as JSON Schema"),
+    "mission": ("services.operator", "operator: start / abort a mission, e-stop every drone"),
+    "router": ("services.operator", "a Zenoh router (for hosts without the eclipse/zenoh image)"),
 }
+# Modules that serve several subcommands name their registration function per subcommand.
+REGISTER_FUNCTIONS: dict[str, str] = {"mission": "register_mission", "router": "register_router"}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -35,7 +39,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"marvin {name}: not available here ({exc}); install the extra that provides it", file=sys.stderr)
         return 2
     sub = argparse.ArgumentParser(prog=f"marvin {name}", description=summary)
-    module.register(sub)
+    getattr(module, REGISTER_FUNCTIONS.get(name, "register"))(sub)
     parsed = sub.parse_args(args[1:])
     func = getattr(parsed, "func", None)
     if func is None:

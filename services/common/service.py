@@ -143,7 +143,7 @@ class ServiceContext(Generic[C]):
 Body = Callable[[ServiceContext[C]], None]
 
 
-def _install_signal_handlers(stop: threading.Event) -> None:
+def install_signal_handlers(stop: threading.Event) -> None:
     if threading.current_thread() is not threading.main_thread():
         return
 
@@ -165,7 +165,7 @@ def run_service(name: str, config_cls: type[C], body: Body[C], argv: Sequence[st
         return EXIT_BAD_CONFIG
     setup_logging(config.log_level, config.log_format)
     context = ServiceContext(name, config)
-    _install_signal_handlers(context.stop)
+    install_signal_handlers(context.stop)
     try:
         with context:
             context.log.info("started", extra={"fields": {"lab": config.lab, "instance": config.instance}})

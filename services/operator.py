@@ -1,0 +1,114 @@
+"""Operator tools on the bus: `marvin router` (a Zenoh router for desks and test hosts without the
+eclipse/zenoh image) and `marvin mission start|abort|estop|watch`."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import threading
+import time
+
+from schemas.mission import MissionControl, MissionEvent, MissionSummary
+from schemas.system import EStop
+from services.common.config import ConfigError, RuntimeConfig, load_config
+from services.common.service import ServiceContext, install_signal_handlers
+
+
+def _runtime_config(args: argparse.Namespace, **overrides: object) -> RuntimeConfig:
+    config = load_config(RuntimeConfig, args.settings or [], os.environ, prog="marvin")
+    values = {f: getattr(config, f) for f in config.__struct_fields__}
+    values.update(overrides)
+    return RuntimeConfig(**values)  # type: ignore[arg-type]
+
+
+def register_router(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--listen", default="tcp/0.0.0.0:7447", help="endpoint(s), comma separated")
+    parser.add_argument("settings", nargs=argparse.REMAINDER, help="runtime flags, e.g. --lab orion")
+    parser.set_defaults(func=_run_router)
+
+
+def _run_router(args: argparse.Namespace) -> int:
+    try:
+        config = _runtime_config(args, zenoh_mode="router", zenoh_listen=args.listen.split(","), instance="router")
+    except ConfigError as exc:
+        print(f"marvin router: {exc}")
+        return 2
+    with ServiceContext.open("router", config) as ctx:
+        print(f"zenoh router listening on {', '.join(config.zenoh_listen)}", flush=True)
+        install_signal_handlers(ctx.stop)
+        ctx.wait()
+    return 0
+
+
+def register_mission(parser: argparse.ArgumentParser) -> None:
+    actions = parser.add_subparsers(dest="action", metavar="ACTION")
+    start = actions.add_parser("start", help="start a mission and wait for its summary")
+    start.add_argument("--mission-id", default=f"mission-{int(time.time())}")
+    start.add_argument("--chasers", default="", help="comma list (default: the APF's chaser_ids)")
+    start.add_argument("--preset", choices=("paper", "newer"), default="paper")
+    start.add_argument("--no-wait", action="store_true")
+    abort = actions.add_parser("abort", help="land every chaser and end the mission")
+    abort.add_argument("--mission-id", default="operator")
+    estop = actions.add_parser("estop", help="emergency: every gateway cuts every drone's motors")
+    estop.add_argument("--reason", default="operator e-stop")
+    for sub in (start, abort, estop):
+        sub.add_argument("settings", nargs=argparse.REMAINDER, help="runtime flags, e.g. --lab orion")
+    start.set_defaults(func=_start)
+    abort.set_defaults(func=_abort)
+    estop.set_defaults(func=_estop)
+
+
+def _settle(ctx: ServiceContext[RuntimeConfig]) -> None:
+    # A fresh session needs a moment to learn the routes before its first put reaches anyone.
+    time.sleep(1.0)
+
+
+def _start(args: argparse.Namespace) -> int:
+    config = _runtime_config(args, instance="operator")
+    summary: list[MissionSummary] = []
+    done = threading.Event()
+
+    def on_event(message: MissionEvent, _key: str) -> None:
+        print(f"{message.event}", flush=True)
+        if isinstance(message.event, MissionSummary) and message.event.mission_id == args.mission_id:
+            summary.append(message.event)
+            done.set()
+
+    with ServiceContext.open("operator", config) as ctx:
+        ctx.bus.subscribe(ctx.keys.events(), on_event, schema=MissionEvent)
+        control = ctx.bus.publisher(ctx.keys.mission_control(), MissionControl, block=True)
+        _settle(ctx)
+        chasers = [c for c in args.chasers.split(",") if c]
+        control.put(
+            MissionControl(
+                header=control.header(),
+                mission_id=args.mission_id,
+                command="start",
+                chaser_ids=chasers,
+                preset=args.preset,
+            )
+        )
+        if args.no_wait:
+            return 0
+        while not done.wait(0.5):
+            pass
+    return 0 if summary else 1
+
+
+def _abort(args: argparse.Namespace) -> int:
+    with ServiceContext.open("operator", _runtime_config(args, instance="operator")) as ctx:
+        control = ctx.bus.publisher(ctx.keys.mission_control(), MissionControl, block=True)
+        _settle(ctx)
+        control.put(MissionControl(header=control.header(), mission_id=args.mission_id, command="abort"))
+        time.sleep(0.2)
+    return 0
+
+
+def _estop(args: argparse.Namespace) -> int:
+    with ServiceContext.open("operator", _runtime_config(args, instance="operator")) as ctx:
+        estop = ctx.bus.publisher(ctx.keys.estop(), EStop, block=True, express=True)
+        _settle(ctx)
+        for _ in range(3):  # e-stop is idempotent; repeat it against a lost datagram
+            estop.put(EStop(header=estop.header(), engaged=True, reason=args.reason))
+            time.sleep(0.05)
+    return 0
