@@ -57,6 +57,7 @@ class CycleOutput:
     chasers: list[ChaserGuidance] = field(default_factory=list)
     model: TargetModel | None = None
     cycle: int = 0
+    """1 for a mission's first guidance cycle; 0 for outputs that are not a cycle (start, abort)."""
     finished: bool = False
 
 
@@ -196,10 +197,10 @@ class Guidance:
     # ---- the cycle ----------------------------------------------------------------------------
 
     def cycle(self, now_s: float) -> CycleOutput:
-        out = CycleOutput(cycle=self.cycle_count)
         if not self.running:
-            return out
+            return CycleOutput(cycle=self.cycle_count)
         self.cycle_count += 1
+        out = CycleOutput(cycle=self.cycle_count)
         for progress in self.chasers.values():
             out.events += self._check_health(progress, now_s)
             if progress.phase == "failed" and not progress.landing_sent:

@@ -49,10 +49,14 @@ def write_mission_plot(
     axes.set_zlabel("-z (m, up)")
     title = f"Mission {summary.mission_id}: {summary.duration_s:.1f} s" if summary else "Mission"
     axes.set_title(title)
-    axes.legend(loc="upper left", fontsize="small")
+    if axes.get_legend_handles_labels()[0]:
+        axes.legend(loc="upper left", fontsize="small")
     out = Path(path)
     out.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(out)
+    # Write then rename, so a reader never sees half a PNG.
+    partial = out.with_name(out.name + ".part")
+    figure.savefig(partial, format="png")
+    partial.replace(out)
     return out
 
 

@@ -1,0 +1,152 @@
+"""marvin-apf over real Zenoh: inputs in, commands, events, guidance records and the plot out.
+
+The service runs in-process (ServiceContext on a ManualClock, unique lab); a second context plays the
+vision service, the tracker bridge, the gateway and the orchestrator.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+import uuid
+from collections.abc import Callable
+from pathlib import Path
+
+import pytest
+
+from schemas.mission import Docked, Frozen, GuidanceRecord, MissionControl, MissionEvent, MissionSummary
+from schemas.system import ServiceHealth
+from schemas.tello import CommandReply, DroneCommand, DroneStatus, Go, Land, Takeoff, go_refusal
+from schemas.tracker import ChaserStates
+from schemas.vision import TargetObservation
+from services.apf.config import ApfConfig
+from services.apf.service import ApfService
+from services.common.clock import ManualClock
+from services.common.config import RuntimeConfig
+from services.common.service import ServiceContext
+from tests.apf.scene import chaser_states, mockup_observation, status
+
+WAIT_S = 20.0
+
+
+def wait_for(condition: Callable[[], bool], what: str) -> None:
+    deadline = time.monotonic() + WAIT_S
+    while not condition():
+        if time.monotonic() > deadline:
+            pytest.fail(f"gave up waiting for {what}")
+        time.sleep(0.01)
+
+
+class Recorder:
+    def __init__(self) -> None:
+        self.lock = threading.Lock()
+        self.commands: list[DroneCommand] = []
+        self.events: list[MissionEvent] = []
+        self.records: list[GuidanceRecord] = []
+        self.health = 0
+
+    def on(self, message: object, _key: str) -> None:
+        with self.lock:
+            if isinstance(message, DroneCommand):
+                self.commands.append(message)
+            elif isinstance(message, MissionEvent):
+                self.events.append(message)
+            elif isinstance(message, GuidanceRecord):
+                self.records.append(message)
+            elif isinstance(message, ServiceHealth):
+                self.health += 1
+
+    def actions(self, kind: type) -> list[DroneCommand]:
+        with self.lock:
+            return [c for c in self.commands if isinstance(c.action, kind)]
+
+    def event(self, kind: type) -> list:
+        with self.lock:
+            return [e.event for e in self.events if isinstance(e.event, kind)]
+
+
+def test_service_turns_inputs_into_commands_events_records_and_a_plot(tmp_path: Path) -> None:
+    lab = f"t{uuid.uuid4().hex[:8]}"
+    clock = ManualClock()
+    config = ApfConfig(lab=lab, instance="t", plot_dir=str(tmp_path), chaser_ids=["d1", "d2"], health_period_s=0.2)
+    near_port = {"d1": (0.8, 0.0, 0.0), "d2": (-1.8, 0.4, -0.5)}
+    with (
+        ServiceContext.open("apf", config, clock=clock) as service_ctx,
+        ServiceContext.open("tester", RuntimeConfig(lab=lab, instance="x")) as ctx,
+    ):
+        service = ApfService(service_ctx)
+        loop = threading.Thread(target=service.run, name="apf-loop")
+        loop.start()
+        try:
+            seen = Recorder()
+            keys = ctx.keys
+            for key in (keys.command("*"), keys.events(), keys.guidance(), keys.health("apf", "t")):
+                ctx.bus.subscribe(key, seen.on)
+            pubs = {
+                "obs": ctx.bus.publisher(keys.observation("cam0"), TargetObservation),
+                "chasers": ctx.bus.publisher(keys.chasers(), ChaserStates),
+                "control": ctx.bus.publisher(keys.mission_control(), MissionControl),
+                "d1": ctx.bus.publisher(keys.status("d1"), DroneStatus),
+                "d2": ctx.bus.publisher(keys.status("d2"), DroneStatus),
+                "reply": ctx.bus.publisher(keys.reply("d1"), CommandReply),
+            }
+
+            def feed(flying: bool = True) -> None:
+                pubs["obs"].put(mockup_observation())
+                pubs["chasers"].put(chaser_states(near_port))
+                for cid in ("d1", "d2"):
+                    pubs[cid].put(status(cid, flying=flying))
+
+            def fed() -> bool:
+                with service.lock:
+                    g = service.guidance
+                    return {"d1", "d2"} <= set(g.statuses) and bool(g.tracks) and bool(g.observations)
+
+            # Discovery both ways: the service hears our statuses, we hear its health.
+            wait_for(lambda: (feed(flying=False), fed())[1] and seen.health > 0, "Zenoh discovery")
+            pubs["control"].put(MissionControl(header=pubs["control"].header(), mission_id="m1", command="start"))
+            wait_for(lambda: len(seen.actions(Takeoff)) == 2, "two takeoffs")
+            assert sorted(c.drone_id for c in seen.actions(Takeoff)) == ["d1", "d2"]
+            for command in seen.actions(Takeoff):
+                pubs["reply"].put(
+                    CommandReply(
+                        header=pubs["reply"].header(),
+                        drone_id=command.drone_id,
+                        command_id=command.command_id,
+                        outcome="ok",
+                    )
+                )
+            with service.lock:
+                service.guidance.statuses.clear()
+            feed()
+            wait_for(lambda: fed() and all(p.pending_id is None for p in service.guidance.chasers.values()), "inputs")
+
+            clock.advance(0.25)  # cycle 1: d1 is within r_dock of the +x port -> docking, d2 frozen
+            wait_for(lambda: len(seen.records) >= 1, "a guidance record")
+            wait_for(lambda: bool(seen.event(Frozen)), "the freeze event")
+            assert seen.event(Frozen)[0] == Frozen(by="d1", chaser_ids=["d2"])
+            assert not seen.actions(Go)
+            record = seen.records[0]
+            assert record.mission_id == "m1" and len(record.ports_m) == 2
+            assert {c.chaser_id: c.phase for c in record.chasers} == {"d1": "docking", "d2": "frozen"}
+
+            feed()
+            clock.advance(0.25)  # cycle 2: docked -> land d1; d2 moves again
+            wait_for(lambda: bool(seen.event(Docked)) and bool(seen.actions(Go)), "docked and a go")
+            assert [c.drone_id for c in seen.actions(Land)] == ["d1"]
+            go = seen.actions(Go)[0]
+            assert go.drone_id == "d2" and go_refusal(go.action.x_cm, go.action.y_cm, go.action.z_cm, 100) is None
+
+            pubs["control"].put(MissionControl(header=pubs["control"].header(), mission_id="m1", command="abort"))
+            wait_for(lambda: bool(seen.event(MissionSummary)), "the summary")
+            summary = seen.event(MissionSummary)[0]
+            assert {c.chaser_id: c.outcome for c in summary.chasers} == {"d1": "docked", "d2": "unfinished"}
+            assert sorted(c.drone_id for c in seen.actions(Land)) == ["d1", "d1", "d2"]
+            wait_for(lambda: (tmp_path / "m1.png").exists(), "the Figure 9 plot")
+            assert (tmp_path / "m1.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+            ids = [c.command_id for c in seen.commands]
+            assert ids == sorted(set(ids)), "command ids are unique and increasing"
+        finally:
+            service_ctx.stop.set()
+            loop.join(timeout=10)
+    assert not loop.is_alive()
