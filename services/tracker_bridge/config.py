@@ -53,6 +53,8 @@ class TrackerConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     jump_margin_m: Annotated[float, Meta(ge=0.0, le=10.0)] = 0.05
     t_stale_s: Positive = 0.5
     confirm_frames: Annotated[int, Meta(ge=1, le=10000)] = 12
+    acquire_frames: Annotated[int, Meta(ge=1, le=10000)] = 3
+    """A body's first fix needs this many mutually consistent frames (confirm_frames is for reappearing)."""
     """A body that reappears beyond the gate is accepted after this many mutually consistent frames."""
     velocity_tau_s: Annotated[float, Meta(ge=0.0, le=10.0)] = 0.04
     """Time constant of the exponential filter on finite-difference velocity; 0 = raw difference."""

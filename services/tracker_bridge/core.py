@@ -7,8 +7,8 @@ Per configured body, every frame:
 - Motive's tracking-valid flag cleared, or the body absent -> no sample (counted `invalid`).
 - A sample farther than v_max * dt + margin from the last good one is rejected (`jump_rejected`):
   the paper's foil misread teleports a chaser's id onto the target.
-- A body with no fix, or one that reappears beyond the gate, is accepted only after
-  `confirm_frames` mutually consistent samples (`reacquired`).
+- A body's first fix needs `acquire_frames` mutually consistent samples; one that reappears beyond
+  the gate needs `confirm_frames` (`reacquired`): a ghost that lasts less than that never gets in.
 - No good sample for t_stale -> published with stale=True (last good pose, zero velocity).
 - Velocity: finite difference on mocap time, exponentially smoothed (tau), restarted after a gap.
 """
@@ -39,6 +39,7 @@ class CoreSettings:
     jump_margin_m: float = 0.05
     t_stale_s: float = 0.5
     confirm_frames: int = 12
+    acquire_frames: int = 3
     velocity_tau_s: float = 0.04
     max_gap_s: float = 0.25
 
@@ -51,6 +52,7 @@ class CoreSettings:
             "jump_margin_m",
             "t_stale_s",
             "confirm_frames",
+            "acquire_frames",
             "velocity_tau_s",
             "max_gap_s",
         )
@@ -190,7 +192,7 @@ class TrackerCore:
             if gap <= 0 or _distance(position, last_p) > s.v_max_mps * gap + s.jump_margin_m:
                 track.candidate.clear()
         track.candidate.append((position, t_s))
-        if len(track.candidate) < s.confirm_frames:
+        if len(track.candidate) < (s.confirm_frames if track.has_fix else s.acquire_frames):
             return False
         if track.has_fix:
             self.stats["reacquired"] += 1

@@ -43,6 +43,8 @@ class CampaignOptions:
     natnet_address: str = "127.0.0.1"
     chaos: Callable[[TestRun], None] | None = None
     """Called once a second (real time) while the mission runs: the reliability checks' hook."""
+    service_env: dict[str, dict[str, str]] = field(default_factory=dict)
+    """Extra settings per service (name -> MARVIN_* variables), applied over the campaign's own."""
 
 
 @dataclass
@@ -113,7 +115,7 @@ def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions) -
         "vision": {
             "MARVIN_SOURCE": "synthetic",
             "MARVIN_CAMERA_ID": CAMERA_ID,
-            "MARVIN_EXTRINSICS": json.dumps(camera_to_apf(recommended_pose()).round(6).tolist()),
+            "MARVIN_EXTRINSICS_MATRIX": json.dumps(camera_to_apf(recommended_pose()).round(6).tolist()),
         },
         "apf": {
             "MARVIN_PRESET": options.preset,
@@ -121,7 +123,7 @@ def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions) -
             "MARVIN_CHASER_IDS": ",".join(DRONE_IDS),
         },
     }
-    return {**common, **specific[name]}
+    return {**common, **specific[name], **options.service_env.get(name, {})}
 
 
 class TestRun:

@@ -57,6 +57,16 @@ def test_ghost_jump_rejected_invalid_flag_honoured_stale_marked_and_far_reappear
     assert core.stats["reacquired"] == 1
 
 
+def test_first_fix_needs_acquire_frames_not_the_longer_reappearance_confirmation() -> None:
+    core = _core(confirm_frames=50, acquire_frames=2)
+    home = np.array([-2.0, 0.5, 0.0])
+    first = [bool(core.process(_frame(n, home), n / 100, n).chasers) for n in range(3)]
+    assert first == [False, True, True]
+    far = np.array([1.0, 0.0, 0.0])
+    held = [core.process(_frame(10 + k, far), 0.1 + k / 100, 10 + k).chasers[0] for k in range(10)]
+    assert not any(s.tracking_valid for s in held) and core.stats["reacquired"] == 0
+
+
 def test_unknown_ids_are_reported_and_rotation_must_be_proper() -> None:
     core = _core()
     assert core.process(_frame(0, np.zeros(3), body_id=9), 0.0, 0).unknown_ids == {9}
