@@ -6,7 +6,9 @@ model whose input is not 1 x 3 x H x W or whose output is not 1 x N x (5 + 4 cla
 frame goes in as it comes from the camera (u8, NHWC, BGR) and the CPU plugin does the rest in
 one pass: u8 -> f32, BGR -> RGB, linear resize to the letterboxed size, grey (114) padding,
 scaling to 0..1 and NHWC -> NCHW. The padding step exists only on the float tensor, which is why
-the conversion comes first.
+the conversion comes first. By default (`resize_in_graph=False`) the resize alone runs on the host
+in u8 with OpenCV: in-graph it would follow the f32 conversion of the full 848x480 frame, which
+measured about 3.5 ms slower per frame on this 2-core machine.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
+import cv2
 import numpy as np
 import openvino as ov
 from openvino.preprocess import ColorFormat, PaddingMode, PrePostProcessor, ResizeAlgorithm
@@ -42,6 +45,9 @@ class OvSettings:
     streams: int = 0
     precision: Precision = "f32"
     device: str = "CPU"
+    resize_in_graph: bool = False
+    """False: OpenCV resizes the u8 frame on the host (measured cheaper: the graph would convert the
+    full-size frame to f32 before resizing); the rest of the letterbox stays in the graph."""
 
     def properties(self) -> dict[str, Any]:
         props: dict[str, Any] = {"PERFORMANCE_HINT": self.hint.upper()}
@@ -98,18 +104,24 @@ def load_model(core: ov.Core, path: Path | str, input_size: int = 0) -> LoadedMo
     return LoadedModel(model, path, (width, height), out[1])
 
 
-def build_detector_model(loaded: LoadedModel, frame_wh: tuple[int, int]) -> tuple[ov.Model, Letterbox]:
-    """A copy of the model that takes one u8 BGR frame of `frame_wh` and letterboxes it in-graph."""
+def build_detector_model(
+    loaded: LoadedModel, frame_wh: tuple[int, int], resize_in_graph: bool = True
+) -> tuple[ov.Model, Letterbox]:
+    """A copy of the model that takes one u8 BGR frame and letterboxes it in-graph.
+
+    resize_in_graph False: the input is the frame already resized to `letterbox.resized_wh`."""
     letterbox = Letterbox.fit(frame_wh, loaded.input_wh)
     model = loaded.model.clone()
     ppp = PrePostProcessor(model)
     tensor = ppp.input().tensor()
     tensor.set_element_type(ov.Type.u8).set_layout(ov.Layout("NHWC")).set_color_format(ColorFormat.BGR)
-    tensor.set_shape([1, frame_wh[1], frame_wh[0], 3])
+    input_wh = frame_wh if resize_in_graph else letterbox.resized_wh
+    tensor.set_shape([1, input_wh[1], input_wh[0], 3])
     ppp.input().model().set_layout(ov.Layout("NCHW"))
     steps = ppp.input().preprocess()
     steps.convert_element_type(ov.Type.f32).convert_color(ColorFormat.RGB)
-    steps.resize(ResizeAlgorithm.RESIZE_LINEAR, letterbox.resized_wh[1], letterbox.resized_wh[0])
+    if resize_in_graph:
+        steps.resize(ResizeAlgorithm.RESIZE_LINEAR, letterbox.resized_wh[1], letterbox.resized_wh[0])
     if letterbox.pad_left or letterbox.pad_top or letterbox.pad_right or letterbox.pad_bottom:
         # Pads follow the tensor layout (N, H, W, C).
         steps.pad(
@@ -135,17 +147,24 @@ class CompiledDetector:
     def compiled_for(self, frame_wh: tuple[int, int]) -> tuple[ov.CompiledModel, Letterbox]:
         entry = self._compiled.get(frame_wh)
         if entry is None:
-            model, letterbox = build_detector_model(self.loaded, frame_wh)
+            model, letterbox = build_detector_model(self.loaded, frame_wh, self.settings.resize_in_graph)
             entry = (self.core.compile_model(model, self.settings.device, self.settings.properties()), letterbox)
             self._compiled[frame_wh] = entry
         return entry
 
     def infer(self, color_bgr: np.ndarray) -> tuple[np.ndarray, Letterbox]:
         """Synchronous single inference: rows (N, 5 + nc) in model pixels and the letterbox used."""
+        compiled, letterbox, tensor = self.prepare(color_bgr)
+        result = compiled(tensor)
+        return np.asarray(result[0])[0], letterbox
+
+    def prepare(self, color_bgr: np.ndarray) -> tuple[ov.CompiledModel, Letterbox, np.ndarray]:
+        """The host half of preprocessing: the graph input (1, H, W, 3) u8 for this frame."""
         frame = check_color(color_bgr)
         compiled, letterbox = self.compiled_for((frame.shape[1], frame.shape[0]))
-        result = compiled(frame[None])
-        return np.asarray(result[0])[0], letterbox
+        if not self.settings.resize_in_graph and letterbox.resized_wh != letterbox.source_wh:
+            frame = cv2.resize(frame, letterbox.resized_wh, interpolation=cv2.INTER_LINEAR)
+        return compiled, letterbox, frame[None]
 
     def runtime_properties(self, frame_wh: tuple[int, int]) -> Mapping[str, str]:
         compiled, _ = self.compiled_for(frame_wh)

@@ -19,7 +19,7 @@ import numpy as np
 import openvino as ov
 
 from schemas.vision import Detection
-from services.vision.detector import CompiledDetector, check_color
+from services.vision.detector import CompiledDetector
 from services.vision.frames import Frame
 from services.vision.localise import DepthPolicy, Extrinsics, localise
 from services.vision.postprocess import Boxes, Letterbox, decode, nms_opencv
@@ -88,8 +88,10 @@ class Pipeline:
     def process(self, frame: Frame) -> FrameResult:
         """Synchronous: one request, one frame, nothing overlapped."""
         t0 = self._perf_ns()
-        rows, letterbox = self.detector.infer(frame.color_bgr)
-        times = StageTimes(inference_ns=self._perf_ns() - t0)
+        compiled, letterbox, tensor = self.detector.prepare(frame.color_bgr)
+        t1 = self._perf_ns()
+        rows = np.asarray(compiled(tensor)[0])[0]
+        times = StageTimes(preprocess_ns=t1 - t0, inference_ns=self._perf_ns() - t1)
         return self.finish(frame, rows, letterbox, times)
 
 
@@ -118,10 +120,10 @@ class AsyncPipeline:
     def submit(self, frame: Frame) -> None:
         perf = self.pipeline._perf_ns
         t0 = perf()
-        color = check_color(frame.color_bgr)
-        queue, letterbox = self._queue_for((color.shape[1], color.shape[0]))
+        _, _, tensor = self.pipeline.detector.prepare(frame.color_bgr)
+        queue, letterbox = self._queue_for((frame.color_bgr.shape[1], frame.color_bgr.shape[0]))
         times = StageTimes(preprocess_ns=perf() - t0)
-        queue.start_async({0: color[None]}, (frame, letterbox, times))
+        queue.start_async({0: tensor}, (frame, letterbox, times))
 
     def _on_done(self, request: ov.InferRequest, userdata: tuple[Frame, Letterbox, StageTimes]) -> None:
         frame, letterbox, times = userdata

@@ -79,7 +79,9 @@ def test_matches_librealsense() -> None:
         ri = rs.intrinsics()
         ri.width, ri.height, ri.fx, ri.fy, ri.ppx, ri.ppy = 848, 480, k.fx, k.fy, k.ppx, k.ppy
         ri.model, ri.coeffs = rs_model, list(COEFFS)
-        expected = np.array([rs.rs2_deproject_pixel_to_point(ri, list(p), float(z)) for p, z in zip(pixels, depth)])
+        expected = np.array(
+            [rs.rs2_deproject_pixel_to_point(ri, list(p), float(z)) for p, z in zip(pixels, depth, strict=False)]
+        )
         ours = deproject(k, pixels, depth)
         assert np.allclose(ours, expected, atol=2e-5), model  # librealsense computes in float32
         rs_pixels = np.array([rs.rs2_project_point_to_pixel(ri, list(p)) for p in ours])

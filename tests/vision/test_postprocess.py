@@ -18,7 +18,10 @@ def random_boxes(rng: np.random.Generator, n: int, classes: int = 4) -> Boxes:
 
 
 def kept_set(boxes: Boxes) -> set[tuple[float, ...]]:
-    return {tuple(np.round(np.append(b, [s, c]), 6)) for b, s, c in zip(boxes.xyxy, boxes.scores, boxes.classes)}
+    return {
+        tuple(np.round(np.append(b, [s, c]), 6))
+        for b, s, c in zip(boxes.xyxy, boxes.scores, boxes.classes, strict=False)
+    }
 
 
 @pytest.mark.parametrize("seed", range(20))

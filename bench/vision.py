@@ -1,0 +1,276 @@
+"""Vision pipeline figures: FPS and per-stage time, overlapped (in-graph letterbox + AsyncInferQueue +
+OpenCV NMS) against the synchronous single-request pipeline (host letterbox, numpy NMS), same run.
+
+    .venv/bin/python bench/vision.py [--model PATH] [--frames 300] [--jobs 2] [--precision f32]
+
+Frames: rendered by the simulated lab camera (sim.camera) at 848x480 when it is importable, else
+drawn; fed from memory, so the source is never the limit. Publishing is real: a Zenoh session puts
+each TargetObservation. Without a shipped model a TinyYolo with random weights (tools/, needs torch)
+stands in at the same size. Goals: >= 60 FPS, p99 frame-to-publish < 25 ms, NMS + deprojection < 1 ms.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+import threading
+import time
+import uuid
+from pathlib import Path
+
+import cv2
+import numpy as np
+import openvino as ov
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from schemas.vision import CameraIntrinsics, TargetObservation
+from services.common.config import RuntimeConfig
+from services.common.service import ServiceContext
+from services.vision.config import MODELS_DIR
+from services.vision.detector import CompiledDetector, OvSettings, load_model
+from services.vision.frames import Frame
+from services.vision.localise import DepthPolicy, Extrinsics, localise
+from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline, Thresholds
+from services.vision.postprocess import Boxes, Letterbox, decode, nms_opencv, nms_reference
+from services.vision.service import ObservationSink
+
+K = CameraIntrinsics(width=848, height=480, fx=615.0, fy=615.0, ppx=424.0, ppy=240.0)
+
+
+def make_frames(n: int) -> tuple[list[Frame], str]:
+    try:
+        from sim.camera.geometry import recommended_pose
+        from sim.camera.rig import LabCameraRig
+        from sim.world import Target
+
+        rig = LabCameraRig(K, recommended_pose())
+        target = Target(yaw_rate_dps=5.0)
+        frames = []
+        for i in range(min(n, 60)):
+            target.step(0.5)
+            cap = rig.capture(target, [], i * 0.5)
+            frames.append(Frame("cam0", i, 0, cap.color_bgr8, cap.depth_u16, 0.001, K))
+        return frames, "sim.camera renders"
+    except Exception as exc:  # the renderer is another engineer's part; fall back to drawn frames
+        rng = np.random.default_rng(0)
+        frames = []
+        for i in range(min(n, 60)):
+            img = rng.integers(0, 60, (480, 848, 3), dtype=np.uint8)
+            cv2.rectangle(img, (350 + i, 180), (500 + i, 300), (40, 40, 200), -1)
+            frames.append(Frame("cam0", i, 0, img, np.full((480, 848), 2500, np.uint16), 0.001, K))
+        return frames, f"drawn frames ({type(exc).__name__}: {exc})"
+
+
+def resolve_model(arg: str | None, size: int, tmp: Path) -> tuple[Path, str]:
+    if arg:
+        return Path(arg), "given"
+    for pattern in ("*.xml", "*.onnx"):
+        found = sorted(MODELS_DIR.glob(pattern))
+        if found:
+            return found[0], "shipped"
+    import torch
+
+    from tools.yolo_model import TinyYolo, initialise_biases
+
+    anchors = [[(10, 13), (16, 30), (33, 23)], [(30, 61), (62, 45), (59, 119)], [(116, 90), (156, 198), (373, 326)]]
+    model = TinyYolo(4, anchors)
+    initialise_biases(model, size * size)  # YOLOv5's objectness prior: few candidates, like a trained model
+    model.eval()
+    model.export_mode = True
+    path = tmp / "tinyyolo_random.onnx"
+    torch.onnx.export(
+        model,
+        (torch.zeros(1, 3, size, size),),
+        str(path),
+        opset_version=17,
+        dynamo=False,
+        input_names=["images"],
+        output_names=["output0"],
+    )
+    return path, f"stand-in TinyYolo, random weights + YOLOv5 bias prior, {size} px (no shipped model yet)"
+
+
+def pct(values: list[float], q: float) -> float:
+    return float(np.percentile(np.asarray(values), q)) if values else float("nan")
+
+
+class Recorder:
+    """Sink wrapper: publishes through the service's own ObservationSink and keeps stage figures."""
+
+    def __init__(self, sink: ObservationSink) -> None:
+        self.sink = sink
+        self.latency_ms: list[float] = []
+        self.results: list[FrameResult] = []
+        self.publish_ms: list[float] = []
+        self.submitted: dict[int, float] = {}
+        self.done = threading.Condition()
+
+    def __call__(self, result: FrameResult) -> None:
+        t0 = time.perf_counter()
+        self.sink(result)
+        t1 = time.perf_counter()
+        with self.done:
+            self.publish_ms.append((t1 - t0) * 1e3)
+            self.latency_ms.append((t1 - self.submitted[result.frame.seq]) * 1e3)
+            self.results.append(result)
+            self.done.notify_all()
+
+
+def run_sync(
+    detector: CompiledDetector,
+    raw: ov.CompiledModel,
+    frames: list[Frame],
+    count: int,
+    sink: ObservationSink,
+    policy: DepthPolicy,
+) -> dict[str, float]:
+    """The paper-style loop: host letterbox, one request, numpy NMS, everything in sequence."""
+    lb = Letterbox.fit((848, 480), detector.loaded.input_wh)
+    stages: dict[str, list[float]] = {k: [] for k in ("preprocess", "inference", "nms", "deprojection", "publish")}
+    latency: list[float] = []
+    start = time.perf_counter()
+    for i in range(count):
+        frame = frames[i % len(frames)]
+        t0 = time.perf_counter()
+        resized = cv2.resize(frame.color_bgr, lb.resized_wh, interpolation=cv2.INTER_LINEAR)
+        padded = cv2.copyMakeBorder(
+            resized, lb.pad_top, lb.pad_bottom, lb.pad_left, lb.pad_right, cv2.BORDER_CONSTANT, value=(114, 114, 114)
+        )
+        tensor = np.ascontiguousarray(padded[:, :, ::-1].transpose(2, 0, 1))[None].astype(np.float32) / 255.0
+        t1 = time.perf_counter()
+        rows = raw(tensor)[0][0]
+        t2 = time.perf_counter()
+        kept = nms_reference(decode(rows, 0.25), 0.45, 100)
+        boxes = Boxes(lb.to_source(kept.xyxy), kept.scores, kept.classes)
+        t3 = time.perf_counter()
+        dets = localise(boxes, frame.depth, frame.depth_scale_m, K, Extrinsics.identity(), policy)
+        t4 = time.perf_counter()
+        sink(FrameResult(frame, boxes, dets))
+        t5 = time.perf_counter()
+        for name, a, b in (
+            ("preprocess", t0, t1),
+            ("inference", t1, t2),
+            ("nms", t2, t3),
+            ("deprojection", t3, t4),
+            ("publish", t4, t5),
+        ):
+            stages[name].append((b - a) * 1e3)
+        latency.append((t5 - t0) * 1e3)
+    wall = time.perf_counter() - start
+    out = {f"{k}_ms": float(np.mean(v)) for k, v in stages.items()}
+    out.update(fps=count / wall, p50_ms=pct(latency, 50), p99_ms=pct(latency, 99))
+    return out
+
+
+def run_async(
+    pipeline: Pipeline, frames: list[Frame], count: int, sink: ObservationSink, jobs: int, pace_hz: float | None
+) -> dict[str, float]:
+    recorder = Recorder(sink)
+    overlapped = AsyncPipeline(pipeline, recorder, jobs=jobs)
+    recorder.submitted[frames[0].seq] = time.perf_counter()
+    overlapped.submit(frames[0])  # compile + warm outside the timing
+    overlapped.wait_all()
+    recorder.latency_ms.clear(), recorder.results.clear(), recorder.publish_ms.clear()
+    host_ms: list[float] = []
+    start = time.perf_counter()
+    for i in range(count):
+        if pace_hz:
+            due = start + i / pace_hz
+            while time.perf_counter() < due:
+                time.sleep(max(0.0, due - time.perf_counter()) * 0.9)
+        src = frames[i % len(frames)]
+        frame = Frame(src.camera_id, 10_000 + i, 0, src.color_bgr, src.depth, src.depth_scale_m, src.intrinsics)
+        t0 = time.perf_counter()
+        recorder.submitted[frame.seq] = t0
+        overlapped.submit(frame)
+        host_ms.append((time.perf_counter() - t0) * 1e3)
+    overlapped.close()
+    wall = time.perf_counter() - start
+    times = [r.times for r in recorder.results]
+    return {
+        "fps": count / wall,
+        "p50_ms": pct(recorder.latency_ms, 50),
+        "p99_ms": pct(recorder.latency_ms, 99),
+        "preprocess_ms": float(np.mean([t.preprocess_ns for t in times])) * 1e-6,
+        "inference_ms": float(np.mean([t.inference_ns for t in times])) * 1e-6,
+        "nms_ms": float(np.mean([t.nms_ns for t in times])) * 1e-6,
+        "deprojection_ms": float(np.mean([t.localise_ns for t in times])) * 1e-6,
+        "publish_ms": float(np.mean(recorder.publish_ms)),
+        "nms_deproj_p99_ms": pct([(t.nms_ns + t.localise_ns) * 1e-6 for t in times], 99),
+        "detections_per_frame": float(np.mean([len(r.detections) for r in recorder.results])),
+    }
+
+
+def nms_micro(repeats: int = 300) -> str:
+    rng = np.random.default_rng(0)
+    c = rng.uniform(0, 320, (100, 2))
+    s = rng.uniform(8, 80, (100, 2))
+    boxes = Boxes(np.concatenate([c - s / 2, c + s / 2], 1), rng.uniform(0.3, 1, 100), rng.integers(0, 4, 100))
+    out = []
+    for name, fn in (("cv2.dnn.NMSBoxesBatched", nms_opencv), ("numpy greedy reference", nms_reference)):
+        t0 = time.perf_counter()
+        for _ in range(repeats):
+            fn(boxes, 0.45, 100)
+        out.append(f"{name} {(time.perf_counter() - t0) / repeats * 1e3:.3f} ms")
+    return "NMS, 100 candidates: " + ", ".join(out)
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--model")
+    parser.add_argument("--size", type=int, default=320, help="stand-in model size when none is shipped")
+    parser.add_argument("--frames", type=int, default=300)
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--precision", default="f32")
+    parser.add_argument("--hint", default="latency")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        model_path, origin = resolve_model(args.model, args.size, Path(tmp))
+        core = ov.Core()
+        loaded = load_model(core, model_path)
+        settings = OvSettings(hint=args.hint, precision=args.precision)  # type: ignore[arg-type]
+        detector = CompiledDetector(core, loaded, settings)
+        raw = core.compile_model(loaded.model, "CPU", settings.properties())
+        frames, frames_origin = make_frames(args.frames)
+        policy = DepthPolicy()
+        pipeline = Pipeline(detector, Thresholds(), policy, Extrinsics.identity())
+        print(f"model: {model_path.name} ({origin}), input {loaded.input_wh}, {loaded.num_rows} rows")
+        print(f"frames: 848x480, {frames_origin}; OpenVINO {ov.__version__}, {settings.properties()}")
+        print(nms_micro())
+        lab = f"bench{uuid.uuid4().hex[:6]}"
+        with ServiceContext.open("vision", RuntimeConfig(lab=lab)) as ctx:
+            sink = ObservationSink(
+                ctx.bus.publisher(ctx.keys.observation("cam0"), TargetObservation), ctx.clock, ctx.health
+            )
+            raw(np.zeros((1, 3, loaded.input_wh[1], loaded.input_wh[0]), np.float32))
+            rows = {
+                "sync, 1 request (baseline)": run_sync(detector, raw, frames, args.frames, sink, policy),
+                f"async, {args.jobs} requests, unpaced": run_async(
+                    pipeline, frames, args.frames, sink, args.jobs, None
+                ),
+                f"async, {args.jobs} requests, 60 Hz source": run_async(
+                    pipeline, frames, args.frames, sink, args.jobs, 60.0
+                ),
+            }
+    cols = ["fps", "p50_ms", "p99_ms", "preprocess_ms", "inference_ms", "nms_ms", "deprojection_ms", "publish_ms"]
+    print(f"{'pipeline':<34}" + "".join(f"{c:>16}" for c in cols))
+    for name, r in rows.items():
+        print(f"{name:<34}" + "".join(f"{r.get(c, float('nan')):>16.2f}" for c in cols))
+    fast = rows[f"async, {args.jobs} requests, unpaced"]
+    paced = rows[f"async, {args.jobs} requests, 60 Hz source"]
+    base = rows["sync, 1 request (baseline)"]
+    print(f"speed-up over the synchronous pipeline: {fast['fps'] / base['fps']:.2f}x")
+    print(
+        f"goals: FPS >= 60: {fast['fps']:.1f} {'met' if fast['fps'] >= 60 else 'MISSED'}; "
+        f"p99 frame-to-publish < 25 ms at 60 Hz: {paced['p99_ms']:.1f} {'met' if paced['p99_ms'] < 25 else 'MISSED'}; "
+        f"NMS + deprojection p99 < 1 ms: {paced['nms_deproj_p99_ms']:.3f} "
+        f"{'met' if paced['nms_deproj_p99_ms'] < 1 else 'MISSED'}"
+    )
+    print("preprocess in the async rows is host-side only: the letterbox runs in-graph, inside inference")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

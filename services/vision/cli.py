@@ -1,0 +1,88 @@
+"""`marvin vision detect IMAGE [--depth DEPTH.png] [--model PATH] [--json]`: check a model on image files."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+import cv2
+import msgspec
+import numpy as np
+import openvino as ov
+
+from schemas.vision import CameraIntrinsics
+from services.common.config import ConfigError
+from services.vision.config import VisionConfig, resolve_model_path
+from services.vision.detector import CompiledDetector, ModelError, OvSettings, load_model
+from services.vision.frames import Frame
+from services.vision.localise import DepthPolicy, Extrinsics
+from services.vision.pipeline import Pipeline, Thresholds
+
+D435I_COLOR_HFOV_DEG = 69.0
+
+
+def register(parser: argparse.ArgumentParser) -> None:
+    commands = parser.add_subparsers(dest="vision_command", metavar="COMMAND")
+    detect = commands.add_parser("detect", help="run the detector on image files and print the detections")
+    detect.add_argument("images", nargs="+", metavar="IMAGE")
+    detect.add_argument("--depth", metavar="DEPTH.png", help="16-bit depth aligned to the image: adds 3-D points")
+    detect.add_argument("--depth-scale", type=float, default=0.001, help="metres per depth unit (default 0.001)")
+    detect.add_argument("--model", metavar="PATH", help="YOLOv5-format .onnx or .xml (default: the shipped model)")
+    detect.add_argument("--conf", type=float, default=0.25)
+    detect.add_argument("--iou", type=float, default=0.45)
+    detect.add_argument("--fx", type=float, help="focal length in pixels (default: a D435i colour lens, 69 deg)")
+    detect.add_argument("--json", action="store_true", help="one JSON object per image")
+    detect.set_defaults(func=run_detect)
+
+
+def _intrinsics(width: int, height: int, fx: float | None) -> CameraIntrinsics:
+    focal = fx or width / (2.0 * math.tan(math.radians(D435I_COLOR_HFOV_DEG) / 2.0))
+    return CameraIntrinsics(width=width, height=height, fx=focal, fy=focal, ppx=(width - 1) / 2, ppy=(height - 1) / 2)
+
+
+def _read(path: str, flags: int) -> np.ndarray:
+    image = cv2.imread(path, flags)
+    if image is None:
+        raise ValueError(f"Expected a readable image, got {path!r}")
+    return image
+
+
+def run_detect(args: argparse.Namespace) -> int:
+    try:
+        model_path = Path(args.model) if args.model else resolve_model_path(VisionConfig())
+        core = ov.Core()
+        detector = CompiledDetector(core, load_model(core, model_path), OvSettings())
+    except (ConfigError, ModelError) as exc:
+        print(f"marvin vision detect: {exc}", file=sys.stderr)
+        return 2
+    pipeline = Pipeline(detector, Thresholds(args.conf, args.iou), DepthPolicy(), Extrinsics.identity())
+    for path in args.images:
+        try:
+            color = _read(path, cv2.IMREAD_COLOR)
+            depth = _read(args.depth, cv2.IMREAD_UNCHANGED) if args.depth else None
+            if depth is not None and (depth.dtype != np.uint16 or depth.shape != color.shape[:2]):
+                raise ValueError(f"Expected 16-bit depth of {color.shape[:2]}, got {depth.dtype} {depth.shape}")
+        except ValueError as exc:
+            print(f"marvin vision detect: {exc}", file=sys.stderr)
+            return 2
+        k = _intrinsics(color.shape[1], color.shape[0], args.fx)
+        result = pipeline.process(Frame("cli", 0, 0, color, depth, args.depth_scale, k))
+        _print(path, result.detections, args.json, depth is not None)
+    return 0
+
+
+def _print(path: str, detections: list, as_json: bool, with_points: bool) -> None:
+    if as_json:
+        print(json.dumps({"image": path, "detections": msgspec.to_builtins(detections)}))
+        return
+    print(f"{path}: {len(detections)} detection(s)")
+    for d in detections:
+        x1, y1, x2, y2 = d.box_px
+        line = f"  {d.part:<12} {d.confidence:.2f}  box ({x1:.0f}, {y1:.0f}, {x2:.0f}, {y2:.0f})"
+        if with_points:
+            p = d.points[0]
+            line += f"  P1 camera ({p.x_m:.3f}, {p.y_m:.3f}, {p.z_m:.3f}) m" if p.valid else "  P1 no depth"
+        print(line)
