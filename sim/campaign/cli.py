@@ -5,12 +5,15 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import os
+import threading
 import time
 from datetime import datetime
 from pathlib import Path
 
 import numpy as np
 
+from services.common.config import ConfigError, RuntimeConfig, load_config
 from sim.campaign.report import format_table, monte_carlo_stats, plot_time_to_dock, write_summary
 from sim.campaign.runner import CampaignOptions, TestResult, TestRun, run_test
 from sim.campaign.scenarios import DRONE_IDS, TABLE_2, random_scenario, scenario_for
@@ -30,6 +33,13 @@ def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--mc-faults", action="store_true", help="Monte Carlo: inject random faults in half the runs")
     parser.add_argument("--no-record", action="store_true", help="skip the MCAP recording")
     parser.add_argument("--quiet", action="store_true", help="no live progress display")
+    parser.add_argument(
+        "--external-services",
+        action="store_true",
+        help="the four services already run (compose, other hosts): use MARVIN_* bus settings and wait for them",
+    )
+    parser.add_argument("--drone-base", default="127.0.0.2", help="first simulated drone's address (one each)")
+    parser.add_argument("--natnet-address", default="127.0.0.1", help="simulated Motive's address")
     parser.set_defaults(func=run)
 
 
@@ -79,8 +89,21 @@ def run(args: argparse.Namespace) -> int:
         filename=out / "campaign.log",
         format="%(asctime)s %(levelname)s %(name)s: %(message)s",
     )
+    try:
+        runtime = load_config(RuntimeConfig, [], os.environ, prog="marvin campaign")
+    except ConfigError as exc:
+        print(f"marvin campaign: {exc}")
+        return 2
     options = CampaignOptions(
-        out_dir=out, rate=args.rate, preset=args.preset, timeout_sim_s=args.timeout, record=not args.no_record
+        out_dir=out,
+        rate=args.rate,
+        preset=args.preset,
+        timeout_sim_s=args.timeout,
+        record=not args.no_record,
+        external_services=args.external_services,
+        runtime=runtime,
+        drone_base=args.drone_base,
+        natnet_address=args.natnet_address,
     )
     runs = [TestRun(s) for s in scenarios]
     results: list[TestResult] = []
@@ -95,8 +118,6 @@ def run(args: argparse.Namespace) -> int:
         for run_state in runs:
             if live is not None:
                 live.update(_progress_table(runs, started))
-            import threading
-
             done = threading.Event()
 
             def refresh(done: threading.Event = done) -> None:

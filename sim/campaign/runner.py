@@ -17,6 +17,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import msgspec
+
 from schemas.mission import Docked, Failed, MissionControl, MissionEvent, MissionSummary, PhaseChanged
 from services.common.config import RuntimeConfig
 from sim.camera.geometry import recommended_pose
@@ -43,6 +45,10 @@ class CampaignOptions:
     natnet_address: str = "127.0.0.1"
     chaos: Callable[[TestRun], None] | None = None
     """Called once a second (real time) while the mission runs: the reliability checks' hook."""
+    external_services: bool = False
+    """The services run elsewhere (compose, network namespaces): wait for them instead of starting them."""
+    runtime: RuntimeConfig | None = None
+    """Bus settings of the lab's own session; with external services its `lab` names the lab."""
     service_env: dict[str, dict[str, str]] = field(default_factory=dict)
     """Extra settings per service (name -> MARVIN_* variables), applied over the campaign's own."""
 
@@ -183,12 +189,14 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
     run = run or TestRun(scenario)
     test_dir = options.out_dir / f"test-{scenario.test:02d}"
     test_dir.mkdir(parents=True, exist_ok=True)
-    lab_name = f"c{scenario.test}x{uuid.uuid4().hex[:8]}"
+    base = options.runtime or RuntimeConfig()
+    lab_name = base.lab if options.external_services else f"c{scenario.test}x{uuid.uuid4().hex[:8]}"
+    lab_config = msgspec.structs.replace(base, lab=lab_name, instance="lab")
     started = time.monotonic()
     run.state = "starting"
     lab = build_lab(
         scenario,
-        RuntimeConfig(lab=lab_name, instance="lab"),
+        lab_config,
         rate=options.rate,
         drone_base=options.drone_base,
         natnet_address=options.natnet_address,
@@ -197,7 +205,9 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
     truth = TruthRecorder(lab.world)
     lab.step_hooks.append(truth.sample)
     services = ServiceSet(
-        [ServiceProcess(n, service_env(n, lab_name, test_dir, options), test_dir / f"{n}.log") for n in SERVICES]
+        []
+        if options.external_services
+        else [ServiceProcess(n, service_env(n, lab_name, test_dir, options), test_dir / f"{n}.log") for n in SERVICES]
     )
     run.services = services
     recorder: McapRecorder | None = None
