@@ -214,7 +214,13 @@ def nms_micro(repeats: int = 300) -> str:
         for _ in range(repeats):
             fn(boxes, 0.45, 100)
         out.append(f"{name} {(time.perf_counter() - t0) / repeats * 1e3:.3f} ms")
-    return "NMS, 100 candidates: " + ", ".join(out)
+    ten = Boxes(boxes.xyxy[:10] * 2.0, boxes.scores[:10], boxes.classes[:10])
+    depth = np.full((480, 848), 2500, np.uint16)
+    t0 = time.perf_counter()
+    for _ in range(repeats):
+        localise(ten, depth, 0.001, K, Extrinsics.identity(), DepthPolicy())
+    deproj = (time.perf_counter() - t0) / repeats * 1e3
+    return "NMS, 100 candidates: " + ", ".join(out) + f"; localise 10 boxes (50 points): {deproj:.3f} ms"
 
 
 def main() -> int:
