@@ -274,7 +274,8 @@ def main() -> int:
         f"NMS + deprojection p99 < 1 ms: {paced['nms_deproj_p99_ms']:.3f} "
         f"{'met' if paced['nms_deproj_p99_ms'] < 1 else 'MISSED'}"
     )
-    print("preprocess in the async rows is host-side only: the letterbox runs in-graph, inside inference")
+    print(f"detections per frame (async): {fast['detections_per_frame']:.1f}")
+    print("preprocess = host u8 resize (OpenCV); BGR->RGB, pad, scale, layout run in-graph inside inference")
     return 0
 
 
