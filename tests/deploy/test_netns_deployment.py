@@ -1,0 +1,140 @@
+"""compose.yaml, run as the lab would run it, without a Docker engine: every service on "its own Pi"
+(a network namespace), plus one for the router and one for the simulated lab, joined by veth links
+to a switch. Each runs the exact command and environment compose.yaml gives it. One campaign test
+runs end to end across those hosts; midway the vision board's cable is pulled for a few seconds.
+
+Substitutions, each what a container would see: the eclipse/zenoh router image -> `marvin router`
+(the same protocol); named volumes -> folders under tmp_path; variables -> this network's addresses.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from mcap.reader import make_reader
+
+from tests.deploy.compose import ROOT, load_compose, read_env_file
+from tests.deploy.netlab import NetLab, unavailable
+
+pytestmark = [pytest.mark.netns, pytest.mark.slow]
+
+NET = "10.77.41"
+HOSTS = {
+    "router": [f"{NET}.10"],
+    "sim": [f"{NET}.20", f"{NET}.21", f"{NET}.22", f"{NET}.23"],
+    "vision": [f"{NET}.31"],
+    "tracker-bridge": [f"{NET}.32"],
+    "apf": [f"{NET}.33"],
+    "tello-gateway": [f"{NET}.34"],
+}
+ROUTER = f"tcp/{NET}.10:7447"
+VARIABLES = {
+    "MARVIN_CLOCK": "bus",
+    "ROUTER_ENDPOINT_BRIDGED": ROUTER,
+    "ROUTER_ENDPOINT_HOST": ROUTER,
+    "VISION_SOURCE": "synthetic",
+    "MOTIVE_ADDRESS": f"{NET}.20",
+    "MOTIVE_LOCAL_ADDRESS": f"{NET}.32",
+    "MOTIVE_MULTICAST": "false",
+    "TELLO_DRONES": f"d1={NET}.21,d2={NET}.22,d3={NET}.23",
+    "TELLO_LISTEN_HOST": f"{NET}.34",
+    "SIM_TESTS": "1",
+    "SIM_DRONE_BASE": f"{NET}.21",
+    "SIM_NATNET_ADDRESS": f"{NET}.20",
+}
+CUT_HOST, CUT_AFTER_S, CUT_FOR_S = "vision", 12.0, 4.0
+
+
+def _volume(text: str, root: Path) -> str:
+    return text.replace("/var/lib/marvin", str(root))
+
+
+def _messages(path: Path) -> list[tuple[str, dict]]:
+    with open(path, "rb") as handle:
+        return [(c.topic, json.loads(m.data)) for _s, c, m in make_reader(handle).iter_messages()]
+
+
+@pytest.mark.skipif(unavailable() is not None, reason=f"{unavailable()}")
+def test_compose_deployment_across_namespaces_survives_a_pulled_cable(tmp_path: Path) -> None:
+    services = {s.name: s for s in load_compose(variables=VARIABLES)}
+    assert set(HOSTS) == {*services} - {"sim-lab"} | {"sim"}
+    bin_dir = Path(sys.executable).parent
+    processes: dict[str, subprocess.Popen[bytes]] = {}
+    with NetLab(HOSTS) as net:
+        try:
+            router_env = read_env_file(ROOT / "deploy" / "lab.env")
+            plan = {"router": (["marvin", "router", "--listen", ROUTER], router_env)}
+            for name, service in services.items():
+                if service.image is None:
+                    host = "sim" if name == "sim-lab" else name
+                    plan[host] = ([_volume(c, tmp_path) for c in service.command], service.environment)
+            for host in ["router", "tello-gateway", "tracker-bridge", "apf", "vision", "sim"]:
+                command, env = plan[host]
+                env = {k: _volume(v, tmp_path) for k, v in env.items()}
+                argv = [str(bin_dir / command[0]), *command[1:]]
+                log = open(tmp_path / f"{host}.log", "wb")  # noqa: SIM115 - the child owns it
+                processes[host] = subprocess.Popen(
+                    [*net.exec_prefix(host), *argv],
+                    env={**os.environ, **env, "PYTHONUNBUFFERED": "1"},
+                    stdout=log,
+                    stderr=subprocess.STDOUT,
+                    cwd=ROOT,
+                )
+                log.close()
+                if host == "router":
+                    time.sleep(1.0)
+            sim = processes["sim"]
+            started = time.monotonic()
+            cut_done = False
+            while sim.poll() is None and time.monotonic() - started < 400:
+                elapsed = time.monotonic() - started
+                if not cut_done and elapsed > CUT_AFTER_S:
+                    net.set_link(CUT_HOST, False)
+                    time.sleep(CUT_FOR_S)
+                    net.set_link(CUT_HOST, True)
+                    cut_done = True
+                time.sleep(0.2)
+            assert sim.poll() is not None, "the campaign did not finish"
+            for host, process in processes.items():
+                if host != "sim":
+                    assert process.poll() is None, f"{host} died; see {tmp_path / (host + '.log')}"
+        finally:
+            for process in processes.values():
+                if process.poll() is None:
+                    process.terminate()
+            for process in processes.values():
+                try:
+                    process.wait(timeout=15)
+                except subprocess.TimeoutExpired:
+                    process.kill()
+    summaries = list((tmp_path / "runs").glob("*/summary.json"))
+    assert summaries, f"no summary; sim log: {(tmp_path / 'sim.log').read_text()[-2000:]}"
+    summary = json.loads(summaries[0].read_text())
+    test = summary["tests"][0]
+    outcomes = [d["outcome"] for d in test["drones"]]
+    assert all(o in ("docked", "inspection_orbit") for o in outcomes), test
+    assert test["contacts"] == []
+    # While the camera board was unplugged guidance held (no new moves) and then resumed.
+    messages = _messages(next((tmp_path / "runs").glob("*/test-01/bus.mcap")))
+    holds = [
+        (m["header"]["stamp_mono_ns"], m["event"]["held"])
+        for t, m in messages
+        if t.endswith("apf/events") and m["event"]["type"] == "hold"
+    ]
+    cut_holds = [i for i, (stamp, held) in enumerate(holds) if held and stamp > 5e9]
+    assert cut_holds, f"no hold after the cable was pulled: {holds}"
+    start = holds[cut_holds[0]][0]
+    ends = [stamp for stamp, held in holds[cut_holds[0] :] if not held]
+    assert ends, "guidance never resumed"
+    moves_during = [
+        m
+        for t, m in messages
+        if "/apf/cmd/" in t and m["action"]["type"] == "go" and start < m["header"]["stamp_mono_ns"] < ends[0]
+    ]
+    assert not moves_during, f"{len(moves_during)} moves sent while the camera was gone"
