@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from services.common.config import ConfigError, RuntimeConfig, load_config
+from sim.campaign.chaos import Chaos, parse_kills
 from sim.campaign.report import format_table, monte_carlo_stats, plot_time_to_dock, write_summary
 from sim.campaign.runner import CampaignOptions, TestResult, TestRun, run_test
 from sim.campaign.scenarios import DRONE_IDS, TABLE_2, random_scenario, scenario_for
@@ -38,6 +39,10 @@ def register(parser: argparse.ArgumentParser) -> None:
         action="store_true",
         help="the four services already run (compose, other hosts): use MARVIN_* bus settings and wait for them",
     )
+    parser.add_argument(
+        "--chaos", default="", help="reliability drill: kill:<service>@<t>[+<down>],... (simulated seconds)"
+    )
+    parser.add_argument("--flood", type=float, default=0.0, metavar="HZ", help="malformed payloads per second")
     parser.add_argument("--drone-base", default="127.0.0.2", help="first simulated drone's address (one each)")
     parser.add_argument("--natnet-address", default="127.0.0.1", help="simulated Motive's address")
     parser.set_defaults(func=run)
@@ -94,6 +99,11 @@ def run(args: argparse.Namespace) -> int:
     except ConfigError as exc:
         print(f"marvin campaign: {exc}")
         return 2
+    try:
+        chaos = Chaos(kills=parse_kills(args.chaos), flood_hz=args.flood, seed=args.seed)
+    except ValueError as exc:
+        print(f"marvin campaign: {exc}")
+        return 2
     options = CampaignOptions(
         out_dir=out,
         rate=args.rate,
@@ -104,6 +114,7 @@ def run(args: argparse.Namespace) -> int:
         runtime=runtime,
         drone_base=args.drone_base,
         natnet_address=args.natnet_address,
+        chaos=chaos if (chaos.kills or chaos.flood_hz) else None,
     )
     runs = [TestRun(s) for s in scenarios]
     results: list[TestResult] = []

@@ -253,6 +253,9 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
         error = str(exc)
     finally:
         run.state = "stopping"
+        close_chaos = getattr(options.chaos, "close", None)
+        if close_chaos is not None:
+            close_chaos()
         if recorder is not None:
             recorder.close()
         services.stop()
