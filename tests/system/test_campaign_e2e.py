@@ -1,0 +1,46 @@
+"""The whole swarm against the simulated lab: the four services as processes, real Tello UDP, real
+NatNet, rendered RGB-D frames through the shipped detector, Zenoh in between."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from mcap.reader import make_reader
+
+from sim.campaign.report import format_table, write_summary
+from sim.campaign.runner import CampaignOptions, run_test
+from sim.campaign.scenarios import scenario_for
+
+pytestmark = pytest.mark.slow
+
+
+def topics_in(path: Path) -> set[str]:
+    with open(path, "rb") as handle:
+        return {channel.topic.split("/", 2)[2] for _s, channel, _m in make_reader(handle).iter_messages()}
+
+
+def test_table2_test1_docks_every_chaser_without_contact(tmp_path: Path) -> None:
+    result = run_test(scenario_for(1, faults="none"), CampaignOptions(out_dir=tmp_path, rate=4.0, timeout_sim_s=240))
+    assert not result.error, result.error
+    outcomes = {d.id: d.outcome for d in result.drones}
+    assert set(outcomes.values()) <= {"docked", "inspection_orbit"}, result.to_json()
+    assert "docked" in outcomes.values()
+    assert result.contacts == []
+    for drone in result.drones:
+        assert drone.min_sep_m is None or drone.min_sep_m >= 0.25
+        if drone.outcome == "docked":
+            assert drone.time_to_dock_s is not None and drone.time_to_dock_s > 0
+    test_dir = tmp_path / "test-01"
+    assert (test_dir / "test-01.png").stat().st_size > 10_000
+    topics = topics_in(test_dir / "bus.mcap")
+    for expected in ("tracker/chasers", "vision/cam0/observation", "apf/events", "apf/guidance", "clock"):
+        assert expected in topics
+    assert any(t.startswith("tello/d1/") for t in topics) and any(t.startswith("apf/cmd/") for t in topics)
+    summary = write_summary(tmp_path / "summary.json", [result])
+    assert json.loads((tmp_path / "summary.json").read_text()) == summary
+    entry = summary["tests"][0]
+    assert {"test", "layout", "yaw_dps", "drones"} <= set(entry)
+    assert set(entry["drones"][0]) >= {"id", "outcome", "reason", "time_to_dock_s", "min_sep_m"}
+    assert "Scattered" in format_table([result])

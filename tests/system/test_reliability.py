@@ -1,0 +1,92 @@
+"""Reliability drills during a real run: kill -9 of each service in turn, and a flood of malformed
+messages on every topic. Judged on the recording and the world's truth."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from mcap.reader import make_reader
+
+from sim.campaign.chaos import Chaos, Kill
+from sim.campaign.runner import CampaignOptions, run_test
+from sim.campaign.scenarios import scenario_for
+
+pytestmark = pytest.mark.slow
+
+
+def messages(path: Path) -> list[tuple[str, dict]]:
+    with open(path, "rb") as handle:
+        return [(c.topic.split("/", 2)[2], json.loads(m.data)) for _s, c, m in make_reader(handle).iter_messages()]
+
+
+def goes_between(recorded: list[tuple[str, dict]], start_s: float, end_s: float) -> list[dict]:
+    return [
+        m
+        for t, m in recorded
+        if t.startswith("apf/cmd/")
+        and m["action"]["type"] == "go"
+        and start_s < m["header"]["stamp_mono_ns"] / 1e9 < end_s
+    ]
+
+
+def test_kill_each_service_in_turn(tmp_path: Path) -> None:
+    kills = [Kill("vision", 14.0, 4.0), Kill("tracker_bridge", 26.0, 4.0), Kill("tello_gateway", 38.0, 3.0)]
+    apf_kill = Kill("apf", 52.0, 4.0)
+    chaos = Chaos(kills=[*kills, apf_kill])
+    options = CampaignOptions(out_dir=tmp_path, rate=3.0, timeout_sim_s=75.0, chaos=chaos)
+    result = run_test(scenario_for(1, faults="none"), options)
+    assert result.service_restarts == {"vision": 1, "tracker_bridge": 1, "tello_gateway": 1, "apf": 1}
+    recorded = messages(tmp_path / "test-01" / "bus.mcap")
+    for kill in kills[:2]:
+        assert kill.killed_at_s is not None and kill.restarted_at_s is not None
+        # Guidance stops moving the drones within a second of losing its input (stale hold).
+        late = goes_between(recorded, kill.killed_at_s + 1.5, kill.restarted_at_s)
+        assert not late, f"{len(late)} moves flown on stale {kill.service} data"
+        assert any(
+            t == "apf/events"
+            and m["event"]["type"] == "hold"
+            and m["event"]["held"]
+            and kill.killed_at_s <= m["header"]["stamp_mono_ns"] / 1e9 <= kill.restarted_at_s + 1
+            for t, m in recorded
+        ), f"no hold event after {kill.service} died"
+    # Every restarted service rejoined: its health was heard again after the restart.
+    for kill in [*kills, apf_kill]:
+        name = kill.service
+        assert any(
+            t.startswith(f"health/{name}/") and m["header"]["stamp_mono_ns"] / 1e9 > (kill.restarted_at_s or 1e9)
+            for t, m in recorded
+        ), f"{name} never came back"
+    # Guidance killed for good measure: the gateway lands every drone (its liveliness lease ran out).
+    assert apf_kill.killed_at_s is not None
+    landings = [
+        m for t, m in recorded if t.startswith("health/tello_gateway/") and m["counters"].get("guidance_lost_landings")
+    ]
+    assert landings, "the gateway never said it landed the drones for lost guidance"
+    status_after = [
+        (t, m)
+        for t, m in recorded
+        if t.endswith("/status") and m["header"]["stamp_mono_ns"] / 1e9 > apf_kill.killed_at_s + 10.0
+    ]
+    assert status_after and not any(m["flying"] for _t, m in status_after), "a drone was still flying"
+
+
+def test_a_flood_of_malformed_messages_changes_no_outcome(tmp_path: Path) -> None:
+    chaos = Chaos(flood_hz=150.0, seed=3)
+    result = run_test(
+        scenario_for(1, faults="none"), CampaignOptions(out_dir=tmp_path, rate=4.0, timeout_sim_s=240, chaos=chaos)
+    )
+    assert chaos.flood_sent > 500
+    assert {d.outcome for d in result.drones} <= {"docked", "inspection_orbit"}, result.to_json()
+    assert result.contacts == []
+    recorded = messages(tmp_path / "test-01" / "bus.mcap")
+    bad = {}
+    for t, m in recorded:
+        if t.startswith("health/"):
+            service = t.split("/")[1]
+            bad[service] = max(bad.get(service, 0), m["counters"].get("bad_messages", 0))
+    for service in ("apf", "tello_gateway", "vision", "tracker_bridge"):
+        assert bad.get(service, 0) > 0, f"{service} counted no malformed messages: {bad}"
+    assert np.isfinite([d.min_sep_m or 0 for d in result.drones]).all()
