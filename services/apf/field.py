@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -29,6 +30,8 @@ COINCIDENT_M = 1e-6
 
 MAX_COORDINATE = 1e12
 """Inputs beyond this (metres, m/s) are treated like non-finite ones, so squares never overflow."""
+
+_MAX_SQUARED = MAX_COORDINATE * MAX_COORDINATE
 
 DENSE_PAIR_LIMIT = 48
 """Up to this many chasers the chaser-chaser term is a dense pairwise sum; beyond it, a cell list."""
@@ -65,52 +68,96 @@ def _as_points(value: object, name: str) -> np.ndarray:
     return array
 
 
+def _all_bounded(array: np.ndarray) -> bool:
+    """Fast path, one BLAS dot: every value finite and within MAX_COORDINATE.
+
+    The sum of squares is NaN for a NaN, inf for an inf, and >= MAX_COORDINATE^2 for any value beyond
+    the limit; False sends the caller to the row-by-row check.
+    """
+    flat = array.reshape(-1)
+    return bool(np.dot(flat, flat) < _MAX_SQUARED)
+
+
 def _bounded(array: np.ndarray) -> np.ndarray:
-    """Rows that are finite and within MAX_COORDINATE (NaN compares False)."""
+    """Rows that are finite and within MAX_COORDINATE."""
+    if _all_bounded(array):
+        return np.ones(len(array), dtype=bool)
     return (np.abs(array) < MAX_COORDINATE).all(axis=1)
 
 
 def _finite_nodes(nodes: np.ndarray) -> np.ndarray:
-    finite = _bounded(nodes)
-    return nodes if finite.all() else nodes[finite]
+    return nodes if _all_bounded(nodes) else nodes[_bounded(nodes)]
 
 
-def _node_table(repulsive: np.ndarray, attractive: np.ndarray, gains: Gains) -> tuple[np.ndarray, ...]:
-    """Stacked nodes with per-node alpha and beta (see the module docstring)."""
-    nodes = (
-        np.concatenate((repulsive, attractive))
-        if len(attractive) and len(repulsive)
-        else (repulsive if len(repulsive) else attractive)
-    )
-    k = len(repulsive)
-    alpha = np.zeros(len(nodes))
-    alpha[:k] = gains.mu_r * gains.r_d
-    beta = np.full(len(nodes), gains.mu_a)
-    beta[:k] = -gains.mu_r
-    return nodes, alpha, beta
+class NodeTable(NamedTuple):
+    """Target nodes folded into matrices, so one cycle is three matrix products and a few element-wise ops.
+
+    With a chaser row X1 = [r, |r|^2, 1], X1 @ d2_rows = |r - p_k|^2; with X2 = [c v, c (v . r), 1],
+    X2 @ scalar_rows = alpha_k + c v . (r - p_k); then (weights) @ [p_k, 1] gives sum w p_k and sum w.
+    The constant beta part, sum_k beta_k (p_k - r), is added from two precomputed sums.
+    """
+
+    count: int
+    d2_rows: np.ndarray  # (5, K)
+    scalar_rows: np.ndarray  # (5, K)
+    nodes_one: np.ndarray  # (K, 4)
+    beta_nodes: np.ndarray  # (3,) sum_k beta_k p_k
+    beta_sum: float
 
 
-def target_acceleration(
-    positions: np.ndarray, velocities: np.ndarray, nodes: np.ndarray, alpha: np.ndarray, beta: np.ndarray, c: float
-) -> np.ndarray:
-    """Eq. 1 without gamma_cc for finite chasers (N, 3) and finite nodes (K, 3)."""
-    if len(nodes) == 0 or len(positions) == 0:
-        return np.zeros_like(positions)
-    cross = positions @ nodes.T
-    d2 = np.einsum("ij,ij->i", positions, positions)[:, None] + np.einsum("ij,ij->i", nodes, nodes) - 2.0 * cross
-    np.maximum(d2, 0.0, out=d2)
-    rho = np.sqrt(d2)
-    coincident = rho < COINCIDENT_M
-    any_coincident = coincident.any()
-    if any_coincident:
-        rho[coincident] = 1.0
-    # v . rho = v . r - v . p, again without the difference tensor.
-    v_dot = np.einsum("ij,ij->i", velocities, positions)[:, None] - velocities @ nodes.T
-    weight = (alpha + c * v_dot) / rho
-    weight += beta
-    if any_coincident:
-        weight[coincident] = 0.0
-    return weight @ nodes - weight.sum(axis=1)[:, None] * positions
+def node_table(repulsive: np.ndarray, attractive: np.ndarray, gains: Gains) -> NodeTable:
+    """alpha = mu_R r_d, beta = -mu_R for repulsive nodes; alpha = 0, beta = mu_A for attractive ones."""
+    k, count = len(repulsive), len(repulsive) + len(attractive)
+    nodes_one = np.empty((count, 4))
+    nodes_one[:k, :3] = repulsive
+    nodes_one[k:, :3] = attractive
+    nodes_one[:, 3] = 1.0
+    nodes_t = nodes_one[:, :3].T
+    rows = np.empty((10, count))
+    np.multiply(nodes_t, -2.0, out=rows[:3])
+    rows[3] = 1.0
+    np.einsum("ij,ij->j", nodes_t, nodes_t, out=rows[4])
+    np.negative(nodes_t, out=rows[5:8])
+    rows[8] = 1.0
+    rows[9, :k] = gains.mu_r * gains.r_d
+    rows[9, k:] = 0.0
+    beta_r, beta_a = -gains.mu_r, gains.mu_a
+    sums = nodes_one[:k].sum(axis=0) * beta_r + nodes_one[k:].sum(axis=0) * beta_a
+    return NodeTable(count, rows[:5], rows[5:], nodes_one, sums[:3], float(sums[3]))
+
+
+_CHUNK_ELEMENTS = 1 << 16
+"""Rows are processed in blocks of about this many (chaser, node) pairs, so temporaries stay in cache."""
+
+
+def target_acceleration(positions: np.ndarray, velocities: np.ndarray, table: NodeTable, c: float) -> np.ndarray:
+    """Eq. 1 without gamma_cc for finite chasers (N, 3); coincident nodes (rho ~ 0) contribute ~0."""
+    n = len(positions)
+    out = np.empty((n, 3))
+    if table.count == 0 or n == 0:
+        out[:] = 0.0
+        return out
+    rows = max(1, _CHUNK_ELEMENTS // table.count)
+    for lo in range(0, n, rows):
+        r, v = positions[lo : lo + rows], velocities[lo : lo + rows]
+        x = np.empty((len(r), 5))
+        x[:, :3] = r
+        x[:, 3] = np.einsum("ij,ij->i", r, r)
+        x[:, 4] = 1.0
+        rho = x @ table.d2_rows
+        # Clamping at COINCIDENT_M keeps the weight finite; rho_vec ~ 0 then makes the term ~0.
+        np.maximum(rho, COINCIDENT_M * COINCIDENT_M, out=rho)
+        np.sqrt(rho, out=rho)
+        x[:, :3] = c * v
+        x[:, 3] = c * np.einsum("ij,ij->i", v, r)
+        weight = x @ table.scalar_rows
+        weight /= rho
+        sums = weight @ table.nodes_one
+        block = out[lo : lo + rows]
+        # sum_k w_k (p_k - r) + sum_k beta_k (p_k - r); Eq. 1's leading minus is folded into rho = r - p.
+        np.subtract(sums[:, :3], (sums[:, 3:] + table.beta_sum) * r, out=block)
+        block += table.beta_nodes
+    return out
 
 
 def _pairs_dense(positions: np.ndarray, r_cc: float) -> tuple[np.ndarray, np.ndarray]:
@@ -148,13 +195,28 @@ def _pairs_cell_list(positions: np.ndarray, r_cc: float) -> tuple[np.ndarray, np
     return i[keep], member[keep]
 
 
+def _chaser_dense(positions: np.ndarray, gains: Gains) -> np.ndarray:
+    """Eq. 2 for a few chasers: the (N, N) sum, leaving at once when nobody is inside r_cc (the usual case)."""
+    diff = positions[:, None, :] - positions[None, :, :]
+    d2 = np.einsum("ijk,ijk->ij", diff, diff)
+    inside = (d2 < gains.r_cc * gains.r_cc) & (d2 >= COINCIDENT_M * COINCIDENT_M)
+    if not inside.any():
+        return np.zeros_like(positions)
+    rho = np.sqrt(d2[inside])
+    scale = np.zeros_like(d2)
+    scale[inside] = -gains.mu_c * np.exp(-rho) / rho
+    return np.einsum("ij,ijk->ik", scale, diff)
+
+
 def chaser_acceleration(positions: np.ndarray, gains: Gains) -> np.ndarray:
     """Eq. 2 for finite chasers (N, 3): -mu_c e^(-rho) rho_hat from every other chaser inside r_cc."""
     n = len(positions)
     out = np.zeros((n, 3))
     if n < 2 or gains.r_cc <= 0 or gains.mu_c == 0:
         return out
-    pairs = _pairs_dense(positions, gains.r_cc) if n <= DENSE_PAIR_LIMIT else _pairs_cell_list(positions, gains.r_cc)
+    if n <= DENSE_PAIR_LIMIT:
+        return _chaser_dense(positions, gains)
+    pairs = _pairs_cell_list(positions, gains.r_cc)
     if pairs is None:
         pairs = _pairs_dense(positions, gains.r_cc)
     i, j = pairs
@@ -184,30 +246,40 @@ def field_acceleration(
     node positions; active: optional (N,) boolean mask of chasers that take part (the others get zero
     acceleration and do not repel).
     """
-    gains = Gains() if gains is None else gains
+    # Overflow is handled (bounded checks, last guard); numpy need not warn about it on the way.
+    with np.errstate(over="ignore", invalid="ignore"):
+        return _field_acceleration(
+            positions, velocities, repulsive, attractive, Gains() if gains is None else gains, active
+        )
+
+
+def _field_acceleration(
+    positions: object, velocities: object, repulsive: object, attractive: object, gains: Gains, active: object | None
+) -> np.ndarray:
     r = _as_points(positions, "positions")
     v = _as_points(velocities, "velocities")
     if v.shape != r.shape:
         raise ValueError(f"Expected velocities of shape {r.shape}, got {v.shape}")
-    usable = _bounded(r) & _bounded(v)
-    if active is not None:
-        mask = np.asarray(active, dtype=bool)
-        if mask.shape != (len(r),):
-            raise ValueError(f"Expected active of shape ({len(r)},), got {mask.shape}")
-        usable &= mask
-    all_usable = bool(usable.all())
+    if active is None and _all_bounded(r) and _all_bounded(v):
+        usable, all_usable = None, True
+    else:
+        usable = _bounded(r) & _bounded(v)
+        if active is not None:
+            mask = np.asarray(active, dtype=bool)
+            if mask.shape != (len(r),):
+                raise ValueError(f"Expected active of shape ({len(r)},), got {mask.shape}")
+            usable &= mask
+        all_usable = bool(usable.all())
     if not all_usable:
         r, v = r[usable], v[usable]
-    nodes, alpha, beta = _node_table(
+    table = node_table(
         _finite_nodes(_as_points(repulsive, "repulsive")), _finite_nodes(_as_points(attractive, "attractive")), gains
     )
-    accel = target_acceleration(r, v, nodes, alpha, beta, gains.c)
+    accel = target_acceleration(r, v, table, gains.c)
     accel += chaser_acceleration(r, gains)
-    # Finite but huge inputs can still overflow; such a chaser gets no command rather than a NaN one.
-    overflow = ~np.isfinite(accel).all(axis=1)
-    if overflow.any():
-        accel[overflow] = 0.0
-    if all_usable:
+    if not _all_bounded(accel):  # cannot happen within MAX_COORDINATE: a last guard against NaN commands
+        accel[~np.isfinite(accel).all(axis=1)] = 0.0
+    if all_usable or usable is None:
         return accel
     out = np.zeros((len(usable), 3))
     out[usable] = accel
@@ -234,4 +306,12 @@ def hill_acceleration(positions: object, velocities: object, w: float, w_dot: fl
     return out
 
 
-__all__ = ["COINCIDENT_M", "Gains", "chaser_acceleration", "field_acceleration", "hill_acceleration"]
+__all__ = [
+    "COINCIDENT_M",
+    "Gains",
+    "NodeTable",
+    "chaser_acceleration",
+    "field_acceleration",
+    "hill_acceleration",
+    "node_table",
+]

@@ -54,22 +54,26 @@ def go_commands(
     """(commands (N, 4) int: x_cm, y_cm, z_cm, speed_cmps in drone axes; has_command (N,) bool)."""
     d = np.asarray(displacement_m, dtype=np.float64).reshape(-1, 3)
     dt = np.asarray(dt_s, dtype=np.float64).reshape(-1)
-    finite = np.isfinite(d).all(axis=1) & np.isfinite(dt) & (dt > 0)
-    d = np.where(finite[:, None], d, 0.0) * APF_TO_DRONE
+    if not (np.isfinite(d.sum() + dt.sum()) and dt.min(initial=1.0) > 0):
+        finite = np.isfinite(d).all(axis=1) & np.isfinite(dt) & (dt > 0)
+        d = np.where(finite[:, None], d, 0.0)
+        dt = np.where(finite, dt, 1.0)
     # An axis below the deadband is 0; sign(0) = 0 keeps an exact zero at 0 even with no deadband.
-    sign = np.sign(d) * (np.abs(d) >= settings.deadband_m)
-    out = np.zeros((len(d), 4), dtype=np.int64)
+    moving = np.abs(d) >= settings.deadband_m
+    sign = np.sign(d * APF_TO_DRONE)
+    sign *= moving
+    out = np.empty((len(d), 4), dtype=np.int64)
     if settings.mode == "paper":
         out[:, :3] = sign * GO_MIN_MOVE_CM
         out[:, 3] = settings.paper_speed_cmps
     else:
-        size_cm = np.clip(np.abs(d) * 100.0, GO_MIN_MOVE_CM, GO_AXIS_LIMIT_CM)
+        size_cm = np.clip(np.minimum(np.abs(d), GO_AXIS_LIMIT_CM / 100.0) * 100.0, GO_MIN_MOVE_CM, GO_AXIS_LIMIT_CM)
         out[:, :3] = np.rint(sign * size_cm)
-        safe_dt = np.where(dt > 0, dt, 1.0)
-        speed = np.linalg.norm(out[:, :3], axis=1) / safe_dt
-        out[:, 3] = np.clip(np.rint(np.nan_to_num(speed)), GO_SPEED_MIN_CMPS, settings.max_speed_cmps)
-    has_command = finite & (out[:, :3] != 0).any(axis=1)
-    out[~has_command] = 0
+        speed = np.linalg.norm(out[:, :3], axis=1) / dt
+        out[:, 3] = np.clip(np.rint(speed), GO_SPEED_MIN_CMPS, settings.max_speed_cmps)
+    has_command = sign.any(axis=1)
+    if not has_command.all():
+        out[~has_command] = 0
     return out, has_command
 
 

@@ -61,11 +61,14 @@ class TargetModel:
 
 
 _REPULSIVE_PARTS = ("solar_panel",)
+_NO_POINTS = np.zeros((0, 3))
+_HALF_TURN = np.array([-1.0, -1.0, 1.0])
+"""180 deg about the vertical (APF z) axis, for points relative to the centroid."""
 _FRAGILE_PARTS = ("antenna", "thruster")
 
 
-def _collect(observations: Sequence[TargetObservation], settings: ModelSettings) -> dict[str, np.ndarray]:
-    """Valid, finite points per role ('body', 'repulsive')."""
+def _collect(observations: Sequence[TargetObservation], settings: ModelSettings) -> tuple[np.ndarray, np.ndarray]:
+    """Valid, finite points: (body (B, 3), repulsive (R, 3))."""
     body: list[tuple[float, float, float]] = []
     repulsive: list[tuple[float, float, float]] = []
     repulsive_parts = _REPULSIVE_PARTS + (_FRAGILE_PARTS if settings.fragile_repulsive else ())
@@ -80,11 +83,9 @@ def _collect(observations: Sequence[TargetObservation], settings: ModelSettings)
             else:
                 continue
             target.extend((p.x_m, p.y_m, p.z_m) for p in detection.points if p.valid)
-    out = {}
-    for name, points in (("body", body), ("repulsive", repulsive)):
-        array = np.array(points, dtype=np.float64).reshape(-1, 3)
-        out[name] = array[np.isfinite(array).all(axis=1)]
-    return out
+    points = np.array(body + repulsive, dtype=np.float64).reshape(-1, 3)
+    finite = np.isfinite(points).all(axis=1)
+    return points[: len(body)][finite[: len(body)]], points[len(body) :][finite[len(body) :]]
 
 
 def mirror_about_vertical(points: np.ndarray, centroid: np.ndarray) -> np.ndarray:
@@ -121,31 +122,33 @@ def build_target_model(
     if not np.isfinite(center).all():
         raise TargetModelError(f"Expected a finite target centroid, got {center.tolist()}")
     cameras = tuple(sorted({o.camera_id for o in observations}))
-    points = _collect(observations, settings)
-    body = points["body"]
+    body, repulsive = _collect(observations, settings)
     if len(body) == 0:
         raise TargetModelError(f"Expected at least one valid body point, got none - at cameras {list(cameras)}")
-    repulsive = points["repulsive"]
     relative = body - center
-    mirrored = settings.mirror == "always" or (settings.mirror == "single_view" and len(cameras) <= 1)
     # Half extents from the seen points; after the mirror the body is symmetric about the vertical axis.
     half = np.abs(relative).max(axis=0)
-    attractive_parts = [body]
-    if mirrored:
-        attractive_parts.append(mirror_about_vertical(body, center))
-        repulsive = np.concatenate((repulsive, mirror_about_vertical(repulsive, center)))
-        if settings.adjacent_nodes:
-            attractive_parts.append(center + _adjacent_face_nodes(relative, half))
+    mirrored = settings.mirror == "always" or (settings.mirror == "single_view" and len(cameras) <= 1)
     port_offsets = [(half[0], 0.0, 0.0), (-half[0], 0.0, 0.0)]
     if settings.arm_root_ports:
         port_offsets += [(0.0, half[1], 0.0), (0.0, -half[1], 0.0)]
-    ports_array = center + np.array(port_offsets)
-    attractive_parts.append(ports_array)
-    scale = settings.inflation
+    ports = np.array(port_offsets)
+    # One array relative to the centroid, attractive rows first: [body, (mirrored body, adjacent), ports,
+    # repulsive, (mirrored repulsive)]; one inflation, then plain slices.
+    seen_repulsive = repulsive - center
+    if mirrored:
+        adjacent = _adjacent_face_nodes(relative, half) if settings.adjacent_nodes else _NO_POINTS
+        parts = (relative, relative * _HALF_TURN, adjacent, ports, seen_repulsive, seen_repulsive * _HALF_TURN)
+    else:
+        parts = (relative, ports, seen_repulsive)
+    nodes = np.concatenate(parts)
+    nodes *= settings.inflation
+    nodes += center
+    split = len(nodes) - len(repulsive) * (2 if mirrored else 1)
     return TargetModel(
-        attractive=inflate(np.concatenate(attractive_parts), center, scale),
-        repulsive=inflate(repulsive, center, scale),
-        ports=inflate(ports_array, center, scale),
+        attractive=nodes[:split],
+        repulsive=nodes[split:],
+        ports=nodes[split - len(ports) : split],
         centroid=center,
         body_half_extents_m=half,
         cameras=cameras,

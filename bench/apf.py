@@ -1,0 +1,214 @@
+"""APF guidance cost: one cycle (model + field + integration) against a plain-Python loop of Eq. 1-2 and
+the obvious numpy broadcast, measured in the same run, and how the cost grows with the chaser count.
+
+    .venv/bin/python bench/apf.py [--quick]
+
+Goals (issue 5): field 3 x 40 < 30 us, whole cycle 3 x 40 < 150 us; 100 x 1000 < 5 ms;
+1000 chasers x 1000 nodes < 60 ms. Figures are per call: the best and the median of several batches.
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import math
+import statistics
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from schemas.common import Header  # noqa: E402
+from schemas.vision import Detection, TargetObservation, TargetPoint  # noqa: E402
+from services.apf import field  # noqa: E402
+from services.apf.field import Gains, chaser_acceleration, field_acceleration  # noqa: E402
+from services.apf.guidance import Guidance, GuidanceSettings, compute_commands  # noqa: E402
+from services.apf.model import build_target_model  # noqa: E402
+
+GAINS = Gains()
+SETTINGS = GuidanceSettings()
+
+
+def timed(func: Callable[[], object], budget_s: float = 0.4, batches: int = 5) -> tuple[float, float]:
+    """(best, median) seconds per call over `batches` batches sized to fill the budget."""
+    func()
+    start = time.perf_counter()
+    func()
+    once = max(time.perf_counter() - start, 1e-7)
+    per_batch = max(1, int(budget_s / batches / once))
+    results = []
+    for _ in range(batches):
+        start = time.perf_counter()
+        for _ in range(per_batch):
+            func()
+        results.append((time.perf_counter() - start) / per_batch)
+    return min(results), statistics.median(results)
+
+
+def fmt(seconds: float) -> str:
+    if seconds < 1e-3:
+        return f"{seconds * 1e6:8.1f} us"
+    if seconds < 1.0:
+        return f"{seconds * 1e3:8.2f} ms"
+    return f"{seconds:8.2f} s "
+
+
+def loop_reference(positions, velocities, repulsive, attractive, g: Gains) -> list[list[float]]:
+    """Eq. 1 and Eq. 2 as printed, in plain Python."""
+    out = []
+    for r, v in zip(positions, velocities, strict=True):
+        ax = ay = az = 0.0
+        for nodes, repel in ((repulsive, True), (attractive, False)):
+            for p in nodes:
+                dx, dy, dz = r[0] - p[0], r[1] - p[1], r[2] - p[2]
+                d = math.sqrt(dx * dx + dy * dy + dz * dz)
+                if d == 0.0:
+                    continue
+                s = (g.mu_r * (g.r_d - d) if repel else g.mu_a * d) + g.c * (v[0] * dx + v[1] * dy + v[2] * dz)
+                ax -= s * dx / d
+                ay -= s * dy / d
+                az -= s * dz / d
+        for other in positions:
+            dx, dy, dz = r[0] - other[0], r[1] - other[1], r[2] - other[2]
+            d = math.sqrt(dx * dx + dy * dy + dz * dz)
+            if 0.0 < d < g.r_cc:
+                k = g.mu_c * math.exp(-d) / d
+                ax -= k * dx
+                ay -= k * dy
+                az -= k * dz
+        out.append([ax, ay, az])
+    return out
+
+
+def broadcast_reference(positions, velocities, repulsive, attractive, g: Gains) -> np.ndarray:
+    """The obvious numpy version: (N, K, 3) differences and a dense (N, N) chaser term."""
+    out = np.zeros_like(positions)
+    for nodes, repel in ((repulsive, True), (attractive, False)):
+        rho = positions[:, None, :] - nodes[None, :, :]
+        d = np.linalg.norm(rho, axis=2)
+        radial = np.einsum("nj,nkj->nk", velocities, rho)
+        s = (g.mu_r * (g.r_d - d) if repel else g.mu_a * d) + g.c * radial
+        out -= ((s / d)[:, :, None] * rho).sum(axis=1)
+    rho = positions[:, None, :] - positions[None, :, :]
+    d = np.linalg.norm(rho, axis=2)
+    inside = (d < g.r_cc) & (d > 0)
+    k = np.where(inside, g.mu_c * np.exp(-d) / np.where(inside, d, 1.0), 0.0)
+    return out - (k[:, :, None] * rho).sum(axis=1)
+
+
+def observation(detections: int, rng: np.random.Generator) -> TargetObservation:
+    """One body and `detections - 1` panel-like parts: 5 points each (about 10 * detections nodes)."""
+    header = Header(stamp_mono_ns=0, stamp_wall_ns=0, seq=0, frame_id="apf", source="bench/0")
+    parts = []
+    for k in range(detections):
+        center = rng.uniform(-0.8, 0.8, 3) if k else np.array([0.25, 0.0, 0.0])
+        points = [TargetPoint(*(center + rng.uniform(-0.1, 0.1, 3)).tolist(), True) for _ in range(5)]
+        parts.append(Detection(part="body" if k == 0 else "solar_panel", confidence=0.9, box_px=(0, 0, 1, 1),
+                               points=points))
+    return TargetObservation(header=header, camera_id="cam0", frame_seq=0, capture_stamp_ns=0, detections=parts)
+
+
+def scene(chasers: int, nodes: int, rng: np.random.Generator) -> tuple[np.ndarray, ...]:
+    # Constant density (about one chaser per m^3), so each has a handful of neighbours inside r_cc.
+    side = max(3.0, chasers ** (1 / 3))
+    positions = rng.uniform(-side / 2, side / 2, (chasers, 3))
+    velocities = rng.normal(0.0, 0.2, (chasers, 3))
+    repulsive = rng.uniform(-1, 1, (nodes // 2, 3))
+    attractive = rng.uniform(-1, 1, (nodes - nodes // 2, 3))
+    return positions, velocities, repulsive, attractive
+
+
+def cycle_case(chasers: int, detections: int, rng: np.random.Generator, quick: bool) -> None:
+    obs = observation(detections, rng)
+    model = build_target_model([obs])
+    k = len(model.attractive) + len(model.repulsive)
+    positions, velocities, repulsive, attractive = scene(chasers, k, rng)
+    active = np.ones(chasers, dtype=bool)
+    dt = np.full(chasers, 0.25)
+
+    def whole_cycle() -> None:
+        m = build_target_model([obs])
+        compute_commands(m, positions, velocities, active, dt, SETTINGS)
+
+    budget = 0.2 if quick else 0.5
+    f_best, f_med = timed(lambda: field_acceleration(positions, velocities, repulsive, attractive, GAINS), budget)
+    m_best, _ = timed(lambda: build_target_model([obs]), budget)
+    c_best, c_med = timed(whole_cycle, budget)
+    b_best, _ = timed(lambda: broadcast_reference(positions, velocities, repulsive, attractive, GAINS), budget)
+    loops = 1 if chasers * k > 20_000 else 5
+    l_best, _ = timed(lambda: loop_reference(positions, velocities, repulsive, attractive, GAINS), budget, loops)
+    ours = field_acceleration(positions, velocities, repulsive, attractive, GAINS)
+    error = float(np.abs(ours - np.array(loop_reference(positions, velocities, repulsive, attractive, GAINS))).max())
+    print(f"\n{chasers} chasers x {k} nodes (model from {detections} detections = {5 * detections} points)")
+    print(f"  field (Eq. 1-2)       best {fmt(f_best)}   median {fmt(f_med)}")
+    print(f"  target model build    best {fmt(m_best)}")
+    print(f"  whole cycle           best {fmt(c_best)}   median {fmt(c_med)}   (model + field + integration)")
+    print(f"  numpy broadcast       best {fmt(b_best)}   -> field is {b_best / f_best:6.1f}x faster")
+    print(f"  plain-Python loop     best {fmt(l_best)}   -> field is {l_best / f_best:6.0f}x faster")
+    print(f"  max |field - loop|    {error:.2e} m/s^2")
+
+
+def guidance_cycle_case(quick: bool) -> None:
+    """The core's full cycle (state machine, docking checker, events, record) for the lab's 3 chasers."""
+    from tests.apf.scene import chaser_states, mockup_observation, status
+
+    guidance = Guidance(SETTINGS, itertools.count(1))
+    guidance.start("bench", ["d1", "d2", "d3"], 0.0)
+    positions = {"d1": (1.9, 0.7, -0.6), "d2": (-1.7, 0.5, -0.4), "d3": (1.6, -0.4, 0.5)}
+    obs, states = mockup_observation(), chaser_states(positions)
+    statuses = [status(c) for c in positions]
+    clock = itertools.count(1)
+
+    def one() -> None:
+        now = next(clock) * 1e-6  # stays inside t_stale: every cycle is a full guidance cycle
+        guidance.on_observation(obs, now)
+        guidance.on_chasers(states, now)
+        for s in statuses:
+            guidance.on_status(s, now)
+        for progress in guidance.chasers.values():
+            progress.pending_id = None
+        guidance.cycle(now)
+
+    best, median = timed(one, 0.2 if quick else 0.5)
+    print(f"\nGuidance.cycle, 3 chasers, lab mock-up (54 nodes), with inputs, state machine, events, record:")
+    print(f"  best {fmt(best)}   median {fmt(median)}")
+
+
+def growth(quick: bool) -> None:
+    rng = np.random.default_rng(2)
+    print("\nGrowth with N chasers at 1000 nodes (field incl. chaser-chaser):")
+    for n in (3, 10, 30, 100, 300, 1000):
+        positions, velocities, repulsive, attractive = scene(n, 1000, rng)
+        best, _ = timed(lambda: field_acceleration(positions, velocities, repulsive, attractive, GAINS), 0.15 if quick else 0.4)
+        print(f"  N = {n:5d}: {fmt(best)}   ({best / n * 1e6:6.2f} us per chaser)")
+    print("\nChaser-chaser term alone (constant density ~1 chaser/m^3): cell list vs dense pairwise")
+    for n in (100, 300, 1000, 3000, 10000):
+        positions = scene(n, 2, rng)[0]
+        best, _ = timed(lambda: chaser_acceleration(positions, GAINS), 0.15 if quick else 0.4)
+        dense = ""
+        if n <= 3000:
+            d_best, _ = timed(lambda: field._pairs_dense(positions, GAINS.r_cc), 0.15 if quick else 0.4, 3)
+            dense = f"   dense pair search alone {fmt(d_best)}"
+        print(f"  N = {n:5d}: cell list {fmt(best)} ({best / n * 1e6:5.2f} us per chaser){dense}")
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="shorter timing budgets")
+    args = parser.parse_args()
+    rng = np.random.default_rng(1)
+    print("APF guidance benchmark (numpy", np.__version__, ")")
+    cycle_case(3, 4, rng, args.quick)
+    guidance_cycle_case(args.quick)
+    cycle_case(100, 100, rng, args.quick)
+    cycle_case(1000, 100, rng, args.quick)
+    growth(args.quick)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
