@@ -116,6 +116,8 @@ def run(args: argparse.Namespace) -> int:
         natnet_address=args.natnet_address,
         chaos=chaos if (chaos.kills or chaos.flood_hz) else None,
     )
+    if args.monte_carlo:
+        return _monte_carlo(args, scenarios, out)
     runs = [TestRun(s) for s in scenarios]
     results: list[TestResult] = []
     started = time.monotonic()
@@ -150,13 +152,29 @@ def run(args: argparse.Namespace) -> int:
             live.stop()
     wall_s = time.monotonic() - started
     extra = {"wall_s": round(wall_s, 1), "rate": args.rate, "preset": args.preset, "seed": args.seed}
-    if args.monte_carlo:
-        stats = monte_carlo_stats(results)
-        extra["monte_carlo"] = stats
-        plot_time_to_dock(out / "time_to_dock.png", results)
-        print(json.dumps(stats, indent=2))
-    else:
-        print(format_table(results))
+    print(format_table(results))
     write_summary(out / "summary.json", results, extra)
     print(f"campaign wall time {wall_s:.0f} s; outputs in {out}")
     return 0 if all(not r.error for r in results) else 1
+
+
+def _monte_carlo(args: argparse.Namespace, scenarios: list, out: Path) -> int:
+    """In-process closed loop (real world, flight model and guidance core; measured camera and mocap)."""
+    from rich.progress import Progress
+
+    from sim.campaign.montecarlo import run_closed_loop
+
+    started = time.monotonic()
+    results: list[TestResult] = []
+    with Progress(disable=args.quiet) as progress:
+        task = progress.add_task("Monte Carlo", total=len(scenarios))
+        for scenario in scenarios:
+            results.append(run_closed_loop(scenario, preset=args.preset, max_s=args.timeout))
+            progress.advance(task)
+    stats = monte_carlo_stats(results)
+    stats["wall_s"] = round(time.monotonic() - started, 1)
+    plot_time_to_dock(out / "time_to_dock.png", results)
+    write_summary(out / "summary.json", results, {"monte_carlo": stats, "seed": args.seed, "preset": args.preset})
+    print(json.dumps(stats, indent=2))
+    print(f"outputs in {out}")
+    return 0

@@ -147,6 +147,7 @@ class TestRun:
         self.services: ServiceSet | None = None
         self.lab = None
         self.events: list[str] = []
+        self.truth: TruthRecorder | None = None
 
     def on_event(self, message: MissionEvent, _key: str) -> None:
         event = message.event
@@ -155,6 +156,9 @@ class TestRun:
             self.events.append(f"{event.chaser_id}: {event.previous} -> {event.phase} {event.reason}".rstrip())
         elif isinstance(event, Docked):
             self.docked[event.chaser_id] = event
+            if self.truth is not None and self.lab is not None:
+                with self.lab.lock:
+                    self.truth.retire(event.chaser_id)
         elif isinstance(event, Failed):
             self.failures[event.chaser_id] = event.reason
         elif isinstance(event, MissionSummary):
@@ -203,6 +207,7 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
     )
     run.lab = lab
     truth = TruthRecorder(lab.world)
+    run.truth = truth
     lab.step_hooks.append(truth.sample)
     services = ServiceSet(
         []
@@ -278,7 +283,7 @@ def _result(scenario: Scenario, run: TestRun, truth: TruthRecorder, error: str, 
                 id=drone_id,
                 outcome=outcome.outcome if outcome else "unfinished",
                 reason=(outcome.reason if outcome else error or "no summary"),
-                time_to_dock_s=outcome.time_to_dock_s if outcome else None,
+                time_to_dock_s=_rounded(outcome.time_to_dock_s) if outcome else None,
                 min_sep_m=_rounded(truth.min_pair_m.get(drone_id)),
                 min_panel_m=_rounded(truth.min_panel_m.get(drone_id)),
             )

@@ -11,7 +11,8 @@ from sim.world import World
 
 CONTACT_CHASER_M = 0.25
 """Two chasers closer than this (centre to centre) have touched."""
-DRONE_RADIUS_M = 0.1
+DRONE_RADIUS_M = 0.07
+"""Half the diagonal of a Tello Talent's 98 x 92.5 mm footprint (prop guards included)."""
 PANEL_CONTACT_M = DRONE_RADIUS_M
 """A chaser centre this close to a solar panel's box has touched it."""
 AIRBORNE_M = 0.05
@@ -33,7 +34,12 @@ class TruthRecorder:
     min_panel_m: dict[str, float] = field(default_factory=dict)
     contacts: list[str] = field(default_factory=list)
     paths: dict[str, list[tuple[float, float, float, float]]] = field(default_factory=dict)
+    retired: set[str] = field(default_factory=set)
+    """Docked chasers: attached to the target (and then landing from it), no longer judged for contact."""
     _next_s: float = 0.0
+
+    def retire(self, drone_id: str) -> None:
+        self.retired.add(drone_id)
 
     def sample(self) -> None:
         if self.world.time_s < self._next_s:
@@ -47,6 +53,7 @@ class TruthRecorder:
         }
         for drone_id, position in airborne.items():
             self.paths.setdefault(drone_id, []).append((self.world.time_s, *map(float, position)))
+        airborne = {k: p for k, p in airborne.items() if k not in self.retired}
         ids = sorted(airborne)
         for i, a in enumerate(ids):
             for b in ids[i + 1 :]:

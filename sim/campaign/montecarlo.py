@@ -1,0 +1,196 @@
+"""Monte Carlo of the guidance in one process, faster than the full stack: the world, the Tello flight
+model and the APF Guidance core are the real ones; the camera and the mocap are replaced by their
+measurement models (5 points per visible face with D435i-like depth noise; mocap noise), and the
+radio by direct calls. Used for `marvin campaign --monte-carlo N` (hundreds of runs in minutes).
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+import numpy as np
+
+from schemas.common import Header
+from schemas.mission import Docked
+from schemas.tello import CommandReply, DroneStatus, Go, Land, Takeoff
+from schemas.tracker import ChaserStates, RigidBodyState
+from schemas.vision import Detection, TargetObservation, TargetPoint
+from services.apf.guidance import Guidance, GuidanceSettings
+from services.apf.mission import MissionSettings
+from sim.camera.geometry import RECOMMENDED_CAMERA_POSITION_M
+from sim.campaign.labsetup import IMU_DRIFT_MPS, build_world
+from sim.campaign.runner import DroneResult, TestResult
+from sim.campaign.scenarios import DRONE_IDS, Scenario
+from sim.campaign.truth import TruthRecorder
+from sim.drone import DroneRefusedError, TelloDrone
+from sim.world import WORLD_TO_APF, World
+
+STEP_S = 0.02
+INSET = 0.15
+DEPTH_SIGMA_PER_M2 = 0.003
+MOCAP_SIGMA_M = 0.001
+
+
+def _header(now_s: float) -> Header:
+    stamp = int(now_s * 1e9)
+    return Header(stamp_mono_ns=stamp, stamp_wall_ns=stamp, seq=0, frame_id="apf", source="montecarlo/0")
+
+
+def observe(world: World, rng: np.random.Generator, now_s: float, depth_scale: float = 1.0) -> TargetObservation:
+    """What the camera reports: per part, P1..P5 of the face turned most towards it, with range noise."""
+    camera = np.asarray(RECOMMENDED_CAMERA_POSITION_M)
+    detections = []
+    for part, center, rotation in world.target.parts_world():
+        half = np.asarray(part.half_extents_m)
+        facing = [(float(rotation[:, i] @ (camera - center)) * sign, i, sign) for i in range(3) for sign in (1, -1)]
+        score, axis, sign = max((f[0] * f[2], f[1], f[2]) for f in facing)
+        if score <= 0:
+            continue
+        face = center + sign * rotation[:, axis] * half[axis]
+        u, v = [k for k in range(3) if k != axis]
+        corners = [face] + [
+            face + su * (1 - 2 * INSET) * half[u] * rotation[:, u] + sv * (1 - 2 * INSET) * half[v] * rotation[:, v]
+            for su, sv in ((1, 1), (-1, 1), (-1, -1), (1, -1))
+        ]
+        points = []
+        for point in corners:
+            ray = point - camera
+            distance = float(np.linalg.norm(ray))
+            noisy = camera + ray * (1 + rng.normal(0, DEPTH_SIGMA_PER_M2 * depth_scale * distance) / distance)
+            apf = WORLD_TO_APF @ noisy
+            points.append(TargetPoint(float(apf[0]), float(apf[1]), float(apf[2]), True))
+        detections.append(Detection(part=part.part, confidence=0.9, box_px=(0.0, 0.0, 1.0, 1.0), points=points))
+    return TargetObservation(
+        header=_header(now_s), camera_id="cam0", frame_seq=0, capture_stamp_ns=int(now_s * 1e9), detections=detections
+    )
+
+
+def track(world: World, rng: np.random.Generator, now_s: float, ghost: str = "") -> ChaserStates:
+    bodies = []
+    for drone_id, drone in world.drones.items():
+        position = WORLD_TO_APF @ (drone.position_m + rng.normal(0, MOCAP_SIGMA_M, 3))
+        valid = drone_id != ghost  # a ghost is rejected by the bridge: the chaser reads as untracked
+        bodies.append(
+            RigidBodyState(
+                id=drone_id,
+                position_m=tuple(float(p) for p in position),
+                velocity_mps=tuple(float(v) for v in WORLD_TO_APF @ drone.velocity_mps),
+                orientation_xyzw=(0.0, 0.0, 0.0, 1.0),
+                tracking_valid=valid,
+                mocap_stamp_ns=int(now_s * 1e9),
+            )
+        )
+    return ChaserStates(header=_header(now_s), chasers=bodies)
+
+
+@dataclass
+class _Pending:
+    command_id: int
+    kind: str
+
+
+def run_closed_loop(scenario: Scenario, *, preset: str = "paper", max_s: float = 300.0) -> TestResult:
+    rng = np.random.default_rng(scenario.seed)
+    world = build_world(scenario)
+    drones: dict[str, TelloDrone] = world.drones  # type: ignore[assignment]
+    mission = MissionSettings(preset=preset)  # type: ignore[arg-type]
+    guidance = Guidance(GuidanceSettings(mission=mission), itertools.count(1))
+    truth = TruthRecorder(world)
+    faults = {f.kind: f.drone for f in scenario.faults}
+    if "imu" in faults:
+        drones[faults["imu"]].faults.imu_drift_mps = IMU_DRIFT_MPS
+    depth_scale = 6.0 if "depth" in faults else 1.0
+    pending: dict[str, _Pending] = {}
+    last_command: dict[str, int] = dict.fromkeys(drones, -1)
+    cycle_s = guidance.settings.mission.cycle_s
+    out = guidance.start(f"mc-{scenario.test}", list(DRONE_IDS), 0.0)
+    next_cycle, now = cycle_s, 0.0
+    commands = out.commands
+    while guidance.running and now < max_s:
+        for command in commands:
+            drone = drones[command.drone_id]
+            drone.heard_command()
+            action = command.action
+            try:
+                if isinstance(action, Takeoff):
+                    drone.takeoff()
+                elif isinstance(action, Go):
+                    drone.go(action.x_cm, action.y_cm, action.z_cm, action.speed_cmps)
+                elif isinstance(action, Land):
+                    drone.land()
+                pending[command.drone_id] = _Pending(command.command_id, type(action).__name__)
+            except DroneRefusedError as refused:
+                reply = CommandReply(
+                    header=_header(now),
+                    drone_id=command.drone_id,
+                    command_id=command.command_id,
+                    outcome="error",
+                    detail=refused.reply,
+                )
+                guidance.on_reply(reply, now)
+        commands = []
+        while now < next_cycle:
+            world.step(STEP_S)
+            now += STEP_S
+            truth.sample()
+            for drone_id, drone in drones.items():
+                if drone.take_replies() and drone_id in pending:
+                    done = pending.pop(drone_id)
+                    last_command[drone_id] = done.command_id
+                    reply = CommandReply(
+                        header=_header(now), drone_id=drone_id, command_id=done.command_id, outcome="ok"
+                    )
+                    guidance.on_reply(reply, now)
+        ghost = faults.get("ghost", "") if now > 8.0 and (now - 8.0) % 4.0 < 2.5 else ""
+        guidance.on_observation(observe(world, rng, now, depth_scale), now)
+        guidance.on_chasers(track(world, rng, now, ghost), now)
+        for drone_id, drone in drones.items():
+            status = DroneStatus(
+                header=_header(now),
+                drone_id=drone_id,
+                link_up=True,
+                sdk_mode=True,
+                flying=drone.flying,
+                busy=drone.busy or drone_id in pending,
+                battery_pct=drone.battery_pct,
+                state_packets=1,
+                last_command_id=last_command[drone_id],
+            )
+            guidance.on_status(status, now)
+        out = guidance.cycle(now)
+        for event in out.events:
+            if isinstance(event, Docked):
+                truth.retire(event.chaser_id)
+        commands = out.commands
+        next_cycle += cycle_s
+    summary = guidance.summary
+    outcomes = {c.chaser_id: c for c in summary.chasers} if summary else {}
+    results = []
+    for drone_id in DRONE_IDS:
+        outcome = outcomes.get(drone_id)
+        results.append(
+            DroneResult(
+                id=drone_id,
+                outcome=outcome.outcome if outcome else "unfinished",
+                reason=outcome.reason if outcome else "time limit",
+                time_to_dock_s=_finite(outcome.time_to_dock_s) if outcome else None,
+                min_sep_m=_finite(truth.min_pair_m.get(drone_id)),
+                min_panel_m=_finite(truth.min_panel_m.get(drone_id)),
+            )
+        )
+    return TestResult(
+        test=scenario.test,
+        layout=scenario.layout,
+        yaw_dps=scenario.yaw_dps,
+        faults=[f.label() for f in scenario.faults],
+        drones=results,
+        contacts=list(truth.contacts),
+        sim_duration_s=now,
+        wall_s=0.0,
+        paper_outcome=[],
+    )
+
+
+def _finite(value: float | None) -> float | None:
+    return None if value is None or not np.isfinite(value) else round(float(value), 3)
