@@ -10,6 +10,7 @@ Goals (issue 5): field 3 x 40 < 30 us, whole cycle 3 x 40 < 150 us; 100 x 1000 <
 from __future__ import annotations
 
 import argparse
+import functools
 import itertools
 import math
 import statistics
@@ -22,18 +23,18 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from schemas.common import Header  # noqa: E402
-from schemas.vision import Detection, TargetObservation, TargetPoint  # noqa: E402
-from services.apf import field  # noqa: E402
-from services.apf.field import Gains, chaser_acceleration, field_acceleration  # noqa: E402
-from services.apf.guidance import Guidance, GuidanceSettings, compute_commands  # noqa: E402
-from services.apf.model import build_target_model  # noqa: E402
+from schemas.common import Header
+from schemas.vision import Detection, TargetObservation, TargetPoint
+from services.apf import field
+from services.apf.field import Gains, chaser_acceleration, field_acceleration
+from services.apf.guidance import Guidance, GuidanceSettings, compute_commands
+from services.apf.model import build_target_model
 
 GAINS = Gains()
 SETTINGS = GuidanceSettings()
 
 
-def timed(func: Callable[[], object], budget_s: float = 0.4, batches: int = 5) -> tuple[float, float]:
+def timed(func: Callable[[], object], budget_s: float = 0.4, batches: int = 15) -> tuple[float, float]:
     """(best, median) seconds per call over `batches` batches sized to fill the budget."""
     func()
     start = time.perf_counter()
@@ -107,8 +108,9 @@ def observation(detections: int, rng: np.random.Generator) -> TargetObservation:
     for k in range(detections):
         center = rng.uniform(-0.8, 0.8, 3) if k else np.array([0.25, 0.0, 0.0])
         points = [TargetPoint(*(center + rng.uniform(-0.1, 0.1, 3)).tolist(), True) for _ in range(5)]
-        parts.append(Detection(part="body" if k == 0 else "solar_panel", confidence=0.9, box_px=(0, 0, 1, 1),
-                               points=points))
+        parts.append(
+            Detection(part="body" if k == 0 else "solar_panel", confidence=0.9, box_px=(0, 0, 1, 1), points=points)
+        )
     return TargetObservation(header=header, camera_id="cam0", frame_seq=0, capture_stamp_ns=0, detections=parts)
 
 
@@ -174,7 +176,7 @@ def guidance_cycle_case(quick: bool) -> None:
         guidance.cycle(now)
 
     best, median = timed(one, 0.2 if quick else 0.5)
-    print(f"\nGuidance.cycle, 3 chasers, lab mock-up (54 nodes), with inputs, state machine, events, record:")
+    print("\nGuidance.cycle, 3 chasers, lab mock-up (54 nodes), with inputs, state machine, events, record:")
     print(f"  best {fmt(best)}   median {fmt(median)}")
 
 
@@ -183,15 +185,17 @@ def growth(quick: bool) -> None:
     print("\nGrowth with N chasers at 1000 nodes (field incl. chaser-chaser):")
     for n in (3, 10, 30, 100, 300, 1000):
         positions, velocities, repulsive, attractive = scene(n, 1000, rng)
-        best, _ = timed(lambda: field_acceleration(positions, velocities, repulsive, attractive, GAINS), 0.15 if quick else 0.4)
+        call = functools.partial(field_acceleration, positions, velocities, repulsive, attractive, GAINS)
+        best, _ = timed(call, 0.15 if quick else 0.4)
         print(f"  N = {n:5d}: {fmt(best)}   ({best / n * 1e6:6.2f} us per chaser)")
     print("\nChaser-chaser term alone (constant density ~1 chaser/m^3): cell list vs dense pairwise")
     for n in (100, 300, 1000, 3000, 10000):
         positions = scene(n, 2, rng)[0]
-        best, _ = timed(lambda: chaser_acceleration(positions, GAINS), 0.15 if quick else 0.4)
+        best, _ = timed(functools.partial(chaser_acceleration, positions, GAINS), 0.15 if quick else 0.4)
         dense = ""
         if n <= 3000:
-            d_best, _ = timed(lambda: field._pairs_dense(positions, GAINS.r_cc), 0.15 if quick else 0.4, 3)
+            dense_pairs = functools.partial(field._pairs_dense, positions, GAINS.r_cc)
+            d_best, _ = timed(dense_pairs, 0.15 if quick else 0.4, 3)
             dense = f"   dense pair search alone {fmt(d_best)}"
         print(f"  N = {n:5d}: cell list {fmt(best)} ({best / n * 1e6:5.2f} us per chaser){dense}")
 

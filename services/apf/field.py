@@ -113,7 +113,7 @@ def node_table(repulsive: np.ndarray, attractive: np.ndarray, gains: Gains) -> N
     nodes_one[k:, :3] = attractive
     nodes_one[:, 3] = 1.0
     nodes_t = nodes_one[:, :3].T
-    rows = np.empty((10, count))
+    rows = np.empty((11, count))
     np.multiply(nodes_t, -2.0, out=rows[:3])
     rows[3] = 1.0
     np.einsum("ij,ij->j", nodes_t, nodes_t, out=rows[4])
@@ -121,9 +121,32 @@ def node_table(repulsive: np.ndarray, attractive: np.ndarray, gains: Gains) -> N
     rows[8] = 1.0
     rows[9, :k] = gains.mu_r * gains.r_d
     rows[9, k:] = 0.0
-    beta_r, beta_a = -gains.mu_r, gains.mu_a
-    sums = nodes_one[:k].sum(axis=0) * beta_r + nodes_one[k:].sum(axis=0) * beta_a
-    return NodeTable(count, rows[:5], rows[5:], nodes_one, sums[:3], float(sums[3]))
+    rows[10, :k] = -gains.mu_r
+    rows[10, k:] = gains.mu_a
+    sums = rows[10] @ nodes_one
+    return NodeTable(count, rows[:5], rows[5:10], nodes_one, sums[:3], float(sums[3]))
+
+
+SMALL_PAIRS = 4096
+"""Up to this many (chaser, node) pairs the direct (N, K, 3) form has fewer numpy calls than the table."""
+
+
+def _target_small(
+    r: np.ndarray, v: np.ndarray, repulsive: np.ndarray, attractive: np.ndarray, gains: Gains
+) -> np.ndarray:
+    """Eq. 1 without gamma_cc, straight from the (N, K, 3) differences: fastest for a handful of chasers."""
+    k = len(repulsive)
+    rho = r[:, None, :] - np.concatenate((repulsive, attractive))
+    distance = np.einsum("nkj,nkj->nk", rho, rho)
+    np.maximum(distance, COINCIDENT_M * COINCIDENT_M, out=distance)
+    np.sqrt(distance, out=distance)
+    weight = np.einsum("nj,nkj->nk", v, rho)
+    weight *= gains.c
+    weight[:, :k] += gains.mu_r * gains.r_d
+    weight /= distance
+    weight[:, :k] -= gains.mu_r
+    weight[:, k:] += gains.mu_a
+    return -np.einsum("nk,nkj->nj", weight, rho)
 
 
 _CHUNK_ELEMENTS = 1 << 16
@@ -199,9 +222,10 @@ def _chaser_dense(positions: np.ndarray, gains: Gains) -> np.ndarray:
     """Eq. 2 for a few chasers: the (N, N) sum, leaving at once when nobody is inside r_cc (the usual case)."""
     diff = positions[:, None, :] - positions[None, :, :]
     d2 = np.einsum("ijk,ijk->ij", diff, diff)
-    inside = (d2 < gains.r_cc * gains.r_cc) & (d2 >= COINCIDENT_M * COINCIDENT_M)
-    if not inside.any():
+    d2.flat[:: len(positions) + 1] = np.inf  # a chaser never repels itself
+    if d2.min() >= gains.r_cc * gains.r_cc:
         return np.zeros_like(positions)
+    inside = (d2 < gains.r_cc * gains.r_cc) & (d2 >= COINCIDENT_M * COINCIDENT_M)
     rho = np.sqrt(d2[inside])
     scale = np.zeros_like(d2)
     scale[inside] = -gains.mu_c * np.exp(-rho) / rho
@@ -272,10 +296,12 @@ def _field_acceleration(
         all_usable = bool(usable.all())
     if not all_usable:
         r, v = r[usable], v[usable]
-    table = node_table(
-        _finite_nodes(_as_points(repulsive, "repulsive")), _finite_nodes(_as_points(attractive, "attractive")), gains
-    )
-    accel = target_acceleration(r, v, table, gains.c)
+    rep = _finite_nodes(_as_points(repulsive, "repulsive"))
+    att = _finite_nodes(_as_points(attractive, "attractive"))
+    if len(r) * (len(rep) + len(att)) <= SMALL_PAIRS:
+        accel = _target_small(r, v, rep, att, gains)
+    else:
+        accel = target_acceleration(r, v, node_table(rep, att, gains), gains.c)
     accel += chaser_acceleration(r, gains)
     if not _all_bounded(accel):  # cannot happen within MAX_COORDINATE: a last guard against NaN commands
         accel[~np.isfinite(accel).all(axis=1)] = 0.0

@@ -54,7 +54,9 @@ def go_commands(
     """(commands (N, 4) int: x_cm, y_cm, z_cm, speed_cmps in drone axes; has_command (N,) bool)."""
     d = np.asarray(displacement_m, dtype=np.float64).reshape(-1, 3)
     dt = np.asarray(dt_s, dtype=np.float64).reshape(-1)
-    if not (np.isfinite(d.sum() + dt.sum()) and dt.min(initial=1.0) > 0):
+    with np.errstate(invalid="ignore", over="ignore"):  # inf - inf in the fast check just means "look closer"
+        clean = bool(np.isfinite(d.sum() + dt.sum())) and dt.min(initial=1.0) > 0
+    if not clean:
         finite = np.isfinite(d).all(axis=1) & np.isfinite(dt) & (dt > 0)
         d = np.where(finite[:, None], d, 0.0)
         dt = np.where(finite, dt, 1.0)

@@ -16,6 +16,7 @@ are merged (and then not mirrored, unless the settings say so).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal
@@ -60,6 +61,7 @@ class TargetModel:
     cameras: tuple[str, ...]
 
 
+_DEFAULT_SETTINGS = ModelSettings()
 _REPULSIVE_PARTS = ("solar_panel",)
 _NO_POINTS = np.zeros((0, 3))
 _HALF_TURN = np.array([-1.0, -1.0, 1.0])
@@ -117,9 +119,9 @@ def build_target_model(
     settings: ModelSettings | None = None,
 ) -> TargetModel:
     """The nodes of one cycle from the latest observation of each camera; TargetModelError without a body."""
-    settings = ModelSettings() if settings is None else settings
+    settings = _DEFAULT_SETTINGS if settings is None else settings
     center = np.asarray(centroid, dtype=np.float64).reshape(3)
-    if not np.isfinite(center).all():
+    if not math.isfinite(center[0] + center[1] + center[2]):
         raise TargetModelError(f"Expected a finite target centroid, got {center.tolist()}")
     cameras = tuple(sorted({o.camera_id for o in observations}))
     body, repulsive = _collect(observations, settings)

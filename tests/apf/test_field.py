@@ -182,3 +182,19 @@ def test_hill_term_is_zero_in_the_lab_and_eq_3_in_orbit() -> None:
     np.testing.assert_allclose(hill_acceleration(positions, velocities, w, w_dot)[0], expected)
     with pytest.raises(ValueError, match="finite w"):
         hill_acceleration(positions, velocities, math.nan, 0.0)
+
+
+def test_the_small_and_the_table_paths_agree_with_the_reference() -> None:
+    rng = np.random.default_rng(13)
+    positions = rng.uniform(-3, 3, (60, 3))
+    velocities = rng.normal(0, 0.5, (60, 3))
+    repulsive, attractive = rng.uniform(-1, 1, (50, 3)), rng.uniform(-1, 1, (40, 3))
+    assert len(positions) * 90 > field.SMALL_PAIRS  # the table (matrix) path, with the cell list
+    expected = reference(positions, velocities, repulsive, attractive, Gains())
+    np.testing.assert_allclose(field_acceleration(positions, velocities, repulsive, attractive), expected, atol=1e-11)
+    table = field.node_table(repulsive, attractive, Gains())
+    np.testing.assert_allclose(
+        field.target_acceleration(positions[:3], velocities[:3], table, Gains().c),
+        field._target_small(positions[:3], velocities[:3], repulsive, attractive, Gains()),
+        atol=1e-12,
+    )
