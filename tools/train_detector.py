@@ -181,15 +181,21 @@ class Batches:
         return x, torch.from_numpy(np.concatenate(rows).astype(np.float32))
 
 
-def train(data_dir: Path, out: Path, minutes: float, batch: int, lr: float, seed: int) -> None:
+def train(data_dir: Path, out: Path, minutes: float, batch: int, lr: float, seed: int, init: Path | None) -> None:
     torch.set_num_threads(2)
     torch.manual_seed(seed)
     data = Batches(data_dir, "train", seed)
     labels = np.load(data_dir / "train_labels.npy")
-    anchors = kmeans_anchors(labels[:, 4:6] - labels[:, 2:4], seed=seed)
     height, width = data.images.shape[1:3]
-    model = TinyYolo(len(PART_CLASSES), anchors)
-    initialise_biases(model, height * width)
+    if init is not None:  # continue from a checkpoint (its anchors and EMA weights)
+        state = torch.load(init, map_location="cpu", weights_only=False)
+        anchors = state["meta"]["anchors"]
+        model = TinyYolo(len(PART_CLASSES), anchors)
+        model.load_state_dict(state["state_dict"])
+    else:
+        anchors = kmeans_anchors(labels[:, 4:6] - labels[:, 2:4], seed=seed)
+        model = TinyYolo(len(PART_CLASSES), anchors)
+        initialise_biases(model, height * width)
     ema = Ema(model)
     loss_fn = YoloLoss(model)
     decay, no_decay = [], []
@@ -239,8 +245,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--batch", type=int, default=32)
     parser.add_argument("--lr", type=float, default=3e-3)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--init", type=Path, help="start from this checkpoint instead of from scratch")
     args = parser.parse_args(argv)
-    train(args.data, args.out, args.minutes, args.batch, args.lr, args.seed)
+    train(args.data, args.out, args.minutes, args.batch, args.lr, args.seed, args.init)
     return 0
 
 

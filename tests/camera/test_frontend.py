@@ -108,3 +108,26 @@ def test_disconnected_camera_publishes_nothing() -> None:
     finally:
         camera.close()
     assert camera.stats["suppressed"] >= 3 and not sent
+
+
+def _cli(argv: list[str]) -> int:
+    import argparse
+
+    from sim.camera import cli
+
+    parser = argparse.ArgumentParser()
+    cli.register(parser)
+    args = parser.parse_args(argv)
+    return args.func(args)
+
+
+def test_cli_snapshot_writes_colour_and_16_bit_depth(tmp_path) -> None:
+    prefix = tmp_path / "snap"
+    assert _cli(["--lab", f"t{uuid.uuid4().hex[:8]}", "--snapshot", str(prefix)]) == 0
+    depth = read_depth_png(f"{prefix}_depth.png")
+    assert depth.shape == (480, 848) and depth.max() > 0
+
+
+def test_cli_refuses_a_degenerate_pose(capsys) -> None:
+    assert _cli(["--position-m", "0,0,0", "--look-at", "0,0,0"]) == 2
+    assert "Expected target_m away from eye_m" in capsys.readouterr().out
