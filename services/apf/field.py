@@ -4,13 +4,16 @@ All vectors are in the APF frame (LVLH on the target centroid: x along the targe
 which is down in the lab). For a chaser at r and a node at p, rho = r - p points from the node to the
 chaser; every scalar term multiplies rho_hat, so a positive scalar pushes the chaser away.
 
-Eq. 1 per node, written as one weight per (chaser, node) pair so that the sum is two matrix products:
+Eq. 1 per node, written as one weight per (chaser, node) pair:
 
     -[alpha + beta * rho + c (v . rho)] rho_hat = -(alpha / rho + beta + c (v . rho) / rho) * rho
 
 with alpha = mu_R r_d, beta = -mu_R for a repulsive node and alpha = 0, beta = mu_A for an attractive
-one. Summing over nodes k: gamma = -(sum_k w_k) r + sum_k w_k p_k, so the (N, K, 3) difference tensor
-is never built; |r - p|^2 comes from |r|^2 + |p|^2 - 2 r.p.
+one. Small scenes (up to SMALL_PAIRS pairs) sum this over the (N, K, 3) differences directly. Larger
+ones never build that tensor: gamma = sum_k w_k (p_k - r) comes from three matrix products over a
+NodeTable (|r - p|^2 = |r|^2 + |p|^2 - 2 r.p), in row blocks that stay in cache. Eq. 2 is a dense
+pairwise sum for a few chasers and a uniform-grid cell list (cell size r_cc) beyond DENSE_PAIR_LIMIT,
+so its cost grows with N, not N^2, at a fixed density.
 
 Bad input has defined behaviour: a chaser whose position or velocity is not finite (or beyond MAX_COORDINATE) gets zero
 acceleration and repels nobody; a node that is not finite is ignored; a node or chaser closer than

@@ -9,7 +9,10 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
 from schemas.tello import Go, go_refusal
+from services.apf.guidance import GuidanceSettings, compute_commands
 from services.apf.integrate import CommandSettings, displacement, go_commands
+from services.apf.model import build_target_model
+from tests.apf.scene import mockup_observation
 
 PAPER = CommandSettings()
 PROPORTIONAL = CommandSettings(mode="proportional")
@@ -77,3 +80,20 @@ def test_every_generated_command_is_one_the_tello_accepts(velocity, accel, dt, m
             Go(x_cm=x, y_cm=y, z_cm=z, speed_cmps=speed)
         else:
             assert (x, y, z, speed) == (0, 0, 0, 0)
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    positions=arrays(np.float64, (5, 3), elements=st.floats(-1e6, 1e6) | st.sampled_from([np.nan, np.inf, 0.0])),
+    velocities=arrays(np.float64, (5, 3), elements=st.floats(-50, 50) | st.just(np.nan)),
+    mode=st.sampled_from(["paper", "proportional"]),
+)
+def test_field_plus_integration_never_makes_a_command_the_tello_refuses(positions, velocities, mode) -> None:
+    settings = GuidanceSettings(command=CommandSettings(mode=mode))
+    model = build_target_model([mockup_observation()])
+    accel, commands, has = compute_commands(
+        model, positions, velocities, np.ones(5, dtype=bool), np.full(5, 0.25), settings
+    )
+    assert np.isfinite(accel).all()
+    for row in commands[has]:
+        assert go_refusal(*(int(v) for v in row)) is None

@@ -1,0 +1,49 @@
+"""ApfConfig: defaults, env names, bad settings, and what a MissionControl may override."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from services.apf.__main__ import main
+from services.apf.config import ApfConfig, guidance_settings
+from services.apf.guidance import compute_commands
+from services.apf.model import build_target_model
+from services.common.config import ConfigError, env_names, load_config
+from tests.apf.scene import mockup_observation
+
+
+def test_defaults_are_the_paper_and_env_overrides_them() -> None:
+    config = load_config(ApfConfig, [], env={"MARVIN_PRESET": "newer", "MARVIN_CHASER_IDS": "a,b"})
+    assert (config.cycle_s, config.mode, config.command_mode, config.t_stale_s) == (0.25, "lab", "paper", 1.0)
+    assert config.preset == "newer" and config.chaser_ids == ["a", "b"]
+    settings = guidance_settings(config)
+    assert (settings.mission.r_dock_m, settings.mission.n_dock) == (0.3, 10)
+    assert settings.gains.mu_c == -2.5 and settings.gains.r_cc == 1.0 and settings.model.inflation == 1.75
+    assert {"MARVIN_CYCLE_S", "MARVIN_AUTO_START", "MARVIN_PLOT_DIR", "MARVIN_R_CC_M"} <= set(env_names(ApfConfig))
+
+
+def test_bad_settings_name_the_field() -> None:
+    with pytest.raises(ConfigError, match="cycle_s"):
+        load_config(ApfConfig, ["--cycle-s", "0"])
+    with pytest.raises(ConfigError, match="mode"):
+        load_config(ApfConfig, ["--mode", "space"])
+    assert main(["--preset", "bogus"]) == 2
+
+
+def test_mission_control_extra_overrides_only_known_numbers() -> None:
+    settings = guidance_settings(ApfConfig(), "paper", {"mission_timeout_s": 60.0, "stuck_cycles": 4.0})
+    assert settings.mission.mission_timeout_s == 60.0 and settings.mission.stuck_cycles == 4
+    with pytest.raises(ConfigError, match="wind_mps"):
+        guidance_settings(ApfConfig(), None, {"wind_mps": 3.0})
+    with pytest.raises(ConfigError, match="mission_timeout_s"):
+        guidance_settings(ApfConfig(), None, {"mission_timeout_s": -1.0})
+
+
+def test_the_hill_term_joins_the_field_when_w_is_set() -> None:
+    model = build_target_model([mockup_observation()])
+    positions, velocities = np.array([[1.5, 0.0, -0.5]]), np.array([[0.0, 0.0, 0.3]])
+    active, dt = np.array([True]), np.array([0.25])
+    lab = compute_commands(model, positions, velocities, active, dt, guidance_settings(ApfConfig()))[0]
+    orbit = compute_commands(model, positions, velocities, active, dt, guidance_settings(ApfConfig(w_radps=0.5)))[0]
+    np.testing.assert_allclose(orbit - lab, [[2 * 0.5 * 0.3, 0.0, 3 * 0.25 * -0.5]])
