@@ -36,6 +36,7 @@ MAX_COORDINATE = 1e12
 
 _MAX_SQUARED = MAX_COORDINATE * MAX_COORDINATE
 
+TINY_PAIR_LIMIT = 6
 DENSE_PAIR_LIMIT = 48
 """Up to this many chasers the chaser-chaser term is a dense pairwise sum; beyond it, a cell list."""
 
@@ -221,6 +222,24 @@ def _pairs_cell_list(positions: np.ndarray, r_cc: float) -> tuple[np.ndarray, np
     return i[keep], member[keep]
 
 
+def _chaser_tiny(positions: np.ndarray, gains: Gains) -> np.ndarray:
+    """Eq. 2 for the lab's handful of chasers in plain floats: cheaper than any array call at this size."""
+    points = positions.tolist()
+    out = np.zeros((len(points), 3))
+    limit2, floor2 = gains.r_cc * gains.r_cc, COINCIDENT_M * COINCIDENT_M
+    for a, (ax, ay, az) in enumerate(points):
+        for b in range(a + 1, len(points)):
+            bx, by, bz = points[b]
+            dx, dy, dz = ax - bx, ay - by, az - bz
+            d2 = dx * dx + dy * dy + dz * dz
+            if floor2 <= d2 < limit2:
+                rho = math.sqrt(d2)
+                push = -gains.mu_c * math.exp(-rho) / rho
+                out[a] += (push * dx, push * dy, push * dz)
+                out[b] -= (push * dx, push * dy, push * dz)
+    return out
+
+
 def _chaser_dense(positions: np.ndarray, gains: Gains) -> np.ndarray:
     """Eq. 2 for a few chasers: the (N, N) sum, leaving at once when nobody is inside r_cc (the usual case)."""
     diff = positions[:, None, :] - positions[None, :, :]
@@ -241,6 +260,8 @@ def chaser_acceleration(positions: np.ndarray, gains: Gains) -> np.ndarray:
     out = np.zeros((n, 3))
     if n < 2 or gains.r_cc <= 0 or gains.mu_c == 0:
         return out
+    if n <= TINY_PAIR_LIMIT:
+        return _chaser_tiny(positions, gains)
     if n <= DENSE_PAIR_LIMIT:
         return _chaser_dense(positions, gains)
     pairs = _pairs_cell_list(positions, gains.r_cc)

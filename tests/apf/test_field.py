@@ -34,7 +34,7 @@ def reference(positions, velocities, repulsive, attractive, g: Gains) -> np.ndar
         for n, other in enumerate(positions):
             rho = r - other
             d = np.linalg.norm(rho)
-            if n != c and d < g.r_cc:
+            if n != c and 0 < d < g.r_cc:  # rho = 0 has no direction: skipped
                 out[c] -= g.mu_c * math.exp(-d) * rho / d
     return out
 
@@ -198,3 +198,14 @@ def test_the_small_and_the_table_paths_agree_with_the_reference() -> None:
         field._target_small(positions[:3], velocities[:3], repulsive, attractive, Gains()),
         atol=1e-12,
     )
+
+
+def test_the_three_chaser_term_paths_agree() -> None:
+    rng = np.random.default_rng(17)
+    positions = rng.uniform(-0.8, 0.8, (6, 3))
+    positions[5] = positions[4]  # coincident: skipped
+    gains = Gains()
+    tiny = field._chaser_tiny(positions, gains)
+    np.testing.assert_allclose(tiny, field._chaser_dense(positions, gains), atol=1e-12)
+    np.testing.assert_allclose(tiny, reference(positions, np.zeros((6, 3)), NONE, NONE, gains), atol=1e-12)
+    assert np.abs(tiny).sum() > 0
