@@ -8,6 +8,7 @@ import msgspec
 from msgspec import Meta
 
 from services.apf.field import Gains
+from services.apf.guard import GuardSettings
 from services.apf.guidance import GuidanceSettings
 from services.apf.integrate import CommandSettings
 from services.apf.mission import MissionSettings
@@ -67,6 +68,9 @@ class ApfConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     )
     """Target centroid in the APF frame when the tracker does not report the target body."""
     record_guidance: bool = True
+    panel_guard: bool = True
+    """Safety filter over the paper's field: keep panel_clearance_m to the measured panels (services/apf/guard.py)."""
+    panel_clearance_m: Annotated[float, Meta(ge=0.0, le=5.0)] = 0.25
     """Publish a GuidanceRecord every cycle."""
 
 
@@ -117,6 +121,7 @@ def guidance_settings(
             w=config.w_radps,
             w_dot=config.w_dot_radps2,
             centroid_m=(config.centroid_m[0], config.centroid_m[1], config.centroid_m[2]),
+            guard=GuardSettings(enabled=config.panel_guard, clearance_m=config.panel_clearance_m),
         )
     except ValueError as exc:
         raise ConfigError(f"bad setting: {exc}") from None

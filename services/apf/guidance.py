@@ -12,10 +12,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from schemas.mission import ChaserGuidance, Event, Frozen, Hold, MissionSummary
-from schemas.tello import Action, CommandReply, DroneStatus, Go, Land, Takeoff
+from schemas.tello import GO_SPEED_MAX_CMPS, Action, CommandReply, DroneStatus, Go, Land, Takeoff
 from schemas.tracker import ChaserStates
 from schemas.vision import TargetObservation
 from services.apf.field import Gains, field_acceleration, hill_acceleration
+from services.apf.guard import HOLD, NONE, RETREAT, SLIDE, GuardSettings, guard_commands
 from services.apf.integrate import CommandSettings, displacement, go_commands
 from services.apf.mission import (
     AIRBORNE,
@@ -29,6 +30,9 @@ from services.apf.mission import (
 )
 from services.apf.model import ModelSettings, TargetModel, TargetModelError, build_target_model
 
+_DRONE_TO_APF_CM = np.array([0.01, -0.01, -0.01])
+"""Tello `go` (x forward, y left, z up; cm) -> APF displacement (m), the drone yawed along APF +x."""
+
 
 @dataclass(frozen=True)
 class GuidanceSettings:
@@ -41,6 +45,7 @@ class GuidanceSettings:
     w_dot: float = 0.0
     centroid_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
     """Target centroid in the APF frame when the tracker does not report the target."""
+    guard: GuardSettings = field(default_factory=GuardSettings)
 
 
 @dataclass(frozen=True)
@@ -107,6 +112,8 @@ class Guidance:
         self.occupied: dict[int, str] = {}
         self.last_model: TargetModel | None = None
         self.summary: MissionSummary | None = None
+        self.guard_interventions = {SLIDE: 0, RETREAT: 0, HOLD: 0}
+        """Panel guard verdicts over the service's life (slides, retreats, holds)."""
 
     # ---- inputs -------------------------------------------------------------------------------
 
@@ -363,6 +370,15 @@ class Guidance:
     def _commandable(self, progress: ChaserProgress, now_s: float) -> bool:
         if progress.finished or progress.phase not in ("approaching", "inspection_orbit") or self.frozen_by:
             return False
+        return self._idle(progress, now_s)
+
+    def _guardable(self, progress: ChaserProgress, now_s: float) -> bool:
+        """The guard may move a chaser even while it is frozen; never one that is done or landing."""
+        if progress.finished or progress.landing_sent or progress.phase not in AIRBORNE:
+            return False
+        return self._idle(progress, now_s)
+
+    def _idle(self, progress: ChaserProgress, now_s: float) -> bool:
         entry = self.statuses.get(progress.chaser_id)
         if entry is None or not entry[0].flying or entry[0].busy:
             return False
@@ -378,10 +394,27 @@ class Guidance:
         self._dock(model, ids, positions, usable, now_s, out)
         dt = np.array([self.chasers[cid].dt_s for cid in ids])
         accel, commands, has_command = compute_commands(model, positions, velocities, obstacle, dt, self.settings)
+        commandable = np.array(
+            [bool(usable[k]) and self._commandable(self.chasers[c], now_s) for k, c in enumerate(ids)]
+        )
+        planned = np.where((commandable & has_command)[:, None], commands[:, :3] * _DRONE_TO_APF_CM, 0.0)
+        verdict, instead = guard_commands(positions, planned, model.keepout, self.settings.guard)
         for k, cid in enumerate(ids):
             progress = self.chasers[cid]
             sent: tuple[int, int, int, int] | None = None
-            if usable[k] and self._commandable(progress, now_s):
+            guarded = verdict[k] != NONE and usable[k] and (commandable[k] or self._guardable(progress, now_s))
+            if guarded:
+                self.guard_interventions[int(verdict[k])] += 1
+                if verdict[k] != HOLD:
+                    x, y, z = (round(float(v)) for v in instead[k] / _DRONE_TO_APF_CM)
+                    go = Go(x_cm=x, y_cm=y, z_cm=z, speed_cmps=GO_SPEED_MAX_CMPS)
+                    out.commands.append(self._send(progress, go, now_s))
+                    progress.last_go, sent = (x, y, z), (x, y, z, GO_SPEED_MAX_CMPS)
+                if verdict[k] != SLIDE:
+                    # Turned back or held by the guard: no progress towards a port (a chaser the guard
+                    # keeps stopping ends in an inspection orbit, as the paper's stuck chasers do).
+                    out.events += note_stuck(progress, positions[k], now_s, self.settings.mission)
+            elif commandable[k]:
                 if has_command[k]:
                     x, y, z, speed = (int(v) for v in commands[k])
                     out.commands.append(self._send(progress, Go(x_cm=x, y_cm=y, z_cm=z, speed_cmps=speed), now_s))

@@ -18,12 +18,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
 
 from schemas.vision import TargetObservation
+from services.apf.guard import keepout_points
 
 MirrorRule = Literal["single_view", "always", "never"]
 
@@ -43,6 +44,8 @@ class ModelSettings:
     arm_root_ports: bool = False
     """Two more docking ports at the solar-array arm roots (body faces on +-y)."""
     min_confidence: float = 0.0
+    point_inset: float = 0.15
+    """Vision's inset of P2..P5; the guard rebuilds each part's full face from it."""
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.inflation) and self.inflation > 0):
@@ -59,6 +62,8 @@ class TargetModel:
     centroid: np.ndarray
     body_half_extents_m: np.ndarray
     cameras: tuple[str, ...]
+    keepout: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    """Panel (and fragile part) faces as measured, mirrored like the nodes, never inflated: the guard's."""
 
 
 _DEFAULT_SETTINGS = ModelSettings()
@@ -147,7 +152,12 @@ def build_target_model(
     nodes *= settings.inflation
     nodes += center
     split = len(nodes) - len(repulsive) * (2 if mirrored else 1)
+    repulsive_parts = _REPULSIVE_PARTS + (_FRAGILE_PARTS if settings.fragile_repulsive else ())
+    keepout = keepout_points(observations, repulsive_parts, settings.point_inset)
+    if mirrored and len(keepout):
+        keepout = np.concatenate([keepout, mirror_about_vertical(keepout, center)])
     return TargetModel(
+        keepout=keepout,
         attractive=nodes[:split],
         repulsive=nodes[split:],
         ports=nodes[split - len(ports) : split],

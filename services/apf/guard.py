@@ -1,0 +1,123 @@
+"""Panel guard: a safety filter over the paper's field, not part of it.
+
+With Table 1's gains a repulsive node pushes with at most ~0.03 m/s^2 while the attractive sum pulls
+like a spring towards the body, and inflation moves the repulsive nodes *outwards*, away from the
+panel roots a chaser passes on its way to a port; a spinning target can also sweep a panel into a
+chaser frozen while another docks. The guard keeps a clearance to the panels as measured (not
+inflated): any chaser whose position, or the end of its planned move, comes within `clearance_m` of
+a keep-out point is sent one minimum move straight away from the nearest one, frozen or not.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from schemas.tello import GO_MIN_MOVE_CM
+from schemas.vision import TargetObservation
+
+GRID = 5
+"""Keep-out points per panel edge (GRID x GRID over the reconstructed face)."""
+
+
+@dataclass(frozen=True)
+class GuardSettings:
+    enabled: bool = True
+    clearance_m: float = 0.25
+    """Drone half-diagonal (0.07 m) plus margin for one cycle of panel motion and tracking error."""
+    point_inset: float = 0.15
+    """The inset vision uses for P2..P5, to rebuild each face's full corners."""
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.clearance_m) and self.clearance_m >= 0):
+            raise ValueError(f"Expected clearance_m >= 0, got {self.clearance_m} - at GuardSettings.clearance_m")
+        if not 0.0 <= self.point_inset < 0.5:
+            raise ValueError(f"Expected point_inset in [0, 0.5), got {self.point_inset} - at GuardSettings")
+
+
+def keepout_points(observations: Sequence[TargetObservation], parts: tuple[str, ...], inset: float) -> np.ndarray:
+    """(K, 3) points covering every detected part face in `parts` (APF frame, as measured)."""
+    rows: list[np.ndarray] = []
+    s = np.linspace(-1.0, 1.0, GRID)
+    for observation in observations:
+        for detection in observation.detections:
+            if detection.part not in parts:
+                continue
+            pts = np.array([(p.x_m, p.y_m, p.z_m) for p in detection.points], dtype=np.float64)
+            valid = np.array([p.valid for p in detection.points]) & np.isfinite(pts).all(axis=1)
+            if valid[0] and valid[1:].sum() >= 3:
+                corners = pts[1:][valid[1:]]
+                # P2..P5 sit at (1 - 2 inset) of the half extents: scale them back out to the face corners.
+                full = pts[0] + (corners - pts[0]) / (1.0 - 2.0 * inset)
+                # Two in-plane half axes from opposite corners (P2 - P4 and P3 - P5 when all are valid).
+                if len(full) == 4:
+                    a, b = (full[0] - full[2]) / 2.0, (full[1] - full[3]) / 2.0
+                    u, v = (a + b) / 2.0, (a - b) / 2.0
+                    grid = pts[0] + s[:, None, None] * u + s[None, :, None] * v
+                    rows.append(grid.reshape(-1, 3))
+                    continue
+                rows.append(full)
+            rows.append(pts[valid])
+    return np.concatenate(rows) if rows else np.zeros((0, 3))
+
+
+NONE, SLIDE, RETREAT, HOLD = 0, 1, 2, 3
+"""Guard verdicts: leave the command; drop the axes that close on a panel; move away; send nothing."""
+
+
+def _min_distance(keepout: np.ndarray, point: np.ndarray) -> tuple[float, int]:
+    distances = np.linalg.norm(keepout - point, axis=1)
+    nearest = int(np.argmin(distances))
+    return float(distances[nearest]), nearest
+
+
+def guard_commands(
+    positions: np.ndarray, planned_m: np.ndarray, keepout: np.ndarray, settings: GuardSettings
+) -> tuple[np.ndarray, np.ndarray]:
+    """(verdict (N,), displacement (N, 3) APF metres to fly instead) for every chaser.
+
+    positions and planned_m (the displacement each chaser is about to fly; 0 if none) are (N, 3) APF.
+    A planned move that would end inside the clearance is replaced by the clear minimum move that ends
+    nearest to where the field wanted to go (SLIDE); a chaser already inside the clearance is moved one
+    minimum step straight away from the nearest point (RETREAT); with no clear move it holds (HOLD).
+    """
+    n = len(positions)
+    verdict = np.full(n, NONE, dtype=np.int8)
+    instead = np.zeros((n, 3))
+    if not settings.enabled or len(keepout) == 0 or n == 0:
+        return verdict, instead
+    step = GO_MIN_MOVE_CM / 100.0
+    finite = np.isfinite(positions).all(axis=1) & np.isfinite(planned_m).all(axis=1)
+    for k in np.flatnonzero(finite):
+        here, nearest_here = _min_distance(keepout, positions[k])
+        there, _ = _min_distance(keepout, positions[k] + planned_m[k])
+        if min(here, there) >= settings.clearance_m:
+            continue
+        if here < settings.clearance_m:
+            away = positions[k] - keepout[nearest_here]
+            norm = float(np.linalg.norm(away))
+            if norm > 1e-9:
+                direction = away / norm
+                axes = np.abs(direction) >= 0.5 * np.abs(direction).max()
+                verdict[k], instead[k] = RETREAT, np.where(axes, np.sign(direction) * step, 0.0)
+            else:
+                verdict[k] = HOLD
+            continue
+        # The clear minimum move whose end lies nearest the end the field wanted: it slides round the panel.
+        ends = positions[k] + _STEPS * step
+        clear = np.linalg.norm(ends[:, None, :] - keepout[None, :, :], axis=2).min(axis=1) >= settings.clearance_m
+        if clear.any():
+            goal = positions[k] + planned_m[k]
+            best = np.flatnonzero(clear)[int(np.argmin(np.linalg.norm(ends[clear] - goal, axis=1)))]
+            verdict[k], instead[k] = SLIDE, _STEPS[best] * step
+        else:
+            verdict[k] = HOLD
+    return verdict, instead
+
+
+_STEPS = np.array(
+    [(x, y, z) for x in (-1, 0, 1) for y in (-1, 0, 1) for z in (-1, 0, 1) if (x, y, z) != (0, 0, 0)], float
+)
+"""The 26 minimum moves (unit signs per axis) a Tello accepts."""

@@ -1,0 +1,90 @@
+"""The panel guard: keep-out points from a detection, and its verdicts on planned moves."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+
+from schemas.tello import go_refusal
+from services.apf.guard import HOLD, NONE, RETREAT, SLIDE, GuardSettings, guard_commands, keepout_points
+from services.apf.guidance import Guidance, GuidanceSettings
+from services.apf.model import build_target_model
+from sim.world import WORLD_TO_APF, MockupGeometry
+from tests.apf.scene import chaser_states, mockup_observation, status
+
+SETTINGS = GuardSettings(clearance_m=0.25)
+
+
+def panel_box_apf(side: int) -> tuple[np.ndarray, np.ndarray]:
+    panel = [p for p in MockupGeometry().parts() if p.part == "solar_panel"][0 if side > 0 else 1]
+    return WORLD_TO_APF @ np.array(panel.center_m), np.array(panel.half_extents_m)
+
+
+def test_keepout_points_cover_the_whole_seen_face_of_each_panel() -> None:
+    points = keepout_points([mockup_observation()], ("solar_panel",), inset=0.15)
+    assert len(points) == 2 * 25
+    for side in (1, -1):
+        center, half = panel_box_apf(side)
+        mine = points[np.abs(points[:, 1] - center[1]) <= half[1] + 1e-9]
+        # The grid reaches the panel's true edges, not only the inset corners vision measures.
+        assert np.isclose(mine[:, 1].max() - mine[:, 1].min(), 2 * half[1])
+        assert np.isclose(mine[:, 2].max() - mine[:, 2].min(), 2 * half[2])
+        assert np.allclose(mine[:, 0], center[0] + half[0])
+
+
+def test_model_keepout_is_mirrored_but_never_inflated() -> None:
+    model = build_target_model([mockup_observation()])
+    seen = keepout_points([mockup_observation()], ("solar_panel", "antenna", "thruster"), inset=0.15)
+    assert len(model.keepout) == 2 * len(seen)
+    assert np.abs(model.keepout[:, 1]).max() <= 0.85 + 1e-9  # the panel tips, where inflation would give ~1.3 m
+
+
+def test_verdicts() -> None:
+    keepout = keepout_points([mockup_observation()], ("solar_panel",), inset=0.15)
+    center, _half = panel_box_apf(1)
+    positions = np.array(
+        [
+            [2.0, 0.0, 0.0],  # far away: untouched
+            [center[0] + 0.6, center[1], center[2]],  # a planned move that would end at the panel: slides
+            [center[0] + 0.2, center[1], center[2]],  # already too close: retreats
+        ]
+    )
+    planned = np.array([[-0.2, 0.0, 0.0], [-0.4, 0.0, 0.0], [0.0, 0.0, 0.0]])
+    verdict, instead = guard_commands(positions, planned, keepout, SETTINGS)
+    assert verdict.tolist() == [NONE, SLIDE, RETREAT]
+    end = positions[1] + instead[1]
+    assert np.linalg.norm(keepout - end, axis=1).min() >= SETTINGS.clearance_m
+    assert instead[2][0] > 0  # straight away from the panel face (APF +x here)
+    off, _ = guard_commands(positions, planned, keepout, GuardSettings(enabled=False))
+    assert (off == NONE).all()
+
+
+def test_every_guard_move_is_one_the_tello_accepts() -> None:
+    keepout = keepout_points([mockup_observation()], ("solar_panel",), inset=0.15)
+    rng = np.random.default_rng(1)
+    positions = rng.uniform(-1.2, 1.2, (400, 3))
+    planned = rng.choice([-0.2, 0.0, 0.2], (400, 3))
+    verdict, instead = guard_commands(positions, planned, keepout, SETTINGS)
+    assert set(verdict.tolist()) >= {NONE, SLIDE, RETREAT}
+    for k in np.flatnonzero((verdict == SLIDE) | (verdict == RETREAT)):
+        x, y, z = (round(v) for v in instead[k] * np.array([100, -100, -100]))
+        assert go_refusal(x, y, z, 100) is None
+    assert HOLD not in verdict[np.linalg.norm(positions, axis=1) > 1.5]
+
+
+def test_a_frozen_chaser_next_to_a_panel_is_moved_away() -> None:
+    guidance = Guidance(GuidanceSettings(), itertools.count(1))
+    center, half = panel_box_apf(1)
+    near = center + np.array([half[0] + 0.15, 0.0, 0.0])
+    positions = {"d1": np.array([-0.45, 0.0, 0.0]), "d2": near}  # d1 sits at a port: everyone else is frozen
+    guidance.start("m", list(positions), 0.0)
+    now = 1.0
+    for cid in positions:
+        guidance.on_status(status(cid, flying=True, last_command_id=10**6), now)
+    guidance.on_chasers(chaser_states(positions), now)
+    guidance.on_observation(mockup_observation(), now)
+    out = guidance.cycle(now)
+    moves = {c.drone_id: c.action for c in out.commands}
+    assert guidance.frozen_by == "d1"
+    assert "d2" in moves and moves["d2"].x_cm > 0, f"d2 was left next to the panel: {out.commands}"
