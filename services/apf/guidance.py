@@ -15,6 +15,7 @@ from schemas.mission import ChaserGuidance, Event, Frozen, Hold, MissionSummary
 from schemas.tello import GO_SPEED_MAX_CMPS, Action, CommandReply, DroneStatus, Go, Land, Takeoff
 from schemas.tracker import ChaserStates
 from schemas.vision import TargetObservation
+from services.apf.drift import DriftMonitor, DriftSettings
 from services.apf.field import Gains, field_acceleration, hill_acceleration
 from services.apf.guard import HOLD, NONE, RETREAT, SLIDE, GuardSettings, guard_commands
 from services.apf.integrate import CommandSettings, displacement, go_commands
@@ -46,6 +47,7 @@ class GuidanceSettings:
     centroid_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
     """Target centroid in the APF frame when the tracker does not report the target."""
     guard: GuardSettings = field(default_factory=GuardSettings)
+    drift: DriftSettings = field(default_factory=DriftSettings)
 
 
 @dataclass(frozen=True)
@@ -113,6 +115,7 @@ class Guidance:
         self.last_model: TargetModel | None = None
         self.summary: MissionSummary | None = None
         self.guard_interventions = {SLIDE: 0, RETREAT: 0, HOLD: 0}
+        self.drift: dict[str, DriftMonitor] = {}
         """Panel guard verdicts over the service's life (slides, retreats, holds)."""
 
     # ---- inputs -------------------------------------------------------------------------------
@@ -150,6 +153,9 @@ class Guidance:
             return []
         if progress.pending_id is not None and reply.command_id >= progress.pending_id:
             progress.pending_id = None
+        monitor = self.drift.get(reply.drone_id)
+        if monitor is not None:
+            monitor.confirmed(reply.command_id, reply.outcome == "ok")
         if reply.outcome == "ok":
             progress.command_errors = 0
         elif reply.outcome in ("error", "timeout"):
@@ -166,6 +172,7 @@ class Guidance:
         self.chasers = {
             c: ChaserProgress(chaser_id=c, dt_s=cycle_s, phase_since_s=now_s) for c in dict.fromkeys(chaser_ids)
         }
+        self.drift = {c: DriftMonitor(self.settings.drift) for c in self.chasers}
         self.cycle_count, self.hold_reason, self.frozen_by = 0, "", None
         self.occupied, self.summary, self.last_model = {}, None, None
         out = CycleOutput(commands=[self._send(p, Takeoff(), now_s) for p in self.chasers.values()])
@@ -190,6 +197,9 @@ class Guidance:
         command = OutgoingCommand(progress.chaser_id, int(self._next_id()), action)
         if isinstance(action, Go | Takeoff):
             progress.pending_id, progress.pending_since_s = command.command_id, now_s
+        if isinstance(action, Go):
+            move = np.array([action.x_cm, action.y_cm, action.z_cm], dtype=float) * _DRONE_TO_APF_CM
+            self.drift[progress.chaser_id].sent(command.command_id, move)
         return command
 
     def _finish(self, now_s: float, reason: str) -> MissionSummary:
@@ -264,6 +274,11 @@ class Guidance:
         last_good_s = track.received_s if track is not None else progress.phase_since_s
         if progress.phase in AIRBORNE and now_s - max(last_good_s, self.started_s) > s.t_fail_s:
             return progress.fail(now_s, "lost tracking")
+        if progress.phase in AIRBORNE and track is not None and track.usable:
+            idle = entry is not None and not entry[0].busy and progress.pending_id is None
+            drifting = self.drift[cid].observe(track.position, now_s, idle)
+            if drifting:
+                return progress.fail(now_s, drifting)
         return []
 
     def _model(self, now_s: float, out: CycleOutput) -> TargetModel | None:

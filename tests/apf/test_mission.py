@@ -11,6 +11,7 @@ import pytest
 from schemas.mission import Docked, Failed, Frozen, Hold, InspectionOrbit, MissionSummary, PhaseChanged
 from schemas.tello import CommandReply, Go, Land, Takeoff
 from schemas.vision import TargetObservation
+from services.apf.drift import DriftSettings
 from services.apf.guidance import CycleOutput, Guidance, GuidanceSettings
 from services.apf.integrate import CommandSettings
 from services.apf.mission import MissionSettings
@@ -21,9 +22,14 @@ FAR = {"d1": (2.0, 0.0, -0.5), "d2": (-2.0, 0.5, -0.5), "d3": (0.5, -2.0, -1.0)}
 
 
 class Script:
-    """Drives a Guidance with hand-set positions at 0.25 s per cycle; replies `ok` to every command."""
+    """Drives a Guidance with hand-set positions at 0.25 s per cycle; replies `ok` to every command.
+
+    The hand-set drones never fly the moves they confirm, which is exactly what the drift monitor
+    exists to catch, so it is off here (tests/apf/test_drift.py covers it).
+    """
 
     def __init__(self, positions=None, *, mission: MissionSettings | None = None, command=None, **kw) -> None:
+        kw.setdefault("drift", DriftSettings(enabled=False))
         settings = GuidanceSettings(mission=mission or MissionSettings(), command=command or CommandSettings(), **kw)
         self.guidance = Guidance(settings, itertools.count(100))
         self.positions = {k: np.array(v, dtype=float) for k, v in (positions or FAR).items()}

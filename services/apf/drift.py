@@ -1,0 +1,70 @@
+"""Drift monitor: tells an IMU failure (the paper's tests 3 and 7) from ordinary Tello inaccuracy.
+
+A Tello flies each `go` by its own IMU; mocap sees where it really went. The monitor dead-reckons
+each chaser from its first tracked position plus every move the drone confirmed (`ok`), and watches
+the residual (tracked - dead-reckoned). A healthy drone's residual wanders by centimetres per move;
+an IMU that drifts makes it grow steadily. More than `limit_m` of growth within `window_s` fails
+the chaser, before the drift carries it into a panel or a neighbour.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class DriftSettings:
+    enabled: bool = True
+    limit_m: float = 0.5
+    window_s: float = 8.0
+
+    def __post_init__(self) -> None:
+        for name in ("limit_m", "window_s"):
+            value = getattr(self, name)
+            if not (np.isfinite(value) and value > 0):
+                raise ValueError(f"Expected {name} > 0, got {value} - at DriftSettings.{name}")
+
+
+@dataclass
+class DriftMonitor:
+    settings: DriftSettings
+    reckoned: np.ndarray | None = None
+    moves: dict[int, np.ndarray] = field(default_factory=dict)
+    """Sent, not yet confirmed moves: command id -> APF displacement (m)."""
+    residuals: deque[tuple[float, np.ndarray]] = field(default_factory=deque)
+
+    def sent(self, command_id: int, displacement_m: np.ndarray) -> None:
+        self.moves[command_id] = np.asarray(displacement_m, dtype=float)
+
+    def confirmed(self, command_id: int, ok: bool) -> None:
+        move = self.moves.pop(command_id, None)
+        if move is None or self.reckoned is None:
+            return
+        if ok:
+            self.reckoned = self.reckoned + move
+        else:
+            # Where a refused or lost move left the drone is unknown: start again from the next fix.
+            self.reckoned = None
+            self.residuals.clear()
+
+    def observe(self, position_m: np.ndarray, now_s: float, idle: bool) -> str:
+        """Feed a good fix; returns a failure reason, or "" while the drone flies as told.
+
+        Only fixes taken while the drone is idle count: mid-move the residual is the unfinished move.
+        """
+        if not self.settings.enabled or not idle or not np.isfinite(position_m).all():
+            return ""
+        if self.reckoned is None:
+            self.reckoned = np.array(position_m, dtype=float)
+            return ""
+        residual = np.asarray(position_m, dtype=float) - self.reckoned
+        self.residuals.append((now_s, residual))
+        while self.residuals and now_s - self.residuals[0][0] > self.settings.window_s:
+            self.residuals.popleft()
+        growth = max(float(np.linalg.norm(residual - r)) for _t, r in self.residuals)
+        if growth > self.settings.limit_m:
+            return f"IMU drift: {growth:.2f} m off its commanded moves within {self.settings.window_s:.0f} s"
+        return ""

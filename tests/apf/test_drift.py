@@ -1,0 +1,64 @@
+"""The drift monitor: an IMU that drifts is told apart from a drone that flies as told."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from services.apf.drift import DriftMonitor, DriftSettings
+from services.apf.guidance import GuidanceSettings
+from tests.apf.scene import PointMassLab
+
+SETTINGS = DriftSettings(limit_m=0.5, window_s=8.0)
+
+
+def fly(monitor: DriftMonitor, drift_per_move_m: np.ndarray, moves: int = 30) -> str:
+    true = np.zeros(3)
+    now = 0.0
+    reason = monitor.observe(true, now, idle=True)
+    for command_id in range(moves):
+        move = np.array([0.2, 0.0, 0.0]) if command_id % 2 == 0 else np.array([-0.2, 0.0, 0.0])
+        monitor.sent(command_id, move)
+        true = true + move + drift_per_move_m
+        now += 0.5
+        assert monitor.observe(true + 0.5, now, idle=False) == "", "mid-move fixes must not count"
+        monitor.confirmed(command_id, ok=True)
+        reason = monitor.observe(true, now + 0.1, idle=True)
+        if reason:
+            return reason
+    return reason
+
+
+def test_a_drone_that_flies_as_told_with_centimetre_errors_is_healthy() -> None:
+    rng = np.random.default_rng(0)
+    monitor = DriftMonitor(SETTINGS)
+    true, now = np.zeros(3), 0.0
+    monitor.observe(true, now, idle=True)
+    for command_id in range(200):
+        move = rng.choice([-0.2, 0.0, 0.2], 3)
+        monitor.sent(command_id, move)
+        true = true + move + rng.normal(0, 0.02, 3)  # a Tello's ordinary error per move
+        now += 0.5
+        monitor.confirmed(command_id, ok=True)
+        assert monitor.observe(true, now, idle=True) == ""
+
+
+def test_steady_drift_fails_within_the_window() -> None:
+    reason = fly(DriftMonitor(SETTINGS), np.array([0.0, 0.06, 0.0]))
+    assert reason.startswith("IMU drift: ") and "within 8 s" in reason
+
+
+def test_a_lost_move_restarts_dead_reckoning_instead_of_blaming_the_imu() -> None:
+    monitor = DriftMonitor(SETTINGS)
+    monitor.observe(np.zeros(3), 0.0, idle=True)
+    monitor.sent(1, np.array([0.2, 0.0, 0.0]))
+    monitor.confirmed(1, ok=False)
+    assert monitor.reckoned is None
+    assert monitor.observe(np.array([3.0, 0.0, 0.0]), 1.0, idle=True) == ""
+    assert monitor.observe(np.array([3.0, 0.0, 0.0]), 2.0, idle=True) == ""
+
+
+def test_ideal_drones_never_trip_it_in_the_closed_loop() -> None:
+    lab = PointMassLab({"d1": (1.9, 0.7, -0.6), "d2": (-1.7, 0.5, -0.4)}, settings=GuidanceSettings(drift=SETTINGS))
+    lab.run(max_s=120.0)
+    assert lab.guidance.summary is not None
+    assert {c.outcome for c in lab.guidance.summary.chasers} == {"docked"}
