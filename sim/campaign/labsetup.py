@@ -26,8 +26,10 @@ CAMERA_INTRINSICS = scaled_intrinsics(D435I_COLOR_848X480, 424, 240)
 NATNET_RATE_HZ = 60.0
 
 IMU_DRIFT_MPS = 0.05
-DEPTH_ERROR_SCALE = 6.0
-DEPTH_BIAS_M = 0.3
+# The paper's "RealSense error" (test 5): depth noise 8x the D435i's, 30 % extra holes, a 10 cm bias.
+DEPTH_ERROR_SCALE = 8.0
+DEPTH_HOLE_RATE = 0.3
+DEPTH_BIAS_M = 0.1
 GHOST_START_S, GHOST_ON_S, GHOST_PERIOD_S = 8.0, 2.5, 4.0
 LINK_LOSS_START_S = 15.0
 
@@ -126,6 +128,7 @@ class FaultSchedule:
             elif fault.kind == "depth":
                 camera.faults.depth_error_scale = DEPTH_ERROR_SCALE
                 camera.faults.depth_bias_m = DEPTH_BIAS_M
+                camera.faults.hole_rate = DEPTH_HOLE_RATE
 
     def apply(self) -> None:
         t = self.world.time_s

@@ -19,7 +19,7 @@ from schemas.vision import Detection, TargetObservation, TargetPoint
 from services.apf.guidance import Guidance, GuidanceSettings
 from services.apf.mission import MissionSettings
 from sim.camera.geometry import RECOMMENDED_CAMERA_POSITION_M
-from sim.campaign.labsetup import IMU_DRIFT_MPS, build_world
+from sim.campaign.labsetup import DEPTH_ERROR_SCALE, IMU_DRIFT_MPS, build_world
 from sim.campaign.runner import DroneResult, TestResult
 from sim.campaign.scenarios import DRONE_IDS, Scenario
 from sim.campaign.truth import TruthRecorder
@@ -100,7 +100,7 @@ def run_closed_loop(scenario: Scenario, *, preset: str = "paper", max_s: float =
     faults = {f.kind: f.drone for f in scenario.faults}
     if "imu" in faults:
         drones[faults["imu"]].faults.imu_drift_mps = IMU_DRIFT_MPS
-    depth_scale = 6.0 if "depth" in faults else 1.0
+    depth_scale = DEPTH_ERROR_SCALE if "depth" in faults else 1.0
     pending: dict[str, _Pending] = {}
     last_command: dict[str, int] = dict.fromkeys(drones, -1)
     cycle_s = guidance.settings.mission.cycle_s
