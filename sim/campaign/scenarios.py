@@ -23,6 +23,8 @@ LAYOUTS: dict[str, tuple[tuple[float, float, float], ...]] = {
     "Extreme + Scattered": ((-1.9, 1.0, 0.3), (-1.3, -1.1, -0.1), (1.2, -1.7, 0.5)),
 }
 
+PLACEMENT_SCATTER_M = 0.08
+
 FAULT_KINDS = ("imu", "depth", "ghost", "link")
 """imu:<drone> IMU drift; depth RealSense depth error; ghost:<drone> OptiTrack foil misread;
 link:<drone> the drone stops answering mid-mission."""
@@ -49,7 +51,15 @@ class Scenario:
     starts: tuple[tuple[float, float, float], ...] = field(default=())
 
     def start_positions(self) -> dict[str, tuple[float, float, float]]:
-        starts = self.starts or LAYOUTS[self.layout]
+        """Explicit starts as given; a named layout with the few centimetres of placement scatter
+        that separate one lab run from the next (seeded, so a test is reproducible)."""
+        if self.starts:
+            return dict(zip(DRONE_IDS, self.starts, strict=True))
+        jitter = np.random.default_rng(self.seed).uniform(-PLACEMENT_SCATTER_M, PLACEMENT_SCATTER_M, (3, 3))
+        starts = [
+            tuple(round(float(c + d), 3) for c, d in zip(p, j, strict=True))
+            for p, j in zip(LAYOUTS[self.layout], jitter, strict=True)
+        ]
         return dict(zip(DRONE_IDS, starts, strict=True))
 
 
