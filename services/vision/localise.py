@@ -5,6 +5,10 @@ moved inwards by `inset` of the box's width and height so they land on the part,
 background. Depth of a point is the median of the valid pixels in a small square window around it;
 0 is a hole, and readings outside [min_depth_m, max_depth_m] are not valid either. A point with too
 few valid pixels is marked invalid (its coordinates are zeros that no consumer may use).
+An inset corner can still miss an oblique or thin part and read the floor or the wall behind it: a
+point whose depth differs from the part's own (P1's, else the median) by more than the part's size
+(`spread_factor` x the box's larger side in metres at that depth, at least `min_spread_m`) is the
+background, and invalid too.
 Everything is vectorised over all points of a frame.
 """
 
@@ -27,8 +31,14 @@ class DepthPolicy:
     min_valid_px: int = 3
     min_depth_m: float = 0.3
     max_depth_m: float = 6.0
+    spread_factor: float = 1.0
+    min_spread_m: float = 0.15
 
     def __post_init__(self) -> None:
+        if not (self.spread_factor > 0 and self.min_spread_m >= 0):
+            raise ValueError(
+                f"Expected spread_factor > 0 and min_spread_m >= 0, got {self.spread_factor}, {self.min_spread_m}"
+            )
         if not 0.0 <= self.inset < 0.5:
             raise ValueError(f"Expected inset in [0, 0.5), got {self.inset}")
         if self.window_px < 1 or self.window_px % 2 == 0:
@@ -121,6 +131,24 @@ def window_depth_m(depth: np.ndarray, depth_scale_m: float, pixels: np.ndarray, 
     return np.where(count >= policy.min_valid_px, median, np.nan)
 
 
+def reject_background(z: np.ndarray, xyxy: np.ndarray, intrinsics: CameraIntrinsics, policy: DepthPolicy) -> np.ndarray:
+    """(N, 5) depths with the points that lie off their part (further than its size) set to NaN."""
+    finite = np.isfinite(z)
+    # Median of the valid depths per row without nanmedian's warning on rows with none.
+    ordered = np.sort(np.where(finite, z, np.inf), axis=1)
+    count = finite.sum(axis=1)
+    rows = np.arange(len(z))
+    lo, hi = np.maximum(count - 1, 0) // 2, np.minimum(np.maximum(count, 1) // 2, 4)
+    median = np.where(count > 0, (ordered[rows, lo] + ordered[rows, hi]) / 2.0, np.nan)
+    reference = np.where(finite[:, 0], z[:, 0], median)
+    # The box's larger side, in metres at the part's depth (pinhole: pixels / focal length x depth).
+    side = np.maximum((xyxy[:, 2] - xyxy[:, 0]) / intrinsics.fx, (xyxy[:, 3] - xyxy[:, 1]) / intrinsics.fy)
+    allowed = np.maximum(policy.min_spread_m, policy.spread_factor * side * reference)
+    with np.errstate(invalid="ignore"):
+        off = np.abs(z - reference[:, None]) > allowed[:, None]
+    return np.where(off, np.nan, z)
+
+
 def localise(
     boxes: Boxes,
     depth: np.ndarray | None,
@@ -136,6 +164,7 @@ def localise(
     # Box coordinates put pixel edges on integers; librealsense puts pixel centres there.
     uv = image_points(boxes.xyxy, policy.inset).reshape(-1, 2) - 0.5
     z = np.full(n * 5, np.nan) if depth is None else window_depth_m(depth, depth_scale_m, uv, policy)
+    z = reject_background(z.reshape(n, 5), boxes.xyxy, intrinsics, policy).reshape(-1)
     valid = np.isfinite(z)
     points = np.zeros((n * 5, 3))
     if valid.any():

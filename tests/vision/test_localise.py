@@ -94,3 +94,21 @@ def test_bad_extrinsics_are_refused() -> None:
 def test_bad_policy_is_refused() -> None:
     with pytest.raises(ValueError, match="odd window_px"):
         DepthPolicy(window_px=4)
+
+
+def test_corners_that_miss_the_part_and_read_the_floor_behind_it_are_invalid() -> None:
+    # A 0.5 m part 3 m away whose lower box corners fall past its edge onto a floor 1.5 m further back.
+    depth = plane(3.0)
+    depth[260:, :] = 4500
+    box = (390, 200, 460, 280)  # ~0.34 m wide at 3 m; the bottom inset corners sit at row 268
+    (det,) = localise(one_box(box), depth, 0.001, K, Extrinsics.identity(), POLICY)
+    assert [p.valid for p in det.points] == [True, True, True, False, False]
+
+
+def test_a_tilted_face_keeps_every_point() -> None:
+    # The same part seen obliquely: its face recedes 0.3 m across the box, within its own size.
+    depth = plane(3.0)
+    cols = np.arange(848)
+    depth[:, :] = np.clip(3000 + (cols - 390) * 4.2, 2500, 4000).astype(np.uint16)[None, :]
+    (det,) = localise(one_box((390, 200, 460, 280)), depth, 0.001, K, Extrinsics.identity(), POLICY)
+    assert all(p.valid for p in det.points)
