@@ -61,6 +61,7 @@ services:
       MARVIN_MULTICAST: ${MOTIVE_MULTICAST:-true}
       MARVIN_DECIMATION: "2"
       MARVIN_CONFIRM_FRAMES: "600"
+      MARVIN_V_MAX_MPS: "1.5"
     # NatNet multicast from Motive arrives on the lab LAN.
     network_mode: host
 

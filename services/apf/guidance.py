@@ -31,6 +31,9 @@ from services.apf.mission import (
 )
 from services.apf.model import ModelSettings, TargetModel, TargetModelError, build_target_model
 
+IMPLAUSIBLE_MARGIN_M = 0.03
+"""A pose this close to the body's measured surface (or inside it) is a mocap ghost, not a chaser: a
+Tello's centre stays at least its half-diagonal (0.07 m) off any surface it touches."""
 _DRONE_TO_APF_CM = np.array([0.01, -0.01, -0.01])
 """Tello `go` (x forward, y left, z up; cm) -> APF displacement (m), the drone yawed along APF +x."""
 
@@ -116,6 +119,8 @@ class Guidance:
         self.summary: MissionSummary | None = None
         self.guard_interventions = {SLIDE: 0, RETREAT: 0, HOLD: 0}
         self.drift: dict[str, DriftMonitor] = {}
+        self.implausible_since: dict[str, float] = {}
+        """Chasers tracked inside the target's measured body (Motive reading the foil as them), since when."""
         """Panel guard verdicts over the service's life (slides, retreats, holds)."""
 
     # ---- inputs -------------------------------------------------------------------------------
@@ -173,6 +178,7 @@ class Guidance:
             c: ChaserProgress(chaser_id=c, dt_s=cycle_s, phase_since_s=now_s) for c in dict.fromkeys(chaser_ids)
         }
         self.drift = {c: DriftMonitor(self.settings.drift) for c in self.chasers}
+        self.implausible_since = {}
         self.cycle_count, self.hold_reason, self.frozen_by = 0, "", None
         self.occupied, self.summary, self.last_model = {}, None, None
         out = CycleOutput(commands=[self._send(p, Takeoff(), now_s) for p in self.chasers.values()])
@@ -274,6 +280,9 @@ class Guidance:
         last_good_s = track.received_s if track is not None else progress.phase_since_s
         if progress.phase in AIRBORNE and now_s - max(last_good_s, self.started_s) > s.t_fail_s:
             return progress.fail(now_s, "lost tracking")
+        since = self.implausible_since.get(cid)
+        if progress.phase in AIRBORNE and since is not None and now_s - since > s.t_fail_s:
+            return progress.fail(now_s, "lost tracking: mocap places it inside the target body (a foil ghost)")
         if progress.phase in AIRBORNE and track is not None and track.usable:
             idle = entry is not None and not entry[0].busy and progress.pending_id is None
             drifting = self.drift[cid].observe(track.position, now_s, idle)
@@ -400,8 +409,23 @@ class Guidance:
         waited_s = now_s - progress.pending_since_s
         return progress.pending_id is None or waited_s >= self.settings.mission.pending_timeout_s
 
+    def _implausible(self, model: TargetModel, ids: list[str], positions: np.ndarray, now_s: float) -> np.ndarray:
+        """Chasers whose tracked pose lies in (or on) the measured body: no chaser can be there."""
+        half = model.body_half_extents_m + IMPLAUSIBLE_MARGIN_M
+        with np.errstate(invalid="ignore"):
+            inside = (np.abs(positions - model.centroid) <= half).all(axis=1)
+        for k, cid in enumerate(ids):
+            if inside[k]:
+                self.implausible_since.setdefault(cid, now_s)
+            else:
+                self.implausible_since.pop(cid, None)
+        return inside
+
     def _guide(self, model: TargetModel, now_s: float, out: CycleOutput) -> None:
         ids, positions, velocities, obstacle, usable = self._snapshot(now_s)
+        implausible = self._implausible(model, ids, positions, now_s)
+        usable &= ~implausible
+        obstacle &= ~implausible
         for k, cid in enumerate(ids):
             if usable[k]:
                 self.chasers[cid].path.append((float(positions[k, 0]), float(positions[k, 1]), float(positions[k, 2])))

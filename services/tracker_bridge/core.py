@@ -177,8 +177,9 @@ class TrackerCore:
         position, orientation, error = sample
         dt = t_s - track.t_s
         if track.has_fix and dt <= 0:
+            # The same mocap instant again (a resent or bunched frame): still the fix it was, if it agrees.
             self.stats["duplicate"] += 1
-            return False
+            return dt == 0 and track.samples > 0 and _distance(position, track.position) <= s.jump_margin_m
         live = track.has_fix and dt <= s.t_stale_s
         if live and _distance(position, track.position) <= s.v_max_mps * dt + s.jump_margin_m:
             self._accept(track, position, orientation, error, t_s, dt)

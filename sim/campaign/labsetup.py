@@ -30,7 +30,8 @@ IMU_DRIFT_MPS = 0.05
 DEPTH_ERROR_SCALE = 8.0
 DEPTH_HOLE_RATE = 0.3
 DEPTH_BIAS_M = 0.1
-GHOST_START_S, GHOST_ON_S, GHOST_PERIOD_S = 8.0, 2.5, 4.0
+# The paper's OptiTrack failure (test 11): from t = 8 s Motive reads the target's foil as the drone.
+GHOST_START_S = 8.0
 LINK_LOSS_START_S = 15.0
 
 
@@ -133,9 +134,8 @@ class FaultSchedule:
     def apply(self) -> None:
         t = self.world.time_s
         if self.ghosts:
-            phase = (t - GHOST_START_S) % GHOST_PERIOD_S
             self.natnet.faults.ghost_drone = self.ghosts[0]
-            self.natnet.faults.ghost_body = t >= GHOST_START_S and phase < GHOST_ON_S
+            self.natnet.faults.ghost_body = t >= GHOST_START_S
         if self.links and t >= LINK_LOSS_START_S:
             for drone_id in self.links:
                 self.world.drones[drone_id].faults.link_lost = True  # type: ignore[attr-defined]

@@ -19,7 +19,7 @@ from schemas.vision import Detection, TargetObservation, TargetPoint
 from services.apf.guidance import Guidance, GuidanceSettings
 from services.apf.mission import MissionSettings
 from sim.camera.geometry import RECOMMENDED_CAMERA_POSITION_M
-from sim.campaign.labsetup import DEPTH_ERROR_SCALE, IMU_DRIFT_MPS, build_world
+from sim.campaign.labsetup import DEPTH_ERROR_SCALE, GHOST_START_S, IMU_DRIFT_MPS, build_world
 from sim.campaign.runner import DroneResult, TestResult
 from sim.campaign.scenarios import DRONE_IDS, Scenario
 from sim.campaign.truth import TruthRecorder
@@ -142,7 +142,7 @@ def run_closed_loop(scenario: Scenario, *, preset: str = "paper", max_s: float =
                         header=_header(now), drone_id=drone_id, command_id=done.command_id, outcome="ok"
                     )
                     guidance.on_reply(reply, now)
-        ghost = faults.get("ghost", "") if now > 8.0 and (now - 8.0) % 4.0 < 2.5 else ""
+        ghost = faults.get("ghost", "") if now > GHOST_START_S else ""
         guidance.on_observation(observe(world, rng, now, depth_scale), now)
         guidance.on_chasers(track(world, rng, now, ghost), now)
         for drone_id, drone in drones.items():

@@ -117,6 +117,8 @@ def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions) -
             # A body reappearing far away must hold still for 10 s before it is believed: a foil
             # ghost (the paper's test 11) is then rejected and the chaser goes stale instead.
             "MARVIN_CONFIRM_FRAMES": "600",
+            # A Tello flies at most 1 m/s: a tighter gate than the 3 m/s default for bigger drones.
+            "MARVIN_V_MAX_MPS": "1.5",
         },
         "vision": {
             "MARVIN_SOURCE": "synthetic",

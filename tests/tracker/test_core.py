@@ -76,3 +76,14 @@ def test_unknown_ids_are_reported_and_rotation_must_be_proper() -> None:
 
     with pytest.raises(ConfigError, match="motive_to_apf_rotation"):
         motive_to_apf(TrackerConfig(motive_to_apf_rotation=[1.0, 0, 0, 0, 1, 0, 0, 0, -1]))
+
+
+def test_a_frame_resent_at_the_same_mocap_instant_keeps_the_fix() -> None:
+    core = _core()
+    home = np.array([-2.0, 0.5, 0.0])
+    for n in range(5):
+        core.process(_frame(n, home), n / 100, n)
+    again = core.process(_frame(5, home), 4 / 100, 5).chasers[0]
+    assert again.tracking_valid and core.stats["duplicate"] == 1
+    moved = core.process(_frame(6, home + np.array([0.5, 0.0, 0.0])), 4 / 100, 6).chasers[0]
+    assert not moved.tracking_valid, "a different pose at the same instant is not the same fix"
