@@ -62,6 +62,7 @@ services:
       MARVIN_DECIMATION: "2"
       MARVIN_CONFIRM_FRAMES: "600"
       MARVIN_V_MAX_MPS: "1.5"
+      MARVIN_MAX_JUMP_M: "0.3"
     # NatNet multicast from Motive arrives on the lab LAN.
     network_mode: host
 

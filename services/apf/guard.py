@@ -26,15 +26,29 @@ GRID = 5
 class GuardSettings:
     enabled: bool = True
     clearance_m: float = 0.25
-    """Drone half-diagonal (0.07 m) plus margin for one cycle of panel motion and tracking error."""
+    """To panels and fragile parts: the drone's half-diagonal (0.07 m) plus margin for one cycle of
+    panel motion and tracking error."""
+    body_clearance_m: float = 0.15
+    """To the body box: less than the 0.19 m that puts an inflated port off its face, so ports stay
+    reachable, but a chaser never flies into the body (the attractive sum pulls towards its centre)."""
     point_inset: float = 0.15
     """The inset vision uses for P2..P5, to rebuild each face's full corners."""
 
     def __post_init__(self) -> None:
-        if not (np.isfinite(self.clearance_m) and self.clearance_m >= 0):
-            raise ValueError(f"Expected clearance_m >= 0, got {self.clearance_m} - at GuardSettings.clearance_m")
+        for name in ("clearance_m", "body_clearance_m"):
+            value = getattr(self, name)
+            if not (np.isfinite(value) and value >= 0):
+                raise ValueError(f"Expected {name} >= 0, got {value} - at GuardSettings.{name}")
         if not 0.0 <= self.point_inset < 0.5:
             raise ValueError(f"Expected point_inset in [0, 0.5), got {self.point_inset} - at GuardSettings")
+
+
+def body_box_points(face_grid: np.ndarray, opposite_grid: np.ndarray) -> np.ndarray:
+    """Samples through the body box between a seen face's grid and the opposite face's."""
+    if len(face_grid) == 0 or len(face_grid) != len(opposite_grid):
+        return face_grid
+    a = np.linspace(0.0, 1.0, GRID)[:, None, None]
+    return ((1.0 - a) * face_grid[None] + a * opposite_grid[None]).reshape(-1, 3)
 
 
 def keepout_points(observations: Sequence[TargetObservation], parts: tuple[str, ...], inset: float) -> np.ndarray:
@@ -67,18 +81,24 @@ NONE, SLIDE, RETREAT, HOLD = 0, 1, 2, 3
 """Guard verdicts: leave the command; drop the axes that close on a panel; move away; send nothing."""
 
 
-def _min_distance(keepout: np.ndarray, point: np.ndarray) -> tuple[float, int]:
-    distances = np.linalg.norm(keepout - point, axis=1)
-    nearest = int(np.argmin(distances))
-    return float(distances[nearest]), nearest
+def _min_margin(keepout: np.ndarray, clearance: np.ndarray, point: np.ndarray) -> tuple[float, int]:
+    """Smallest (distance - clearance) to the keep-out points, and which point; < 0 is a violation."""
+    margins = np.linalg.norm(keepout - point, axis=1) - clearance
+    nearest = int(np.argmin(margins))
+    return float(margins[nearest]), nearest
 
 
 def guard_commands(
-    positions: np.ndarray, planned_m: np.ndarray, keepout: np.ndarray, settings: GuardSettings
+    positions: np.ndarray,
+    planned_m: np.ndarray,
+    keepout: np.ndarray,
+    settings: GuardSettings,
+    clearance_m: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """(verdict (N,), displacement (N, 3) APF metres to fly instead) for every chaser.
 
     positions and planned_m (the displacement each chaser is about to fly; 0 if none) are (N, 3) APF.
+    clearance_m (K,) gives each keep-out point its own clearance (default: settings.clearance_m).
     A planned move that would end inside the clearance is replaced by the clear minimum move that ends
     nearest to where the field wanted to go (SLIDE); a chaser already inside the clearance is moved one
     minimum step straight away from the nearest point (RETREAT); with no clear move it holds (HOLD).
@@ -89,13 +109,14 @@ def guard_commands(
     if not settings.enabled or len(keepout) == 0 or n == 0:
         return verdict, instead
     step = GO_MIN_MOVE_CM / 100.0
+    clearance = np.full(len(keepout), settings.clearance_m) if clearance_m is None else np.asarray(clearance_m)
     finite = np.isfinite(positions).all(axis=1) & np.isfinite(planned_m).all(axis=1)
     for k in np.flatnonzero(finite):
-        here, nearest_here = _min_distance(keepout, positions[k])
-        there, _ = _min_distance(keepout, positions[k] + planned_m[k])
-        if min(here, there) >= settings.clearance_m:
+        here, nearest_here = _min_margin(keepout, clearance, positions[k])
+        there, _ = _min_margin(keepout, clearance, positions[k] + planned_m[k])
+        if min(here, there) >= 0.0:
             continue
-        if here < settings.clearance_m:
+        if here < 0.0:
             away = positions[k] - keepout[nearest_here]
             norm = float(np.linalg.norm(away))
             if norm > 1e-9:
@@ -107,7 +128,7 @@ def guard_commands(
             continue
         # The clear minimum move whose end lies nearest the end the field wanted: it slides round the panel.
         ends = positions[k] + _STEPS * step
-        clear = np.linalg.norm(ends[:, None, :] - keepout[None, :, :], axis=2).min(axis=1) >= settings.clearance_m
+        clear = (np.linalg.norm(ends[:, None, :] - keepout[None, :, :], axis=2) - clearance[None, :]).min(axis=1) >= 0
         if clear.any():
             goal = positions[k] + planned_m[k]
             best = np.flatnonzero(clear)[int(np.argmin(np.linalg.norm(ends[clear] - goal, axis=1)))]

@@ -31,9 +31,8 @@ from services.apf.mission import (
 )
 from services.apf.model import ModelSettings, TargetModel, TargetModelError, build_target_model
 
-IMPLAUSIBLE_MARGIN_M = 0.03
-"""A pose this close to the body's measured surface (or inside it) is a mocap ghost, not a chaser: a
-Tello's centre stays at least its half-diagonal (0.07 m) off any surface it touches."""
+GHOST_SURFACE_M = 0.06
+"""Closer than this to the measured body, a track is on its surface: where no drone's centre can be."""
 _DRONE_TO_APF_CM = np.array([0.01, -0.01, -0.01])
 """Tello `go` (x forward, y left, z up; cm) -> APF displacement (m), the drone yawed along APF +x."""
 
@@ -119,8 +118,7 @@ class Guidance:
         self.summary: MissionSummary | None = None
         self.guard_interventions = {SLIDE: 0, RETREAT: 0, HOLD: 0}
         self.drift: dict[str, DriftMonitor] = {}
-        self.implausible_since: dict[str, float] = {}
-        """Chasers tracked inside the target's measured body (Motive reading the foil as them), since when."""
+
         """Panel guard verdicts over the service's life (slides, retreats, holds)."""
 
     # ---- inputs -------------------------------------------------------------------------------
@@ -178,7 +176,6 @@ class Guidance:
             c: ChaserProgress(chaser_id=c, dt_s=cycle_s, phase_since_s=now_s) for c in dict.fromkeys(chaser_ids)
         }
         self.drift = {c: DriftMonitor(self.settings.drift) for c in self.chasers}
-        self.implausible_since = {}
         self.cycle_count, self.hold_reason, self.frozen_by = 0, "", None
         self.occupied, self.summary, self.last_model = {}, None, None
         out = CycleOutput(commands=[self._send(p, Takeoff(), now_s) for p in self.chasers.values()])
@@ -280,15 +277,23 @@ class Guidance:
         last_good_s = track.received_s if track is not None else progress.phase_since_s
         if progress.phase in AIRBORNE and now_s - max(last_good_s, self.started_s) > s.t_fail_s:
             return progress.fail(now_s, "lost tracking")
-        since = self.implausible_since.get(cid)
-        if progress.phase in AIRBORNE and since is not None and now_s - since > s.t_fail_s:
-            return progress.fail(now_s, "lost tracking: mocap places it inside the target body (a foil ghost)")
         if progress.phase in AIRBORNE and track is not None and track.usable:
             idle = entry is not None and not entry[0].busy and progress.pending_id is None
             drifting = self.drift[cid].observe(track.position, now_s, idle)
             if drifting:
-                return progress.fail(now_s, drifting)
+                return progress.fail(now_s, self._explain_drift(track.position, drifting))
         return []
+
+    def _explain_drift(self, position: np.ndarray, reason: str) -> str:
+        """Mocap and the drone disagree: a track pinned to the target's body is Motive reading the foil
+        as the chaser (the paper's test 11), anything else the drone's IMU (tests 3 and 7)."""
+        model = self.last_model
+        on_body = (
+            model is not None
+            and len(model.body_keepout) > 0
+            and float(np.linalg.norm(model.body_keepout - position, axis=1).min()) <= GHOST_SURFACE_M
+        )
+        return "lost tracking: mocap pins it to the target body while it flies (a foil ghost)" if on_body else reason
 
     def _model(self, now_s: float, out: CycleOutput) -> TargetModel | None:
         """This cycle's target model, or None with a Hold event when the inputs cannot make one."""
@@ -409,23 +414,8 @@ class Guidance:
         waited_s = now_s - progress.pending_since_s
         return progress.pending_id is None or waited_s >= self.settings.mission.pending_timeout_s
 
-    def _implausible(self, model: TargetModel, ids: list[str], positions: np.ndarray, now_s: float) -> np.ndarray:
-        """Chasers whose tracked pose lies in (or on) the measured body: no chaser can be there."""
-        half = model.body_half_extents_m + IMPLAUSIBLE_MARGIN_M
-        with np.errstate(invalid="ignore"):
-            inside = (np.abs(positions - model.centroid) <= half).all(axis=1)
-        for k, cid in enumerate(ids):
-            if inside[k]:
-                self.implausible_since.setdefault(cid, now_s)
-            else:
-                self.implausible_since.pop(cid, None)
-        return inside
-
     def _guide(self, model: TargetModel, now_s: float, out: CycleOutput) -> None:
         ids, positions, velocities, obstacle, usable = self._snapshot(now_s)
-        implausible = self._implausible(model, ids, positions, now_s)
-        usable &= ~implausible
-        obstacle &= ~implausible
         for k, cid in enumerate(ids):
             if usable[k]:
                 self.chasers[cid].path.append((float(positions[k, 0]), float(positions[k, 1]), float(positions[k, 2])))
@@ -437,7 +427,12 @@ class Guidance:
             [bool(usable[k]) and self._commandable(self.chasers[c], now_s) for k, c in enumerate(ids)]
         )
         planned = np.where((commandable & has_command)[:, None], commands[:, :3] * _DRONE_TO_APF_CM, 0.0)
-        verdict, instead = guard_commands(positions, planned, model.keepout, self.settings.guard)
+        guard = self.settings.guard
+        keepout = np.concatenate([model.keepout, model.body_keepout])
+        clearance = np.concatenate(
+            [np.full(len(model.keepout), guard.clearance_m), np.full(len(model.body_keepout), guard.body_clearance_m)]
+        )
+        verdict, instead = guard_commands(positions, planned, keepout, guard, clearance)
         for k, cid in enumerate(ids):
             progress = self.chasers[cid]
             sent: tuple[int, int, int, int] | None = None
@@ -449,10 +444,10 @@ class Guidance:
                     go = Go(x_cm=x, y_cm=y, z_cm=z, speed_cmps=GO_SPEED_MAX_CMPS)
                     out.commands.append(self._send(progress, go, now_s))
                     progress.last_go, sent = (x, y, z), (x, y, z, GO_SPEED_MAX_CMPS)
-                if verdict[k] != SLIDE:
-                    # Turned back or held by the guard: no progress towards a port (a chaser the guard
-                    # keeps stopping ends in an inspection orbit, as the paper's stuck chasers do).
-                    out.events += note_stuck(progress, positions[k], now_s, self.settings.mission)
+                # Diverted, turned back or held by the guard: not the field's progress. A chaser that
+                # slides round a panel soon moves far enough to leave the inspection orbit this starts;
+                # one the guard keeps stopping ends there, as the paper's stuck chasers do.
+                out.events += note_stuck(progress, positions[k], now_s, self.settings.mission)
             elif commandable[k]:
                 if has_command[k]:
                     x, y, z, speed = (int(v) for v in commands[k])

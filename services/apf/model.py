@@ -24,7 +24,7 @@ from typing import Literal
 import numpy as np
 
 from schemas.vision import TargetObservation
-from services.apf.guard import keepout_points
+from services.apf.guard import body_box_points, keepout_points
 
 MirrorRule = Literal["single_view", "always", "never"]
 
@@ -64,6 +64,8 @@ class TargetModel:
     cameras: tuple[str, ...]
     keepout: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     """Panel (and fragile part) faces as measured, mirrored like the nodes, never inflated: the guard's."""
+    body_keepout: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    """Samples through the body box as measured (seen face to mirrored face), never inflated."""
 
 
 _DEFAULT_SETTINGS = ModelSettings()
@@ -154,10 +156,13 @@ def build_target_model(
     split = len(nodes) - len(repulsive) * (2 if mirrored else 1)
     repulsive_parts = _REPULSIVE_PARTS + (_FRAGILE_PARTS if settings.fragile_repulsive else ())
     keepout = keepout_points(observations, repulsive_parts, settings.point_inset)
+    body_face = keepout_points(observations, ("body",), settings.point_inset)
     if mirrored and len(keepout):
         keepout = np.concatenate([keepout, mirror_about_vertical(keepout, center)])
+    body_keepout = body_box_points(body_face, mirror_about_vertical(body_face, center)) if mirrored else body_face
     return TargetModel(
         keepout=keepout,
+        body_keepout=body_keepout,
         attractive=nodes[:split],
         repulsive=nodes[split:],
         ports=nodes[split - len(ports) : split],

@@ -51,6 +51,9 @@ class TrackerConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     v_max_mps: Positive = 3.0
     """Jump gate: a sample farther than v_max * dt + jump_margin_m from the last good one is rejected."""
     jump_margin_m: Annotated[float, Meta(ge=0.0, le=10.0)] = 0.05
+    max_jump_m: Annotated[float, Meta(gt=0.0, le=100.0)] = 0.5
+    """However long the gap, a live track never moves further than this in one sample (a dropout
+    must not open the gate for a ghost at the target's foil)."""
     t_stale_s: Positive = 0.5
     confirm_frames: Annotated[int, Meta(ge=1, le=10000)] = 12
     acquire_frames: Annotated[int, Meta(ge=1, le=10000)] = 3

@@ -5,7 +5,8 @@ from the mid-exposure stamp) and its mid-exposure time on the publisher's clock.
 
 Per configured body, every frame:
 - Motive's tracking-valid flag cleared, or the body absent -> no sample (counted `invalid`).
-- A sample farther than v_max * dt + margin from the last good one is rejected (`jump_rejected`):
+- A sample farther than min(v_max * dt, max_jump) + margin from the last good one is rejected
+  (`jump_rejected`); the cap stops the gate from opening wide during a dropout:
   the paper's foil misread teleports a chaser's id onto the target.
 - A body's first fix needs `acquire_frames` mutually consistent samples; one that reappears beyond
   the gate needs `confirm_frames` (`reacquired`): a ghost that lasts less than that never gets in.
@@ -37,6 +38,7 @@ class CoreSettings:
     translation: Vec = (0.0, 0.0, 0.0)
     v_max_mps: float = 3.0
     jump_margin_m: float = 0.05
+    max_jump_m: float = 0.5
     t_stale_s: float = 0.5
     confirm_frames: int = 12
     acquire_frames: int = 3
@@ -50,6 +52,7 @@ class CoreSettings:
             "target_body",
             "v_max_mps",
             "jump_margin_m",
+            "max_jump_m",
             "t_stale_s",
             "confirm_frames",
             "acquire_frames",
@@ -181,7 +184,7 @@ class TrackerCore:
             self.stats["duplicate"] += 1
             return dt == 0 and track.samples > 0 and _distance(position, track.position) <= s.jump_margin_m
         live = track.has_fix and dt <= s.t_stale_s
-        if live and _distance(position, track.position) <= s.v_max_mps * dt + s.jump_margin_m:
+        if live and _distance(position, track.position) <= min(s.v_max_mps * dt, s.max_jump_m) + s.jump_margin_m:
             self._accept(track, position, orientation, error, t_s, dt)
             track.candidate.clear()
             return True

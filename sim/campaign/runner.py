@@ -119,6 +119,7 @@ def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions) -
             "MARVIN_CONFIRM_FRAMES": "600",
             # A Tello flies at most 1 m/s: a tighter gate than the 3 m/s default for bigger drones.
             "MARVIN_V_MAX_MPS": "1.5",
+            "MARVIN_MAX_JUMP_M": "0.3",
         },
         "vision": {
             "MARVIN_SOURCE": "synthetic",
@@ -248,9 +249,7 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
                 last_chaos = time.monotonic()
                 options.chaos(run)
             if lab.time_s > options.timeout_sim_s:
-                control.put(
-                    MissionControl(header=control.header(), mission_id=mission_id, command="abort")
-                )
+                control.put(MissionControl(header=control.header(), mission_id=mission_id, command="abort"))
                 if not run.done.wait(15.0):
                     error = f"no mission summary within {options.timeout_sim_s:.0f} s of simulated time"
                 break

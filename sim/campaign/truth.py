@@ -14,7 +14,8 @@ CONTACT_CHASER_M = 0.25
 DRONE_RADIUS_M = 0.07
 """Half the diagonal of a Tello Talent's 98 x 92.5 mm footprint (prop guards included)."""
 PANEL_CONTACT_M = DRONE_RADIUS_M
-"""A chaser centre this close to a solar panel's box has touched it."""
+"""A chaser centre this close to any part's box (body, panel, antenna, thruster) has touched it;
+docked chasers are exempt (docking is the contact the mission wants)."""
 AIRBORNE_M = 0.05
 
 
@@ -62,16 +63,17 @@ class TruthRecorder:
                     self.min_pair_m[k] = min(self.min_pair_m.get(k, math.inf), gap)
                 if gap < CONTACT_CHASER_M:
                     self._contact(f"{a}-{b} {gap:.2f} m at t={self.world.time_s:.1f} s")
-        panels = [
-            (c, r, np.asarray(p.half_extents_m))
-            for p, c, r in self.world.target.parts_world()
-            if p.part == "solar_panel"
-        ]
+        parts = [(p.part, c, r, np.asarray(p.half_extents_m)) for p, c, r in self.world.target.parts_world()]
         for drone_id, position in airborne.items():
-            gap = min((_distance_to_box(position, c, r, h) for c, r, h in panels), default=math.inf)
-            self.min_panel_m[drone_id] = min(self.min_panel_m.get(drone_id, math.inf), gap)
-            if gap < PANEL_CONTACT_M:
-                self._contact(f"{drone_id}-panel {gap:.2f} m at t={self.world.time_s:.1f} s")
+            gaps = {part: math.inf for part, *_ in parts}
+            for part, c, r, h in parts:
+                gaps[part] = min(gaps[part], _distance_to_box(position, c, r, h))
+            self.min_panel_m[drone_id] = min(
+                self.min_panel_m.get(drone_id, math.inf), gaps.get("solar_panel", math.inf)
+            )
+            for part, gap in gaps.items():
+                if gap < PANEL_CONTACT_M:
+                    self._contact(f"{drone_id}-{part} {gap:.2f} m at t={self.world.time_s:.1f} s")
 
     def _contact(self, text: str) -> None:
         # One line per pair is enough; a hover next to a panel would otherwise flood the list.

@@ -283,13 +283,3 @@ def test_phase_changes_are_reported() -> None:
     phases = [(e.previous, e.phase) for e in script.events(PhaseChanged)]
     assert phases == [("waiting", "approaching"), ("approaching", "docking"), ("docking", "docked")]
 
-
-def test_a_chaser_tracked_on_the_body_surface_is_a_ghost_never_flown_on_then_failed() -> None:
-    script = Script({"d1": (1.5, 0.0, -0.5), "d2": (-1.5, 0.0, -0.5)})
-    script.step()
-    script.positions["d2"] = np.array([0.25, 0.0, 0.0])  # the +x face's foil, where Motive misreads
-    outs = [script.step() for _ in range(14)]
-    assert all("d2" not in goes(out) for out in outs)
-    failed = script.events(Failed)
-    assert [f.chaser_id for f in failed] == ["d2"] and "inside the target body" in failed[0].reason
-    assert script.phase("d1") != "failed"
