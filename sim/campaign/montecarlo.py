@@ -161,7 +161,7 @@ def run_closed_loop(scenario: Scenario, *, preset: str = "paper", max_s: float =
         out = guidance.cycle(now)
         for event in out.events:
             if isinstance(event, Docked):
-                truth.retire(event.chaser_id)
+                truth.retire(event.chaser_id, now)
         commands = out.commands
         next_cycle += cycle_s
     summary = guidance.summary

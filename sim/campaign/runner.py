@@ -160,8 +160,9 @@ class TestRun:
         elif isinstance(event, Docked):
             self.docked[event.chaser_id] = event
             if self.truth is not None and self.lab is not None:
+                docked_s = message.header.stamp_mono_ns * 1e-9  # the APF's clock is the lab's
                 with self.lab.lock:
-                    self.truth.retire(event.chaser_id)
+                    self.truth.retire(event.chaser_id, docked_s)
         elif isinstance(event, Failed):
             self.failures[event.chaser_id] = event.reason
         elif isinstance(event, MissionSummary):

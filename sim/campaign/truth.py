@@ -13,9 +13,10 @@ CONTACT_CHASER_M = 0.25
 """Two chasers closer than this (centre to centre) have touched."""
 DRONE_RADIUS_M = 0.07
 """Half the diagonal of a Tello Talent's 98 x 92.5 mm footprint (prop guards included)."""
-PANEL_CONTACT_M = DRONE_RADIUS_M
-"""A chaser centre this close to any part's box (body, panel, antenna, thruster) has touched it;
-docked chasers are exempt (docking is the contact the mission wants)."""
+PART_CONTACT_M = DRONE_RADIUS_M
+"""A chaser centre this close to a part's box has touched it."""
+DOCKING_ZONE_M = 0.3
+"""Touching the body this close to a docking port (a body face centre) is docking, not a collision."""
 AIRBORNE_M = 0.05
 
 
@@ -25,27 +26,50 @@ def _distance_to_box(point: np.ndarray, center: np.ndarray, rotation: np.ndarray
     return float(np.linalg.norm(outside))
 
 
+@dataclass(frozen=True)
+class Contact:
+    time_s: float
+    drones: tuple[str, ...]
+    what: str
+    gap_m: float
+
+    def __str__(self) -> str:
+        return f"{'-'.join(self.drones)}-{self.what} {self.gap_m:.2f} m at t={self.time_s:.1f} s"
+
+
 @dataclass
 class TruthRecorder:
-    """Called under the world lock after steps; samples every `period_s` of simulated time."""
+    """Called under the world lock after steps; samples every `period_s` of simulated time.
+
+    Contacts: two chasers closer than CONTACT_CHASER_M; a chaser touching a panel, antenna or
+    thruster; a chaser touching the body away from its docking ports. Docked chasers are retired
+    (attached, then landing from the target) from the moment they docked.
+    """
 
     world: World
     period_s: float = 0.05
     min_pair_m: dict[str, float] = field(default_factory=dict)
     min_panel_m: dict[str, float] = field(default_factory=dict)
-    contacts: list[str] = field(default_factory=list)
+    found: list[Contact] = field(default_factory=list)
     paths: dict[str, list[tuple[float, float, float, float]]] = field(default_factory=dict)
-    retired: set[str] = field(default_factory=set)
-    """Docked chasers: attached to the target (and then landing from it), no longer judged for contact."""
+    retired: dict[str, float] = field(default_factory=dict)
     _next_s: float = 0.0
 
-    def retire(self, drone_id: str) -> None:
-        self.retired.add(drone_id)
+    @property
+    def contacts(self) -> list[str]:
+        return [str(c) for c in self.found]
+
+    def retire(self, drone_id: str, since_s: float | None = None) -> None:
+        """`since_s`: when it docked (simulated time); a docked event reaches the campaign a little later."""
+        since = self.world.time_s if since_s is None else since_s
+        self.retired[drone_id] = since
+        self.found = [c for c in self.found if not (drone_id in c.drones and c.time_s >= since)]
 
     def sample(self) -> None:
         if self.world.time_s < self._next_s:
             return
-        self._next_s = self.world.time_s + self.period_s
+        now = self.world.time_s
+        self._next_s = now + self.period_s
         floor = -self.world.floor_depth_m
         airborne = {
             k: np.asarray(d.position_m, dtype=float)
@@ -53,7 +77,7 @@ class TruthRecorder:
             if d.position_m[2] - floor > AIRBORNE_M
         }
         for drone_id, position in airborne.items():
-            self.paths.setdefault(drone_id, []).append((self.world.time_s, *map(float, position)))
+            self.paths.setdefault(drone_id, []).append((now, *map(float, position)))
         airborne = {k: p for k, p in airborne.items() if k not in self.retired}
         ids = sorted(airborne)
         for i, a in enumerate(ids):
@@ -62,21 +86,23 @@ class TruthRecorder:
                 for k in (a, b):
                     self.min_pair_m[k] = min(self.min_pair_m.get(k, math.inf), gap)
                 if gap < CONTACT_CHASER_M:
-                    self._contact(f"{a}-{b} {gap:.2f} m at t={self.world.time_s:.1f} s")
-        parts = [(p.part, c, r, np.asarray(p.half_extents_m)) for p, c, r in self.world.target.parts_world()]
+                    self._contact(Contact(now, (a, b), "chaser", gap))
+        parts = self.world.target.parts_world()
+        rotation = self.world.target.rotation
+        half_x = self.world.target.geometry.body_size_m[0] / 2
+        ports = [rotation @ np.array([sign * half_x, 0.0, 0.0]) for sign in (1.0, -1.0)]
         for drone_id, position in airborne.items():
-            gaps = {part: math.inf for part, *_ in parts}
-            for part, c, r, h in parts:
-                gaps[part] = min(gaps[part], _distance_to_box(position, c, r, h))
-            self.min_panel_m[drone_id] = min(
-                self.min_panel_m.get(drone_id, math.inf), gaps.get("solar_panel", math.inf)
-            )
-            for part, gap in gaps.items():
-                if gap < PANEL_CONTACT_M:
-                    self._contact(f"{drone_id}-{part} {gap:.2f} m at t={self.world.time_s:.1f} s")
+            for part, center, rot in parts:
+                gap = _distance_to_box(position, center, rot, np.asarray(part.half_extents_m))
+                if part.part == "solar_panel":
+                    self.min_panel_m[drone_id] = min(self.min_panel_m.get(drone_id, math.inf), gap)
+                if gap >= PART_CONTACT_M:
+                    continue
+                if part.part == "body" and min(np.linalg.norm(position - p) for p in ports) < DOCKING_ZONE_M:
+                    continue
+                self._contact(Contact(now, (drone_id,), part.part, gap))
 
-    def _contact(self, text: str) -> None:
-        # One line per pair is enough; a hover next to a panel would otherwise flood the list.
-        pair = text.split(" ", 1)[0]
-        if not any(c.startswith(pair + " ") for c in self.contacts):
-            self.contacts.append(text)
+    def _contact(self, contact: Contact) -> None:
+        # One per pair is enough; a hover next to a panel would otherwise flood the list.
+        if not any(c.drones == contact.drones and c.what == contact.what for c in self.found):
+            self.found.append(contact)
