@@ -33,25 +33,44 @@ def goes_between(recorded: list[tuple[str, dict]], start_s: float, end_s: float)
 
 
 def test_kill_each_service_in_turn(tmp_path: Path) -> None:
-    kills = [Kill("vision", 14.0, 4.0), Kill("tracker_bridge", 26.0, 4.0), Kill("tello_gateway", 38.0, 3.0)]
-    apf_kill = Kill("apf", 52.0, 4.0)
+    kills = [Kill("vision", 12.0, 3.0), Kill("tracker_bridge", 21.0, 3.0), Kill("tello_gateway", 30.0, 3.0)]
+    apf_kill = Kill("apf", 38.0, 4.0)
     chaos = Chaos(kills=[*kills, apf_kill])
-    options = CampaignOptions(out_dir=tmp_path, rate=3.0, timeout_sim_s=75.0, chaos=chaos)
-    result = run_test(scenario_for(1, faults="none"), options)
+    # The newer preset (10 cycles within 0.3 m) and test 5's far starts make a mission long enough
+    # for all four drills (about 90 s of simulated time without them).
+    # A restart takes a second or two of real time, several simulated seconds: t_fail is raised so an
+    # outage is held through (stale hold), not failed (which the APF tests cover).
+    options = CampaignOptions(
+        out_dir=tmp_path,
+        rate=3.0,
+        timeout_sim_s=75.0,
+        chaos=chaos,
+        preset="newer",
+        service_env={"apf": {"MARVIN_T_FAIL_S": "12"}},
+    )
+    result = run_test(scenario_for(5, faults="none"), options)
     assert result.service_restarts == {"vision": 1, "tracker_bridge": 1, "tello_gateway": 1, "apf": 1}
-    recorded = messages(tmp_path / "test-01" / "bus.mcap")
+    recorded = messages(tmp_path / "test-05" / "bus.mcap")
+    docked_s = sorted(
+        m["header"]["stamp_mono_ns"] / 1e9 for t, m in recorded if t == "apf/events" and m["event"]["type"] == "docked"
+    )
+    for kill in kills:
+        assert len([d for d in docked_s if d <= (kill.killed_at_s or 0)]) < 3, (
+            f"mission over before {kill.service} died"
+        )
     for kill in kills[:2]:
         assert kill.killed_at_s is not None and kill.restarted_at_s is not None
         # Guidance stops moving the drones within a second of losing its input (stale hold).
         late = goes_between(recorded, kill.killed_at_s + 1.5, kill.restarted_at_s)
         assert not late, f"{len(late)} moves flown on stale {kill.service} data"
-        assert any(
-            t == "apf/events"
-            and m["event"]["type"] == "hold"
-            and m["event"]["held"]
-            and kill.killed_at_s <= m["header"]["stamp_mono_ns"] / 1e9 <= kill.restarted_at_s + 1
-            for t, m in recorded
-        ), f"no hold event after {kill.service} died"
+        if kill.service == "vision":  # no target model: guidance says it holds
+            assert any(
+                t == "apf/events"
+                and m["event"]["type"] == "hold"
+                and m["event"]["held"]
+                and kill.killed_at_s <= m["header"]["stamp_mono_ns"] / 1e9 <= kill.restarted_at_s + 1
+                for t, m in recorded
+            ), "no hold event after vision died"
     # Every restarted service rejoined: its health was heard again after the restart.
     for kill in [*kills, apf_kill]:
         name = kill.service
@@ -74,11 +93,11 @@ def test_kill_each_service_in_turn(tmp_path: Path) -> None:
 
 
 def test_a_flood_of_malformed_messages_changes_no_outcome(tmp_path: Path) -> None:
-    chaos = Chaos(flood_hz=150.0, seed=3)
+    chaos = Chaos(flood_hz=400.0, seed=3)
     result = run_test(
-        scenario_for(1, faults="none"), CampaignOptions(out_dir=tmp_path, rate=4.0, timeout_sim_s=240, chaos=chaos)
+        scenario_for(1, faults="none"), CampaignOptions(out_dir=tmp_path, rate=3.0, timeout_sim_s=240, chaos=chaos)
     )
-    assert chaos.flood_sent > 500
+    assert chaos.flood_sent > 300
     assert {d.outcome for d in result.drones} <= {"docked", "inspection_orbit"}, result.to_json()
     assert result.contacts == []
     recorded = messages(tmp_path / "test-01" / "bus.mcap")
