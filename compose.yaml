@@ -117,6 +117,8 @@ services:
       - ${SIM_DRONE_BASE:-127.0.0.2}
       - --natnet-address
       - ${SIM_NATNET_ADDRESS:-127.0.0.1}
+      - --rate
+      - ${SIM_RATE:-4}
       - --quiet
       - --out
       - /var/lib/marvin/runs

@@ -47,8 +47,9 @@ VARIABLES = {
     "SIM_TESTS": "1",
     "SIM_DRONE_BASE": f"{NET}.21",
     "SIM_NATNET_ADDRESS": f"{NET}.20",
+    "SIM_RATE": "1",  # real time, so the cable can be pulled mid-mission on a wall-clock schedule
 }
-CUT_HOST, CUT_AFTER_S, CUT_FOR_S = "vision", 12.0, 4.0
+CUT_HOST, CUT_AFTER_S, CUT_FOR_S = "vision", 5.0, 4.0
 
 
 def _volume(text: str, root: Path) -> str:
@@ -113,7 +114,7 @@ def test_compose_deployment_across_namespaces_survives_a_pulled_cable(tmp_path: 
                     process.wait(timeout=15)
                 except subprocess.TimeoutExpired:
                     process.kill()
-    summaries = list((tmp_path / "runs").glob("*/summary.json"))
+    summaries = list((tmp_path / "runs").glob("summary.json"))
     assert summaries, f"no summary; sim log: {(tmp_path / 'sim.log').read_text()[-2000:]}"
     summary = json.loads(summaries[0].read_text())
     test = summary["tests"][0]
@@ -121,13 +122,13 @@ def test_compose_deployment_across_namespaces_survives_a_pulled_cable(tmp_path: 
     assert all(o in ("docked", "inspection_orbit") for o in outcomes), test
     assert test["contacts"] == []
     # While the camera board was unplugged guidance held (no new moves) and then resumed.
-    messages = _messages(next((tmp_path / "runs").glob("*/test-01/bus.mcap")))
+    messages = _messages(tmp_path / "runs" / "test-01" / "bus.mcap")
     holds = [
         (m["header"]["stamp_mono_ns"], m["event"]["held"])
         for t, m in messages
         if t.endswith("apf/events") and m["event"]["type"] == "hold"
     ]
-    cut_holds = [i for i, (stamp, held) in enumerate(holds) if held and stamp > 5e9]
+    cut_holds = [i for i, (stamp, held) in enumerate(holds) if held and stamp > 2e9]  # not the start-up wait
     assert cut_holds, f"no hold after the cable was pulled: {holds}"
     start = holds[cut_holds[0]][0]
     ends = [stamp for stamp, held in holds[cut_holds[0] :] if not held]
