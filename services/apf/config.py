@@ -72,6 +72,7 @@ class ApfConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     panel_guard: bool = True
     """Safety filter over the paper's field: keep panel_clearance_m to the measured panels (services/apf/guard.py)."""
     panel_clearance_m: Annotated[float, Meta(ge=0.0, le=5.0)] = 0.25
+    body_clearance_m: Annotated[float, Meta(ge=0.0, le=5.0)] = 0.25
     drift_check: bool = True
     """Fail a chaser whose tracked position leaves its confirmed moves (an IMU failure; services/apf/drift.py)."""
     drift_limit_m: Annotated[float, Meta(gt=0.0, le=100.0)] = 0.5
@@ -126,7 +127,11 @@ def guidance_settings(
             w=config.w_radps,
             w_dot=config.w_dot_radps2,
             centroid_m=(config.centroid_m[0], config.centroid_m[1], config.centroid_m[2]),
-            guard=GuardSettings(enabled=config.panel_guard, clearance_m=config.panel_clearance_m),
+            guard=GuardSettings(
+                enabled=config.panel_guard,
+                clearance_m=config.panel_clearance_m,
+                body_clearance_m=config.body_clearance_m,
+            ),
             drift=DriftSettings(
                 enabled=config.drift_check, limit_m=config.drift_limit_m, window_s=config.drift_window_s
             ),

@@ -28,9 +28,10 @@ class GuardSettings:
     clearance_m: float = 0.25
     """To panels and fragile parts: the drone's half-diagonal (0.07 m) plus margin for one cycle of
     panel motion and tracking error."""
-    body_clearance_m: float = 0.15
-    """To the body box: less than the 0.19 m that puts an inflated port off its face, so ports stay
-    reachable, but a chaser never flies into the body (the attractive sum pulls towards its centre)."""
+    body_clearance_m: float = 0.25
+    """To the body box: the attractive sum pulls towards the body's centre, so without it a chaser
+    flies into the body, or into an antenna on top the detector may miss. A chaser held 0.25 m off a
+    face is still within 0.1 m of that face's inflated port (1.75 x the half extent), so it docks."""
     point_inset: float = 0.15
     """The inset vision uses for P2..P5, to rebuild each face's full corners."""
 
@@ -94,13 +95,15 @@ def guard_commands(
     keepout: np.ndarray,
     settings: GuardSettings,
     clearance_m: np.ndarray | None = None,
+    goals_m: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """(verdict (N,), displacement (N, 3) APF metres to fly instead) for every chaser.
 
     positions and planned_m (the displacement each chaser is about to fly; 0 if none) are (N, 3) APF.
-    clearance_m (K,) gives each keep-out point its own clearance (default: settings.clearance_m).
+    clearance_m (K,) gives each keep-out point its own clearance (default: settings.clearance_m);
+    goals_m (N, 3) where each chaser is heading (default: the end of its planned move).
     A planned move that would end inside the clearance is replaced by the clear minimum move that ends
-    nearest to where the field wanted to go (SLIDE); a chaser already inside the clearance is moved one
+    nearest to the chaser's goal (SLIDE); a chaser already inside the clearance is moved one
     minimum step straight away from the nearest point (RETREAT); with no clear move it holds (HOLD).
     """
     n = len(positions)
@@ -130,7 +133,7 @@ def guard_commands(
         ends = positions[k] + _STEPS * step
         clear = (np.linalg.norm(ends[:, None, :] - keepout[None, :, :], axis=2) - clearance[None, :]).min(axis=1) >= 0
         if clear.any():
-            goal = positions[k] + planned_m[k]
+            goal = positions[k] + planned_m[k] if goals_m is None else goals_m[k]
             best = np.flatnonzero(clear)[int(np.argmin(np.linalg.norm(ends[clear] - goal, axis=1)))]
             verdict[k], instead[k] = SLIDE, _STEPS[best] * step
         else:

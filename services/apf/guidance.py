@@ -432,7 +432,13 @@ class Guidance:
         clearance = np.concatenate(
             [np.full(len(model.keepout), guard.clearance_m), np.full(len(model.body_keepout), guard.body_clearance_m)]
         )
-        verdict, instead = guard_commands(positions, planned, keepout, guard, clearance)
+        # Near the target the port is the goal: a diverted chaser slides round the body towards it.
+        goals = positions + planned
+        if len(model.ports):
+            finite = np.isfinite(positions).all(axis=1)
+            nearest = np.linalg.norm(positions[finite, None, :] - model.ports[None, :, :], axis=2).argmin(axis=1)
+            goals[finite] = model.ports[nearest]
+        verdict, instead = guard_commands(positions, planned, keepout, guard, clearance, goals)
         for k, cid in enumerate(ids):
             progress = self.chasers[cid]
             sent: tuple[int, int, int, int] | None = None
