@@ -150,6 +150,7 @@ def run(args: argparse.Namespace) -> int:
         if live is not None:
             live.update(_progress_table(runs, started))
             live.stop()
+            print()
     wall_s = time.monotonic() - started
     extra = {"wall_s": round(wall_s, 1), "rate": args.rate, "preset": args.preset, "seed": args.seed}
     print(format_table(results))
