@@ -141,6 +141,46 @@ class SimLab:
         self.close()
 
 
+def run_world(
+    world: World, lock: threading.RLock, clock: ManualClock, dt_s: float, rate: float, stop: threading.Event
+) -> None:
+    """Step the world at `dt_s` simulated seconds, paced to `rate` x real time, until `stop`
+    (the stepper of a single device run on its own; SimLab is the whole lab's)."""
+    period = dt_s / rate
+    next_wall = time.monotonic()
+    while not stop.is_set():
+        with lock:
+            world.step(dt_s)
+        clock.advance(dt_s)
+        next_wall += period
+        pause = next_wall - time.monotonic()
+        if pause > 0:
+            stop.wait(pause)
+        elif pause < -1.0:
+            next_wall = time.monotonic()  # far behind (a stall): do not race to catch up
+
+
+def serve(
+    world: World, lock: threading.RLock, clock: ManualClock, *, dt_s: float, rate: float, duration_s: float
+) -> None:
+    """Step the world until `duration_s` real seconds have passed (0: until Ctrl-C); the caller has
+    started its front-end and closes it afterwards."""
+    stop = threading.Event()
+    stepper = threading.Thread(target=run_world, args=(world, lock, clock, dt_s, rate, stop), daemon=True)
+    stepper.start()
+    try:
+        if duration_s > 0:
+            stop.wait(duration_s)
+        else:
+            while not stop.wait(0.5):
+                pass
+    except KeyboardInterrupt:
+        pass
+    finally:
+        stop.set()
+        stepper.join(timeout=2.0)
+
+
 def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--lab", default="lab", help="key-expression prefix (MARVIN_LAB of the services)")
     parser.add_argument("--rate", type=float, default=1.0, help="simulated seconds per real second")

@@ -22,7 +22,7 @@ from services.common.service import ServiceContext
 from sim.camera.frame_io import write_frame_png
 from sim.camera.frontend import SyntheticCamera
 from sim.camera.geometry import RECOMMENDED_CAMERA_POSITION_M, CameraPose, PoseError
-from sim.tello.cli import run_world
+from sim.lab import serve
 from sim.world import Target, World
 
 log = logging.getLogger("marvin.sim.camera")
@@ -71,12 +71,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"marvin sim camera: {exc}")
         return 2
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
-    world, lock, clock, stop = (
-        World(target=Target(yaw_rate_dps=args.yaw_rate_dps)),
-        threading.RLock(),
-        ManualClock(),
-        threading.Event(),
-    )
+    world, lock, clock = World(target=Target(yaw_rate_dps=args.yaw_rate_dps)), threading.RLock(), ManualClock()
     with ServiceContext.open("sim-camera", config, clock=clock) as ctx:
         try:
             camera = SyntheticCamera(
@@ -95,19 +90,9 @@ def run(args: argparse.Namespace) -> int:
         log.info(
             "camera %s publishing on %s at %.1f Hz", args.camera_id, ctx.keys.camera_frame(args.camera_id), args.rate_hz
         )
-        stepper = threading.Thread(target=run_world, args=(world, lock, clock, args.dt, args.rate, stop), daemon=True)
-        stepper.start()
         try:
-            if args.duration > 0:
-                stop.wait(args.duration)
-            else:
-                while not stop.wait(0.5):
-                    pass
-        except KeyboardInterrupt:
-            pass
+            serve(world, lock, clock, dt_s=args.dt, rate=args.rate, duration_s=args.duration)
         finally:
-            stop.set()
-            stepper.join(timeout=2.0)
             camera.close()
             log.info("camera %s: %s", args.camera_id, dict(camera.stats))
     return 0

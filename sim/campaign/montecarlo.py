@@ -20,7 +20,7 @@ from services.apf.guidance import Guidance, GuidanceSettings
 from services.apf.mission import MissionSettings
 from sim.camera.geometry import RECOMMENDED_CAMERA_POSITION_M
 from sim.campaign.labsetup import DEPTH_ERROR_SCALE, GHOST_START_S, IMU_DRIFT_MPS, build_world
-from sim.campaign.runner import DroneResult, TestResult
+from sim.campaign.runner import TestResult, build_result
 from sim.campaign.scenarios import DRONE_IDS, Scenario
 from sim.campaign.truth import TruthRecorder
 from sim.drone import DroneRefusedError, TelloDrone
@@ -164,33 +164,4 @@ def run_closed_loop(scenario: Scenario, *, preset: str = "paper", max_s: float =
                 truth.retire(event.chaser_id, now)
         commands = out.commands
         next_cycle += cycle_s
-    summary = guidance.summary
-    outcomes = {c.chaser_id: c for c in summary.chasers} if summary else {}
-    results = []
-    for drone_id in DRONE_IDS:
-        outcome = outcomes.get(drone_id)
-        results.append(
-            DroneResult(
-                id=drone_id,
-                outcome=outcome.outcome if outcome else "unfinished",
-                reason=outcome.reason if outcome else "time limit",
-                time_to_dock_s=_finite(outcome.time_to_dock_s) if outcome else None,
-                min_sep_m=_finite(truth.min_pair_m.get(drone_id)),
-                min_panel_m=_finite(truth.min_panel_m.get(drone_id)),
-            )
-        )
-    return TestResult(
-        test=scenario.test,
-        layout=scenario.layout,
-        yaw_dps=scenario.yaw_dps,
-        faults=[f.label() for f in scenario.faults],
-        drones=results,
-        contacts=list(truth.contacts),
-        sim_duration_s=now,
-        wall_s=0.0,
-        paper_outcome=[],
-    )
-
-
-def _finite(value: float | None) -> float | None:
-    return None if value is None or not np.isfinite(value) else round(float(value), 3)
+    return build_result(scenario, guidance.summary, truth, sim_duration_s=now, wall_s=0.0, missing_reason="time limit")

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import logging
+import math
 import threading
 import time
 import uuid
@@ -276,7 +277,29 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
 
 
 def _result(scenario: Scenario, run: TestRun, truth: TruthRecorder, error: str, wall_s: float) -> TestResult:
-    outcomes = {c.chaser_id: c for c in run.summary.chasers} if run.summary else {}
+    return build_result(
+        scenario,
+        run.summary,
+        truth,
+        sim_duration_s=run.sim_time_s,
+        wall_s=wall_s,
+        error=error,
+        missing_reason=error or "no summary",
+    )
+
+
+def build_result(
+    scenario: Scenario,
+    summary: MissionSummary | None,
+    truth: TruthRecorder,
+    *,
+    sim_duration_s: float,
+    wall_s: float,
+    error: str = "",
+    missing_reason: str = "no summary",
+) -> TestResult:
+    """A test's result: outcomes from the APF's summary, separations and contacts from the truth."""
+    outcomes = {c.chaser_id: c for c in summary.chasers} if summary else {}
     drones = []
     for drone_id in DRONE_IDS:
         outcome = outcomes.get(drone_id)
@@ -284,7 +307,7 @@ def _result(scenario: Scenario, run: TestRun, truth: TruthRecorder, error: str, 
             DroneResult(
                 id=drone_id,
                 outcome=outcome.outcome if outcome else "unfinished",
-                reason=(outcome.reason if outcome else error or "no summary"),
+                reason=outcome.reason if outcome else missing_reason,
                 time_to_dock_s=_rounded(outcome.time_to_dock_s) if outcome else None,
                 min_sep_m=_rounded(truth.min_pair_m.get(drone_id)),
                 min_panel_m=_rounded(truth.min_panel_m.get(drone_id)),
@@ -297,7 +320,7 @@ def _result(scenario: Scenario, run: TestRun, truth: TruthRecorder, error: str, 
         faults=[f.label() for f in scenario.faults],
         drones=drones,
         contacts=list(truth.contacts),
-        sim_duration_s=run.sim_time_s,
+        sim_duration_s=sim_duration_s,
         wall_s=wall_s,
         paper_outcome=list(scenario.paper_outcome),
         error=error,
@@ -305,4 +328,4 @@ def _result(scenario: Scenario, run: TestRun, truth: TruthRecorder, error: str, 
 
 
 def _rounded(value: float | None) -> float | None:
-    return None if value is None or value == float("inf") else round(value, 3)
+    return None if value is None or not math.isfinite(value) else round(float(value), 3)

@@ -13,9 +13,9 @@ import argparse
 import ipaddress
 import logging
 import threading
-import time
 
 from services.common.clock import ManualClock
+from sim.lab import serve
 from sim.tello.simulator import Address, TelloSimulator
 from sim.world import World
 
@@ -46,24 +46,6 @@ def drone_addresses(count: int, base: str, port: int = DEFAULT_PORT, prefix: str
     return {f"{prefix}{i + 1}": (str(first + i), port) for i in range(count)}
 
 
-def run_world(
-    world: World, lock: threading.RLock, clock: ManualClock, dt_s: float, rate: float, stop: threading.Event
-) -> None:
-    """Step the world at `dt_s` simulated seconds, paced to `rate` x real time, until `stop`."""
-    period = dt_s / rate
-    next_wall = time.monotonic()
-    while not stop.is_set():
-        with lock:
-            world.step(dt_s)
-        clock.advance(dt_s)
-        next_wall += period
-        pause = next_wall - time.monotonic()
-        if pause > 0:
-            stop.wait(pause)
-        elif pause < -1.0:
-            next_wall = time.monotonic()  # far behind (a stall): do not race to catch up
-
-
 def register(parser: argparse.ArgumentParser) -> None:
     where = parser.add_mutually_exclusive_group()
     where.add_argument("--bind", metavar="ADDR[:PORT]", help="one drone on this address (default 127.0.0.2:8889)")
@@ -90,7 +72,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"marvin sim tello: {exc}")
         return 2
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
-    world, lock, clock, stop = World(), threading.RLock(), ManualClock(), threading.Event()
+    world, lock, clock = World(), threading.RLock(), ManualClock()
     simulator = TelloSimulator(world, lock, clock, drones, state_port=args.state_port, seed=args.seed)
     try:
         simulator.start()
@@ -98,18 +80,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"marvin sim tello: cannot bind {drones}: {exc.strerror}")
         return 2
     log.info("tello sim: %s, rate %.1fx", ", ".join(f"{k}@{h}:{p}" for k, (h, p) in drones.items()), args.rate)
-    stepper = threading.Thread(target=run_world, args=(world, lock, clock, args.dt, args.rate, stop), daemon=True)
-    stepper.start()
     try:
-        if args.duration > 0:
-            stop.wait(args.duration)
-        else:
-            while not stop.wait(0.5):
-                pass
-    except KeyboardInterrupt:
-        pass
+        serve(world, lock, clock, dt_s=args.dt, rate=args.rate, duration_s=args.duration)
     finally:
-        stop.set()
-        stepper.join(timeout=2.0)
         simulator.close()
     return 0

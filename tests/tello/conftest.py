@@ -15,7 +15,7 @@ from services.common.clock import ManualClock
 from services.common.service import ServiceContext
 from services.tello_gateway.config import GatewayConfig
 from services.tello_gateway.service import TelloGateway
-from sim.tello.cli import run_world
+from sim.lab import run_world
 from sim.tello.simulator import TelloSimulator
 from sim.world import World
 
