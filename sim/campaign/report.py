@@ -75,7 +75,8 @@ def monte_carlo_stats(results: Sequence[TestResult]) -> dict:
     failures: dict[str, int] = {}
     for d in drones:
         if d.outcome in ("failed", "unfinished"):
-            failures[d.reason or d.outcome] = failures.get(d.reason or d.outcome, 0) + 1
+            kind = (d.reason or d.outcome).split(":")[0]  # "IMU drift: 0.6 m ..." -> "IMU drift"
+            failures[kind] = failures.get(kind, 0) + 1
     return {
         "runs": len(results),
         "chasers": len(drones),
