@@ -10,13 +10,13 @@ import numpy as np
 
 from services.common.config import RuntimeConfig
 from sim.camera.frontend import SyntheticCamera
-from sim.camera.geometry import D435I_COLOR_848X480, CameraPose, recommended_pose, scaled_intrinsics
+from sim.camera.geometry import D435I_COLOR_848X480, recommended_pose, scaled_intrinsics
 from sim.campaign.scenarios import DRONE_IDS, FLOOR_DEPTH_M, Scenario
 from sim.drone import DroneParams, TelloDrone
 from sim.lab import SimLab
 from sim.natnet.server import NatNetServer
 from sim.tello.simulator import TelloSimulator
-from sim.world import WORLD_TO_APF, Target, World
+from sim.world import Target, World
 
 TELLO_PORT = 8889
 CAMERA_ID = "cam0"
@@ -47,14 +47,6 @@ def addresses(drone_base: str = "127.0.0.2", natnet_host: str = "127.0.0.1") -> 
     first = ipaddress.ip_address(drone_base)
     drones = {drone_id: (str(first + index), TELLO_PORT) for index, drone_id in enumerate(DRONE_IDS)}
     return LabAddresses(drones=drones, natnet_host=natnet_host)
-
-
-def camera_to_apf(pose: CameraPose) -> np.ndarray:
-    """4x4 camera -> APF extrinsics for the vision service."""
-    matrix = np.eye(4)
-    matrix[:3, :3] = WORLD_TO_APF @ pose.rotation
-    matrix[:3, 3] = WORLD_TO_APF @ pose.position_m
-    return matrix
 
 
 def build_world(scenario: Scenario) -> World:

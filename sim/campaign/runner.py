@@ -23,7 +23,7 @@ import msgspec
 from schemas.mission import Docked, Failed, MissionControl, MissionEvent, MissionSummary, PhaseChanged
 from services.common.config import RuntimeConfig
 from sim.camera.geometry import recommended_pose
-from sim.campaign.labsetup import CAMERA_ID, addresses, build_lab, camera_to_apf
+from sim.campaign.labsetup import CAMERA_ID, addresses, build_lab
 from sim.campaign.processes import ServiceProcess, ServiceSet
 from sim.campaign.recorder import McapRecorder
 from sim.campaign.scenarios import DRONE_IDS, Scenario
@@ -125,7 +125,7 @@ def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions) -
         "vision": {
             "MARVIN_SOURCE": "synthetic",
             "MARVIN_CAMERA_ID": CAMERA_ID,
-            "MARVIN_EXTRINSICS_MATRIX": json.dumps(camera_to_apf(recommended_pose()).round(6).tolist()),
+            "MARVIN_EXTRINSICS_MATRIX": json.dumps(recommended_pose().camera_to_apf_matrix().round(6).tolist()),
         },
         "apf": {
             "MARVIN_PRESET": options.preset,
