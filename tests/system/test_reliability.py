@@ -33,20 +33,20 @@ def goes_between(recorded: list[tuple[str, dict]], start_s: float, end_s: float)
 
 
 def test_kill_each_service_in_turn(tmp_path: Path) -> None:
-    kills = [Kill("vision", 12.0, 3.0), Kill("tracker_bridge", 21.0, 3.0), Kill("tello_gateway", 30.0, 3.0)]
-    apf_kill = Kill("apf", 38.0, 4.0)
+    kills = [Kill("vision", 8.0, 3.0), Kill("tracker_bridge", 15.0, 3.0), Kill("tello_gateway", 22.0, 3.0)]
+    apf_kill = Kill("apf", 29.0, 4.0)
     chaos = Chaos(kills=[*kills, apf_kill])
-    # The newer preset (10 cycles within 0.3 m) and test 5's far starts make a mission long enough
-    # for all four drills (about 90 s of simulated time without them).
+    # A mission long enough for all four drills: the newer preset (10 cycles within 0.3 m), test 5's
+    # far starts and a 0.5 s guidance cycle (about 60 s of simulated time without the drills).
     # A restart takes a second or two of real time, several simulated seconds: t_fail is raised so an
     # outage is held through (stale hold), not failed (which the APF tests cover).
     options = CampaignOptions(
         out_dir=tmp_path,
-        rate=3.0,
-        timeout_sim_s=75.0,
+        rate=2.5,
+        timeout_sim_s=60.0,
         chaos=chaos,
         preset="newer",
-        service_env={"apf": {"MARVIN_T_FAIL_S": "12"}},
+        service_env={"apf": {"MARVIN_T_FAIL_S": "12", "MARVIN_CYCLE_S": "0.5"}},
     )
     result = run_test(scenario_for(5, faults="none"), options)
     assert result.service_restarts == {"vision": 1, "tracker_bridge": 1, "tello_gateway": 1, "apf": 1}
