@@ -12,6 +12,7 @@ import argparse
 import logging
 import threading
 import time
+from collections.abc import Callable
 from typing import Protocol
 
 from schemas.system import ClockTick
@@ -55,7 +56,7 @@ class SimLab:
         self.tick_every = max(1, round(tick_period_s / step_s))
         self.context: ServiceContext[RuntimeConfig] = ServiceContext("sim", config, clock=self.clock)
         self.frontends: list[Frontend] = []
-        self.step_hooks: list = []
+        self.step_hooks: list[Callable[[], None]] = []
         """Callables run under the lock after every step (the campaign's truth recorder)."""
         self._running = threading.Event()
         self._stop = threading.Event()

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import logging
 import threading
-import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -95,4 +94,3 @@ class Chaos:
         self._stop.set()
         if self._flood_thread is not None:
             self._flood_thread.join(timeout=2)
-        time.sleep(0)
