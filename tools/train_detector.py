@@ -63,9 +63,18 @@ def bbox_ciou(pred: torch.Tensor, target: torch.Tensor, eps: float = 1e-7) -> to
 
 
 class YoloLoss:
-    def __init__(self, model: TinyYolo) -> None:
+    """YOLOv5's loss. `class_weights` scales each target's box and class terms (small parts learn slowly);
+    `obj_iou_ratio` is YOLOv5's gr: the objectness target is (1 - gr) + gr * IoU, so a small part whose
+    box is still loose (low IoU) is not taught a low score."""
+
+    def __init__(
+        self, model: TinyYolo, class_weights: tuple[float, ...] | None = None, obj_iou_ratio: float = 1.0
+    ) -> None:
         self.model = model
         self.bce = nn.BCEWithLogitsLoss()
+        self.bce_rows = nn.BCEWithLogitsLoss(reduction="none")
+        self.class_weights = torch.tensor(class_weights or [1.0] * model.nc, dtype=torch.float32)
+        self.obj_iou_ratio = obj_iou_ratio
         offsets = [[0, 0], [1, 0], [0, 1], [-1, 0], [0, -1]]
         self.offsets = torch.tensor(offsets, dtype=torch.float32) * 0.5
 
@@ -82,11 +91,16 @@ class YoloLoss:
                 pxy = ps[:, :2].sigmoid() * 2 - 0.5
                 pwh = (ps[:, 2:4].sigmoid() * 2) ** 2 * anchor_grid
                 ciou = bbox_ciou(torch.cat([pxy, pwh], dim=1), tbox)
-                loss_box = loss_box + (1.0 - ciou).mean()
-                obj_target[b, a, j_img[:, 1], j_img[:, 0]] = ciou.detach().clamp(0).to(obj_target.dtype)
+                weight = self.class_weights[tcls]
+                weight = weight / weight.mean()  # reweights between classes, keeps the loss scale
+                loss_box = loss_box + ((1.0 - ciou) * weight).mean()
+                gr = self.obj_iou_ratio
+                obj_target[b, a, j_img[:, 1], j_img[:, 0]] = ((1.0 - gr) + gr * ciou.detach().clamp(0)).to(
+                    obj_target.dtype
+                )
                 onehot = torch.zeros_like(ps[:, 5:])
                 onehot[torch.arange(len(tcls)), tcls] = 1.0
-                loss_cls = loss_cls + self.bce(ps[:, 5:], onehot)
+                loss_cls = loss_cls + (self.bce_rows(ps[:, 5:], onehot).mean(dim=1) * weight).mean()
             loss_obj = loss_obj + BALANCE[level] * self.bce(raw[..., 4], obj_target)
         total = GAIN_BOX * loss_box + GAIN_OBJ * loss_obj + GAIN_CLS * loss_cls
         return total, {
@@ -181,7 +195,17 @@ class Batches:
         return x, torch.from_numpy(np.concatenate(rows).astype(np.float32))
 
 
-def train(data_dir: Path, out: Path, minutes: float, batch: int, lr: float, seed: int, init: Path | None) -> None:
+def train(
+    data_dir: Path,
+    out: Path,
+    minutes: float,
+    batch: int,
+    lr: float,
+    seed: int,
+    init: Path | None,
+    class_weights: tuple[float, ...] | None = None,
+    obj_iou_ratio: float = 1.0,
+) -> None:
     torch.set_num_threads(2)
     torch.manual_seed(seed)
     data = Batches(data_dir, "train", seed)
@@ -197,7 +221,7 @@ def train(data_dir: Path, out: Path, minutes: float, batch: int, lr: float, seed
         model = TinyYolo(len(PART_CLASSES), anchors)
         initialise_biases(model, height * width)
     ema = Ema(model)
-    loss_fn = YoloLoss(model)
+    loss_fn = YoloLoss(model, class_weights, obj_iou_ratio)
     decay, no_decay = [], []
     for name, p in model.named_parameters():
         (no_decay if p.ndim <= 1 or name.endswith(".bias") else decay).append(p)
@@ -246,8 +270,28 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--lr", type=float, default=3e-3)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--init", type=Path, help="start from this checkpoint instead of from scratch")
+    parser.add_argument(
+        "--class-weights",
+        type=lambda text: tuple(float(v) for v in text.split(",")),
+        help="per-class weight of the box and class loss, in PART_CLASSES order, e.g. 1,1,3,3",
+    )
+    parser.add_argument(
+        "--obj-iou-ratio", type=float, default=1.0, help="objectness target (1 - r) + r * IoU (YOLOv5 gr)"
+    )
     args = parser.parse_args(argv)
-    train(args.data, args.out, args.minutes, args.batch, args.lr, args.seed, args.init)
+    if args.class_weights is not None and len(args.class_weights) != len(PART_CLASSES):
+        parser.error(f"Expected {len(PART_CLASSES)} class weights, got {len(args.class_weights)} - at --class-weights")
+    train(
+        args.data,
+        args.out,
+        args.minutes,
+        args.batch,
+        args.lr,
+        args.seed,
+        args.init,
+        args.class_weights,
+        args.obj_iou_ratio,
+    )
     return 0
 
 
