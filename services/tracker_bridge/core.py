@@ -9,7 +9,9 @@ Per configured body, every frame:
   (`jump_rejected`); the cap stops the gate from opening wide during a dropout:
   the paper's foil misread teleports a chaser's id onto the target.
 - A body's first fix needs `acquire_frames` mutually consistent samples; one that reappears beyond
-  the gate needs `confirm_frames` (`reacquired`): a ghost that lasts less than that never gets in.
+  the gate after samples were turned away needs `confirm_frames` (`reacquired`): a ghost that lasts
+  less than that never gets in. After a plain pause (nothing turned away) a body resumes at once if it
+  is where it could have flown meanwhile (`resumed`).
 - No good sample for t_stale -> published with stale=True (last good pose, zero velocity).
 - Velocity: finite difference on mocap time, exponentially smoothed (tau), restarted after a gap.
 """
@@ -75,6 +77,8 @@ class _Track:
     t_s: float = -math.inf
     error_m: float = 0.0
     has_fix: bool = False
+    rejected: bool = False
+    """A sample was turned away since the last good one (a ghost may be about)."""
     samples: int = 0
     candidate: list[tuple[Vec, float]] = field(default_factory=list)
 
@@ -190,6 +194,18 @@ class TrackerCore:
             return True
         if live:
             self.stats["jump_rejected"] += 1
+            track.rejected = True
+        elif (
+            track.has_fix
+            and not track.rejected
+            and _distance(position, track.position) <= s.v_max_mps * dt + s.jump_margin_m
+        ):
+            # Nothing was turned away: the stream or Motive's solve paused, and the body is where it
+            # could have flown meanwhile. Resume at once (a long confirmation is for suspected ghosts).
+            self.stats["resumed"] += 1
+            self._accept(track, position, orientation, error, t_s, dt)
+            track.candidate.clear()
+            return True
         if track.candidate:
             last_p, last_t = track.candidate[-1]
             gap = t_s - last_t
@@ -221,6 +237,7 @@ class TrackerCore:
             track.samples += 1
         track.position, track.orientation, track.velocity = p, q, velocity
         track.t_s, track.error_m = t_s, error
+        track.rejected = False
 
     def _state(
         self, track: _Track, out_id: str, accepted: bool, t_s: float, stamp_ns: int, frame_number: int

@@ -87,3 +87,17 @@ def test_a_frame_resent_at_the_same_mocap_instant_keeps_the_fix() -> None:
     assert again.tracking_valid and core.stats["duplicate"] == 1
     moved = core.process(_frame(6, home + np.array([0.5, 0.0, 0.0])), 4 / 100, 6).chasers[0]
     assert not moved.tracking_valid, "a different pose at the same instant is not the same fix"
+
+
+def test_after_a_stream_pause_a_body_resumes_at_once_where_it_could_have_flown() -> None:
+    core = _core(confirm_frames=600, t_stale_s=0.5, v_max_mps=1.5)
+    home = np.array([-1.0, 0.5, 0.0])
+    for n in range(10):
+        core.process(_frame(n, home), n / 60, n)
+    # No frames for 1 s (a stalled stream); the drone flew 0.6 m meanwhile.
+    back = core.process(_frame(70, home + np.array([0.6, 0.0, 0.0])), 70 / 60, 70).chasers[0]
+    assert back.tracking_valid and not back.stale and core.stats["resumed"] == 1
+    # A ghost turned away while live still needs the long confirmation, even after a pause.
+    core.process(_frame(71, np.array([0.25, 0.0, 0.0])), 71 / 60, 71)
+    later = core.process(_frame(140, np.array([0.25, 0.0, 0.0])), 140 / 60, 140).chasers[0]
+    assert not later.tracking_valid and core.stats["resumed"] == 1
