@@ -71,7 +71,7 @@ class ApfConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     record_guidance: bool = True
     panel_guard: bool = True
     """Safety filter over the paper's field: keep panel_clearance_m to the measured panels (services/apf/guard.py)."""
-    panel_clearance_m: Annotated[float, Meta(ge=0.0, le=5.0)] = 0.25
+    panel_clearance_m: Annotated[float, Meta(ge=0.0, le=5.0)] = 0.35
     body_clearance_m: Annotated[float, Meta(ge=0.0, le=5.0)] = 0.25
     drift_check: bool = True
     """Fail a chaser whose tracked position leaves its confirmed moves (an IMU failure; services/apf/drift.py)."""

@@ -25,9 +25,11 @@ GRID = 5
 @dataclass(frozen=True)
 class GuardSettings:
     enabled: bool = True
-    clearance_m: float = 0.25
-    """To panels and fragile parts: the drone's half-diagonal (0.07 m) plus margin for one cycle of
-    panel motion and tracking error."""
+    clearance_m: float = 0.35
+    """To panels and fragile parts: the drone's half-diagonal (0.07 m) plus margin for a spinning
+    panel that sweeps on while the drone finishes a move it cannot abort. Monte Carlo (200 runs, paper
+    preset): 0.25 m left 7 panel contacts, 0.30 m and 0.35 m none, and 0.35 m docked most; the port
+    stays 0.38 m from the nearest panel corner, so it remains reachable."""
     body_clearance_m: float = 0.25
     """To the body box: the attractive sum pulls towards the body's centre, so without it a chaser
     flies into the body, or into an antenna on top the detector may miss. A chaser held 0.25 m off a
