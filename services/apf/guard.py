@@ -4,8 +4,8 @@ With Table 1's gains a repulsive node pushes with at most ~0.03 m/s^2 while the 
 like a spring towards the body, and inflation moves the repulsive nodes *outwards*, away from the
 panel roots a chaser passes on its way to a port; a spinning target can also sweep a panel into a
 chaser frozen while another docks. The guard keeps a clearance to the panels as measured (not
-inflated): any chaser whose position, or the end of its planned move, comes within `clearance_m` of
-a keep-out point is sent one minimum move straight away from the nearest one, frozen or not.
+inflated): a planned move that would end within the clearance slides to the nearest clear minimum
+move, and a chaser already within it (frozen or not) steps straight away from the nearest point.
 """
 
 from __future__ import annotations
