@@ -8,6 +8,8 @@ import importlib
 import sys
 from collections.abc import Sequence
 
+from services.common.config import ConfigError
+
 # name -> (module with `register(parser)`, one-line help)
 SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "sim": ("sim.cli", "run parts of the simulated lab (tello, natnet, camera, lab)"),
@@ -40,12 +42,20 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     sub = argparse.ArgumentParser(prog=f"marvin {name}", description=summary)
     getattr(module, REGISTER_FUNCTIONS.get(name, "register"))(sub)
-    parsed = sub.parse_args(args[1:])
+    # Operator tools take the runtime's own flags (--lab, --zenoh-connect, ...) after their own.
+    parsed, extra = sub.parse_known_args(args[1:])
+    if extra and not getattr(parsed, "runtime_flags", False):
+        sub.error(f"unrecognized arguments: {' '.join(extra)}")
+    parsed.settings = extra
     func = getattr(parsed, "func", None)
     if func is None:
         sub.print_help()
         return 2
-    return int(func(parsed) or 0)
+    try:
+        return int(func(parsed) or 0)
+    except ConfigError as exc:
+        print(f"marvin {name}: {exc}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

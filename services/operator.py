@@ -10,12 +10,12 @@ import time
 
 from schemas.mission import MissionControl, MissionEvent, MissionSummary
 from schemas.system import EStop
-from services.common.config import ConfigError, RuntimeConfig, load_config
+from services.common.config import RuntimeConfig, load_config
 from services.common.service import ServiceContext, install_signal_handlers
 
 
 def _runtime_config(args: argparse.Namespace, **overrides: object) -> RuntimeConfig:
-    config = load_config(RuntimeConfig, args.settings or [], os.environ, prog="marvin")
+    config = load_config(RuntimeConfig, getattr(args, "settings", []), os.environ, prog="marvin")
     values = {f: getattr(config, f) for f in config.__struct_fields__}
     values.update(overrides)
     return RuntimeConfig(**values)  # type: ignore[arg-type]
@@ -23,16 +23,11 @@ def _runtime_config(args: argparse.Namespace, **overrides: object) -> RuntimeCon
 
 def register_router(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--listen", default="tcp/0.0.0.0:7447", help="endpoint(s), comma separated")
-    parser.add_argument("settings", nargs=argparse.REMAINDER, help="runtime flags, e.g. --lab orion")
-    parser.set_defaults(func=_run_router)
+    parser.set_defaults(func=_run_router, runtime_flags=True)
 
 
 def _run_router(args: argparse.Namespace) -> int:
-    try:
-        config = _runtime_config(args, zenoh_mode="router", zenoh_listen=args.listen.split(","), instance="router")
-    except ConfigError as exc:
-        print(f"marvin router: {exc}")
-        return 2
+    config = _runtime_config(args, zenoh_mode="router", zenoh_listen=args.listen.split(","), instance="router")
     with ServiceContext.open("router", config) as ctx:
         print(f"zenoh router listening on {', '.join(config.zenoh_listen)}", flush=True)
         install_signal_handlers(ctx.stop)
@@ -51,11 +46,10 @@ def register_mission(parser: argparse.ArgumentParser) -> None:
     abort.add_argument("--mission-id", default="operator")
     estop = actions.add_parser("estop", help="emergency: every gateway cuts every drone's motors")
     estop.add_argument("--reason", default="operator e-stop")
-    for sub in (start, abort, estop):
-        sub.add_argument("settings", nargs=argparse.REMAINDER, help="runtime flags, e.g. --lab orion")
-    start.set_defaults(func=_start)
-    abort.set_defaults(func=_abort)
-    estop.set_defaults(func=_estop)
+    # Each also takes the runtime's flags (--lab, --zenoh-mode, --zenoh-connect, ...), as a service does.
+    start.set_defaults(func=_start, runtime_flags=True)
+    abort.set_defaults(func=_abort, runtime_flags=True)
+    estop.set_defaults(func=_estop, runtime_flags=True)
 
 
 def _settle(ctx: ServiceContext[RuntimeConfig]) -> None:
