@@ -8,6 +8,8 @@ import os
 import threading
 import time
 
+import msgspec
+
 from schemas.mission import MissionControl, MissionEvent, MissionSummary
 from schemas.system import EStop
 from services.common.config import RuntimeConfig, load_config
@@ -16,9 +18,7 @@ from services.common.service import ServiceContext, install_signal_handlers
 
 def _runtime_config(args: argparse.Namespace, **overrides: object) -> RuntimeConfig:
     config = load_config(RuntimeConfig, getattr(args, "settings", []), os.environ, prog="marvin")
-    values = {f: getattr(config, f) for f in config.__struct_fields__}
-    values.update(overrides)
-    return RuntimeConfig(**values)  # type: ignore[arg-type]
+    return msgspec.structs.replace(config, **overrides)
 
 
 def register_router(parser: argparse.ArgumentParser) -> None:

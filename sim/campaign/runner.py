@@ -28,6 +28,7 @@ from sim.campaign.processes import ServiceProcess, ServiceSet
 from sim.campaign.recorder import McapRecorder
 from sim.campaign.scenarios import DRONE_IDS, Scenario
 from sim.campaign.truth import TruthRecorder
+from sim.lab import SimLab
 
 log = logging.getLogger("marvin.campaign")
 
@@ -171,7 +172,7 @@ class TestRun:
             self.done.set()
 
 
-def _wait_for_services(lab, names: tuple[str, ...], timeout_s: float, services: ServiceSet) -> None:
+def _wait_for_services(lab: SimLab, names: tuple[str, ...], timeout_s: float, services: ServiceSet) -> None:
     alive: set[str] = set()
     seen = threading.Event()
 
