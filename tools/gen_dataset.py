@@ -11,6 +11,8 @@ numpy's Generator seeded with (SPLIT_SEED[split], i): splits never share a seed.
 from __future__ import annotations
 
 import argparse
+import contextlib
+import multiprocessing
 import time
 from pathlib import Path
 
@@ -75,17 +77,24 @@ def _camera_effects(rng: np.random.Generator, image: np.ndarray) -> np.ndarray:
     return np.clip(img, 0, 255).astype(np.uint8)
 
 
-def generate(split: str, count: int, out_dir: Path, start: int = 0) -> None:
+def _render_indexed(job: tuple[str, int]) -> tuple[np.ndarray, np.ndarray]:
+    return render_sample(*job)
+
+
+def generate(split: str, count: int, out_dir: Path, start: int = 0, workers: int = 1) -> None:
+    """Image i depends only on (split, start + i), so any number of workers writes the same files."""
     out_dir.mkdir(parents=True, exist_ok=True)
     images = np.lib.format.open_memmap(out_dir / f"{split}_images.npy", "w+", np.uint8, (count, *INPUT_HW, 3))
     rows = []
     t0 = time.perf_counter()
-    for i in range(count):
-        image, labels = render_sample(split, start + i)
-        images[i] = image
-        rows.extend([i, *lab] for lab in labels)
-        if (i + 1) % 500 == 0:
-            print(f"{split}: {i + 1}/{count} images, {time.perf_counter() - t0:.0f} s", flush=True)
+    jobs = [(split, start + i) for i in range(count)]
+    with multiprocessing.get_context("spawn").Pool(workers) if workers > 1 else contextlib.nullcontext() as pool:
+        samples = pool.imap(_render_indexed, jobs, chunksize=16) if pool else map(_render_indexed, jobs)
+        for i, (image, labels) in enumerate(samples):
+            images[i] = image
+            rows.extend([i, *lab] for lab in labels)
+            if (i + 1) % 500 == 0:
+                print(f"{split}: {i + 1}/{count} images, {time.perf_counter() - t0:.0f} s", flush=True)
     images.flush()
     np.save(out_dir / f"{split}_labels.npy", np.array(rows, np.float32).reshape(-1, 6))
     print(f"{split}: {count} images, {len(rows)} boxes in {time.perf_counter() - t0:.0f} s -> {out_dir}")
@@ -96,8 +105,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--split", choices=sorted(SPLIT_SEED), required=True)
     parser.add_argument("--count", type=int, required=True)
     parser.add_argument("--out", type=Path, default=Path("/tmp/marvin_ds"))
+    parser.add_argument("--workers", type=int, default=1, help="rendering processes (the output does not change)")
     args = parser.parse_args(argv)
-    generate(args.split, args.count, args.out)
+    generate(args.split, args.count, args.out, workers=args.workers)
     return 0
 
 

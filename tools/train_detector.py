@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import math
 import time
+from concurrent.futures import ThreadPoolExecutor
 from copy import deepcopy
 from pathlib import Path
 
@@ -21,6 +22,7 @@ import torch
 from torch import nn
 
 from schemas.vision import PART_CLASSES
+from tools.augment import hflip, zoom
 from tools.yolo_model import STRIDES, TinyYolo, initialise_biases
 
 BALANCE = (4.0, 1.0, 0.4)
@@ -169,29 +171,40 @@ class Ema:
 
 
 class Batches:
-    """Random batches from the memory-mapped dataset, with horizontal flips and colour-channel jitter."""
+    """Random batches from the memory-mapped dataset: scale/shift jitter, horizontal flips, colour-channel gain.
 
-    def __init__(self, data_dir: Path, split: str, seed: int) -> None:
+    The zoom (0.6-1.6x about a random centre, pad 114 like the letterbox) shows the network parts at
+    sizes the fixed renders do not have, which is what carries it to the held-out set's larger geometry.
+    """
+
+    def __init__(self, data_dir: Path, split: str, seed: int, zoom: tuple[float, float] = (0.6, 1.6)) -> None:
         self.images = np.load(data_dir / f"{split}_images.npy", mmap_mode="r")
         labels = np.load(data_dir / f"{split}_labels.npy")
-        self.by_image = [labels[labels[:, 0] == i, 1:] for i in range(len(self.images))]
+        order = np.argsort(labels[:, 0], kind="stable")
+        labels = labels[order]
+        bounds = np.searchsorted(labels[:, 0], np.arange(len(self.images) + 1))
+        self.by_image = [labels[bounds[i] : bounds[i + 1], 1:] for i in range(len(self.images))]
         self.rng = np.random.default_rng(seed)
+        self.zoom = zoom
 
     def sample(self, batch: int) -> tuple[torch.Tensor, torch.Tensor]:
         idx = np.sort(self.rng.choice(len(self.images), batch, replace=False))
-        imgs = self.images[idx][..., ::-1].astype(np.float32) / 255.0  # BGR -> RGB
-        width = imgs.shape[2]
+        raw = self.images[idx]
+        height, width = raw.shape[1:3]
+        imgs = np.empty((batch, height, width, 3), np.float32)
         rows = []
         for b, i in enumerate(idx):
-            lab = self.by_image[i].copy()
+            image, lab = raw[b], self.by_image[i].copy()
+            if self.zoom[1] > self.zoom[0] and self.rng.random() < 0.6:
+                image, lab = zoom(image, lab, self.rng, self.zoom)
             if self.rng.random() < 0.5:
-                imgs[b] = imgs[b, :, ::-1]
-                lab[:, [1, 3]] = width - lab[:, [3, 1]]
-            imgs[b] *= self.rng.uniform(0.85, 1.15, 3).astype(np.float32)
+                image, lab = hflip(image, lab)
+            gain = self.rng.uniform(0.85, 1.15, 3).astype(np.float32) / 255.0
+            imgs[b] = image[..., ::-1] * gain  # BGR -> RGB
             cxcy = (lab[:, 1:3] + lab[:, 3:5]) / 2
             wh = lab[:, 3:5] - lab[:, 1:3]
             rows.append(np.column_stack([np.full(len(lab), b), lab[:, 0], cxcy, wh]))
-        x = torch.from_numpy(np.ascontiguousarray(np.clip(imgs, 0, 1).transpose(0, 3, 1, 2)))
+        x = torch.from_numpy(np.clip(imgs, 0, 1)).permute(0, 3, 1, 2)  # NHWC memory: channels_last for free
         return x, torch.from_numpy(np.concatenate(rows).astype(np.float32))
 
 
@@ -205,10 +218,12 @@ def train(
     init: Path | None,
     class_weights: tuple[float, ...] | None = None,
     obj_iou_ratio: float = 1.0,
+    precision: str = "bf16",
+    zoom: tuple[float, float] = (0.6, 1.6),
 ) -> None:
     torch.set_num_threads(2)
     torch.manual_seed(seed)
-    data = Batches(data_dir, "train", seed)
+    data = Batches(data_dir, "train", seed, zoom)
     labels = np.load(data_dir / "train_labels.npy")
     height, width = data.images.shape[1:3]
     if init is not None:  # continue from a checkpoint (its anchors and EMA weights)
@@ -220,6 +235,7 @@ def train(
         anchors = kmeans_anchors(labels[:, 4:6] - labels[:, 2:4], seed=seed)
         model = TinyYolo(len(PART_CLASSES), anchors)
         initialise_biases(model, height * width)
+    model = model.to(memory_format=torch.channels_last)
     ema = Ema(model)
     loss_fn = YoloLoss(model, class_weights, obj_iou_ratio)
     decay, no_decay = [], []
@@ -227,15 +243,25 @@ def train(
         (no_decay if p.ndim <= 1 or name.endswith(".bias") else decay).append(p)
     opt = torch.optim.AdamW([{"params": decay, "weight_decay": 5e-4}, {"params": no_decay, "weight_decay": 0.0}], lr=lr)
     budget_s, start, step = minutes * 60.0, time.perf_counter(), 0
-    print(f"anchors {anchors}; {sum(p.numel() for p in model.parameters())} parameters; input {height}x{width}")
+    print(
+        f"anchors {anchors}; {sum(p.numel() for p in model.parameters())} parameters; input {height}x{width}; "
+        f"{precision}"
+    )
+    background = ThreadPoolExecutor(1)  # the next batch is prepared while this one trains
+    pending = background.submit(data.sample, batch)
     while (elapsed := time.perf_counter() - start) < budget_s:
         frac = elapsed / budget_s
         scale = min(1.0, (step + 1) / 100) * (0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * frac)))
         for group in opt.param_groups:
             group["lr"] = lr * scale
-        x, targets = data.sample(batch)
+        x, targets = pending.result()
+        pending = background.submit(data.sample, batch)
         model.train()
-        loss, parts = loss_fn(model(x), targets)
+        # bf16 autocast runs the convolutions on the CPU's AMX/AVX-512 bf16 units (2x on this machine);
+        # the loss and the weights stay f32
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=precision == "bf16"):
+            maps = model(x)
+        loss, parts = loss_fn([m.float() for m in maps], targets)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         nn.utils.clip_grad_norm_(model.parameters(), 10.0)
@@ -244,11 +270,12 @@ def train(
         step += 1
         if step % 50 == 0:
             print(
-                f"step {step} {elapsed:.0f}s loss {float(loss):.4f} "
+                f"step {step} {elapsed:.0f}s loss {float(loss.detach()):.4f} "
                 + " ".join(f"{k} {v:.4f}" for k, v in parts.items()),
                 flush=True,
             )
             _save(out, ema.model, anchors, (height, width), step, elapsed, batch)
+    background.shutdown(cancel_futures=True)
     _save(out, ema.model, anchors, (height, width), step, time.perf_counter() - start, batch)
     print(f"done: {step} steps x {batch} images in {time.perf_counter() - start:.0f} s -> {out}")
 
@@ -278,6 +305,18 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--obj-iou-ratio", type=float, default=1.0, help="objectness target (1 - r) + r * IoU (YOLOv5 gr)"
     )
+    parser.add_argument(
+        "--precision",
+        choices=("bf16", "f32"),
+        default="bf16",
+        help="autocast the network to bf16 (weights and loss stay f32); f32 where the CPU has no bf16 units",
+    )
+    parser.add_argument(
+        "--zoom",
+        type=lambda text: tuple(float(v) for v in text.split(",")),
+        default=(0.6, 1.6),
+        help="scale jitter range, e.g. 0.6,1.6; 1,1 turns it off",
+    )
     args = parser.parse_args(argv)
     if args.class_weights is not None and len(args.class_weights) != len(PART_CLASSES):
         parser.error(f"Expected {len(PART_CLASSES)} class weights, got {len(args.class_weights)} - at --class-weights")
@@ -291,6 +330,8 @@ def main(argv: list[str] | None = None) -> int:
         args.init,
         args.class_weights,
         args.obj_iou_ratio,
+        args.precision,
+        args.zoom,
     )
     return 0
 
