@@ -199,6 +199,8 @@ def run_async(
         "deprojection_ms": float(np.mean([t.localise_ns for t in times])) * 1e-6,
         "publish_ms": float(np.mean(recorder.publish_ms)),
         "nms_deproj_p99_ms": pct([(t.nms_ns + t.localise_ns) * 1e-6 for t in times], 99),
+        "nms_deproj_p50_ms": pct([(t.nms_ns + t.localise_ns) * 1e-6 for t in times], 50),
+        "nms_deproj_cpu_p99_ms": pct([t.postprocess_cpu_ns * 1e-6 for t in times], 99),
         "detections_per_frame": float(np.mean([len(r.detections) for r in recorder.results])),
     }
 
@@ -273,6 +275,12 @@ def main() -> int:
         f"p99 frame-to-publish < 25 ms at 60 Hz: {paced['p99_ms']:.1f} {'met' if paced['p99_ms'] < 25 else 'MISSED'}; "
         f"NMS + deprojection p99 < 1 ms: {paced['nms_deproj_p99_ms']:.3f} "
         f"{'met' if paced['nms_deproj_p99_ms'] < 1 else 'MISSED'}"
+    )
+    print(
+        f"NMS + deprojection at 60 Hz: wall p50 {paced['nms_deproj_p50_ms']:.3f} ms, "
+        f"p99 {paced['nms_deproj_p99_ms']:.3f} ms; "
+        f"CPU time of the callback thread p99 {paced['nms_deproj_cpu_p99_ms']:.3f} ms "
+        "(wall minus CPU = time the OS ran the inference threads instead)"
     )
     print(f"detections per frame (async): {fast['detections_per_frame']:.1f}")
     print("preprocess = host u8 resize (OpenCV); BGR->RGB, pad, scale, layout run in-graph inside inference")

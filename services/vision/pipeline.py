@@ -43,6 +43,9 @@ class StageTimes:
     nms_ns: int = 0
     localise_ns: int = 0
     publish_ns: int = 0
+    postprocess_cpu_ns: int = 0
+    """CPU time of this thread in NMS + localisation: the wall figures above also hold the time the OS gave
+    the inference threads instead, which on a 2-core board is most of their tail."""
 
 
 @dataclass(frozen=True)
@@ -66,23 +69,26 @@ class Pipeline:
         extrinsics: Extrinsics,
         *,
         perf_ns: Callable[[], int] = time.perf_counter_ns,
+        cpu_ns: Callable[[], int] = time.thread_time_ns,
     ) -> None:
-        # perf_ns only measures stage durations for health and the bench; no decision depends on it.
+        # perf_ns and cpu_ns only measure stage durations for health and the bench; no decision depends on them.
         self.detector = detector
         self.thresholds = thresholds
         self.policy = policy
         self.extrinsics = extrinsics
         self._perf_ns = perf_ns
+        self._cpu_ns = cpu_ns
 
     def finish(self, frame: Frame, rows: np.ndarray, letterbox: Letterbox, times: StageTimes) -> FrameResult:
         """Decode + NMS + undo letterbox, then localise: the post-inference half of both paths."""
-        t0 = self._perf_ns()
+        c0, t0 = self._cpu_ns(), self._perf_ns()
         candidates = decode(rows, self.thresholds.conf)
         kept = nms_opencv(candidates, self.thresholds.iou, self.thresholds.max_detections)
         boxes = Boxes(letterbox.to_source(kept.xyxy), kept.scores, kept.classes)
         t1 = self._perf_ns()
         detections = localise(boxes, frame.depth, frame.depth_scale_m, frame.intrinsics, self.extrinsics, self.policy)
         times.nms_ns, times.localise_ns = t1 - t0, self._perf_ns() - t1
+        times.postprocess_cpu_ns = self._cpu_ns() - c0
         return FrameResult(frame, boxes, detections, times)
 
     def process(self, frame: Frame) -> FrameResult:

@@ -57,12 +57,16 @@ class Letterbox:
     def to_source(self, boxes_xyxy: np.ndarray) -> np.ndarray:
         """Boxes (N, 4) in model pixels -> source pixels, clipped to the image."""
         sx, sy = self.scale_xy
-        out = np.empty_like(boxes_xyxy, dtype=np.float64)
-        out[:, [0, 2]] = (boxes_xyxy[:, [0, 2]] - self.pad_left) / sx
-        out[:, [1, 3]] = (boxes_xyxy[:, [1, 3]] - self.pad_top) / sy
-        out[:, [0, 2]] = np.clip(out[:, [0, 2]], 0.0, self.source_wh[0])
-        out[:, [1, 3]] = np.clip(out[:, [1, 3]], 0.0, self.source_wh[1])
-        return out
+        out = (np.asarray(boxes_xyxy, dtype=np.float64) - self._pad_xyxy) / (sx, sy, sx, sy)
+        return np.clip(out, 0.0, self._source_xyxy, out=out)
+
+    @property
+    def _pad_xyxy(self) -> tuple[int, int, int, int]:
+        return (self.pad_left, self.pad_top, self.pad_left, self.pad_top)
+
+    @property
+    def _source_xyxy(self) -> tuple[int, int, int, int]:
+        return (self.source_wh[0], self.source_wh[1], self.source_wh[0], self.source_wh[1])
 
 
 @dataclass(frozen=True)

@@ -65,7 +65,9 @@ def test_distortion_moves_off_axis_rays(model: str) -> None:
 
 
 def test_matches_librealsense() -> None:
-    rs = pytest.importorskip("pyrealsense2", reason="pyrealsense2 (and libusb-1.0) not importable here")
+    rs = pytest.importorskip(
+        "pyrealsense2", reason="pyrealsense2 (and libusb-1.0) not importable here", exc_type=ImportError
+    )
     rs_models = {
         "none": rs.distortion.none,
         "brown_conrady": rs.distortion.brown_conrady,

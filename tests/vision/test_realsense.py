@@ -15,7 +15,9 @@ from services.vision.deproject import deproject, project
 from services.vision.frames import Frame, SourceEndedError, SourceError
 
 rs_source = pytest.importorskip(
-    "services.vision.sources.realsense", reason="pyrealsense2 not importable (no wheel, or libusb-1.0 missing)"
+    "services.vision.sources.realsense",
+    reason="pyrealsense2 not importable (no wheel, or libusb-1.0 missing)",
+    exc_type=ImportError,  # a missing libusb is an ImportError, not ModuleNotFoundError
 )
 
 W, H = 160, 120
