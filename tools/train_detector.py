@@ -70,9 +70,14 @@ class YoloLoss:
     box is still loose (low IoU) is not taught a low score."""
 
     def __init__(
-        self, model: TinyYolo, class_weights: tuple[float, ...] | None = None, obj_iou_ratio: float = 1.0
+        self,
+        model: TinyYolo,
+        class_weights: tuple[float, ...] | None = None,
+        obj_iou_ratio: float = 1.0,
+        gains: tuple[float, float, float] = (GAIN_BOX, GAIN_OBJ, GAIN_CLS),
     ) -> None:
         self.model = model
+        self.gains = gains
         self.bce = nn.BCEWithLogitsLoss()
         self.bce_rows = nn.BCEWithLogitsLoss(reduction="none")
         self.class_weights = torch.tensor(class_weights or [1.0] * model.nc, dtype=torch.float32)
@@ -104,7 +109,8 @@ class YoloLoss:
                 onehot[torch.arange(len(tcls)), tcls] = 1.0
                 loss_cls = loss_cls + (self.bce_rows(ps[:, 5:], onehot).mean(dim=1) * weight).mean()
             loss_obj = loss_obj + BALANCE[level] * self.bce(raw[..., 4], obj_target)
-        total = GAIN_BOX * loss_box + GAIN_OBJ * loss_obj + GAIN_CLS * loss_cls
+        gain_box, gain_obj, gain_cls = self.gains
+        total = gain_box * loss_box + gain_obj * loss_obj + gain_cls * loss_cls
         return total, {
             "box": float(loss_box.detach()),
             "obj": float(loss_obj.detach()),
@@ -220,6 +226,7 @@ def train(
     obj_iou_ratio: float = 1.0,
     precision: str = "bf16",
     zoom: tuple[float, float] = (0.6, 1.6),
+    gains: tuple[float, float, float] = (GAIN_BOX, GAIN_OBJ, GAIN_CLS),
 ) -> None:
     torch.set_num_threads(2)
     torch.manual_seed(seed)
@@ -237,7 +244,7 @@ def train(
         initialise_biases(model, height * width)
     model = model.to(memory_format=torch.channels_last)
     ema = Ema(model)
-    loss_fn = YoloLoss(model, class_weights, obj_iou_ratio)
+    loss_fn = YoloLoss(model, class_weights, obj_iou_ratio, gains)
     decay, no_decay = [], []
     for name, p in model.named_parameters():
         (no_decay if p.ndim <= 1 or name.endswith(".bias") else decay).append(p)
@@ -317,7 +324,15 @@ def main(argv: list[str] | None = None) -> int:
         default=(0.6, 1.6),
         help="scale jitter range, e.g. 0.6,1.6; 1,1 turns it off",
     )
+    parser.add_argument(
+        "--gains",
+        type=lambda text: tuple(float(v) for v in text.split(",")),
+        default=(GAIN_BOX, GAIN_OBJ, GAIN_CLS),
+        help=f"loss gains box,obj,cls (default {GAIN_BOX},{GAIN_OBJ},{GAIN_CLS})",
+    )
     args = parser.parse_args(argv)
+    if len(args.gains) != 3:
+        parser.error(f"Expected 3 gains (box,obj,cls), got {len(args.gains)} - at --gains")
     if args.class_weights is not None and len(args.class_weights) != len(PART_CLASSES):
         parser.error(f"Expected {len(PART_CLASSES)} class weights, got {len(args.class_weights)} - at --class-weights")
     train(
@@ -332,6 +347,7 @@ def main(argv: list[str] | None = None) -> int:
         args.obj_iou_ratio,
         args.precision,
         args.zoom,
+        args.gains,
     )
     return 0
 

@@ -6419,7 +6419,7 @@
 			</output>
 		</layer>
 		<layer id="330" name="/Constant" type="Const" version="opset1">
-			<data element_type="i64" shape="5" offset="845446" size="40" />
+			<data element_type="i64" shape="5" offset="845448" size="40" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -6453,7 +6453,7 @@
 			</output>
 		</layer>
 		<layer id="332" name="Constant_774" type="Const" version="opset1">
-			<data element_type="i64" shape="5" offset="845486" size="40" />
+			<data element_type="i64" shape="5" offset="845488" size="40" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>5</dim>
@@ -6504,7 +6504,7 @@
 			</output>
 		</layer>
 		<layer id="335" name="/Constant_10" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845526" size="8" />
+			<data element_type="i64" shape="1" offset="845528" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_10_output_0">
 					<dim>1</dim>
@@ -6512,7 +6512,7 @@
 			</output>
 		</layer>
 		<layer id="336" name="/Constant_11" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845534" size="8" />
+			<data element_type="i64" shape="1" offset="845536" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_11_output_0">
 					<dim>1</dim>
@@ -6520,7 +6520,7 @@
 			</output>
 		</layer>
 		<layer id="337" name="/Constant_12" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845542" size="8" />
+			<data element_type="i64" shape="1" offset="845544" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_12_output_0">
 					<dim>1</dim>
@@ -6528,7 +6528,7 @@
 			</output>
 		</layer>
 		<layer id="338" name="/Constant_9" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845550" size="8" />
+			<data element_type="i64" shape="1" offset="845552" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_9_output_0">
 					<dim>1</dim>
@@ -6567,8 +6567,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="340" name="Constant_6052_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="845558" size="2" />
+		<layer id="340" name="Constant_6110_compressed" type="Const" version="opset1">
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="845560" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -6579,7 +6579,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="341" name="Constant_6052" type="Convert" version="opset1">
+		<layer id="341" name="Constant_6110" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<rt_info>
 				<attribute name="decompression" version="0" />
@@ -6603,7 +6603,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="342" name="Multiply_5993" type="Multiply" version="opset1">
+		<layer id="342" name="Multiply_6051" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -6631,8 +6631,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="343" name="Constant_5995_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 32, 56, 2" offset="845560" size="7168" />
+		<layer id="343" name="Constant_6053_compressed" type="Const" version="opset1">
+			<data element_type="f16" shape="1, 1, 32, 56, 2" offset="845562" size="7168" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -6643,7 +6643,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="344" name="Constant_5995" type="Convert" version="opset1">
+		<layer id="344" name="Constant_6053" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<rt_info>
 				<attribute name="decompression" version="0" />
@@ -6696,7 +6696,7 @@
 			</output>
 		</layer>
 		<layer id="346" name="/Constant_17" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845534" size="8" />
+			<data element_type="i64" shape="1" offset="845536" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_17_output_0">
 					<dim>1</dim>
@@ -6704,7 +6704,7 @@
 			</output>
 		</layer>
 		<layer id="347" name="/Constant_18" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845550" size="8" />
+			<data element_type="i64" shape="1" offset="845552" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_18_output_0">
 					<dim>1</dim>
@@ -6712,7 +6712,7 @@
 			</output>
 		</layer>
 		<layer id="348" name="/Constant_19" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845542" size="8" />
+			<data element_type="i64" shape="1" offset="845544" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_19_output_0">
 					<dim>1</dim>
@@ -6720,7 +6720,7 @@
 			</output>
 		</layer>
 		<layer id="349" name="/Constant_16" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845550" size="8" />
+			<data element_type="i64" shape="1" offset="845552" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_16_output_0">
 					<dim>1</dim>
@@ -6759,8 +6759,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="351" name="Constant_6053_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852728" size="2" />
+		<layer id="351" name="Constant_6111_compressed" type="Const" version="opset1">
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852730" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -6771,7 +6771,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="352" name="Constant_6053" type="Convert" version="opset1">
+		<layer id="352" name="Constant_6111" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<rt_info>
 				<attribute name="decompression" version="0" />
@@ -6823,8 +6823,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="354" name="Constant_6054_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852728" size="2" />
+		<layer id="354" name="Constant_6112_compressed" type="Const" version="opset1">
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852730" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -6835,7 +6835,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="355" name="Constant_6054" type="Convert" version="opset1">
+		<layer id="355" name="Constant_6112" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<rt_info>
 				<attribute name="decompression" version="0" />
@@ -6888,7 +6888,7 @@
 			</output>
 		</layer>
 		<layer id="357" name="onnx::Mul_1010_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="852730" size="12" />
+			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="852732" size="12" />
 			<output>
 				<port id="0" precision="FP16" names="onnx::Mul_1010">
 					<dim>1</dim>
@@ -6952,7 +6952,7 @@
 			</output>
 		</layer>
 		<layer id="360" name="/Constant_23" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845550" size="8" />
+			<data element_type="i64" shape="1" offset="845552" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_23_output_0">
 					<dim>1</dim>
@@ -6960,7 +6960,7 @@
 			</output>
 		</layer>
 		<layer id="361" name="/Constant_24" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="852742" size="8" />
+			<data element_type="i64" shape="1" offset="852744" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_24_output_0">
 					<dim>1</dim>
@@ -6968,7 +6968,7 @@
 			</output>
 		</layer>
 		<layer id="362" name="/Constant_25" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845542" size="8" />
+			<data element_type="i64" shape="1" offset="845544" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_25_output_0">
 					<dim>1</dim>
@@ -6976,7 +6976,7 @@
 			</output>
 		</layer>
 		<layer id="363" name="/Constant_22" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845550" size="8" />
+			<data element_type="i64" shape="1" offset="845552" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_22_output_0">
 					<dim>1</dim>
@@ -7051,7 +7051,7 @@
 			</output>
 		</layer>
 		<layer id="366" name="/Constant_26" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="852750" size="24" />
+			<data element_type="i64" shape="3" offset="852752" size="24" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -7084,7 +7084,7 @@
 			</output>
 		</layer>
 		<layer id="368" name="heads.1.weight_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="27, 64, 1, 1" offset="852774" size="3456" />
+			<data element_type="f16" shape="27, 64, 1, 1" offset="852776" size="3456" />
 			<output>
 				<port id="0" precision="FP16" names="heads.1.weight">
 					<dim>27</dim>
@@ -7142,7 +7142,7 @@
 			</output>
 		</layer>
 		<layer id="371" name="Reshape_789_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 27, 1, 1" offset="856230" size="54" />
+			<data element_type="f16" shape="1, 27, 1, 1" offset="856232" size="54" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -7200,7 +7200,7 @@
 			</output>
 		</layer>
 		<layer id="374" name="/Constant_1" type="Const" version="opset1">
-			<data element_type="i64" shape="5" offset="856284" size="40" />
+			<data element_type="i64" shape="5" offset="856288" size="40" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -7234,7 +7234,7 @@
 			</output>
 		</layer>
 		<layer id="376" name="Constant_793" type="Const" version="opset1">
-			<data element_type="i64" shape="5" offset="845486" size="40" />
+			<data element_type="i64" shape="5" offset="845488" size="40" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>5</dim>
@@ -7285,7 +7285,7 @@
 			</output>
 		</layer>
 		<layer id="379" name="/Constant_34" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845526" size="8" />
+			<data element_type="i64" shape="1" offset="845528" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_34_output_0">
 					<dim>1</dim>
@@ -7293,7 +7293,7 @@
 			</output>
 		</layer>
 		<layer id="380" name="/Constant_35" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845534" size="8" />
+			<data element_type="i64" shape="1" offset="845536" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_35_output_0">
 					<dim>1</dim>
@@ -7301,7 +7301,7 @@
 			</output>
 		</layer>
 		<layer id="381" name="/Constant_36" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845542" size="8" />
+			<data element_type="i64" shape="1" offset="845544" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_36_output_0">
 					<dim>1</dim>
@@ -7309,7 +7309,7 @@
 			</output>
 		</layer>
 		<layer id="382" name="/Constant_33" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845550" size="8" />
+			<data element_type="i64" shape="1" offset="845552" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_33_output_0">
 					<dim>1</dim>
@@ -7348,8 +7348,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="384" name="Constant_6055_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="856324" size="2" />
+		<layer id="384" name="Constant_6113_compressed" type="Const" version="opset1">
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="856328" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -7360,7 +7360,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="385" name="Constant_6055" type="Convert" version="opset1">
+		<layer id="385" name="Constant_6113" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<rt_info>
 				<attribute name="decompression" version="0" />
@@ -7384,7 +7384,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="386" name="Multiply_6003" type="Multiply" version="opset1">
+		<layer id="386" name="Multiply_6061" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -7412,8 +7412,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="387" name="Constant_6005_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 16, 28, 2" offset="856326" size="1792" />
+		<layer id="387" name="Constant_6063_compressed" type="Const" version="opset1">
+			<data element_type="f16" shape="1, 1, 16, 28, 2" offset="856330" size="1792" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -7424,7 +7424,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="388" name="Constant_6005" type="Convert" version="opset1">
+		<layer id="388" name="Constant_6063" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<rt_info>
 				<attribute name="decompression" version="0" />
@@ -7477,7 +7477,7 @@
 			</output>
 		</layer>
 		<layer id="390" name="/Constant_41" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845534" size="8" />
+			<data element_type="i64" shape="1" offset="845536" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_41_output_0">
 					<dim>1</dim>
@@ -7485,7 +7485,7 @@
 			</output>
 		</layer>
 		<layer id="391" name="/Constant_42" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845550" size="8" />
+			<data element_type="i64" shape="1" offset="845552" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_42_output_0">
 					<dim>1</dim>
@@ -7493,7 +7493,7 @@
 			</output>
 		</layer>
 		<layer id="392" name="/Constant_43" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845542" size="8" />
+			<data element_type="i64" shape="1" offset="845544" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_43_output_0">
 					<dim>1</dim>
@@ -7501,7 +7501,7 @@
 			</output>
 		</layer>
 		<layer id="393" name="/Constant_40" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845550" size="8" />
+			<data element_type="i64" shape="1" offset="845552" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_40_output_0">
 					<dim>1</dim>
@@ -7540,8 +7540,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="395" name="Constant_6056_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852728" size="2" />
+		<layer id="395" name="Constant_6114_compressed" type="Const" version="opset1">
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852730" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -7552,7 +7552,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="396" name="Constant_6056" type="Convert" version="opset1">
+		<layer id="396" name="Constant_6114" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<rt_info>
 				<attribute name="decompression" version="0" />
@@ -7604,8 +7604,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="398" name="Constant_6057_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852728" size="2" />
+		<layer id="398" name="Constant_6115_compressed" type="Const" version="opset1">
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852730" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -7616,7 +7616,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="399" name="Constant_6057" type="Convert" version="opset1">
+		<layer id="399" name="Constant_6115" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<rt_info>
 				<attribute name="decompression" version="0" />
@@ -7669,7 +7669,7 @@
 			</output>
 		</layer>
 		<layer id="401" name="onnx::Mul_1049_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="858118" size="12" />
+			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="858122" size="12" />
 			<output>
 				<port id="0" precision="FP16" names="onnx::Mul_1049">
 					<dim>1</dim>
@@ -7733,7 +7733,7 @@
 			</output>
 		</layer>
 		<layer id="404" name="/Constant_47" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845550" size="8" />
+			<data element_type="i64" shape="1" offset="845552" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_47_output_0">
 					<dim>1</dim>
@@ -7741,7 +7741,7 @@
 			</output>
 		</layer>
 		<layer id="405" name="/Constant_48" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="852742" size="8" />
+			<data element_type="i64" shape="1" offset="852744" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_48_output_0">
 					<dim>1</dim>
@@ -7749,7 +7749,7 @@
 			</output>
 		</layer>
 		<layer id="406" name="/Constant_49" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845542" size="8" />
+			<data element_type="i64" shape="1" offset="845544" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_49_output_0">
 					<dim>1</dim>
@@ -7757,7 +7757,7 @@
 			</output>
 		</layer>
 		<layer id="407" name="/Constant_46" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845550" size="8" />
+			<data element_type="i64" shape="1" offset="845552" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_46_output_0">
 					<dim>1</dim>
@@ -7832,7 +7832,7 @@
 			</output>
 		</layer>
 		<layer id="410" name="/Constant_50" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="858130" size="24" />
+			<data element_type="i64" shape="3" offset="858136" size="24" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -7865,7 +7865,7 @@
 			</output>
 		</layer>
 		<layer id="412" name="heads.2.weight_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="27, 128, 1, 1" offset="858154" size="6912" />
+			<data element_type="f16" shape="27, 128, 1, 1" offset="858160" size="6912" />
 			<output>
 				<port id="0" precision="FP16" names="heads.2.weight">
 					<dim>27</dim>
@@ -7923,7 +7923,7 @@
 			</output>
 		</layer>
 		<layer id="415" name="Reshape_808_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 27, 1, 1" offset="865066" size="54" />
+			<data element_type="f16" shape="1, 27, 1, 1" offset="865072" size="54" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -7981,7 +7981,7 @@
 			</output>
 		</layer>
 		<layer id="418" name="/Constant_2" type="Const" version="opset1">
-			<data element_type="i64" shape="5" offset="865120" size="40" />
+			<data element_type="i64" shape="5" offset="865128" size="40" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -8015,7 +8015,7 @@
 			</output>
 		</layer>
 		<layer id="420" name="Constant_812" type="Const" version="opset1">
-			<data element_type="i64" shape="5" offset="845486" size="40" />
+			<data element_type="i64" shape="5" offset="845488" size="40" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>5</dim>
@@ -8066,7 +8066,7 @@
 			</output>
 		</layer>
 		<layer id="423" name="/Constant_58" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845526" size="8" />
+			<data element_type="i64" shape="1" offset="845528" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_58_output_0">
 					<dim>1</dim>
@@ -8074,7 +8074,7 @@
 			</output>
 		</layer>
 		<layer id="424" name="/Constant_59" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845534" size="8" />
+			<data element_type="i64" shape="1" offset="845536" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_59_output_0">
 					<dim>1</dim>
@@ -8082,7 +8082,7 @@
 			</output>
 		</layer>
 		<layer id="425" name="/Constant_60" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845542" size="8" />
+			<data element_type="i64" shape="1" offset="845544" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_60_output_0">
 					<dim>1</dim>
@@ -8090,7 +8090,7 @@
 			</output>
 		</layer>
 		<layer id="426" name="/Constant_57" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845550" size="8" />
+			<data element_type="i64" shape="1" offset="845552" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_57_output_0">
 					<dim>1</dim>
@@ -8129,8 +8129,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="428" name="Constant_6058_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="865160" size="2" />
+		<layer id="428" name="Constant_6116_compressed" type="Const" version="opset1">
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="865168" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -8141,7 +8141,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="429" name="Constant_6058" type="Convert" version="opset1">
+		<layer id="429" name="Constant_6116" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<rt_info>
 				<attribute name="decompression" version="0" />
@@ -8165,7 +8165,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="430" name="Multiply_6013" type="Multiply" version="opset1">
+		<layer id="430" name="Multiply_6071" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8193,8 +8193,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="431" name="Constant_6015_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 8, 14, 2" offset="865162" size="448" />
+		<layer id="431" name="Constant_6073_compressed" type="Const" version="opset1">
+			<data element_type="f16" shape="1, 1, 8, 14, 2" offset="865170" size="448" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -8205,7 +8205,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="432" name="Constant_6015" type="Convert" version="opset1">
+		<layer id="432" name="Constant_6073" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<rt_info>
 				<attribute name="decompression" version="0" />
@@ -8258,7 +8258,7 @@
 			</output>
 		</layer>
 		<layer id="434" name="/Constant_65" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845534" size="8" />
+			<data element_type="i64" shape="1" offset="845536" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_65_output_0">
 					<dim>1</dim>
@@ -8266,7 +8266,7 @@
 			</output>
 		</layer>
 		<layer id="435" name="/Constant_66" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845550" size="8" />
+			<data element_type="i64" shape="1" offset="845552" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_66_output_0">
 					<dim>1</dim>
@@ -8274,7 +8274,7 @@
 			</output>
 		</layer>
 		<layer id="436" name="/Constant_67" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845542" size="8" />
+			<data element_type="i64" shape="1" offset="845544" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_67_output_0">
 					<dim>1</dim>
@@ -8282,7 +8282,7 @@
 			</output>
 		</layer>
 		<layer id="437" name="/Constant_64" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845550" size="8" />
+			<data element_type="i64" shape="1" offset="845552" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_64_output_0">
 					<dim>1</dim>
@@ -8321,8 +8321,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="439" name="Constant_6059_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852728" size="2" />
+		<layer id="439" name="Constant_6117_compressed" type="Const" version="opset1">
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852730" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -8333,7 +8333,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="440" name="Constant_6059" type="Convert" version="opset1">
+		<layer id="440" name="Constant_6117" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<rt_info>
 				<attribute name="decompression" version="0" />
@@ -8385,8 +8385,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="442" name="Constant_6060_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852728" size="2" />
+		<layer id="442" name="Constant_6118_compressed" type="Const" version="opset1">
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852730" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -8397,7 +8397,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="443" name="Constant_6060" type="Convert" version="opset1">
+		<layer id="443" name="Constant_6118" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<rt_info>
 				<attribute name="decompression" version="0" />
@@ -8450,7 +8450,7 @@
 			</output>
 		</layer>
 		<layer id="445" name="onnx::Mul_1088_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="865610" size="12" />
+			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="865618" size="12" />
 			<output>
 				<port id="0" precision="FP16" names="onnx::Mul_1088">
 					<dim>1</dim>
@@ -8514,7 +8514,7 @@
 			</output>
 		</layer>
 		<layer id="448" name="/Constant_71" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845550" size="8" />
+			<data element_type="i64" shape="1" offset="845552" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_71_output_0">
 					<dim>1</dim>
@@ -8522,7 +8522,7 @@
 			</output>
 		</layer>
 		<layer id="449" name="/Constant_72" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="852742" size="8" />
+			<data element_type="i64" shape="1" offset="852744" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_72_output_0">
 					<dim>1</dim>
@@ -8530,7 +8530,7 @@
 			</output>
 		</layer>
 		<layer id="450" name="/Constant_73" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845542" size="8" />
+			<data element_type="i64" shape="1" offset="845544" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_73_output_0">
 					<dim>1</dim>
@@ -8538,7 +8538,7 @@
 			</output>
 		</layer>
 		<layer id="451" name="/Constant_70" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="845550" size="8" />
+			<data element_type="i64" shape="1" offset="845552" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_70_output_0">
 					<dim>1</dim>
@@ -8613,7 +8613,7 @@
 			</output>
 		</layer>
 		<layer id="454" name="/Constant_74" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="865622" size="24" />
+			<data element_type="i64" shape="3" offset="865632" size="24" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -9167,14 +9167,14 @@
 		<edge from-layer="456" from-port="3" to-layer="457" to-port="0" />
 	</edges>
 	<rt_info>
-		<info name="OpenVINO Runtime" value="2026.4.1-22982-e213a147257-releases/2026/4" />
-		<Runtime_version value="2026.4.1-22982-e213a147257-releases/2026/4" />
+		<info name="OpenVINO Runtime" value="2026.5.0-23836-f36b4c17f38-releases/2026/5" />
+		<Runtime_version value="2026.5.0-23836-f36b4c17f38-releases/2026/5" />
 		<conversion_parameters>
 			<input_model value="DIR/marvin_det.onnx" />
 			<is_python_object value="False" />
 		</conversion_parameters>
 		<framework>
-			<marvin_meta value="{&quot;anchors&quot;: [[[7.924530029296875, 6.9333343505859375], [14.264144897460938, 15.320755004882812], [22.933319091796875, 28.699996948242188]], [[39.54998779296875, 17.4339599609375], [42.66667175292969, 42.792449951171875], [77.132080078125, 31.5]], [[69.33334350585938, 64.39999389648438], [118.9333267211914, 95.09432983398438], [196.00001525878906, 166.39999389648438]]], &quot;input_hw&quot;: [256, 448], &quot;steps&quot;: 457, &quot;train_seconds&quot;: 420.74567059200035, &quot;batch&quot;: 32}" />
+			<marvin_meta value="{&quot;anchors&quot;: [[[7.0, 5.866668701171875], [12.599990844726562, 14.0], [25.20000457763672, 17.962265014648438]], [[29.333328247070312, 33.599998474121094], [61.33331298828125, 24.5], [49.660377502441406, 48.60377502441406]], [[83.20001220703125, 64.5333251953125], [122.49998474121094, 105.13206481933594], [202.867919921875, 172.1999969482422]]], &quot;input_hw&quot;: [256, 448], &quot;steps&quot;: 11141, &quot;train_seconds&quot;: 6300.238496786, &quot;batch&quot;: 32}" />
 			<names value="{0: 'body', 1: 'solar_panel', 2: 'antenna', 3: 'thruster'}" />
 			<stride value="32" />
 		</framework>
