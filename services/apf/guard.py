@@ -5,7 +5,8 @@ like a spring towards the body, and inflation moves the repulsive nodes *outward
 panel roots a chaser passes on its way to a port; a spinning target can also sweep a panel into a
 chaser frozen while another docks. The guard keeps a clearance to the panels as measured (not
 inflated): a planned move that would end within the clearance slides to the nearest clear minimum
-move, and a chaser already within it (frozen or not) steps straight away from the nearest point.
+move, and a chaser already within it (frozen or not) steps away from the nearest point, to where the
+clearance to every keep-out is largest.
 """
 
 from __future__ import annotations
@@ -106,7 +107,8 @@ def guard_commands(
     goals_m (N, 3) where each chaser is heading (default: the end of its planned move).
     A planned move that would end inside the clearance is replaced by the clear minimum move that ends
     nearest to the chaser's goal (SLIDE); a chaser already inside the clearance is moved one
-    minimum step straight away from the nearest point (RETREAT); with no clear move it holds (HOLD).
+    minimum step away from the nearest point (within 60 deg of straight away), the one that ends
+    clearest of all keep-outs (RETREAT); with no clear move it holds (HOLD).
     """
     n = len(positions)
     verdict = np.full(n, NONE, dtype=np.int8)
@@ -121,19 +123,22 @@ def guard_commands(
         there, _ = _min_margin(keepout, clearance, positions[k] + planned_m[k])
         if min(here, there) >= 0.0:
             continue
+        ends = positions[k] + _STEPS * step
+        end_margins = (np.linalg.norm(ends[:, None, :] - keepout[None, :, :], axis=2) - clearance[None, :]).min(axis=1)
         if here < 0.0:
             away = positions[k] - keepout[nearest_here]
             norm = float(np.linalg.norm(away))
-            if norm > 1e-9:
-                direction = away / norm
-                axes = np.abs(direction) >= 0.5 * np.abs(direction).max()
-                verdict[k], instead[k] = RETREAT, np.where(axes, np.sign(direction) * step, 0.0)
+            outward = np.flatnonzero(_STEPS @ away > 0.5 * norm * np.linalg.norm(_STEPS, axis=1)) if norm > 1e-9 else []
+            if len(outward):
+                # Away from the nearest point, and of those moves the one that ends clearest of every
+                # keep-out: stepping straight back from an antenna must not put the chaser on a panel.
+                best = outward[int(np.argmax(end_margins[outward]))]
+                verdict[k], instead[k] = RETREAT, _STEPS[best] * step
             else:
                 verdict[k] = HOLD
             continue
         # The clear minimum move whose end lies nearest the end the field wanted: it slides round the panel.
-        ends = positions[k] + _STEPS * step
-        clear = (np.linalg.norm(ends[:, None, :] - keepout[None, :, :], axis=2) - clearance[None, :]).min(axis=1) >= 0
+        clear = end_margins >= 0
         if clear.any():
             goal = positions[k] + planned_m[k] if goals_m is None else goals_m[k]
             best = np.flatnonzero(clear)[int(np.argmin(np.linalg.norm(ends[clear] - goal, axis=1)))]

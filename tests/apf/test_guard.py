@@ -88,3 +88,24 @@ def test_a_frozen_chaser_next_to_a_panel_is_moved_away() -> None:
     moves = {c.drone_id: c.action for c in out.commands}
     assert guidance.frozen_by == "d1"
     assert "d2" in moves and moves["d2"].x_cm > 0, f"d2 was left next to the panel: {out.commands}"
+
+
+def test_a_retreat_from_one_keep_out_does_not_step_towards_another() -> None:
+    """Inside an antenna's clearance with a panel straight behind: the step back must not close on the panel."""
+    antenna = np.array([[0.0, 0.0, 0.0]])
+    s = np.linspace(-0.1, 0.1, 5)
+    panel = np.array([(0.7, y, z) for y in s for z in s])
+    keepout = np.vstack([antenna, panel])
+    settings = GuardSettings(clearance_m=0.35)
+    position = np.array([[0.2, 0.0, 0.0]])
+    verdict, instead = guard_commands(position, np.zeros((1, 3)), keepout, settings)
+    assert verdict.tolist() == [RETREAT]
+    end = position[0] + instead[0]
+    straight_back = position[0] + np.array([0.2, 0.0, 0.0])
+
+    def margin(point: np.ndarray) -> float:
+        return float(np.linalg.norm(keepout - point, axis=1).min() - settings.clearance_m)
+
+    assert np.linalg.norm(end - antenna[0]) > np.linalg.norm(position[0] - antenna[0])  # still away
+    assert margin(end) > margin(straight_back)
+    assert np.linalg.norm(panel - end, axis=1).min() > np.linalg.norm(panel - straight_back, axis=1).min()
