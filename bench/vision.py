@@ -280,7 +280,7 @@ def main() -> int:
         f"NMS + deprojection at 60 Hz: wall p50 {paced['nms_deproj_p50_ms']:.3f} ms, "
         f"p99 {paced['nms_deproj_p99_ms']:.3f} ms; "
         f"CPU time of the callback thread p99 {paced['nms_deproj_cpu_p99_ms']:.3f} ms "
-        "(wall minus CPU = time the OS ran the inference threads instead)"
+        "(wall minus CPU = time the OS ran other threads instead)"
     )
     print(f"detections per frame (async): {fast['detections_per_frame']:.1f}")
     print("preprocess = host u8 resize (OpenCV); BGR->RGB, pad, scale, layout run in-graph inside inference")

@@ -44,8 +44,9 @@ class StageTimes:
     localise_ns: int = 0
     publish_ns: int = 0
     postprocess_cpu_ns: int = 0
-    """CPU time of this thread in NMS + localisation: the wall figures above also hold the time the OS gave
-    the inference threads instead, which on a 2-core board is most of their tail."""
+    """CPU time of this thread in NMS + localisation. The wall figures above also count time the OS gave
+    other threads; comparing the two tells preemption from work (on the 2-core bench machine they match:
+    the tail is work, slowed by the inference threads sharing the caches)."""
 
 
 @dataclass(frozen=True)
