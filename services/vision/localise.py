@@ -169,17 +169,19 @@ def localise(
     points = np.zeros((n * 5, 3))
     if valid.any():
         points[valid] = extrinsics.apply(deproject(intrinsics, uv[valid], z[valid]))
-    points = points.reshape(n, 5, 3)
-    valid = valid.reshape(n, 5)
+    # One tolist() per array: Python floats in bulk instead of a numpy scalar per field.
+    point_rows = points.reshape(n, 5, 3).tolist()
+    valid_rows = valid.reshape(n, 5).tolist()
+    confidences = np.clip(boxes.scores, 0.0, 1.0).tolist()
+    box_rows = np.asarray(boxes.xyxy, dtype=np.float64).tolist()
     return [
         Detection(
-            part=PART_CLASSES[int(boxes.classes[i])],  # type: ignore[arg-type]
-            confidence=float(min(1.0, max(0.0, boxes.scores[i]))),
-            box_px=tuple(float(v) for v in boxes.xyxy[i]),  # type: ignore[arg-type]
-            points=[
-                TargetPoint(float(p[0]), float(p[1]), float(p[2]), True) if ok else _INVALID
-                for p, ok in zip(points[i], valid[i], strict=True)
-            ],
+            part=PART_CLASSES[cls],  # type: ignore[arg-type]
+            confidence=confidence,
+            box_px=tuple(box),  # type: ignore[arg-type]
+            points=[TargetPoint(p[0], p[1], p[2], True) if ok else _INVALID for p, ok in zip(pts, oks, strict=True)],
         )
-        for i in range(n)
+        for cls, confidence, box, pts, oks in zip(
+            boxes.classes.tolist(), confidences, box_rows, point_rows, valid_rows, strict=True
+        )
     ]
