@@ -180,7 +180,8 @@ class Batches:
     """Random batches from the memory-mapped dataset: scale/shift jitter, horizontal flips, colour-channel gain.
 
     The zoom (0.6-1.6x about a random centre, pad 114 like the letterbox) shows the network parts at
-    sizes the fixed renders do not have, which is what carries it to the held-out set's larger geometry.
+    sizes the fixed renders do not have; it is meant to carry it to the held-out set's larger geometry (no
+    ablation was run: the model card gives only the figures with it).
     """
 
     def __init__(self, data_dir: Path, split: str, seed: int, zoom: tuple[float, float] = (0.6, 1.6)) -> None:
