@@ -8,7 +8,8 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-PAD_BGR = (114, 114, 114)
+from tools.detect_utils import PAD_VALUE
+
 MIN_SIDE_PX = 2.0
 MIN_AREA_KEPT = 0.35
 """A box cut by the frame edge stays a label while this share of its area remains (YOLOv5 keeps 10 %; a
@@ -25,7 +26,7 @@ def zoom(
     tx = cx * (1 - s) + rng.uniform(-0.25, 0.25) * width
     ty = cy * (1 - s) + rng.uniform(-0.25, 0.25) * height
     matrix = np.array([[s, 0, tx], [0, s, ty]], np.float32)
-    out = cv2.warpAffine(image, matrix, (width, height), flags=cv2.INTER_LINEAR, borderValue=PAD_BGR)
+    out = cv2.warpAffine(image, matrix, (width, height), flags=cv2.INTER_LINEAR, borderValue=(PAD_VALUE,) * 3)
     boxes = labels[:, 1:5] * s + np.array([tx, ty, tx, ty], np.float32)
     area = (boxes[:, 2] - boxes[:, 0]) * (boxes[:, 3] - boxes[:, 1])
     boxes[:, [0, 2]] = boxes[:, [0, 2]].clip(0, width)
