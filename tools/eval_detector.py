@@ -19,7 +19,7 @@ from schemas.vision import PART_CLASSES
 from sim.camera.geometry import D435I_COLOR_848X480, RECOMMENDED_CAMERA_POSITION_M, CameraPose
 from sim.camera.rig import LabCameraRig
 from sim.world import Target
-from tools.detect_utils import INPUT_HW, average_precision, decode, letterbox, to_input_tensor
+from tools.detect_utils import INPUT_HW, average_precision, box_iou, decode, letterbox, to_input_tensor
 from tools.gen_dataset import MIN_VISIBLE_PX
 
 
@@ -80,6 +80,39 @@ def report(name: str, detections: list[np.ndarray], truths: list[np.ndarray]) ->
     return aps
 
 
+def error_breakdown(detections: list[np.ndarray], truths: list[np.ndarray], score: float = 0.4) -> None:
+    """Where the AP goes: truth found at IoU 0.5 and 0.3 (any score >= 0.05), and what each false
+    positive scoring >= `score` lies on (a loose box on a true part, a box over two parts, background)."""
+    for c, cls in enumerate(PART_CLASSES):
+        best, kinds = [], {"loose (IoU 0.1-0.5)": 0, "over 2+ parts": 0, "other class": 0, "background": 0}
+        for det, gt in zip(detections, truths, strict=True):
+            det_c, gt_c, gt_other = det[det[:, 5] == c], gt[gt[:, 0] == c, 1:5], gt[gt[:, 0] != c, 1:5]
+            if len(gt_c):
+                seen = det_c[det_c[:, 4] >= 0.05, :4]
+                best += list(box_iou(gt_c, seen).max(axis=1) if len(seen) else np.zeros(len(gt_c)))
+            confident = det_c[det_c[:, 4] >= score]
+            iou = box_iou(confident[:, :4], gt_c) if len(gt_c) else np.zeros((len(confident), 0))
+            matched: set[int] = set()
+            for k in np.argsort(-confident[:, 4]):
+                j = int(iou[k].argmax()) if iou.shape[1] else -1
+                if j >= 0 and iou[k, j] >= 0.5 and j not in matched:
+                    matched.add(j)
+                elif iou.shape[1] and (iou[k] > 0.1).sum() >= 2:
+                    kinds["over 2+ parts"] += 1
+                elif j >= 0 and iou[k, j] > 0.1:
+                    kinds["loose (IoU 0.1-0.5)"] += 1
+                elif len(gt_other) and box_iou(confident[k : k + 1, :4], gt_other).max() > 0.3:
+                    kinds["other class"] += 1
+                else:
+                    kinds["background"] += 1
+        if best:
+            found = np.asarray(best)
+            print(
+                f"  {cls:12s} found at IoU 0.5: {np.mean(found >= 0.5):.0%}, at 0.3: {np.mean(found >= 0.3):.0%}; "
+                f"false positives >= {score}: " + ", ".join(f"{k} {v}" for k, v in kinds.items())
+            )
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--model", type=Path, default=Path("services/vision/models/marvin_det.xml"))
@@ -88,6 +121,7 @@ def main(argv: list[str] | None = None) -> int:
         "--conf", type=float, default=0.001, help="score floor for the PR curve (YOLOv5 val uses 0.001)"
     )
     parser.add_argument("--skip-heldout", action="store_true")
+    parser.add_argument("--breakdown", action="store_true", help="also print where the held-out AP is lost")
     args = parser.parse_args(argv)
     compiled = compile_model(args.model)
     print(f"model {args.model}, input {compiled.input(0).get_partial_shape()}, OpenVINO CPU f32")
@@ -96,6 +130,8 @@ def main(argv: list[str] | None = None) -> int:
         dets, ms = detect_all(compiled, images, args.conf)
         print(f"held-out ({ms:.1f} ms/inference):")
         report("held-out", dets, truths)
+        if args.breakdown:
+            error_breakdown(dets, truths)
     images, truths = campaign_set()
     dets, ms = detect_all(compiled, images, args.conf)
     print(f"campaign ({ms:.1f} ms/inference):")
