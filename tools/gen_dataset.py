@@ -39,7 +39,7 @@ MIN_VISIBLE_PX = 12
 """A part with fewer visible pixels (full resolution) is not labelled: nobody could draw its box."""
 
 
-def render_sample(split: str, index: int) -> tuple[np.ndarray, np.ndarray]:
+def render_sample(split: str, index: int, input_hw: tuple[int, int] = INPUT_HW) -> tuple[np.ndarray, np.ndarray]:
     """One letterboxed image and its (G, 5) labels (class, x1, y1, x2, y2) in input pixels."""
     rng = np.random.default_rng([SPLIT_SEED[split], index])
     ranges = SPLIT_RANGES[split]
@@ -54,7 +54,7 @@ def render_sample(split: str, index: int) -> tuple[np.ndarray, np.ndarray]:
     light = random_light(rng)
     renderer = Renderer(intrinsics, pose, statics, background, light)
     result = renderer.render(boxes, light)
-    canvas, scale, (pad_x, pad_y) = letterbox(result.color_bgr8, INPUT_HW, int(rng.choice([114, 114, 0, 127])))
+    canvas, scale, (pad_x, pad_y) = letterbox(result.color_bgr8, input_hw, int(rng.choice([114, 114, 0, 127])))
     canvas = _camera_effects(rng, canvas)
     labels = [
         (gt.class_index, *(np.asarray(gt.box_px) * scale + (pad_x, pad_y, pad_x, pad_y)))
@@ -77,17 +77,19 @@ def _camera_effects(rng: np.random.Generator, image: np.ndarray) -> np.ndarray:
     return np.clip(img, 0, 255).astype(np.uint8)
 
 
-def _render_indexed(job: tuple[str, int]) -> tuple[np.ndarray, np.ndarray]:
+def _render_indexed(job: tuple[str, int, tuple[int, int]]) -> tuple[np.ndarray, np.ndarray]:
     return render_sample(*job)
 
 
-def generate(split: str, count: int, out_dir: Path, start: int = 0, workers: int = 1) -> None:
+def generate(
+    split: str, count: int, out_dir: Path, start: int = 0, workers: int = 1, input_hw: tuple[int, int] = INPUT_HW
+) -> None:
     """Image i depends only on (split, start + i), so any number of workers writes the same files."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    images = np.lib.format.open_memmap(out_dir / f"{split}_images.npy", "w+", np.uint8, (count, *INPUT_HW, 3))
+    images = np.lib.format.open_memmap(out_dir / f"{split}_images.npy", "w+", np.uint8, (count, *input_hw, 3))
     rows = []
     t0 = time.perf_counter()
-    jobs = [(split, start + i) for i in range(count)]
+    jobs = [(split, start + i, input_hw) for i in range(count)]
     with multiprocessing.get_context("spawn").Pool(workers) if workers > 1 else contextlib.nullcontext() as pool:
         samples = pool.imap(_render_indexed, jobs, chunksize=16) if pool else map(_render_indexed, jobs)
         for i, (image, labels) in enumerate(samples):
@@ -106,8 +108,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--count", type=int, required=True)
     parser.add_argument("--out", type=Path, default=Path("/tmp/marvin_ds"))
     parser.add_argument("--workers", type=int, default=1, help="rendering processes (the output does not change)")
+    parser.add_argument(
+        "--input-hw",
+        type=lambda text: tuple(int(v) for v in text.split(",")),
+        default=INPUT_HW,
+        help=f"letterbox to this model input height,width (default {INPUT_HW[0]},{INPUT_HW[1]}; multiples of 32)",
+    )
     args = parser.parse_args(argv)
-    generate(args.split, args.count, args.out, workers=args.workers)
+    if len(args.input_hw) != 2 or any(v <= 0 or v % 32 for v in args.input_hw):
+        parser.error(f"--input-hw wants height,width in multiples of 32, got {args.input_hw}")
+    generate(args.split, args.count, args.out, workers=args.workers, input_hw=args.input_hw)
     return 0
 
 
