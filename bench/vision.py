@@ -1,5 +1,6 @@
 """Vision pipeline figures: FPS and per-stage time, overlapped (in-graph letterbox + AsyncInferQueue +
-OpenCV NMS) against the synchronous single-request pipeline (host letterbox, numpy NMS), same run.
+in-graph decode + NMS) against the synchronous single-request pipeline (host letterbox, numpy NMS), same
+run, and the overlapped pipeline with decode + NMS on the host (OpenCV).
 
     .venv/bin/python bench/vision.py [--model PATH] [--frames 300] [--jobs 2] [--precision f32]
 
@@ -32,7 +33,7 @@ from services.vision.config import MODELS_DIR
 from services.vision.detector import CompiledDetector, OvSettings, load_model
 from services.vision.frames import Frame
 from services.vision.localise import DepthPolicy, Extrinsics, localise
-from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline, Thresholds
+from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline
 from services.vision.postprocess import Boxes, Letterbox, decode, nms_opencv, nms_reference
 from services.vision.service import ObservationSink
 
@@ -240,10 +241,12 @@ def main() -> int:
         loaded = load_model(core, model_path)
         settings = OvSettings(hint=args.hint, precision=args.precision)  # type: ignore[arg-type]
         detector = CompiledDetector(core, loaded, settings)
+        host_settings = OvSettings(hint=args.hint, precision=args.precision, nms_in_graph=False)  # type: ignore[arg-type]
+        host_nms = Pipeline(CompiledDetector(core, loaded, host_settings), DepthPolicy(), Extrinsics.identity())
         raw = core.compile_model(loaded.model, "CPU", settings.properties())
         frames, frames_origin = make_frames(args.frames)
         policy = DepthPolicy()
-        pipeline = Pipeline(detector, Thresholds(), policy, Extrinsics.identity())
+        pipeline = Pipeline(detector, policy, Extrinsics.identity())
         print(f"model: {model_path.name} ({origin}), input {loaded.input_wh}, {loaded.num_rows} rows")
         print(f"frames: 848x480, {frames_origin}; OpenVINO {ov.__version__}, {settings.properties()}")
         print(nms_micro())
@@ -261,6 +264,7 @@ def main() -> int:
                 f"async, {args.jobs} requests, 60 Hz source": run_async(
                     pipeline, frames, args.frames, sink, args.jobs, 60.0
                 ),
+                "async, 60 Hz, NMS on the host": run_async(host_nms, frames, args.frames, sink, args.jobs, 60.0),
             }
     cols = ["fps", "p50_ms", "p99_ms", "preprocess_ms", "inference_ms", "nms_ms", "deprojection_ms", "publish_ms"]
     print(f"{'pipeline':<34}" + "".join(f"{c:>16}" for c in cols))
@@ -281,6 +285,12 @@ def main() -> int:
         f"p99 {paced['nms_deproj_p99_ms']:.3f} ms; "
         f"CPU time of the callback thread p99 {paced['nms_deproj_cpu_p99_ms']:.3f} ms "
         "(wall minus CPU = time the OS ran other threads instead)"
+    )
+    host = rows["async, 60 Hz, NMS on the host"]
+    print(
+        f"the same at 60 Hz with decode + NMS on the host (OpenCV) instead of in the graph: "
+        f"p50 {host['nms_deproj_p50_ms']:.3f} ms, p99 {host['nms_deproj_p99_ms']:.3f} ms, "
+        f"inference {host['inference_ms']:.2f} ms (in-graph: {paced['inference_ms']:.2f} ms)"
     )
     print(f"detections per frame (async): {fast['detections_per_frame']:.1f}")
     print("preprocess = host u8 resize (OpenCV); BGR->RGB, pad, scale, layout run in-graph inside inference")

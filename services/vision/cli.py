@@ -19,7 +19,8 @@ from services.vision.config import VisionConfig, resolve_model_path
 from services.vision.detector import CompiledDetector, ModelError, OvSettings, load_model
 from services.vision.frames import Frame
 from services.vision.localise import DepthPolicy, Extrinsics
-from services.vision.pipeline import Pipeline, Thresholds
+from services.vision.pipeline import Pipeline
+from services.vision.postprocess import Thresholds
 
 D435I_COLOR_HFOV_DEG = 69.0
 
@@ -54,11 +55,11 @@ def run_detect(args: argparse.Namespace) -> int:
     try:
         model_path = Path(args.model) if args.model else resolve_model_path(VisionConfig())
         core = ov.Core()
-        detector = CompiledDetector(core, load_model(core, model_path), OvSettings())
+        detector = CompiledDetector(core, load_model(core, model_path), OvSettings(), Thresholds(args.conf, args.iou))
     except (ConfigError, ModelError) as exc:
         print(f"marvin vision detect: {exc}", file=sys.stderr)
         return 2
-    pipeline = Pipeline(detector, Thresholds(args.conf, args.iou), DepthPolicy(), Extrinsics.identity())
+    pipeline = Pipeline(detector, DepthPolicy(), Extrinsics.identity())
     for path in args.images:
         try:
             color = _read(path, cv2.IMREAD_COLOR)

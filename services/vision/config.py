@@ -48,6 +48,8 @@ class VisionConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     ov_streams: Annotated[int, Meta(ge=0, le=64)] = 0
     ov_precision: Literal["f32", "bf16", "f16", "auto"] = "f32"
     """The CPU plugin would pick bf16 where the CPU has it; f32 keeps results reproducible."""
+    ov_nms_in_graph: bool = True
+    """Decode + class-aware NMS folded into the OpenVINO graph (False: on the host, OpenCV)."""
     ov_jobs: Annotated[int, Meta(ge=0, le=16)] = 2
     """Infer requests in flight (AsyncInferQueue size); 0: the plugin's optimal number (at least 2)."""
     stall_s: Annotated[float, Meta(gt=0.0)] = 2.0
@@ -102,5 +104,9 @@ def depth_policy_of(config: VisionConfig) -> DepthPolicy:
 
 def ov_settings_of(config: VisionConfig) -> OvSettings:
     return OvSettings(
-        hint=config.ov_hint, threads=config.ov_threads, streams=config.ov_streams, precision=config.ov_precision
+        hint=config.ov_hint,
+        threads=config.ov_threads,
+        streams=config.ov_streams,
+        precision=config.ov_precision,
+        nms_in_graph=config.ov_nms_in_graph,
     )

@@ -9,11 +9,14 @@ scaling to 0..1 and NHWC -> NCHW. The padding step exists only on the float tens
 the conversion comes first. By default (`resize_in_graph=False`) the resize alone runs on the host
 in u8 with OpenCV: in-graph it would follow the f32 conversion of the full 848x480 frame, which
 measured about 3.5 ms slower per frame on this 2-core machine.
+`append_nms` folds the post-processing in too (`nms_in_graph`, the default): obj x class scores, the
+best class per row, cx/cy/w/h -> corners and OpenVINO's MulticlassNms run in the plugin's own threads,
+and the host reads back only the kept boxes instead of every head row.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
@@ -21,9 +24,19 @@ from typing import Any, Literal
 import cv2
 import numpy as np
 import openvino as ov
+import openvino.opset13 as ops
 from openvino.preprocess import ColorFormat, PaddingMode, PrePostProcessor, ResizeAlgorithm
 
-from services.vision.postprocess import NUM_CLASSES, ROW_WIDTH, Letterbox
+from services.vision.postprocess import (
+    NUM_CLASSES,
+    ROW_WIDTH,
+    Boxes,
+    Letterbox,
+    Thresholds,
+    decode,
+    from_selected,
+    nms_opencv,
+)
 
 PAD_VALUE = 114.0
 """YOLOv5's letterbox grey, in 0..255 units."""
@@ -48,6 +61,8 @@ class OvSettings:
     resize_in_graph: bool = False
     """False: OpenCV resizes the u8 frame on the host (measured cheaper: the graph would convert the
     full-size frame to f32 before resizing); the rest of the letterbox stays in the graph."""
+    nms_in_graph: bool = True
+    """True: decode + class-aware NMS run in the graph (`append_nms`); False: on the host with OpenCV."""
 
     def properties(self) -> dict[str, Any]:
         props: dict[str, Any] = {"PERFORMANCE_HINT": self.hint.upper()}
@@ -135,28 +150,86 @@ def build_detector_model(
     return ppp.build(), letterbox
 
 
-class CompiledDetector:
-    """One compiled graph per frame size (a second camera resolution compiles once more)."""
+def append_nms(model: ov.Model, thresholds: Thresholds) -> ov.Model:
+    """The model with its (1, N, 5 + nc) head rows replaced by the kept boxes: output 0 (M, 6) rows
+    (class, score, x1, y1, x2, y2) best first, output 1 the count M.
 
-    def __init__(self, core: ov.Core, loaded: LoadedModel, settings: OvSettings) -> None:
+    The same decisions as `decode` + `nms_opencv`: score = objectness x class score, one class per row
+    (its best: the other class scores are zeroed so MulticlassNms cannot list a row twice), the
+    confidence cut, greedy NMS within each class and the best `max_detections` overall.
+    `normalized=True` only means no +1 in the box widths, as in OpenCV; the boxes stay in pixels."""
+    rows = model.get_results()[0].input_value(0)  # the head itself, not its Result node
+
+    def columns(first: int, stop: int) -> ov.Node:
+        return ops.strided_slice(rows, [0, 0, first], [0, 0, stop], [1, 1, 1], begin_mask=[1, 1, 0], end_mask=[1, 1, 0])
+
+    centre, size, objectness, class_scores = columns(0, 2), columns(2, 4), columns(4, 5), columns(5, ROW_WIDTH)
+    half = ops.multiply(size, ops.constant(np.float32(0.5)))
+    corners = ops.concat([ops.subtract(centre, half), ops.add(centre, half)], axis=2)
+    scores = ops.multiply(class_scores, objectness)
+    best = ops.reduce_max(scores, [2], keep_dims=True)
+    best_only = ops.select(ops.greater_equal(scores, best), scores, ops.constant(np.float32(0.0)))
+    nms = ops.multiclass_nms(
+        corners,
+        ops.transpose(best_only, [0, 2, 1]),
+        sort_result_type="score",
+        iou_threshold=thresholds.iou,
+        score_threshold=thresholds.conf,
+        keep_top_k=thresholds.max_detections,
+        background_class=-1,
+        normalized=True,
+    )
+    nms.output(0).get_tensor().set_names({"detections"})
+    nms.output(2).get_tensor().set_names({"count"})
+    return ov.Model([nms.output(0), nms.output(2)], model.get_parameters(), model.friendly_name)
+
+
+class CompiledDetector:
+    """One compiled graph per frame size (a second camera resolution compiles once more).
+
+    `thresholds` are the confidence cut and NMS settings: folded into the graph with `nms_in_graph`,
+    applied on the host otherwise; `boxes` reads either kind of result the same way."""
+
+    def __init__(
+        self, core: ov.Core, loaded: LoadedModel, settings: OvSettings, thresholds: Thresholds | None = None
+    ) -> None:
         self.core = core
         self.loaded = loaded
         self.settings = settings
+        self.thresholds = thresholds or Thresholds()
         self._compiled: dict[tuple[int, int], tuple[ov.CompiledModel, Letterbox]] = {}
 
     def compiled_for(self, frame_wh: tuple[int, int]) -> tuple[ov.CompiledModel, Letterbox]:
         entry = self._compiled.get(frame_wh)
         if entry is None:
             model, letterbox = build_detector_model(self.loaded, frame_wh, self.settings.resize_in_graph)
+            if self.settings.nms_in_graph:
+                model = append_nms(model, self.thresholds)
             entry = (self.core.compile_model(model, self.settings.device, self.settings.properties()), letterbox)
             self._compiled[frame_wh] = entry
         return entry
 
-    def infer(self, color_bgr: np.ndarray) -> tuple[np.ndarray, Letterbox]:
-        """Synchronous single inference: rows (N, 5 + nc) in model pixels and the letterbox used."""
+    def boxes(self, outputs: Sequence[np.ndarray]) -> Boxes:
+        """One inference's output arrays, in output order -> kept boxes in model pixels, best first.
+        What is kept is copied: the request may be reused as soon as this returns."""
+        if self.settings.nms_in_graph:
+            count = int(np.asarray(outputs[1]).reshape(-1)[0])
+            return from_selected(np.asarray(outputs[0])[:count])
+        rows = np.asarray(outputs[0])[0]
+        t = self.thresholds
+        return nms_opencv(decode(rows, t.conf), t.iou, t.max_detections)
+
+    def detect(self, color_bgr: np.ndarray) -> tuple[Boxes, Letterbox]:
+        """Synchronous single inference: the kept boxes (model pixels) and the letterbox used."""
         compiled, letterbox, tensor = self.prepare(color_bgr)
-        result = compiled(tensor)
-        return np.asarray(result[0])[0], letterbox
+        return self.boxes(compiled(tensor).to_tuple()), letterbox
+
+    def infer(self, color_bgr: np.ndarray) -> tuple[np.ndarray, Letterbox]:
+        """Synchronous single inference of a host-NMS detector: the raw rows (N, 5 + nc) in model pixels."""
+        if self.settings.nms_in_graph:
+            raise ValueError("Expected a detector with nms_in_graph=False: this graph returns kept boxes, not rows")
+        compiled, letterbox, tensor = self.prepare(color_bgr)
+        return np.asarray(compiled(tensor)[0])[0], letterbox
 
     def prepare(self, color_bgr: np.ndarray) -> tuple[ov.CompiledModel, Letterbox, np.ndarray]:
         """The host half of preprocessing: the graph input (1, H, W, 3) u8 for this frame."""

@@ -12,7 +12,7 @@ from __future__ import annotations
 import logging
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -22,16 +22,9 @@ from schemas.vision import Detection
 from services.vision.detector import CompiledDetector
 from services.vision.frames import Frame
 from services.vision.localise import DepthPolicy, Extrinsics, localise
-from services.vision.postprocess import Boxes, Letterbox, decode, nms_opencv
+from services.vision.postprocess import Boxes, Letterbox
 
 log = logging.getLogger("marvin.vision.pipeline")
-
-
-@dataclass(frozen=True)
-class Thresholds:
-    conf: float = 0.25
-    iou: float = 0.45
-    max_detections: int = 100
 
 
 @dataclass
@@ -65,7 +58,6 @@ class Pipeline:
     def __init__(
         self,
         detector: CompiledDetector,
-        thresholds: Thresholds,
         policy: DepthPolicy,
         extrinsics: Extrinsics,
         *,
@@ -74,17 +66,18 @@ class Pipeline:
     ) -> None:
         # perf_ns and cpu_ns only measure stage durations for health and the bench; no decision depends on them.
         self.detector = detector
-        self.thresholds = thresholds
         self.policy = policy
         self.extrinsics = extrinsics
         self._perf_ns = perf_ns
         self._cpu_ns = cpu_ns
 
-    def finish(self, frame: Frame, rows: np.ndarray, letterbox: Letterbox, times: StageTimes) -> FrameResult:
-        """Decode + NMS + undo letterbox, then localise: the post-inference half of both paths."""
+    def finish(
+        self, frame: Frame, outputs: Sequence[np.ndarray], letterbox: Letterbox, times: StageTimes
+    ) -> FrameResult:
+        """Kept boxes (read back from the in-graph NMS, or decoded + suppressed here) -> source pixels,
+        then localise: the post-inference half of both paths."""
         c0, t0 = self._cpu_ns(), self._perf_ns()
-        candidates = decode(rows, self.thresholds.conf)
-        kept = nms_opencv(candidates, self.thresholds.iou, self.thresholds.max_detections)
+        kept = self.detector.boxes(outputs)
         boxes = Boxes(letterbox.to_source(kept.xyxy), kept.scores, kept.classes)
         t1 = self._perf_ns()
         detections = localise(boxes, frame.depth, frame.depth_scale_m, frame.intrinsics, self.extrinsics, self.policy)
@@ -97,9 +90,9 @@ class Pipeline:
         t0 = self._perf_ns()
         compiled, letterbox, tensor = self.detector.prepare(frame.color_bgr)
         t1 = self._perf_ns()
-        rows = np.asarray(compiled(tensor)[0])[0]
+        outputs = compiled(tensor).to_tuple()
         times = StageTimes(preprocess_ns=t1 - t0, inference_ns=self._perf_ns() - t1)
-        return self.finish(frame, rows, letterbox, times)
+        return self.finish(frame, outputs, letterbox, times)
 
 
 class AsyncPipeline:
@@ -136,8 +129,8 @@ class AsyncPipeline:
         frame, letterbox, times = userdata
         try:
             times.inference_ns = int(request.latency * 1e6)
-            rows = np.array(request.get_output_tensor(0).data[0], copy=True)
-            result = self.pipeline.finish(frame, rows, letterbox, times)
+            outputs = [tensor.data for tensor in request.output_tensors]
+            result = self.pipeline.finish(frame, outputs, letterbox, times)
             t0 = self.pipeline._perf_ns()
             with self._lock:
                 self._sink(result)

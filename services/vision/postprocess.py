@@ -19,6 +19,13 @@ ROW_WIDTH = 5 + NUM_CLASSES
 
 
 @dataclass(frozen=True)
+class Thresholds:
+    conf: float = 0.25
+    iou: float = 0.45
+    max_detections: int = 100
+
+
+@dataclass(frozen=True)
 class Letterbox:
     """Source image -> model input: resize by (scale_x, scale_y), then pad (pad_left, pad_top).
 
@@ -83,6 +90,12 @@ class Boxes:
     @classmethod
     def empty(cls) -> Boxes:
         return cls(np.zeros((0, 4)), np.zeros(0), np.zeros(0, dtype=np.int64))
+
+
+def from_selected(selected: np.ndarray) -> Boxes:
+    """In-graph NMS output rows (class, score, x1, y1, x2, y2), best first -> Boxes (model pixels)."""
+    selected = np.asarray(selected, dtype=np.float64).reshape(-1, 6)
+    return Boxes(selected[:, 2:6], selected[:, 1], selected[:, 0].astype(np.int64))
 
 
 def decode(rows: np.ndarray, conf_threshold: float) -> Boxes:

@@ -26,7 +26,8 @@ from services.vision.config import (
 )
 from services.vision.detector import CompiledDetector, ModelError, load_model
 from services.vision.frames import FrameSource, SourceEndedError, SourceError
-from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline, Thresholds
+from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline
+from services.vision.postprocess import Thresholds
 
 SERVICE_NAME = "vision"
 
@@ -38,9 +39,9 @@ def build_pipeline(config: VisionConfig) -> Pipeline:
         loaded = load_model(core, resolve_model_path(config), config.input_size)
     except ModelError as exc:
         raise ConfigError(f"setting `model_path`: {exc}") from None
-    detector = CompiledDetector(core, loaded, ov_settings_of(config))
     thresholds = Thresholds(config.conf_threshold, config.iou_threshold, config.max_detections)
-    return Pipeline(detector, thresholds, depth_policy_of(config), extrinsics_of(config))
+    detector = CompiledDetector(core, loaded, ov_settings_of(config), thresholds)
+    return Pipeline(detector, depth_policy_of(config), extrinsics_of(config))
 
 
 class ObservationSink:

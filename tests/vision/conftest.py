@@ -18,3 +18,11 @@ def grid_model_path(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def detector(grid_model_path: Path) -> CompiledDetector:
     core = ov.Core()
     return CompiledDetector(core, load_model(core, grid_model_path), OvSettings(precision="f32", threads=1))
+
+
+@pytest.fixture(scope="session")
+def host_nms_detector(grid_model_path: Path) -> CompiledDetector:
+    """The same model with decode + NMS on the host: its `infer` returns the raw head rows."""
+    core = ov.Core()
+    settings = OvSettings(precision="f32", threads=1, nms_in_graph=False)
+    return CompiledDetector(core, load_model(core, grid_model_path), settings)

@@ -12,11 +12,11 @@ import openvino as ov
 import pytest
 
 from schemas.vision import CameraIntrinsics
-from services.vision.detector import CompiledDetector, ModelError, OvSettings, load_model
+from services.vision.detector import CompiledDetector, ModelError, OvSettings, append_nms, load_model
 from services.vision.frames import Frame
 from services.vision.localise import DepthPolicy, Extrinsics
-from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline, Thresholds
-from services.vision.postprocess import Letterbox
+from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline
+from services.vision.postprocess import Letterbox, Thresholds, decode, from_selected, nms_reference
 from tests.vision.grid_model import write_grid_model
 
 K = CameraIntrinsics(width=848, height=480, fx=615.0, fy=615.0, ppx=424.0, ppy=240.0)
@@ -54,17 +54,20 @@ def test_missing_or_garbage_model_is_refused(tmp_path: Path) -> None:
 def test_ir_model_loads_like_onnx(tmp_path: Path, grid_model_path: Path) -> None:
     ov.save_model(ov.convert_model(str(grid_model_path)), str(tmp_path / "grid.xml"))
     core = ov.Core()
-    ir = CompiledDetector(core, load_model(core, tmp_path / "grid.xml"), OvSettings(threads=1))
+    settings = OvSettings(threads=1, nms_in_graph=False)
+    ir = CompiledDetector(core, load_model(core, tmp_path / "grid.xml"), settings)
     image = scene([(400, 200, 64, RED)])
-    onnx_rows, _ = CompiledDetector(core, load_model(core, grid_model_path), OvSettings(threads=1)).infer(image)
+    onnx_rows, _ = CompiledDetector(core, load_model(core, grid_model_path), settings).infer(image)
     ir_rows, _ = ir.infer(image)
     assert np.allclose(onnx_rows, ir_rows, atol=2e-2)  # IR weights are FP16 by default
 
 
-def test_in_graph_letterbox_matches_opencv_letterbox(detector: CompiledDetector, grid_model_path: Path) -> None:
+def test_in_graph_letterbox_matches_opencv_letterbox(
+    host_nms_detector: CompiledDetector, grid_model_path: Path
+) -> None:
     rng = np.random.default_rng(0)
     image = cv2.resize(rng.integers(0, 256, (60, 106, 3), dtype=np.uint8), (848, 480), interpolation=cv2.INTER_NEAREST)
-    rows, lb = detector.infer(image)
+    rows, lb = host_nms_detector.infer(image)
     # Reference: OpenCV letterbox on the host, raw model without preprocessing.
     resized = cv2.resize(image, lb.resized_wh, interpolation=cv2.INTER_LINEAR)
     padded = cv2.copyMakeBorder(
@@ -77,7 +80,7 @@ def test_in_graph_letterbox_matches_opencv_letterbox(detector: CompiledDetector,
 
 
 def test_drawn_parts_are_found_where_they_are(detector: CompiledDetector) -> None:
-    pipeline = Pipeline(detector, Thresholds(), DepthPolicy(), Extrinsics.identity())
+    pipeline = Pipeline(detector, DepthPolicy(), Extrinsics.identity())
     image = scene([(400, 170, 130, RED), (100, 300, 130, BLUE)])
     frame = Frame("cam0", 0, 0, image, np.full((480, 848), 2000, np.uint16), 0.001, K)
     result = pipeline.process(frame)
@@ -93,7 +96,7 @@ def test_drawn_parts_are_found_where_they_are(detector: CompiledDetector) -> Non
 
 
 def test_async_pipeline_gives_the_sync_results(detector: CompiledDetector) -> None:
-    pipeline = Pipeline(detector, Thresholds(), DepthPolicy(), Extrinsics.identity())
+    pipeline = Pipeline(detector, DepthPolicy(), Extrinsics.identity())
     frames = [
         Frame("cam0", i, i, scene([(50 + 60 * i, 100, 100, RED)]), np.full((480, 848), 1500, np.uint16), 0.001, K)
         for i in range(6)
@@ -118,4 +121,55 @@ def test_async_pipeline_gives_the_sync_results(detector: CompiledDetector) -> No
 
 def test_rejects_a_non_bgr_image(detector: CompiledDetector) -> None:
     with pytest.raises(ValueError, match="H x W x 3 uint8"):
-        detector.infer(np.zeros((480, 848), np.uint8))
+        detector.detect(np.zeros((480, 848), np.uint8))
+
+
+def test_in_graph_and_host_nms_give_the_same_detections(
+    detector: CompiledDetector, host_nms_detector: CompiledDetector
+) -> None:
+    image = scene([(400, 170, 130, RED), (100, 300, 130, BLUE), (620, 60, 90, RED)])
+    frame = Frame("cam0", 0, 0, image, np.full((480, 848), 2000, np.uint16), 0.001, K)
+    in_graph = Pipeline(detector, DepthPolicy(), Extrinsics.identity()).process(frame)
+    on_host = Pipeline(host_nms_detector, DepthPolicy(), Extrinsics.identity()).process(frame)
+    assert len(in_graph.detections) >= 3
+    assert [d.part for d in in_graph.detections] == [d.part for d in on_host.detections]
+    assert np.allclose(in_graph.boxes.xyxy, on_host.boxes.xyxy, atol=1e-3)
+    assert np.allclose(in_graph.boxes.scores, on_host.boxes.scores, atol=1e-6)
+
+
+def test_an_in_graph_nms_detector_has_no_raw_rows(detector: CompiledDetector) -> None:
+    with pytest.raises(ValueError, match="nms_in_graph=False"):
+        detector.infer(scene([]))
+
+
+def head_rows(rng: np.random.Generator, n: int) -> np.ndarray:
+    """YOLOv5-like head rows: mostly background, a few clusters of overlapping confident boxes."""
+    rows = np.zeros((n, 9), np.float32)
+    rows[:, :2] = rng.uniform(0, 320, (n, 2))
+    rows[:, 2:4] = rng.uniform(4, 80, (n, 2))
+    rows[:, 4] = rng.uniform(0, 1, n) ** 6
+    rows[:, 5:] = rng.uniform(0, 1, (n, 4))
+    for centre in rng.integers(0, n, int(rng.integers(1, 12))):
+        members = rng.integers(0, n, 15)
+        rows[members, :4] = rows[centre, :4] + rng.normal(0, 3, (15, 4))
+        rows[members, 4] = rng.uniform(0.3, 1.0, 15)
+    rows[:, 2:4] = np.abs(rows[:, 2:4]) + 1
+    return rows
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_in_graph_nms_matches_the_reference_on_random_rows(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    n, thresholds = 1200, Thresholds(conf=float(rng.uniform(0.2, 0.4)), iou=float(rng.uniform(0.3, 0.6)))
+    thresholds = Thresholds(thresholds.conf, thresholds.iou, max_detections=int(rng.choice([5, 100])))
+    rows_in = ov.opset13.parameter([1, n, 9], ov.Type.f32)
+    graph = append_nms(ov.Model([rows_in], [rows_in]), thresholds)
+    compiled = ov.Core().compile_model(graph, "CPU", {"INFERENCE_NUM_THREADS": 1, "INFERENCE_PRECISION_HINT": "f32"})
+    rows = head_rows(rng, n)
+    result = compiled({0: rows[None]})
+    ours = from_selected(result[0][: int(result[1][0])])
+    reference = nms_reference(decode(rows, thresholds.conf), thresholds.iou, thresholds.max_detections)
+    assert len(ours) == len(reference) > 0
+    assert np.array_equal(ours.classes, reference.classes)
+    assert np.allclose(ours.xyxy, reference.xyxy, atol=1e-3)
+    assert np.allclose(ours.scores, reference.scores, atol=1e-6)

@@ -12,7 +12,8 @@ from schemas.vision import Detection
 from services.vision.detector import CompiledDetector, OvSettings, load_model
 from services.vision.frames import Frame
 from services.vision.localise import DepthPolicy, Extrinsics
-from services.vision.pipeline import Pipeline, Thresholds
+from services.vision.pipeline import Pipeline
+from services.vision.postprocess import Thresholds
 from sim.camera.geometry import D435I_COLOR_848X480, CameraPose
 from sim.camera.rig import LabCameraRig
 from sim.world import WORLD_TO_APF, MockupGeometry, Target
@@ -46,11 +47,12 @@ def pipeline_for():
     if not MODEL.exists():
         pytest.skip(f"no shipped model at {MODEL}")
     core = ov.Core()
-    detector = CompiledDetector(core, load_model(core, MODEL), OvSettings(precision="f32", threads=1))
+    settings = OvSettings(precision="f32", threads=1)
+    detector = CompiledDetector(core, load_model(core, MODEL), settings, Thresholds(conf=0.3))
 
     def make(pose: CameraPose) -> Pipeline:
         extrinsics = Extrinsics.from_matrix(pose.camera_to_apf_matrix())
-        return Pipeline(detector, Thresholds(conf=0.3), DepthPolicy(), extrinsics)
+        return Pipeline(detector, DepthPolicy(), extrinsics)
 
     return make
 
