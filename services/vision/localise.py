@@ -103,15 +103,35 @@ class Extrinsics:
         return points_camera @ self.rotation.T + self.translation_m
 
 
+def _point_weights(inset: float) -> np.ndarray:
+    """(4, 10) weights: xyxy (N, 4) @ W = (N, 10) rows u1, v1, ..., u5, v5 of P1..P5 (one call per frame)."""
+    near, far = 1.0 - inset, inset
+    # (x1, x2) weights of P1..P5's u: centre, left, right, right, left; (y1, y2) of v: centre, top, top, bottom, bottom
+    u_weights = [(0.5, 0.5), (near, far), (far, near), (far, near), (near, far)]
+    v_weights = [(0.5, 0.5), (near, far), (near, far), (far, near), (far, near)]
+    weights = np.zeros((4, 10))
+    for k, ((a, b), (c, d)) in enumerate(zip(u_weights, v_weights, strict=True)):
+        weights[0, 2 * k], weights[2, 2 * k] = a, b
+        weights[1, 2 * k + 1], weights[3, 2 * k + 1] = c, d
+    return weights
+
+
 def image_points(xyxy: np.ndarray, inset: float) -> np.ndarray:
     """Boxes (N, 4) -> (N, 5, 2) pixel coordinates of P1..P5 (continuous, pixel edges at integers)."""
-    x1, y1, x2, y2 = (xyxy[:, i] for i in range(4))
-    dx, dy = inset * (x2 - x1), inset * (y2 - y1)
-    left, right, top, bottom = x1 + dx, x2 - dx, y1 + dy, y2 - dy
-    cx, cy = (x1 + x2) / 2.0, (y1 + y2) / 2.0
-    xs = np.stack([cx, left, right, right, left], axis=1)
-    ys = np.stack([cy, top, top, bottom, bottom], axis=1)
-    return np.stack([xs, ys], axis=2)
+    return (np.asarray(xyxy, dtype=np.float64) @ _point_weights(inset)).reshape(-1, 5, 2)
+
+
+def _median_of_valid(values: np.ndarray, valid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per row of (M, K) values: the median of the valid ones (inf where none) and their count.
+
+    Written with plain ufuncs and indexing: np.clip, np.mean and take_along_axis cost several
+    microseconds each in Python-level wrappers, and this runs twice per frame."""
+    count = valid.sum(axis=1)
+    ordered = np.sort(np.where(valid, values, np.inf), axis=1)
+    rows = np.arange(len(values))
+    low = np.maximum(count - 1, 0) // 2
+    high = np.minimum(count // 2, values.shape[1] - 1)
+    return (ordered[rows, low] + ordered[rows, high]) * 0.5, count
 
 
 def window_depth_m(depth: np.ndarray, depth_scale_m: float, pixels: np.ndarray, policy: DepthPolicy) -> np.ndarray:
@@ -119,33 +139,25 @@ def window_depth_m(depth: np.ndarray, depth_scale_m: float, pixels: np.ndarray, 
     h, w = depth.shape
     half = policy.window_px // 2
     offsets = np.arange(-half, half + 1)
-    cols = np.clip(np.rint(pixels[:, 0]).astype(np.int64)[:, None] + offsets[None, :], 0, w - 1)
-    rows = np.clip(np.rint(pixels[:, 1]).astype(np.int64)[:, None] + offsets[None, :], 0, h - 1)
-    values = depth[rows[:, :, None], cols[:, None, :]].reshape(len(pixels), -1).astype(np.float64) * depth_scale_m
+    centres = np.rint(pixels).astype(np.int64)
+    cols = np.minimum(np.maximum(centres[:, 0:1] + offsets, 0), w - 1)
+    rows = np.minimum(np.maximum(centres[:, 1:2] + offsets, 0), h - 1)
+    values = depth[rows[:, :, None], cols[:, None, :]].reshape(len(pixels), -1) * depth_scale_m
     valid = (values >= policy.min_depth_m) & (values <= policy.max_depth_m)  # a hole (0) fails the lower bound
-    count = valid.sum(axis=1)
-    ordered = np.sort(np.where(valid, values, np.inf), axis=1)
-    idx = np.arange(len(pixels))
-    lo, hi = np.maximum(count - 1, 0) // 2, np.maximum(count, 1) // 2
-    median = (ordered[idx, lo] + ordered[idx, np.minimum(hi, ordered.shape[1] - 1)]) / 2.0
+    median, count = _median_of_valid(values, valid)
     return np.where(count >= policy.min_valid_px, median, np.nan)
 
 
 def reject_background(z: np.ndarray, xyxy: np.ndarray, intrinsics: CameraIntrinsics, policy: DepthPolicy) -> np.ndarray:
     """(N, 5) depths with the points that lie off their part (further than its size) set to NaN."""
     finite = np.isfinite(z)
-    # Median of the valid depths per row without nanmedian's warning on rows with none.
-    ordered = np.sort(np.where(finite, z, np.inf), axis=1)
-    count = finite.sum(axis=1)
-    rows = np.arange(len(z))
-    lo, hi = np.maximum(count - 1, 0) // 2, np.minimum(np.maximum(count, 1) // 2, 4)
-    median = np.where(count > 0, (ordered[rows, lo] + ordered[rows, hi]) / 2.0, np.nan)
-    reference = np.where(finite[:, 0], z[:, 0], median)
+    median, count = _median_of_valid(z, finite)
+    reference = np.where(finite[:, 0], z[:, 0], np.where(count > 0, median, np.nan))
     # The box's larger side, in metres at the part's depth (pinhole: pixels / focal length x depth).
     side = np.maximum((xyxy[:, 2] - xyxy[:, 0]) / intrinsics.fx, (xyxy[:, 3] - xyxy[:, 1]) / intrinsics.fy)
     allowed = np.maximum(policy.min_spread_m, policy.spread_factor * side * reference)
-    with np.errstate(invalid="ignore"):
-        off = np.abs(z - reference[:, None]) > allowed[:, None]
+    # NaN compares False without a warning: a point with no depth, or no reference, is never "off".
+    off = np.abs(z - reference[:, None]) > allowed[:, None]
     return np.where(off, np.nan, z)
 
 
@@ -166,13 +178,12 @@ def localise(
     z = np.full(n * 5, np.nan) if depth is None else window_depth_m(depth, depth_scale_m, uv, policy)
     z = reject_background(z.reshape(n, 5), boxes.xyxy, intrinsics, policy).reshape(-1)
     valid = np.isfinite(z)
-    points = np.zeros((n * 5, 3))
-    if valid.any():
-        points[valid] = extrinsics.apply(deproject(intrinsics, uv[valid], z[valid]))
+    # Invalid points deproject to NaN and are never read: cheaper than selecting the valid ones first.
+    points = extrinsics.apply(deproject(intrinsics, uv, z))
     # One tolist() per array: Python floats in bulk instead of a numpy scalar per field.
     point_rows = points.reshape(n, 5, 3).tolist()
     valid_rows = valid.reshape(n, 5).tolist()
-    confidences = np.clip(boxes.scores, 0.0, 1.0).tolist()
+    confidences = np.minimum(np.maximum(boxes.scores, 0.0), 1.0).tolist()
     box_rows = np.asarray(boxes.xyxy, dtype=np.float64).tolist()
     return [
         Detection(

@@ -65,7 +65,8 @@ class Letterbox:
         """Boxes (N, 4) in model pixels -> source pixels, clipped to the image."""
         sx, sy = self.scale_xy
         out = (np.asarray(boxes_xyxy, dtype=np.float64) - self._pad_xyxy) / (sx, sy, sx, sy)
-        return np.clip(out, 0.0, self._source_xyxy, out=out)
+        # minimum/maximum, not np.clip: the same result without clip's wrapper (a few us per frame)
+        return np.minimum(np.maximum(out, 0.0, out=out), self._source_xyxy, out=out)
 
     @property
     def _pad_xyxy(self) -> tuple[int, int, int, int]:
