@@ -19,7 +19,7 @@ from schemas.vision import PART_CLASSES
 from sim.camera.geometry import D435I_COLOR_848X480, RECOMMENDED_CAMERA_POSITION_M, CameraPose
 from sim.camera.rig import LabCameraRig
 from sim.world import Target
-from tools.detect_utils import INPUT_HW, average_precision, box_iou, decode, letterbox, to_input_tensor
+from tools.detect_utils import average_precision, box_iou, decode, letterbox, to_input_tensor
 from tools.gen_dataset import MIN_VISIBLE_PX
 
 
@@ -48,7 +48,7 @@ def heldout_set(data_dir: Path) -> tuple[np.ndarray, list[np.ndarray]]:
     return images, [labels[labels[:, 0] == i, 1:] for i in range(len(images))]
 
 
-def campaign_set() -> tuple[np.ndarray, list[np.ndarray]]:
+def campaign_set(input_hw: tuple[int, int]) -> tuple[np.ndarray, list[np.ndarray]]:
     """The lab mock-up at the campaign camera's direction, 1-4 m away, 24 yaw angles each."""
     images, truths = [], []
     direction = np.asarray(RECOMMENDED_CAMERA_POSITION_M) / np.linalg.norm(RECOMMENDED_CAMERA_POSITION_M)
@@ -57,7 +57,7 @@ def campaign_set() -> tuple[np.ndarray, list[np.ndarray]]:
         for k in range(24):
             target = Target(yaw_rad=2 * np.pi * k / 24)
             capture = rig.capture(target, [], time_s=k * 1.7, with_boxes=True)
-            canvas, scale, (px, py) = letterbox(capture.color_bgr8, INPUT_HW)
+            canvas, scale, (px, py) = letterbox(capture.color_bgr8, input_hw)
             rows = [
                 (b.class_index, *(np.asarray(b.box_px) * scale + (px, py, px, py)))
                 for b in capture.boxes
@@ -124,15 +124,21 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--breakdown", action="store_true", help="also print where the held-out AP is lost")
     args = parser.parse_args(argv)
     compiled = compile_model(args.model)
+    input_hw = (int(compiled.input(0).shape[2]), int(compiled.input(0).shape[3]))
     print(f"model {args.model}, input {compiled.input(0).get_partial_shape()}, OpenVINO CPU f32")
     if not args.skip_heldout:
         images, truths = heldout_set(args.data)
+        if images.shape[1:3] != input_hw:
+            parser.error(
+                f"Expected held-out images of the model's input {input_hw}, got {images.shape[1:3]} in {args.data} "
+                "(render them with gen_dataset --input-hw)"
+            )
         dets, ms = detect_all(compiled, images, args.conf)
         print(f"held-out ({ms:.1f} ms/inference):")
         report("held-out", dets, truths)
         if args.breakdown:
             error_breakdown(dets, truths)
-    images, truths = campaign_set()
+    images, truths = campaign_set(input_hw)
     dets, ms = detect_all(compiled, images, args.conf)
     print(f"campaign ({ms:.1f} ms/inference):")
     report("campaign", dets, truths)

@@ -11,7 +11,7 @@ from schemas.vision import PART_CLASSES
 from sim.camera.geometry import D435I_COLOR_848X480, CameraPose
 from sim.camera.rig import LabCameraRig
 from sim.world import Target
-from tools.detect_utils import INPUT_HW, box_iou, decode, letterbox, to_input_tensor
+from tools.detect_utils import box_iou, decode, letterbox, to_input_tensor
 
 ov = pytest.importorskip("openvino", reason="openvino is not installed (pip install marvin-z[vision])")
 MODEL = Path(__file__).resolve().parents[2] / "services" / "vision" / "models" / "marvin_det.xml"
@@ -25,16 +25,18 @@ def compiled():
 
 
 def test_model_contract(compiled) -> None:
-    assert list(compiled.input(0).shape) == [1, 3, *INPUT_HW]
-    shape = list(compiled.output(0).shape)
-    assert len(shape) == 3 and shape[0] == 1 and shape[2] == 5 + len(PART_CLASSES)
+    batch, channels, height, width = compiled.input(0).shape
+    assert (batch, channels) == (1, 3) and height % 32 == 0 and width % 32 == 0
+    # one row per anchor (3) per cell of the stride 8, 16 and 32 grids
+    rows = 3 * sum((height // stride) * (width // stride) for stride in (8, 16, 32))
+    assert list(compiled.output(0).shape) == [1, rows, 5 + len(PART_CLASSES)]
 
 
 @pytest.mark.parametrize(("eye", "yaw_deg"), [((-2.9, 0.6, 1.3), 17.0), ((-1.6, -0.4, 0.7), -31.0)])
 def test_finds_body_and_both_panels_on_a_fresh_render(compiled, eye, yaw_deg) -> None:
     rig = LabCameraRig(D435I_COLOR_848X480, CameraPose.look_at(eye), seed=11)
     shot = rig.capture(Target(yaw_rad=np.radians(yaw_deg)), [np.array([-1.0, 0.9, 0.4])], 3.0, with_boxes=True)
-    canvas, scale, (pad_x, pad_y) = letterbox(shot.color_bgr8, INPUT_HW)
+    canvas, scale, (pad_x, pad_y) = letterbox(shot.color_bgr8, tuple(compiled.input(0).shape[2:]))
     request = compiled.create_infer_request()
     request.infer({0: to_input_tensor(canvas)})
     detections = decode(request.get_output_tensor(0).data, conf=0.3)
