@@ -1,18 +1,18 @@
 """Zenoh key expressions: the only place where topic strings are built.
 
-    marvin/<lab>/vision/<camera>/observation   TargetObservation
-    marvin/<lab>/sim/camera/<camera>/frame     RgbdFrame
-    marvin/<lab>/tracker/chasers               ChaserStates
-    marvin/<lab>/apf/cmd/<drone>               DroneCommand
-    marvin/<lab>/apf/events                    MissionEvent
-    marvin/<lab>/apf/guidance                  GuidanceRecord
-    marvin/<lab>/mission/control               MissionControl
-    marvin/<lab>/tello/<drone>/status          DroneStatus
-    marvin/<lab>/tello/<drone>/reply           CommandReply
-    marvin/<lab>/estop                         EStop
-    marvin/<lab>/health/<service>/<instance>   ServiceHealth
-    marvin/<lab>/clock                         ClockTick
-    marvin/<lab>/alive/<service>/<instance>    liveliness tokens (no payload)
+marvin/<lab>/vision/<camera>/observation   TargetObservation
+marvin/<lab>/sim/camera/<camera>/frame     RgbdFrame
+marvin/<lab>/tracker/chasers               ChaserStates
+marvin/<lab>/apf/cmd/<drone>               DroneCommand
+marvin/<lab>/apf/events                    MissionEvent
+marvin/<lab>/apf/guidance                  GuidanceRecord
+marvin/<lab>/mission/control               MissionControl
+marvin/<lab>/tello/<drone>/status          DroneStatus
+marvin/<lab>/tello/<drone>/reply           CommandReply
+marvin/<lab>/estop                         EStop
+marvin/<lab>/health/<service>/<instance>   ServiceHealth
+marvin/<lab>/clock                         ClockTick
+marvin/<lab>/alive/<service>/<instance>    liveliness tokens (no payload)
 """
 
 from __future__ import annotations

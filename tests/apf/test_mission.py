@@ -282,4 +282,3 @@ def test_phase_changes_are_reported() -> None:
     script.step(2)
     phases = [(e.previous, e.phase) for e in script.events(PhaseChanged)]
     assert phases == [("waiting", "approaching"), ("approaching", "docking"), ("docking", "docked")]
-
