@@ -21,6 +21,7 @@ from pathlib import Path
 import msgspec
 
 from schemas.mission import Docked, Failed, MissionControl, MissionEvent, MissionSummary, PhaseChanged
+from schemas.tello import DroneStatus
 from services.common.config import RuntimeConfig
 from sim.camera.geometry import recommended_pose
 from sim.campaign.labsetup import CAMERA_ID, addresses, build_lab
@@ -186,13 +187,39 @@ def _wait_for_services(lab: SimLab, names: tuple[str, ...], timeout_s: float, se
             seen.set()
 
     lab.context.bus.watch_liveliness(lab.context.keys.alive("*", "*"), on_change)
+    _wait_during_start_up(seen, timeout_s, services, lambda: f"services not up: missing {sorted(set(names) - alive)}")
+
+
+def _wait_during_start_up(
+    done: threading.Event, timeout_s: float, services: ServiceSet, missing: Callable[[], str]
+) -> None:
+    """Until `done`; a service that exits meanwhile, or the timeout, stops the test with what is missing."""
     deadline = time.monotonic() + timeout_s
-    while not seen.wait(0.2):
+    while not done.wait(0.2):
         dead = services.dead()
         if dead:
             raise RuntimeError(f"service(s) {', '.join(dead)} exited during start-up; see their logs")
         if time.monotonic() > deadline:
-            raise RuntimeError(f"services not up after {timeout_s:.0f} s: missing {sorted(set(names) - alive)}")
+            raise RuntimeError(f"{missing()} after {timeout_s:.0f} s")
+
+
+def _wait_for_drone_status(lab: SimLab, drone_ids: tuple[str, ...], timeout_s: float, services: ServiceSet) -> None:
+    """As an operator checks every drone reports before a start: a gateway that is alive but slow to
+    its first status (a loaded machine at 4x) would otherwise fail its chasers with "no drone status"
+    3 simulated seconds into the mission, which at 4x is under a second of wall time."""
+    seen: set[str] = set()
+    all_seen = threading.Event()
+
+    def on_status(message: DroneStatus, _key: str) -> None:
+        seen.add(message.drone_id)
+        if seen >= set(drone_ids):
+            all_seen.set()
+
+    subscription = lab.context.bus.subscribe(lab.context.keys.status(), on_status, schema=DroneStatus)
+    try:
+        _wait_during_start_up(all_seen, timeout_s, services, lambda: f"no status from {sorted(set(drone_ids) - seen)}")
+    finally:
+        subscription.undeclare()
 
 
 def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None = None) -> TestResult:
@@ -234,6 +261,7 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
         _wait_for_services(lab, SERVICES, options.startup_timeout_s, services)
         lab.resume()
         lab.clock.sleep(1.0)  # let links, streams and the first frames settle in simulated time
+        _wait_for_drone_status(lab, DRONE_IDS, options.startup_timeout_s, services)
         mission_id = f"test-{scenario.test:02d}"
         control.put(
             MissionControl(
