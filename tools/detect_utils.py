@@ -8,8 +8,9 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-INPUT_HW = (256, 448)
-"""Model input (height, width): 848x480 frames letterbox to 448x254 with almost no padding."""
+INPUT_HW = (384, 640)
+"""The shipped model's input (height, width), the datasets' default: 848x480 frames letterbox to 640x362
+(run 1 of the model card trained at 256x448, where an antenna mast was 2-3 px wide)."""
 PAD_VALUE = 114
 
 

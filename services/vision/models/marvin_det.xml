@@ -2,13 +2,13 @@
 <net name="onnx_Frontend_IR" version="11">
 	<layers>
 		<layer id="0" name="images" type="Parameter" version="opset1">
-			<data shape="1,3,256,448" element_type="f32" />
+			<data shape="1,3,384,640" element_type="f32" />
 			<output>
 				<port id="0" precision="FP32" names="images">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>256</dim>
-					<dim>448</dim>
+					<dim>384</dim>
+					<dim>640</dim>
 				</port>
 			</output>
 		</layer>
@@ -51,8 +51,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>256</dim>
-					<dim>448</dim>
+					<dim>384</dim>
+					<dim>640</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>16</dim>
@@ -65,8 +65,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>128</dim>
-					<dim>224</dim>
+					<dim>192</dim>
+					<dim>320</dim>
 				</port>
 			</output>
 		</layer>
@@ -109,8 +109,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>128</dim>
-					<dim>224</dim>
+					<dim>192</dim>
+					<dim>320</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -123,8 +123,8 @@
 				<port id="2" precision="FP32" names="/stem/stem.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>128</dim>
-					<dim>224</dim>
+					<dim>192</dim>
+					<dim>320</dim>
 				</port>
 			</output>
 		</layer>
@@ -133,16 +133,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>128</dim>
-					<dim>224</dim>
+					<dim>192</dim>
+					<dim>320</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/stem/stem.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>128</dim>
-					<dim>224</dim>
+					<dim>192</dim>
+					<dim>320</dim>
 				</port>
 			</output>
 		</layer>
@@ -185,8 +185,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>128</dim>
-					<dim>224</dim>
+					<dim>192</dim>
+					<dim>320</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>32</dim>
@@ -199,8 +199,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -243,8 +243,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -257,8 +257,8 @@
 				<port id="2" precision="FP32" names="/stem/stem.1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -267,16 +267,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/stem/stem.1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -319,8 +319,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>16</dim>
@@ -333,8 +333,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -377,8 +377,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -391,8 +391,8 @@
 				<port id="2" precision="FP32" names="/stem/stem.2/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -401,16 +401,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/stem/stem.2/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -453,8 +453,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>16</dim>
@@ -467,8 +467,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -511,8 +511,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -525,8 +525,8 @@
 				<port id="2" precision="FP32" names="/stem/stem.2/m/m.0/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -535,16 +535,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/stem/stem.2/m/m.0/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -587,8 +587,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>16</dim>
@@ -601,8 +601,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -645,8 +645,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -659,8 +659,8 @@
 				<port id="2" precision="FP32" names="/stem/stem.2/m/m.0/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -669,16 +669,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/stem/stem.2/m/m.0/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -688,22 +688,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/stem/stem.2/m/m.0/Add_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -746,8 +746,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>16</dim>
@@ -760,8 +760,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -804,8 +804,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -818,8 +818,8 @@
 				<port id="2" precision="FP32" names="/stem/stem.2/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -828,16 +828,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/stem/stem.2/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -847,22 +847,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/stem/stem.2/Concat_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -905,8 +905,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>32</dim>
@@ -919,8 +919,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -963,8 +963,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -977,8 +977,8 @@
 				<port id="2" precision="FP32" names="/stem/stem.2/cv3/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -987,16 +987,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/stem/stem.2/cv3/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 			</output>
 		</layer>
@@ -1039,8 +1039,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>64</dim>
-					<dim>112</dim>
+					<dim>96</dim>
+					<dim>160</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>48</dim>
@@ -1053,8 +1053,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1097,8 +1097,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -1111,8 +1111,8 @@
 				<port id="2" precision="FP32" names="/down3/down3.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1121,16 +1121,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down3/down3.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1173,8 +1173,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>24</dim>
@@ -1187,8 +1187,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1231,8 +1231,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -1245,8 +1245,8 @@
 				<port id="2" precision="FP32" names="/down3/down3.1/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1255,16 +1255,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down3/down3.1/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1307,8 +1307,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>24</dim>
@@ -1321,8 +1321,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1365,8 +1365,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -1379,8 +1379,8 @@
 				<port id="2" precision="FP32" names="/down3/down3.1/m/m.0/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1389,16 +1389,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down3/down3.1/m/m.0/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1441,8 +1441,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>24</dim>
@@ -1455,8 +1455,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1499,8 +1499,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -1513,8 +1513,8 @@
 				<port id="2" precision="FP32" names="/down3/down3.1/m/m.0/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1523,16 +1523,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down3/down3.1/m/m.0/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1542,22 +1542,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/down3/down3.1/m/m.0/Add_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1600,8 +1600,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>24</dim>
@@ -1614,8 +1614,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1658,8 +1658,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -1672,8 +1672,8 @@
 				<port id="2" precision="FP32" names="/down3/down3.1/m/m.1/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1682,16 +1682,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down3/down3.1/m/m.1/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1734,8 +1734,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>24</dim>
@@ -1748,8 +1748,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1792,8 +1792,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -1806,8 +1806,8 @@
 				<port id="2" precision="FP32" names="/down3/down3.1/m/m.1/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1816,16 +1816,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down3/down3.1/m/m.1/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1835,22 +1835,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/down3/down3.1/m/m.1/Add_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1893,8 +1893,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>24</dim>
@@ -1907,8 +1907,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1951,8 +1951,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -1965,8 +1965,8 @@
 				<port id="2" precision="FP32" names="/down3/down3.1/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1975,16 +1975,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down3/down3.1/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -1994,22 +1994,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/down3/down3.1/Concat_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -2052,8 +2052,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>48</dim>
@@ -2066,8 +2066,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -2110,8 +2110,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -2124,8 +2124,8 @@
 				<port id="2" precision="FP32" names="/down3/down3.1/cv3/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -2134,16 +2134,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down3/down3.1/cv3/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -2186,8 +2186,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>96</dim>
@@ -2200,8 +2200,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2244,8 +2244,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -2258,8 +2258,8 @@
 				<port id="2" precision="FP32" names="/down4/down4.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2268,16 +2268,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down4/down4.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2320,8 +2320,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>48</dim>
@@ -2334,8 +2334,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2378,8 +2378,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -2392,8 +2392,8 @@
 				<port id="2" precision="FP32" names="/down4/down4.1/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2402,16 +2402,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down4/down4.1/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2454,8 +2454,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>48</dim>
@@ -2468,8 +2468,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2512,8 +2512,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -2526,8 +2526,8 @@
 				<port id="2" precision="FP32" names="/down4/down4.1/m/m.0/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2536,16 +2536,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down4/down4.1/m/m.0/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2588,8 +2588,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>48</dim>
@@ -2602,8 +2602,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2646,8 +2646,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -2660,8 +2660,8 @@
 				<port id="2" precision="FP32" names="/down4/down4.1/m/m.0/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2670,16 +2670,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down4/down4.1/m/m.0/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2689,22 +2689,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/down4/down4.1/m/m.0/Add_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2747,8 +2747,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>48</dim>
@@ -2761,8 +2761,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2805,8 +2805,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -2819,8 +2819,8 @@
 				<port id="2" precision="FP32" names="/down4/down4.1/m/m.1/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2829,16 +2829,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down4/down4.1/m/m.1/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2881,8 +2881,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>48</dim>
@@ -2895,8 +2895,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2939,8 +2939,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -2953,8 +2953,8 @@
 				<port id="2" precision="FP32" names="/down4/down4.1/m/m.1/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2963,16 +2963,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down4/down4.1/m/m.1/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -2982,22 +2982,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/down4/down4.1/m/m.1/Add_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -3040,8 +3040,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>48</dim>
@@ -3054,8 +3054,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -3098,8 +3098,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -3112,8 +3112,8 @@
 				<port id="2" precision="FP32" names="/down4/down4.1/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -3122,16 +3122,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down4/down4.1/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -3141,22 +3141,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/down4/down4.1/Concat_output_0">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -3199,8 +3199,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>96</dim>
@@ -3213,8 +3213,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -3257,8 +3257,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -3271,8 +3271,8 @@
 				<port id="2" precision="FP32" names="/down4/down4.1/cv3/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -3281,16 +3281,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down4/down4.1/cv3/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -3333,8 +3333,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -3347,8 +3347,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -3391,8 +3391,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -3405,8 +3405,8 @@
 				<port id="2" precision="FP32" names="/down5/down5.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -3415,16 +3415,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down5/down5.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -3467,8 +3467,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -3481,8 +3481,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -3525,8 +3525,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -3539,8 +3539,8 @@
 				<port id="2" precision="FP32" names="/down5/down5.1/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -3549,16 +3549,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down5/down5.1/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -3601,8 +3601,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -3615,8 +3615,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -3659,8 +3659,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -3673,8 +3673,8 @@
 				<port id="2" precision="FP32" names="/down5/down5.1/m/m.0/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -3683,16 +3683,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down5/down5.1/m/m.0/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -3735,8 +3735,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -3749,8 +3749,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -3793,8 +3793,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -3807,8 +3807,8 @@
 				<port id="2" precision="FP32" names="/down5/down5.1/m/m.0/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -3817,16 +3817,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down5/down5.1/m/m.0/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -3836,22 +3836,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/down5/down5.1/m/m.0/Add_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -3894,8 +3894,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -3908,8 +3908,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -3952,8 +3952,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -3966,8 +3966,8 @@
 				<port id="2" precision="FP32" names="/down5/down5.1/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -3976,16 +3976,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down5/down5.1/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -3995,22 +3995,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/down5/down5.1/Concat_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -4053,8 +4053,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -4067,8 +4067,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -4111,8 +4111,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -4125,8 +4125,8 @@
 				<port id="2" precision="FP32" names="/down5/down5.1/cv3/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -4135,16 +4135,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down5/down5.1/cv3/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -4187,8 +4187,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -4201,8 +4201,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -4245,8 +4245,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -4259,8 +4259,8 @@
 				<port id="2" precision="FP32" names="/down5/down5.2/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -4269,16 +4269,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down5/down5.2/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -4288,22 +4288,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down5/down5.2/pool/MaxPool_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="2" precision="I64">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -4313,22 +4313,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down5/down5.2/pool_1/MaxPool_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="2" precision="I64">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -4338,22 +4338,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down5/down5.2/pool_2/MaxPool_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="2" precision="I64">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -4363,34 +4363,34 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="3" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</input>
 			<output>
 				<port id="4" precision="FP32" names="/down5/down5.2/Concat_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -4433,8 +4433,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -4447,8 +4447,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -4491,8 +4491,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -4505,8 +4505,8 @@
 				<port id="2" precision="FP32" names="/down5/down5.2/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -4515,16 +4515,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/down5/down5.2/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -4567,8 +4567,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -4581,8 +4581,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -4625,8 +4625,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -4639,8 +4639,8 @@
 				<port id="2" precision="FP32" names="/lat5/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -4649,16 +4649,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/lat5/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -4679,8 +4679,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>4</dim>
@@ -4690,8 +4690,8 @@
 				<port id="2" precision="FP32" names="/up/Resize_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -4701,22 +4701,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/Concat_output_0">
 					<dim>1</dim>
 					<dim>160</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -4759,8 +4759,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>160</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>32</dim>
@@ -4773,8 +4773,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -4817,8 +4817,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -4831,8 +4831,8 @@
 				<port id="2" precision="FP32" names="/merge4/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -4841,16 +4841,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/merge4/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -4893,8 +4893,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>32</dim>
@@ -4907,8 +4907,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -4951,8 +4951,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -4965,8 +4965,8 @@
 				<port id="2" precision="FP32" names="/merge4/m/m.0/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -4975,16 +4975,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/merge4/m/m.0/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -5027,8 +5027,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>32</dim>
@@ -5041,8 +5041,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -5085,8 +5085,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -5099,8 +5099,8 @@
 				<port id="2" precision="FP32" names="/merge4/m/m.0/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -5109,16 +5109,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/merge4/m/m.0/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -5161,8 +5161,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>160</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>32</dim>
@@ -5175,8 +5175,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -5219,8 +5219,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -5233,8 +5233,8 @@
 				<port id="2" precision="FP32" names="/merge4/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -5243,16 +5243,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/merge4/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -5262,22 +5262,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/merge4/Concat_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -5320,8 +5320,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -5334,8 +5334,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -5378,8 +5378,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -5392,8 +5392,8 @@
 				<port id="2" precision="FP32" names="/merge4/cv3/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -5402,16 +5402,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/merge4/cv3/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -5454,8 +5454,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>48</dim>
@@ -5468,8 +5468,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -5512,8 +5512,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -5526,8 +5526,8 @@
 				<port id="2" precision="FP32" names="/lat4/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -5536,16 +5536,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/lat4/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -5566,8 +5566,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>4</dim>
@@ -5577,8 +5577,8 @@
 				<port id="2" precision="FP32" names="/up_1/Resize_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -5588,22 +5588,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/Concat_1_output_0">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -5646,8 +5646,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>24</dim>
@@ -5660,8 +5660,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -5704,8 +5704,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -5718,8 +5718,8 @@
 				<port id="2" precision="FP32" names="/merge3/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -5728,16 +5728,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/merge3/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -5780,8 +5780,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>24</dim>
@@ -5794,8 +5794,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -5838,8 +5838,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -5852,8 +5852,8 @@
 				<port id="2" precision="FP32" names="/merge3/m/m.0/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -5862,16 +5862,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/merge3/m/m.0/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -5914,8 +5914,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>24</dim>
@@ -5928,8 +5928,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -5972,8 +5972,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -5986,8 +5986,8 @@
 				<port id="2" precision="FP32" names="/merge3/m/m.0/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -5996,16 +5996,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/merge3/m/m.0/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -6048,8 +6048,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>24</dim>
@@ -6062,8 +6062,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -6106,8 +6106,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -6120,8 +6120,8 @@
 				<port id="2" precision="FP32" names="/merge3/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -6130,16 +6130,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/merge3/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -6149,22 +6149,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/merge3/Concat_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -6207,8 +6207,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>48</dim>
@@ -6221,8 +6221,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -6265,8 +6265,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -6279,8 +6279,8 @@
 				<port id="2" precision="FP32" names="/merge3/cv3/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -6289,16 +6289,16 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/merge3/cv3/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -6341,8 +6341,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>27</dim>
@@ -6355,8 +6355,8 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>27</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -6399,8 +6399,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>27</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -6413,8 +6413,8 @@
 				<port id="2" precision="FP32" names="/heads.0/Conv_output_0">
 					<dim>1</dim>
 					<dim>27</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -6435,8 +6435,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>27</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="I64">
 					<dim>5</dim>
@@ -6447,8 +6447,8 @@
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>9</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 			</output>
 		</layer>
@@ -6466,8 +6466,8 @@
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>9</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 				</port>
 				<port id="1" precision="I64">
 					<dim>5</dim>
@@ -6477,8 +6477,8 @@
 				<port id="2" precision="FP32" names="/Transpose_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>9</dim>
 				</port>
 			</output>
@@ -6488,8 +6488,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>9</dim>
 				</port>
 			</input>
@@ -6497,8 +6497,8 @@
 				<port id="1" precision="FP32" names="/Sigmoid_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>9</dim>
 				</port>
 			</output>
@@ -6540,8 +6540,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>9</dim>
 				</port>
 				<port id="1" precision="I64">
@@ -6561,8 +6561,8 @@
 				<port id="5" precision="FP32" names="/Slice_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 			</output>
@@ -6609,8 +6609,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
@@ -6625,20 +6625,20 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="343" name="Constant_6053_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 32, 56, 2" offset="845562" size="7168" />
+			<data element_type="f16" shape="1, 1, 48, 80, 2" offset="845562" size="15360" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 			</output>
@@ -6652,8 +6652,8 @@
 				<port id="0" precision="FP16">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 			</input>
@@ -6661,8 +6661,8 @@
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 			</output>
@@ -6673,15 +6673,15 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 			</input>
@@ -6689,8 +6689,8 @@
 				<port id="2" precision="FP32" names="/Mul_1_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 			</output>
@@ -6732,8 +6732,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>9</dim>
 				</port>
 				<port id="1" precision="I64">
@@ -6753,14 +6753,14 @@
 				<port id="5" precision="FP32" names="/Slice_1_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="351" name="Constant_6111_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852730" size="2" />
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="860922" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -6801,8 +6801,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
@@ -6817,14 +6817,14 @@
 				<port id="2" precision="FP32" names="/Mul_2_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="354" name="Constant_6112_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852730" size="2" />
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="860922" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -6865,8 +6865,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
@@ -6881,14 +6881,14 @@
 				<port id="2" precision="FP32" names="/Pow_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="357" name="onnx::Mul_1010_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="852732" size="12" />
+			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="860924" size="12" />
 			<output>
 				<port id="0" precision="FP16" names="onnx::Mul_1010">
 					<dim>1</dim>
@@ -6929,8 +6929,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
@@ -6945,8 +6945,8 @@
 				<port id="2" precision="FP32" names="/Mul_3_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 			</output>
@@ -6960,7 +6960,7 @@
 			</output>
 		</layer>
 		<layer id="361" name="/Constant_24" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="852744" size="8" />
+			<data element_type="i64" shape="1" offset="860936" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_24_output_0">
 					<dim>1</dim>
@@ -6988,8 +6988,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>9</dim>
 				</port>
 				<port id="1" precision="I64">
@@ -7009,8 +7009,8 @@
 				<port id="5" precision="FP32" names="/Slice_2_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>5</dim>
 				</port>
 			</output>
@@ -7021,22 +7021,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>2</dim>
 				</port>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>5</dim>
 				</port>
 			</input>
@@ -7044,14 +7044,14 @@
 				<port id="3" precision="FP32" names="/Concat_3_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>9</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="366" name="/Constant_26" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="852752" size="24" />
+			<data element_type="i64" shape="3" offset="860944" size="24" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -7067,8 +7067,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>32</dim>
-					<dim>56</dim>
+					<dim>48</dim>
+					<dim>80</dim>
 					<dim>9</dim>
 				</port>
 				<port id="1" precision="I64">
@@ -7078,13 +7078,13 @@
 			<output>
 				<port id="2" precision="FP32" names="/Reshape_4_output_0">
 					<dim>1</dim>
-					<dim>5376</dim>
+					<dim>11520</dim>
 					<dim>9</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="368" name="heads.1.weight_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="27, 64, 1, 1" offset="852776" size="3456" />
+			<data element_type="f16" shape="27, 64, 1, 1" offset="860968" size="3456" />
 			<output>
 				<port id="0" precision="FP16" names="heads.1.weight">
 					<dim>27</dim>
@@ -7122,8 +7122,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>27</dim>
@@ -7136,13 +7136,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>27</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="371" name="Reshape_789_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 27, 1, 1" offset="856232" size="54" />
+			<data element_type="f16" shape="1, 27, 1, 1" offset="864424" size="54" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -7180,8 +7180,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>27</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -7194,13 +7194,13 @@
 				<port id="2" precision="FP32" names="/heads.1/Conv_output_0">
 					<dim>1</dim>
 					<dim>27</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="374" name="/Constant_1" type="Const" version="opset1">
-			<data element_type="i64" shape="5" offset="856288" size="40" />
+			<data element_type="i64" shape="5" offset="864480" size="40" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -7216,8 +7216,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>27</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="I64">
 					<dim>5</dim>
@@ -7228,8 +7228,8 @@
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>9</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 			</output>
 		</layer>
@@ -7247,8 +7247,8 @@
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>9</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 				</port>
 				<port id="1" precision="I64">
 					<dim>5</dim>
@@ -7258,8 +7258,8 @@
 				<port id="2" precision="FP32" names="/Transpose_1_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>9</dim>
 				</port>
 			</output>
@@ -7269,8 +7269,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>9</dim>
 				</port>
 			</input>
@@ -7278,8 +7278,8 @@
 				<port id="1" precision="FP32" names="/Sigmoid_1_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>9</dim>
 				</port>
 			</output>
@@ -7321,8 +7321,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>9</dim>
 				</port>
 				<port id="1" precision="I64">
@@ -7342,14 +7342,14 @@
 				<port id="5" precision="FP32" names="/Slice_3_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="384" name="Constant_6113_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="856328" size="2" />
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="864520" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -7390,8 +7390,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
@@ -7406,20 +7406,20 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="387" name="Constant_6063_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 16, 28, 2" offset="856330" size="1792" />
+			<data element_type="f16" shape="1, 1, 24, 40, 2" offset="864522" size="3840" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 			</output>
@@ -7433,8 +7433,8 @@
 				<port id="0" precision="FP16">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 			</input>
@@ -7442,8 +7442,8 @@
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 			</output>
@@ -7454,15 +7454,15 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 			</input>
@@ -7470,8 +7470,8 @@
 				<port id="2" precision="FP32" names="/Mul_5_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 			</output>
@@ -7513,8 +7513,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>9</dim>
 				</port>
 				<port id="1" precision="I64">
@@ -7534,14 +7534,14 @@
 				<port id="5" precision="FP32" names="/Slice_4_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="395" name="Constant_6114_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852730" size="2" />
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="860922" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -7582,8 +7582,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
@@ -7598,14 +7598,14 @@
 				<port id="2" precision="FP32" names="/Mul_6_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="398" name="Constant_6115_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852730" size="2" />
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="860922" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -7646,8 +7646,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
@@ -7662,14 +7662,14 @@
 				<port id="2" precision="FP32" names="/Pow_1_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="401" name="onnx::Mul_1049_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="858122" size="12" />
+			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="868362" size="12" />
 			<output>
 				<port id="0" precision="FP16" names="onnx::Mul_1049">
 					<dim>1</dim>
@@ -7710,8 +7710,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
@@ -7726,8 +7726,8 @@
 				<port id="2" precision="FP32" names="/Mul_7_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 			</output>
@@ -7741,7 +7741,7 @@
 			</output>
 		</layer>
 		<layer id="405" name="/Constant_48" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="852744" size="8" />
+			<data element_type="i64" shape="1" offset="860936" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_48_output_0">
 					<dim>1</dim>
@@ -7769,8 +7769,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>9</dim>
 				</port>
 				<port id="1" precision="I64">
@@ -7790,8 +7790,8 @@
 				<port id="5" precision="FP32" names="/Slice_5_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>5</dim>
 				</port>
 			</output>
@@ -7802,22 +7802,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>2</dim>
 				</port>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>5</dim>
 				</port>
 			</input>
@@ -7825,14 +7825,14 @@
 				<port id="3" precision="FP32" names="/Concat_5_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>9</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="410" name="/Constant_50" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="858136" size="24" />
+			<data element_type="i64" shape="3" offset="868376" size="24" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -7848,8 +7848,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>16</dim>
-					<dim>28</dim>
+					<dim>24</dim>
+					<dim>40</dim>
 					<dim>9</dim>
 				</port>
 				<port id="1" precision="I64">
@@ -7859,13 +7859,13 @@
 			<output>
 				<port id="2" precision="FP32" names="/Reshape_6_output_0">
 					<dim>1</dim>
-					<dim>1344</dim>
+					<dim>2880</dim>
 					<dim>9</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="412" name="heads.2.weight_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="27, 128, 1, 1" offset="858160" size="6912" />
+			<data element_type="f16" shape="27, 128, 1, 1" offset="868400" size="6912" />
 			<output>
 				<port id="0" precision="FP16" names="heads.2.weight">
 					<dim>27</dim>
@@ -7903,8 +7903,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>27</dim>
@@ -7917,13 +7917,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>27</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="415" name="Reshape_808_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 27, 1, 1" offset="865072" size="54" />
+			<data element_type="f16" shape="1, 27, 1, 1" offset="875312" size="54" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -7961,8 +7961,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>27</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -7975,13 +7975,13 @@
 				<port id="2" precision="FP32" names="/heads.2/Conv_output_0">
 					<dim>1</dim>
 					<dim>27</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="418" name="/Constant_2" type="Const" version="opset1">
-			<data element_type="i64" shape="5" offset="865128" size="40" />
+			<data element_type="i64" shape="5" offset="875368" size="40" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -7997,8 +7997,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>27</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="I64">
 					<dim>5</dim>
@@ -8009,8 +8009,8 @@
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>9</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 			</output>
 		</layer>
@@ -8028,8 +8028,8 @@
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>9</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 				</port>
 				<port id="1" precision="I64">
 					<dim>5</dim>
@@ -8039,8 +8039,8 @@
 				<port id="2" precision="FP32" names="/Transpose_2_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>9</dim>
 				</port>
 			</output>
@@ -8050,8 +8050,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>9</dim>
 				</port>
 			</input>
@@ -8059,8 +8059,8 @@
 				<port id="1" precision="FP32" names="/Sigmoid_2_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>9</dim>
 				</port>
 			</output>
@@ -8102,8 +8102,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>9</dim>
 				</port>
 				<port id="1" precision="I64">
@@ -8123,14 +8123,14 @@
 				<port id="5" precision="FP32" names="/Slice_6_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="428" name="Constant_6116_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="865168" size="2" />
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="875408" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -8171,8 +8171,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
@@ -8187,20 +8187,20 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="431" name="Constant_6073_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 8, 14, 2" offset="865170" size="448" />
+			<data element_type="f16" shape="1, 1, 12, 20, 2" offset="875410" size="960" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 			</output>
@@ -8214,8 +8214,8 @@
 				<port id="0" precision="FP16">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 			</input>
@@ -8223,8 +8223,8 @@
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 			</output>
@@ -8235,15 +8235,15 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 			</input>
@@ -8251,8 +8251,8 @@
 				<port id="2" precision="FP32" names="/Mul_9_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 			</output>
@@ -8294,8 +8294,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>9</dim>
 				</port>
 				<port id="1" precision="I64">
@@ -8315,14 +8315,14 @@
 				<port id="5" precision="FP32" names="/Slice_7_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="439" name="Constant_6117_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852730" size="2" />
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="860922" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -8363,8 +8363,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
@@ -8379,14 +8379,14 @@
 				<port id="2" precision="FP32" names="/Mul_10_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="442" name="Constant_6118_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="852730" size="2" />
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="860922" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -8427,8 +8427,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
@@ -8443,14 +8443,14 @@
 				<port id="2" precision="FP32" names="/Pow_2_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="445" name="onnx::Mul_1088_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="865618" size="12" />
+			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="876370" size="12" />
 			<output>
 				<port id="0" precision="FP16" names="onnx::Mul_1088">
 					<dim>1</dim>
@@ -8491,8 +8491,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
@@ -8507,8 +8507,8 @@
 				<port id="2" precision="FP32" names="/Mul_11_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 			</output>
@@ -8522,7 +8522,7 @@
 			</output>
 		</layer>
 		<layer id="449" name="/Constant_72" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="852744" size="8" />
+			<data element_type="i64" shape="1" offset="860936" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_72_output_0">
 					<dim>1</dim>
@@ -8550,8 +8550,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>9</dim>
 				</port>
 				<port id="1" precision="I64">
@@ -8571,8 +8571,8 @@
 				<port id="5" precision="FP32" names="/Slice_8_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>5</dim>
 				</port>
 			</output>
@@ -8583,22 +8583,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>2</dim>
 				</port>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>5</dim>
 				</port>
 			</input>
@@ -8606,14 +8606,14 @@
 				<port id="3" precision="FP32" names="/Concat_7_output_0">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>9</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="454" name="/Constant_74" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="865632" size="24" />
+			<data element_type="i64" shape="3" offset="876384" size="24" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -8629,8 +8629,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>8</dim>
-					<dim>14</dim>
+					<dim>12</dim>
+					<dim>20</dim>
 					<dim>9</dim>
 				</port>
 				<port id="1" precision="I64">
@@ -8640,7 +8640,7 @@
 			<output>
 				<port id="2" precision="FP32" names="/Reshape_8_output_0">
 					<dim>1</dim>
-					<dim>336</dim>
+					<dim>720</dim>
 					<dim>9</dim>
 				</port>
 			</output>
@@ -8650,24 +8650,24 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>5376</dim>
+					<dim>11520</dim>
 					<dim>9</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>1344</dim>
+					<dim>2880</dim>
 					<dim>9</dim>
 				</port>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>336</dim>
+					<dim>720</dim>
 					<dim>9</dim>
 				</port>
 			</input>
 			<output>
 				<port id="3" precision="FP32" names="output0">
 					<dim>1</dim>
-					<dim>7056</dim>
+					<dim>15120</dim>
 					<dim>9</dim>
 				</port>
 			</output>
@@ -8676,7 +8676,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>7056</dim>
+					<dim>15120</dim>
 					<dim>9</dim>
 				</port>
 			</input>
@@ -9174,7 +9174,7 @@
 			<is_python_object value="False" />
 		</conversion_parameters>
 		<framework>
-			<marvin_meta value="{&quot;anchors&quot;: [[[7.0, 5.866668701171875], [12.599990844726562, 14.0], [25.20000457763672, 17.962265014648438]], [[29.333328247070312, 33.599998474121094], [61.33331298828125, 24.5], [49.660377502441406, 48.60377502441406]], [[83.20001220703125, 64.5333251953125], [122.49998474121094, 105.13206481933594], [202.867919921875, 172.1999969482422]]], &quot;input_hw&quot;: [256, 448], &quot;steps&quot;: 11141, &quot;train_seconds&quot;: 6300.238496786, &quot;batch&quot;: 32}" />
+			<marvin_meta value="{&quot;anchors&quot;: [[[7.0, 5.866668701171875], [12.599990844726562, 14.0], [25.20000457763672, 17.962265014648438]], [[29.333328247070312, 33.599998474121094], [61.33331298828125, 24.5], [49.660377502441406, 48.60377502441406]], [[83.20001220703125, 64.5333251953125], [122.49998474121094, 105.13206481933594], [202.867919921875, 172.1999969482422]]], &quot;input_hw&quot;: [384, 640], &quot;steps&quot;: 5081, &quot;train_seconds&quot;: 6300.687108542999, &quot;batch&quot;: 32}" />
 			<names value="{0: 'body', 1: 'solar_panel', 2: 'antenna', 3: 'thruster'}" />
 			<stride value="32" />
 		</framework>
