@@ -14,6 +14,7 @@ Everything is vectorised over all points of a frame.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -103,8 +104,10 @@ class Extrinsics:
         return points_camera @ self.rotation.T + self.translation_m
 
 
+@functools.lru_cache(maxsize=8)
 def _point_weights(inset: float) -> np.ndarray:
-    """(4, 10) weights: xyxy (N, 4) @ W = (N, 10) rows u1, v1, ..., u5, v5 of P1..P5 (one call per frame)."""
+    """(4, 10) weights: xyxy (N, 4) @ W = (N, 10) rows u1, v1, ..., u5, v5 of P1..P5 (one call per frame).
+    Built once per inset (a policy setting), read-only because it is shared."""
     near, far = 1.0 - inset, inset
     # (x1, x2) weights of P1..P5's u: centre, left, right, right, left; (y1, y2) of v: centre, top, top, bottom, bottom
     u_weights = [(0.5, 0.5), (near, far), (far, near), (far, near), (near, far)]
@@ -113,6 +116,7 @@ def _point_weights(inset: float) -> np.ndarray:
     for k, ((a, b), (c, d)) in enumerate(zip(u_weights, v_weights, strict=True)):
         weights[0, 2 * k], weights[2, 2 * k] = a, b
         weights[1, 2 * k + 1], weights[3, 2 * k + 1] = c, d
+    weights.flags.writeable = False
     return weights
 
 
