@@ -296,6 +296,11 @@ def _save(
     torch.save({"state_dict": model.state_dict(), "meta": meta}, out)
 
 
+def comma_floats(text: str) -> tuple[float, ...]:
+    """An argparse type: "1,1,3,2" -> (1.0, 1.0, 3.0, 2.0)."""
+    return tuple(float(v) for v in text.split(","))
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--data", type=Path, default=Path("/tmp/marvin_ds"))
@@ -307,7 +312,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--init", type=Path, help="start from this checkpoint instead of from scratch")
     parser.add_argument(
         "--class-weights",
-        type=lambda text: tuple(float(v) for v in text.split(",")),
+        type=comma_floats,
         help="per-class weight of the box and class loss, in PART_CLASSES order, e.g. 1,1,3,3",
     )
     parser.add_argument(
@@ -321,13 +326,13 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument(
         "--zoom",
-        type=lambda text: tuple(float(v) for v in text.split(",")),
+        type=comma_floats,
         default=(0.6, 1.6),
         help="scale jitter range, e.g. 0.6,1.6; 1,1 turns it off",
     )
     parser.add_argument(
         "--gains",
-        type=lambda text: tuple(float(v) for v in text.split(",")),
+        type=comma_floats,
         default=(GAIN_BOX, GAIN_OBJ, GAIN_CLS),
         help=f"loss gains box,obj,cls (default {GAIN_BOX},{GAIN_OBJ},{GAIN_CLS})",
     )
