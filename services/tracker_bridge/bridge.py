@@ -39,7 +39,7 @@ class BridgeSession:
         core: TrackerCore,
         *,
         forced_version: Version | None = None,
-        request_model_definitions: Callable[[], None] = lambda: None,
+        request_model_definitions: Callable[[], bool] = lambda: False,
         model_request_interval_ns: int = 1_000_000_000,
     ) -> None:
         self.core = core
@@ -64,11 +64,12 @@ class BridgeSession:
         return self.server_info.clock_frequency_hz if self.server_info is not None else 0
 
     def maybe_request_model_definitions(self, now_ns: int) -> None:
+        """Rate-limited; a request that could not be sent (no socket yet) does not start the wait."""
         if self._last_request_ns is not None and now_ns - self._last_request_ns < self._interval_ns:
             return
-        self._last_request_ns = now_ns
-        self.stats["model_requests"] += 1
-        self._request()
+        if self._request():
+            self._last_request_ns = now_ns
+            self.stats["model_requests"] += 1
 
     def handle(self, packet: bytes, arrival_ns: int) -> Published | None:
         try:

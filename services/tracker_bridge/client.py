@@ -94,19 +94,21 @@ class NatNetClient:
                 sock.close()
         self._command = self._data = None
 
-    def request_model_definitions(self) -> None:
-        """Thread-safe: one NAT_REQUEST_MODELDEF datagram (the caller rate-limits)."""
-        self._send(request_modeldef_packet())
+    def request_model_definitions(self) -> bool:
+        """Thread-safe: one NAT_REQUEST_MODELDEF datagram (the caller rate-limits); False if not sent."""
+        return self._send(request_modeldef_packet())
 
-    def _send(self, packet: bytes) -> None:
+    def _send(self, packet: bytes) -> bool:
         sock = self._command
         if sock is None:
-            return
+            return False
         try:
             sock.sendto(packet, self.server)
         except OSError as exc:
             self.errors += 1
             log.warning("send to %s:%d failed: %s", *self.server, exc)
+            return False
+        return True
 
     def _receive_loop(self, sock: socket.socket) -> None:
         while not self._stop.is_set():

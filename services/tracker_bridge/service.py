@@ -50,9 +50,8 @@ class TrackerBridge:
         self._last_arrival_ns: int | None = None
         self._rate_window: tuple[int, int] = (0, 0)
 
-    def _request_model_definitions(self) -> None:
-        if self.client is not None:
-            self.client.request_model_definitions()
+    def _request_model_definitions(self) -> bool:
+        return self.client is not None and self.client.request_model_definitions()
 
     def feed(self, packet: bytes, arrival_ns: int) -> None:
         with self._lock:
@@ -156,7 +155,9 @@ def body(ctx: ServiceContext[TrackerConfig]) -> None:
             on_packet=bridge.feed,
             connect_retry_s=config.connect_retry_s,
             keepalive_period_s=config.keepalive_period_s,
-        ).start()
+        )
+        # Attached before it starts: Motive's first reply can be handled before start() returns.
+        bridge.client.start()
         ctx.wait()
     finally:
         ctx.stop.set()

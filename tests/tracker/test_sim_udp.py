@@ -45,9 +45,6 @@ class _Recorder:
             local_address="127.0.0.1", clock=lab.clock, on_packet=self.feed,
         )  # fmt: skip
 
-    def _request(self) -> None:
-        self.client.request_model_definitions()
-
     def feed(self, packet: bytes, arrival_ns: int) -> None:
         with self.lock:
             result = self.session.handle(packet, arrival_ns)
