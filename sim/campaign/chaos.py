@@ -1,5 +1,5 @@
 """Reliability checks during a campaign run: kill -9 a service and restart it, flood every topic
-with malformed payloads. Scheduled on simulated time; driven by the runner's once-a-second hook.
+with malformed payloads. Scheduled on simulated time; driven by the runner's hook, every 0.2 s of real time.
 
     kill:<service>@<t>[+<down>]   kill -9 at simulated second t, restart `down` s later (default 3)
 """

@@ -47,7 +47,7 @@ class CampaignOptions:
     drone_base: str = "127.0.0.2"
     natnet_address: str = "127.0.0.1"
     chaos: Callable[[TestRun], None] | None = None
-    """Called once a second (real time) while the mission runs: the reliability checks' hook."""
+    """Called every 0.2 s (real time) while the mission runs: the reliability checks' hook."""
     external_services: bool = False
     """The services run elsewhere (compose, network namespaces): wait for them instead of starting them."""
     runtime: RuntimeConfig | None = None
@@ -273,11 +273,9 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
             )
         )
         run.state = "running"
-        last_chaos = time.monotonic()
         while not run.done.wait(0.2):
             run.sim_time_s = lab.time_s
-            if options.chaos is not None and time.monotonic() - last_chaos >= 1.0:
-                last_chaos = time.monotonic()
+            if options.chaos is not None:
                 options.chaos(run)
             if lab.time_s > options.timeout_sim_s:
                 control.put(MissionControl(header=control.header(), mission_id=mission_id, command="abort"))
