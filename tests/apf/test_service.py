@@ -141,6 +141,8 @@ def test_service_turns_inputs_into_commands_events_records_and_a_plot(tmp_path: 
             wait_for(lambda: bool(seen.event(MissionSummary)), "the summary")
             summary = seen.event(MissionSummary)[0]
             assert {c.chaser_id: c.outcome for c in summary.chasers} == {"d1": "docked", "d2": "unfinished"}
+            # Commands and events are different keys: their order of arrival is not guaranteed.
+            wait_for(lambda: len(seen.actions(Land)) >= 3, "the abort's landings")
             assert sorted(c.drone_id for c in seen.actions(Land)) == ["d1", "d1", "d2"]
             wait_for(lambda: (tmp_path / "m1.png").exists(), "the Figure 9 plot")
             assert (tmp_path / "m1.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
