@@ -71,7 +71,8 @@ def go_commands(
     else:
         size_cm = np.clip(np.minimum(np.abs(d), GO_AXIS_LIMIT_CM / 100.0) * 100.0, GO_MIN_MOVE_CM, GO_AXIS_LIMIT_CM)
         out[:, :3] = np.rint(sign * size_cm)
-        speed = np.linalg.norm(out[:, :3], axis=1) / dt
+        # A denormal dt would overflow to inf; any dt this short asks for the top speed anyway.
+        speed = np.linalg.norm(out[:, :3], axis=1) / np.maximum(dt, 1e-9)
         out[:, 3] = np.clip(np.rint(speed), GO_SPEED_MIN_CMPS, settings.max_speed_cmps)
     has_command = sign.any(axis=1)
     if not has_command.all():
