@@ -1,6 +1,8 @@
 """Letterbox, YOLOv5 decode + class-aware NMS, and mAP@0.5: shared by dataset generation, training and evaluation.
 
-(The vision service has its own runtime pipeline; this module is for the tools only.)
+The letterbox geometry, pad value, decode and NMS are the vision service's own (services.vision.postprocess,
+which needs no OpenVINO), so the tools score the model exactly as the service runs it; only the arrays
+the tools pass around differ.
 """
 
 from __future__ import annotations
@@ -8,10 +10,12 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from services.vision.postprocess import PAD_VALUE, Letterbox, nms_opencv
+from services.vision.postprocess import decode as decode_rows
+
 INPUT_HW = (384, 640)
 """The shipped model's input (height, width), the datasets' default: 848x480 frames letterbox to 640x362
 (run 1 of the model card trained at 256x448, where an antenna mast was 2-3 px wide)."""
-PAD_VALUE = 114
 
 
 def letterbox(
@@ -19,10 +23,10 @@ def letterbox(
 ) -> tuple[np.ndarray, float, tuple[int, int]]:
     """YOLOv5 letterbox: keep aspect, resize, centre on a pad_value canvas; returns (img, scale, (pad_x, pad_y))."""
     h, w = image.shape[:2]
+    plan = Letterbox.fit((w, h), (input_hw[1], input_hw[0]))
     scale = min(input_hw[0] / h, input_hw[1] / w)
-    new_w, new_h = round(w * scale), round(h * scale)
-    resized = cv2.resize(image, (new_w, new_h), interpolation=cv2.INTER_AREA if scale < 1 else cv2.INTER_LINEAR)
-    pad_x, pad_y = (input_hw[1] - new_w) // 2, (input_hw[0] - new_h) // 2
+    resized = cv2.resize(image, plan.resized_wh, interpolation=cv2.INTER_AREA if scale < 1 else cv2.INTER_LINEAR)
+    (new_w, new_h), pad_x, pad_y = plan.resized_wh, plan.pad_left, plan.pad_top
     canvas = np.full((input_hw[0], input_hw[1], 3), pad_value, np.uint8)
     canvas[pad_y : pad_y + new_h, pad_x : pad_x + new_w] = resized
     return canvas, scale, (pad_x, pad_y)
@@ -37,22 +41,8 @@ def to_input_tensor(letterboxed_bgr: np.ndarray) -> np.ndarray:
 def decode(output: np.ndarray, conf: float = 0.25, iou: float = 0.45, max_det: int = 300) -> np.ndarray:
     """(N, 5 + nc) rows -> (K, 6) detections (x1, y1, x2, y2, score, class) after class-aware NMS."""
     rows = output.reshape(-1, output.shape[-1])
-    cls_scores = rows[:, 5:] * rows[:, 4:5]
-    cls = cls_scores.argmax(axis=1)
-    score = cls_scores[np.arange(len(rows)), cls]
-    keep = score >= conf
-    if not keep.any():
-        return np.zeros((0, 6), np.float32)
-    rows, cls, score = rows[keep], cls[keep], score[keep]
-    xywh = rows[:, :4].copy()
-    xywh[:, :2] -= xywh[:, 2:] / 2
-    idx = cv2.dnn.NMSBoxesBatched(xywh.tolist(), score.tolist(), cls.tolist(), conf, iou, top_k=max_det)
-    idx = np.asarray(idx, dtype=int).reshape(-1)
-    boxes = xywh[idx]
-    out = np.column_stack(
-        [boxes[:, 0], boxes[:, 1], boxes[:, 0] + boxes[:, 2], boxes[:, 1] + boxes[:, 3], score[idx], cls[idx]]
-    )
-    return out.astype(np.float32)
+    boxes = nms_opencv(decode_rows(rows, conf), iou, max_det)
+    return np.column_stack([boxes.xyxy, boxes.scores, boxes.classes]).astype(np.float32)
 
 
 def box_iou(a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -29,6 +29,7 @@ from openvino.preprocess import ColorFormat, PaddingMode, PrePostProcessor, Resi
 
 from services.vision.postprocess import (
     NUM_CLASSES,
+    PAD_VALUE,
     ROW_WIDTH,
     Boxes,
     Letterbox,
@@ -37,9 +38,6 @@ from services.vision.postprocess import (
     from_selected,
     nms_opencv,
 )
-
-PAD_VALUE = 114.0
-"""YOLOv5's letterbox grey, in 0..255 units."""
 
 Hint = Literal["latency", "throughput", "cumulative_throughput"]
 Precision = Literal["f32", "bf16", "f16", "auto"]
@@ -142,7 +140,7 @@ def build_detector_model(
         steps.pad(
             [0, letterbox.pad_top, letterbox.pad_left, 0],
             [0, letterbox.pad_bottom, letterbox.pad_right, 0],
-            PAD_VALUE,
+            float(PAD_VALUE),
             PaddingMode.CONSTANT,
         )
     steps.scale(255.0)

@@ -14,6 +14,8 @@ import numpy as np
 
 from schemas.vision import PART_CLASSES
 
+PAD_VALUE = 114
+"""YOLOv5's letterbox grey, in 0..255 units: the service's graph and the training tools pad with it."""
 NUM_CLASSES = len(PART_CLASSES)
 ROW_WIDTH = 5 + NUM_CLASSES
 
