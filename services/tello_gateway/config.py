@@ -40,6 +40,8 @@ class GatewayConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     """After a motion command timed out, wait at least this long (and for the drone to be at rest)."""
     watchdog_s: OptionalSeconds = 2.0
     """No command from guidance for this long with nothing to do -> `stop` (hover); 0: off."""
+    orphan_land_s: OptionalSeconds = 10.0
+    """Flying, no guidance liveliness token and no command for this long -> land; 0: off (hover for ever)."""
     battery_land_pct: Annotated[int, Meta(ge=0, le=100)] = 15
     status_rate_hz: Annotated[float, Meta(ge=5.0, le=100.0)] = 10.0
     tick_s: Annotated[float, Meta(gt=0.0, le=1.0)] = 0.01
@@ -61,7 +63,7 @@ class GatewayConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
         )
 
     def safety_settings(self) -> SafetySettings:
-        return SafetySettings(watchdog_s=self.watchdog_s)
+        return SafetySettings(watchdog_s=self.watchdog_s, orphan_land_s=self.orphan_land_s)
 
     def drone_addresses(self) -> dict[str, tuple[str, int]]:
         """Parsed `drones`; ConfigError naming the entry when one is not `ip[:port]`."""

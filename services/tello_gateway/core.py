@@ -5,6 +5,8 @@ Safety, on top of each `DroneLink`'s command rules:
   is told `stop` (hover), once per silence; the link's keep-alive then stops it landing itself;
 - guidance gone: once a guidance liveliness token has been seen, the last one vanishing lands every
   flying drone (stopping a running move first);
+- no guidance at all: a drone found flying with no guidance token present and no command from the bus
+  for `orphan_land_s` is landed (the gateway restarted mid-flight while guidance was down too);
 - e-stop: `emergency` to every drone at once, bypassing every queue; commands are refused until the
   e-stop is released;
 - battery below `battery_land_pct`: the drone is landed and further moves refused, and its status says why.
@@ -26,6 +28,8 @@ _TEXT_MAX = 1024
 class SafetySettings:
     watchdog_s: float = 2.0
     """0 disables the watchdog."""
+    orphan_land_s: float = 10.0
+    """0: a flying drone with no guidance is kept hovering for ever."""
 
 
 class GatewayCore:
@@ -50,6 +54,7 @@ class GatewayCore:
         self.watchdog_fired = dict.fromkeys(drone_ips, False)
         self.guidance_tokens: set[str] = set()
         self.guidance_seen = False
+        self._started_s: float | None = None
         self.counters: dict[str, int] = {
             "unknown_sources": 0,
             "unknown_drones": 0,
@@ -111,11 +116,14 @@ class GatewayCore:
 
     # --- timers -----------------------------------------------------------------------------------
     def tick(self, now_s: float) -> list[Effect]:
+        if self._started_s is None:
+            self._started_s = now_s
         effects: list[Effect] = []
         for drone_id, link in self.links.items():
             effects += link.tick(now_s)
             effects += self._battery(link, now_s)
             effects += self._watchdog(drone_id, link, now_s)
+            effects += self._orphaned(drone_id, link, now_s)
         return effects
 
     def _battery(self, link: DroneLink, now_s: float) -> list[Effect]:
@@ -135,6 +143,17 @@ class GatewayCore:
         self.watchdog_fired[drone_id] = True
         self.counters["watchdog_stops"] += 1
         return link.hover(now_s, f"no command from guidance for {now_s - quiet_since:.1f} s")
+
+    def _orphaned(self, drone_id: str, link: DroneLink, now_s: float) -> list[Effect]:
+        limit = self.safety.orphan_land_s
+        if limit <= 0 or self.guidance_tokens or not link.flying or link.forced_reason or link.estopped:
+            return []
+        started_s = now_s if self._started_s is None else self._started_s
+        quiet_s = now_s - max(self.last_guidance_s[drone_id], started_s)
+        if quiet_s < limit:
+            return []
+        self.counters["guidance_lost_landings"] += 1
+        return link.force_land(now_s, f"no guidance: no token and no command for {quiet_s:.1f} s")
 
     # --- status -----------------------------------------------------------------------------------
     def status_fields(self, drone_id: str) -> dict[str, object]:

@@ -96,6 +96,22 @@ def test_watchdog_stops_an_idle_flying_drone_once() -> None:
     assert core.counters["watchdog_stops"] == 1
 
 
+def test_a_flying_drone_without_guidance_is_landed_after_orphan_land_s() -> None:
+    core = ready_core(orphan_land_s=10.0)
+    core.submit(cmd(1, Takeoff()), 1.0)
+    core.on_reply("d1", IP, b"ok", 3.0)
+    assert "land" not in sends(core.tick(10.9))  # 9.9 s since the last command
+    core.guidance_liveliness("apf/0", True, 11.0)
+    assert "land" not in sends(core.tick(30.0))  # guidance alive but silent: it may hover
+    core.guidance_tokens.clear()  # gone without a word (a restarted gateway never saw it)
+    core.guidance_seen = False
+    sent = sends(core.tick(30.1))
+    assert core.counters["guidance_lost_landings"] == 1 and core.links["d1"].forced_reason
+    sent += sends(core.on_reply("d1", IP, b"ok", 30.15))  # whatever was in flight (a keep-alive) ends
+    assert sent.count("land") == 1
+    assert "land" not in sends(core.tick(30.2)) and core.counters["guidance_lost_landings"] == 1
+
+
 def test_estop_bypasses_everything_and_drops_the_queue() -> None:
     core = ready_core()
     core.submit(cmd(1, Takeoff()), 0.0)

@@ -96,13 +96,30 @@ def test_lost_link_is_reported_for_that_drone_only(lab: Lab) -> None:
 
 @pytest.mark.parametrize("lab", [{"watchdog_s": 1.0}], indirect=True)
 def test_watchdog_hovers_and_keepalive_stops_self_landing(lab: Lab) -> None:
+    token = lab.ctx.session.liveliness().declare_token(lab.ctx.keys.alive("apf", "0"))
     take_off_all(lab)
     assert wait_until(lambda: lab.gateway.core.counters["watchdog_stops"] == 3, 5.0)
-    # 20 simulated seconds without guidance: the Tello would land itself after 15 s, keep-alive prevents it.
+    # 20 simulated seconds of a live but silent guidance: the Tello would land itself after 15 s,
+    # keep-alive prevents it.
     until = lab.clock.now_s() + 20.0
     assert wait_until(lambda: lab.clock.now_s() > until, 15.0)
     assert all(lab.sim.drones[d].flying and lab.sim.drones[d].auto_landings == 0 for d in DRONES)
     assert lab.gateway.core.counters["watchdog_stops"] == 3
+    assert lab.gateway.core.counters["guidance_lost_landings"] == 0
+    token.undeclare()
+
+
+@pytest.mark.parametrize("lab", [{"watchdog_s": 1.0, "orphan_land_s": 6.0}], indirect=True)
+def test_drones_flying_with_no_guidance_at_all_are_landed(lab: Lab) -> None:
+    # No guidance token was ever seen (the gateway restarted mid-flight while guidance was down too):
+    # hovering is kept only for orphan_land_s of silence, then every drone is landed.
+    take_off_all(lab)
+    last_command_s = max(lab.gateway.core.last_guidance_s.values())
+    assert wait_until(lambda: lab.clock.now_s() > last_command_s + 5.5, 10.0)
+    assert all(lab.sim.drones[d].flying for d in DRONES)
+    assert wait_until(lambda: not any(lab.sim.drones[d].flying for d in DRONES), 15.0)
+    assert lab.gateway.core.counters["guidance_lost_landings"] == 3
+    assert all(lab.sim.drones[d].auto_landings == 0 for d in DRONES)
 
 
 def test_guidance_gone_lands_every_drone(lab: Lab) -> None:
