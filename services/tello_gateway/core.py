@@ -123,7 +123,7 @@ class GatewayCore:
             effects += link.tick(now_s)
             effects += self._battery(link, now_s)
             effects += self._watchdog(drone_id, link, now_s)
-            effects += self._orphaned(drone_id, link, now_s)
+            effects += self._orphaned(drone_id, link, now_s, self._started_s)
         return effects
 
     def _battery(self, link: DroneLink, now_s: float) -> list[Effect]:
@@ -144,11 +144,10 @@ class GatewayCore:
         self.counters["watchdog_stops"] += 1
         return link.hover(now_s, f"no command from guidance for {now_s - quiet_since:.1f} s")
 
-    def _orphaned(self, drone_id: str, link: DroneLink, now_s: float) -> list[Effect]:
+    def _orphaned(self, drone_id: str, link: DroneLink, now_s: float, started_s: float) -> list[Effect]:
         limit = self.safety.orphan_land_s
         if limit <= 0 or self.guidance_tokens or not link.flying or link.forced_reason or link.estopped:
             return []
-        started_s = now_s if self._started_s is None else self._started_s
         quiet_s = now_s - max(self.last_guidance_s[drone_id], started_s)
         if quiet_s < limit:
             return []
