@@ -22,13 +22,15 @@ import torch
 from torch import nn
 
 from schemas.vision import PART_CLASSES
-from tools.augment import hflip, zoom
+from tools.augment import crop_around_part, hflip, zoom
 from tools.yolo_model import STRIDES, TinyYolo, initialise_biases
 
 BALANCE = (4.0, 1.0, 0.4)
 """Objectness loss weight per level (stride 8, 16, 32), as in YOLOv5."""
 GAIN_BOX, GAIN_OBJ, GAIN_CLS = 0.05, 0.7, 0.3
 ANCHOR_RATIO = 4.0
+SMALL_PARTS = (PART_CLASSES.index("antenna"), PART_CLASSES.index("thruster"))
+"""What `--crop` batches centre on: the parts whose AP lags (see the model card)."""
 
 
 def kmeans_anchors(wh: np.ndarray, k: int = 9, seed: int = 0, iters: int = 60) -> list[list[tuple[float, float]]]:
@@ -191,19 +193,25 @@ class Batches:
         labels = labels[order]
         bounds = np.searchsorted(labels[:, 0], np.arange(len(self.images) + 1))
         self.by_image = [labels[bounds[i] : bounds[i + 1], 1:] for i in range(len(self.images))]
+        self.with_small_parts = np.flatnonzero([np.isin(lab[:, 0], SMALL_PARTS).any() for lab in self.by_image])
         self.rng = np.random.default_rng(seed)
         self.zoom = zoom
 
-    def sample(self, batch: int) -> tuple[torch.Tensor, torch.Tensor]:
-        idx = np.sort(self.rng.choice(len(self.images), batch, replace=False))
+    def sample(self, batch: int, crop_hw: tuple[int, int] | None = None) -> tuple[torch.Tensor, torch.Tensor]:
+        """A batch of whole frames, or with crop_hw of native-scale crops centred near small parts (drawn
+        from the images that have one)."""
+        pool = self.with_small_parts if crop_hw is not None else np.arange(len(self.images))
+        idx = np.sort(self.rng.choice(pool, batch, replace=False))
         raw = self.images[idx]
-        height, width = raw.shape[1:3]
+        height, width = crop_hw or raw.shape[1:3]
         imgs = np.empty((batch, height, width, 3), np.float32)
         rows = []
         for b, i in enumerate(idx):
             image, lab = raw[b], self.by_image[i].copy()
             if self.zoom[1] > self.zoom[0] and self.rng.random() < 0.6:
                 image, lab = zoom(image, lab, self.rng, self.zoom)
+            if crop_hw is not None:
+                image, lab = crop_around_part(image, lab, self.rng, crop_hw, SMALL_PARTS)
             if self.rng.random() < 0.5:
                 image, lab = hflip(image, lab)
             gain = self.rng.uniform(0.85, 1.15, 3).astype(np.float32) / 255.0
@@ -228,7 +236,11 @@ def train(
     precision: str = "bf16",
     zoom: tuple[float, float] = (0.6, 1.6),
     gains: tuple[float, float, float] = (GAIN_BOX, GAIN_OBJ, GAIN_CLS),
+    crop_hw: tuple[int, int] | None = None,
+    crop_batch: int = 64,
 ) -> None:
+    """With crop_hw, every second step trains on crop_batch crops centred near small parts; the steps
+    between stay whole frames, so the network (and its batch-norm statistics) still sees full scenes."""
     torch.set_num_threads(2)
     torch.manual_seed(seed)
     data = Batches(data_dir, "train", seed, zoom)
@@ -253,17 +265,21 @@ def train(
     budget_s, start, step = minutes * 60.0, time.perf_counter(), 0
     print(
         f"anchors {anchors}; {sum(p.numel() for p in model.parameters())} parameters; input {height}x{width}; "
-        f"{precision}"
+        f"{precision}" + (f"; every 2nd step {crop_batch} crops of {crop_hw[0]}x{crop_hw[1]}" if crop_hw else "")
     )
+
+    def next_batch(step: int) -> tuple[torch.Tensor, torch.Tensor]:
+        return data.sample(crop_batch, crop_hw) if crop_hw and step % 2 else data.sample(batch)
+
     background = ThreadPoolExecutor(1)  # the next batch is prepared while this one trains
-    pending = background.submit(data.sample, batch)
+    pending = background.submit(next_batch, 0)
     while (elapsed := time.perf_counter() - start) < budget_s:
         frac = elapsed / budget_s
         scale = min(1.0, (step + 1) / 100) * (0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * frac)))
         for group in opt.param_groups:
             group["lr"] = lr * scale
         x, targets = pending.result()
-        pending = background.submit(data.sample, batch)
+        pending = background.submit(next_batch, step + 1)
         model.train()
         # bf16 autocast runs the convolutions on the CPU's AMX/AVX-512 bf16 units (2x on this machine);
         # the loss and the weights stay f32
@@ -336,7 +352,16 @@ def main(argv: list[str] | None = None) -> int:
         default=(GAIN_BOX, GAIN_OBJ, GAIN_CLS),
         help=f"loss gains box,obj,cls (default {GAIN_BOX},{GAIN_OBJ},{GAIN_CLS})",
     )
+    parser.add_argument(
+        "--crop",
+        type=lambda text: tuple(int(v) for v in text.split(",")),
+        help="every 2nd step trains on native-scale crops of height,width (multiples of 32) centred near "
+        "antennas and thrusters, e.g. 256,320",
+    )
+    parser.add_argument("--crop-batch", type=int, default=64, help="images in a --crop batch")
     args = parser.parse_args(argv)
+    if args.crop is not None and (len(args.crop) != 2 or any(v <= 0 or v % 32 for v in args.crop)):
+        parser.error(f"--crop wants height,width in multiples of 32, got {args.crop}")
     if len(args.gains) != 3:
         parser.error(f"Expected 3 gains (box,obj,cls), got {len(args.gains)} - at --gains")
     if args.class_weights is not None and len(args.class_weights) != len(PART_CLASSES):
@@ -354,6 +379,8 @@ def main(argv: list[str] | None = None) -> int:
         args.precision,
         args.zoom,
         args.gains,
+        args.crop,
+        args.crop_batch,
     )
     return 0
 

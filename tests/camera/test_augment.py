@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tools.augment import MIN_AREA_KEPT, hflip, zoom
+from tools.augment import MIN_AREA_KEPT, crop_around_part, hflip, zoom
 
 H, W = 256, 448
 COLOURS = np.array([(10, 250, 20), (240, 30, 30), (30, 30, 240)])  # no one a blend of others or grey
@@ -71,6 +71,40 @@ def test_min_area_rule() -> None:
         if len(got):
             x1, y1, x2, y2 = got[0, 1:]
             assert (x2 - x1) * (y2 - y1) >= MIN_AREA_KEPT * 3600 - 1e-3
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_cropped_labels_follow_the_pixels(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    image, labels = _scene(rng)
+    out, kept = crop_around_part(image, labels, rng, (128, 160), focus_classes=(2,))
+    assert out.shape == (128, 160, 3)
+    for cls, *box in kept:
+        found = _pixel_box(out, COLOURS[int(cls)])
+        assert found is not None, f"label {cls} kept but its pixels are gone"
+        assert found[0] >= box[0] - 0.5 and found[1] >= box[1] - 0.5
+        assert found[2] <= box[2] + 0.5 and found[3] <= box[3] + 0.5
+    for cls in range(3):  # a part whose pixels fill a fair share of the crop has its label
+        pixels = np.all(out == COLOURS[cls], axis=2).sum()
+        whole = labels[labels[:, 0] == cls]
+        if len(whole) and pixels >= (whole[0, 3] - whole[0, 1]) * (whole[0, 4] - whole[0, 2]) * 0.9:
+            assert cls in kept[:, 0]
+
+
+def test_crop_centres_on_the_focus_part() -> None:
+    """A small part far from the centre of a wide frame is in almost every crop that focuses on it, and
+    in few random crops."""
+    image = np.full((H, W, 3), 114, np.uint8)
+    labels = np.array([[0, 0, 0, 440, 250], [3, 420, 10, 436, 26]], np.float32)
+    rng = np.random.default_rng(1)
+    focused = sum(
+        3 in crop_around_part(image, labels, rng, (96, 128), (3,), focus_share=1.0)[1][:, 0] for _ in range(200)
+    )
+    anywhere = sum(
+        3 in crop_around_part(image, labels, rng, (96, 128), (3,), focus_share=0.0)[1][:, 0] for _ in range(200)
+    )
+    assert focused >= 190
+    assert anywhere < 80
 
 
 def test_hflip_mirrors_boxes() -> None:
