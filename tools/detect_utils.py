@@ -24,7 +24,7 @@ def letterbox(
     """YOLOv5 letterbox: keep aspect, resize, centre on a pad_value canvas; returns (img, scale, (pad_x, pad_y))."""
     h, w = image.shape[:2]
     plan = Letterbox.fit((w, h), (input_hw[1], input_hw[0]))
-    scale = min(input_hw[0] / h, input_hw[1] / w)
+    scale = plan.ratio
     resized = cv2.resize(image, plan.resized_wh, interpolation=cv2.INTER_AREA if scale < 1 else cv2.INTER_LINEAR)
     (new_w, new_h), pad_x, pad_y = plan.resized_wh, plan.pad_left, plan.pad_top
     canvas = np.full((input_hw[0], input_hw[1], 3), pad_value, np.uint8)

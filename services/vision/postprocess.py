@@ -27,6 +27,10 @@ class Thresholds:
     max_detections: int = 100
 
 
+def _aspect_keeping_ratio(source_wh: tuple[int, int], model_wh: tuple[int, int]) -> float:
+    return min(model_wh[0] / source_wh[0], model_wh[1] / source_wh[1])
+
+
 @dataclass(frozen=True)
 class Letterbox:
     """Source image -> model input: resize by (scale_x, scale_y), then pad (pad_left, pad_top).
@@ -47,9 +51,14 @@ class Letterbox:
         (sw, sh), (mw, mh) = source_wh, model_wh
         if min(sw, sh, mw, mh) < 1:
             raise ValueError(f"Expected positive image sizes, got source {source_wh}, model {model_wh}")
-        ratio = min(mw / sw, mh / sh)
+        ratio = _aspect_keeping_ratio(source_wh, model_wh)
         rw, rh = min(mw, max(1, round(sw * ratio))), min(mh, max(1, round(sh * ratio)))
         return cls(source_wh, model_wh, (rw, rh), (mw - rw) // 2, (mh - rh) // 2)
+
+    @property
+    def ratio(self) -> float:
+        """The one scale the aspect-keeping resize aims at (scale_xy is what the rounding made of it)."""
+        return _aspect_keeping_ratio(self.source_wh, self.model_wh)
 
     @property
     def pad_right(self) -> int:

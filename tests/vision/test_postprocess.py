@@ -72,6 +72,7 @@ def test_decode_of_nothing_is_empty() -> None:
 def test_letterbox_geometry_and_inverse() -> None:
     lb = Letterbox.fit((848, 480), (320, 320))
     assert lb.resized_wh == (320, 181) and lb.pad_left == 0 and lb.pad_top == 69 and lb.pad_bottom == 70
+    assert lb.ratio == 320 / 848 and Letterbox.fit((480, 848), (320, 320)).ratio == 320 / 848
     source = np.array([[100.0, 50.0, 700.0, 400.0]])
     sx, sy = lb.scale_xy
     model = np.array([[100 * sx, 50 * sy + 69, 700 * sx, 400 * sy + 69]])
