@@ -80,14 +80,11 @@ def parse_reply(data: bytes) -> Reply | Malformed:
     """Classify one reply datagram; never raises."""
     if not data:
         return Malformed("Expected a reply, got an empty datagram")
-    if len(data) > MAX_DATAGRAM:
-        return Malformed(f"Expected a reply of at most {MAX_DATAGRAM} bytes, got {len(data)}")
-    try:
-        text = data.decode("ascii").strip()
-    except UnicodeDecodeError:
-        return Malformed("Expected ASCII text, got undecodable bytes")
-    if not text or not text.isprintable():
-        return Malformed(f"Expected printable text, got {text[:40]!r}")
+    text = _printable_ascii(data, "a reply")
+    if isinstance(text, Malformed):
+        return text
+    if not text:
+        return Malformed("Expected printable text, got ''")
     lower = text.lower()
     if lower == "ok" or lower.endswith(" ok"):
         # `led ok` and friends from the RoboMaster TT expansion board are acknowledgements too.
@@ -97,6 +94,19 @@ def parse_reply(data: bytes) -> Reply | Malformed:
     if ":" in text and ";" in text:
         return Malformed("Expected a reply, got a state string on the command port")
     return Reply("value", text)
+
+
+def _printable_ascii(data: bytes, what: str) -> str | Malformed:
+    """The stripped text of a datagram of at most MAX_DATAGRAM printable ASCII bytes."""
+    if len(data) > MAX_DATAGRAM:
+        return Malformed(f"Expected {what} of at most {MAX_DATAGRAM} bytes, got {len(data)}")
+    try:
+        text = data.decode("ascii").strip()
+    except UnicodeDecodeError:
+        return Malformed("Expected ASCII text, got undecodable bytes")
+    if not text.isprintable():
+        return Malformed(f"Expected printable text, got {text[:40]!r}")
+    return text
 
 
 def _int_field(key: str, raw: str) -> int | Malformed:
@@ -139,14 +149,9 @@ def parse_state(data: bytes) -> TelloState | Malformed:
 
     Unknown fields are tolerated (firmware adds some); a missing or non-numeric known field is not.
     """
-    if len(data) > MAX_DATAGRAM:
-        return Malformed(f"Expected a state string of at most {MAX_DATAGRAM} bytes, got {len(data)}")
-    try:
-        text = data.decode("ascii").strip()
-    except UnicodeDecodeError:
-        return Malformed("Expected ASCII text, got undecodable bytes")
-    if not text.isprintable():
-        return Malformed("Expected printable text, got control characters")
+    text = _printable_ascii(data, "a state string")
+    if isinstance(text, Malformed):
+        return text
     fields = _split_fields(text)
     if isinstance(fields, Malformed):
         return fields
