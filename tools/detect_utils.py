@@ -7,6 +7,8 @@ the tools pass around differ.
 
 from __future__ import annotations
 
+import argparse
+
 import cv2
 import numpy as np
 
@@ -16,6 +18,17 @@ from services.vision.postprocess import decode as decode_rows
 INPUT_HW = (384, 640)
 """The shipped model's input (height, width), the datasets' default: 848x480 frames letterbox to 640x362
 (run 1 of the model card trained at 256x448, where an antenna mast was 2-3 px wide)."""
+
+
+def stride_hw(text: str) -> tuple[int, int]:
+    """An argparse type: "384,640" -> (384, 640), a height,width the network's stride 32 divides."""
+    try:
+        hw = tuple(int(v) for v in text.split(","))
+    except ValueError:
+        hw = ()
+    if len(hw) != 2 or any(v <= 0 or v % 32 for v in hw):
+        raise argparse.ArgumentTypeError(f"Expected height,width in multiples of 32, got {text!r}")
+    return hw[0], hw[1]
 
 
 def letterbox(

@@ -21,7 +21,7 @@ import numpy as np
 
 from sim.camera.materials import lab_floor
 from sim.camera.render import Renderer, SceneBox, floor_box
-from tools.detect_utils import INPUT_HW, letterbox
+from tools.detect_utils import INPUT_HW, letterbox, stride_hw
 from tools.scene_random import (
     HELDOUT_RANGES,
     TRAIN_RANGES,
@@ -110,13 +110,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--workers", type=int, default=1, help="rendering processes (the output does not change)")
     parser.add_argument(
         "--input-hw",
-        type=lambda text: tuple(int(v) for v in text.split(",")),
+        type=stride_hw,
         default=INPUT_HW,
         help=f"letterbox to this model input height,width (default {INPUT_HW[0]},{INPUT_HW[1]}; multiples of 32)",
     )
     args = parser.parse_args(argv)
-    if len(args.input_hw) != 2 or any(v <= 0 or v % 32 for v in args.input_hw):
-        parser.error(f"--input-hw wants height,width in multiples of 32, got {args.input_hw}")
     generate(args.split, args.count, args.out, workers=args.workers, input_hw=args.input_hw)
     return 0
 

@@ -23,6 +23,7 @@ from torch import nn
 
 from schemas.vision import PART_CLASSES
 from tools.augment import crop_around_part, hflip, zoom
+from tools.detect_utils import stride_hw
 from tools.yolo_model import STRIDES, TinyYolo, initialise_biases
 
 BALANCE = (4.0, 1.0, 0.4)
@@ -246,6 +247,8 @@ def train(
     data = Batches(data_dir, "train", seed, zoom)
     labels = np.load(data_dir / "train_labels.npy")
     height, width = data.images.shape[1:3]
+    if crop_hw is not None and (crop_hw[0] > height or crop_hw[1] > width):
+        raise ValueError(f"Expected a crop within the {height}x{width} input, got {crop_hw[0]}x{crop_hw[1]}")
     if init is not None:  # continue from a checkpoint (its anchors and EMA weights)
         state = torch.load(init, map_location="cpu", weights_only=False)
         anchors = state["meta"]["anchors"]
@@ -354,14 +357,12 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument(
         "--crop",
-        type=lambda text: tuple(int(v) for v in text.split(",")),
+        type=stride_hw,
         help="every 2nd step trains on native-scale crops of height,width (multiples of 32) centred near "
         "antennas and thrusters, e.g. 256,320",
     )
     parser.add_argument("--crop-batch", type=int, default=64, help="images in a --crop batch")
     args = parser.parse_args(argv)
-    if args.crop is not None and (len(args.crop) != 2 or any(v <= 0 or v % 32 for v in args.crop)):
-        parser.error(f"--crop wants height,width in multiples of 32, got {args.crop}")
     if len(args.gains) != 3:
         parser.error(f"Expected 3 gains (box,obj,cls), got {len(args.gains)} - at --gains")
     if args.class_weights is not None and len(args.class_weights) != len(PART_CLASSES):
