@@ -57,8 +57,9 @@ def crop_around_part(
 
 
 def _cut_to_frame(labels: np.ndarray, boxes: np.ndarray, width: int, height: int) -> np.ndarray:
-    """Clip moved boxes to the frame; keep those with MIN_SIDE_PX sides and MIN_AREA_KEPT of their area."""
-    boxes = boxes.copy()
+    """Clip moved boxes to the frame; keep those with MIN_SIDE_PX sides and MIN_AREA_KEPT of their area.
+
+    `boxes` is clipped in place: both callers pass the fresh array their move computed."""
     area = (boxes[:, 2] - boxes[:, 0]) * (boxes[:, 3] - boxes[:, 1])
     boxes[:, [0, 2]] = boxes[:, [0, 2]].clip(0, width)
     boxes[:, [1, 3]] = boxes[:, [1, 3]].clip(0, height)
