@@ -224,6 +224,18 @@ class Batches:
         return x, torch.from_numpy(np.concatenate(rows).astype(np.float32))
 
 
+def cpu_has_bf16_units() -> bool:
+    """AMX or AVX-512 BF16. Without them bf16 autocast is emulated: 4.4x slower than f32 (AVX2 EPYC)."""
+    probes = ("_is_amx_tile_supported", "_is_avx512_bf16_supported")
+    return any(bool(getattr(torch.cpu, probe, lambda: False)()) for probe in probes)
+
+
+def training_precision(requested: str, has_bf16_units: bool) -> str:
+    if requested == "auto":
+        return "bf16" if has_bf16_units else "f32"
+    return requested
+
+
 def train(
     data_dir: Path,
     out: Path,
@@ -284,8 +296,8 @@ def train(
         x, targets = pending.result()
         pending = background.submit(next_batch, step + 1)
         model.train()
-        # bf16 autocast runs the convolutions on the CPU's AMX/AVX-512 bf16 units (2x on this machine);
-        # the loss and the weights stay f32
+        # bf16 autocast runs the convolutions on the CPU's AMX/AVX-512 bf16 units (2.2x on a Xeon with
+        # AMX); the loss and the weights stay f32
         with torch.autocast("cpu", dtype=torch.bfloat16, enabled=precision == "bf16"):
             maps = model(x)
         loss, parts = loss_fn([m.float() for m in maps], targets)
@@ -339,9 +351,10 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument(
         "--precision",
-        choices=("bf16", "f32"),
-        default="bf16",
-        help="autocast the network to bf16 (weights and loss stay f32); f32 where the CPU has no bf16 units",
+        choices=("auto", "bf16", "f32"),
+        default="auto",
+        help="bf16: autocast the network to bf16 (weights and loss stay f32); auto: bf16 only where the CPU "
+        "has bf16 units (AMX or AVX-512 BF16), else f32",
     )
     parser.add_argument(
         "--zoom",
@@ -377,7 +390,7 @@ def main(argv: list[str] | None = None) -> int:
         args.init,
         args.class_weights,
         args.obj_iou_ratio,
-        args.precision,
+        training_precision(args.precision, cpu_has_bf16_units()),
         args.zoom,
         args.gains,
         args.crop,
