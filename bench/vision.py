@@ -2,7 +2,7 @@
 in-graph decode + NMS) against the synchronous single-request pipeline (host letterbox, numpy NMS), same
 run, and the overlapped pipeline with decode + NMS on the host (OpenCV).
 
-    .venv/bin/python bench/vision.py [--model PATH] [--frames 300] [--jobs 2] [--precision f32]
+    .venv/bin/python bench/vision.py [--model PATH] [--frames 300] [--jobs 0] [--precision f32]
 
 Frames: rendered by the simulated lab camera (sim.camera) at 848x480 when it is importable, else
 drawn; fed from memory, so the source is never the limit. Publishing is real: a Zenoh session puts
@@ -169,30 +169,41 @@ def run_sync(
 def run_async(
     pipeline: Pipeline, frames: list[Frame], count: int, sink: ObservationSink, jobs: int, pace_hz: float | None
 ) -> dict[str, float]:
+    """Unpaced: every frame is there at once, so the figure is the pipeline's rate. Paced: a camera
+    delivers frame i at i / pace_hz; as in the service, the loop waits for a free slot, then takes the
+    newest frame delivered (older ones are dropped) and latency runs from that frame's capture."""
     recorder = Recorder(sink)
     overlapped = AsyncPipeline(pipeline, recorder, jobs=jobs)
     recorder.submitted[frames[0].seq] = time.perf_counter()
     overlapped.submit(frames[0])  # compile + warm outside the timing
     overlapped.wait_all()
     recorder.latency_ms.clear(), recorder.results.clear(), recorder.publish_ms.clear()
-    host_ms: list[float] = []
+    delivered = dropped = 0
     start = time.perf_counter()
-    for i in range(count):
+    while delivered < count:
+        overlapped.wait_for_slot()
+        now = time.perf_counter()
         if pace_hz:
-            due = start + i / pace_hz
-            while time.perf_counter() < due:
-                time.sleep(max(0.0, due - time.perf_counter()) * 0.9)
-        src = frames[i % len(frames)]
-        frame = Frame(src.camera_id, 10_000 + i, 0, src.color_bgr, src.depth, src.depth_scale_m, src.intrinsics)
-        t0 = time.perf_counter()
-        recorder.submitted[frame.seq] = t0
+            newest = min(int((now - start) * pace_hz), count - 1)
+            if newest < delivered:  # the camera has nothing new yet
+                time.sleep(max(0.0, start + delivered / pace_hz - now))
+                continue
+            dropped += newest - delivered
+            index, captured = newest, start + newest / pace_hz
+        else:
+            index, captured = delivered, now
+        delivered = index + 1
+        src = frames[index % len(frames)]
+        frame = Frame(src.camera_id, 10_000 + index, 0, src.color_bgr, src.depth, src.depth_scale_m, src.intrinsics)
+        recorder.submitted[frame.seq] = captured
         overlapped.submit(frame)
-        host_ms.append((time.perf_counter() - t0) * 1e3)
     overlapped.close()
     wall = time.perf_counter() - start
     times = [r.times for r in recorder.results]
     return {
-        "fps": count / wall,
+        "fps": len(recorder.results) / wall,
+        "dropped_pct": 100.0 * dropped / count,
+        "jobs": float(overlapped.jobs),
         "p50_ms": pct(recorder.latency_ms, 50),
         "p99_ms": pct(recorder.latency_ms, 99),
         "preprocess_ms": float(np.mean([t.preprocess_ns for t in times])) * 1e-6,
@@ -232,7 +243,7 @@ def main() -> int:
     parser.add_argument("--model")
     parser.add_argument("--size", type=int, default=320, help="stand-in model size when none is shipped")
     parser.add_argument("--frames", type=int, default=300)
-    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--jobs", type=int, default=0, help="inferences running at once; 0: one per stream")
     parser.add_argument("--precision", default="f32")
     parser.add_argument("--hint", default="latency")
     args = parser.parse_args()
@@ -257,24 +268,29 @@ def main() -> int:
                 ctx.bus.publisher(ctx.keys.observation("cam0"), TargetObservation), ctx.clock, ctx.health
             )
             raw(np.zeros((1, 3, loaded.input_wh[1], loaded.input_wh[0]), np.float32))
-            rows = {
-                "sync, 1 request (baseline)": run_sync(detector, raw, frames, args.frames, sink, policy),
-                f"async, {args.jobs} requests, unpaced": run_async(
-                    pipeline, frames, args.frames, sink, args.jobs, None
-                ),
-                f"async, {args.jobs} requests, 60 Hz source": run_async(
-                    pipeline, frames, args.frames, sink, args.jobs, 60.0
-                ),
-                "async, 60 Hz, NMS on the host": run_async(host_nms, frames, args.frames, sink, args.jobs, 60.0),
-            }
-    cols = ["fps", "p50_ms", "p99_ms", "preprocess_ms", "inference_ms", "nms_ms", "deprojection_ms", "publish_ms"]
-    print(f"{'pipeline':<34}" + "".join(f"{c:>16}" for c in cols))
+            sync = run_sync(detector, raw, frames, args.frames, sink, policy)
+            fast = run_async(pipeline, frames, args.frames, sink, args.jobs, None)
+            paced = run_async(pipeline, frames, args.frames, sink, args.jobs, 60.0)
+            queued = run_async(pipeline, frames, args.frames, sink, int(paced["jobs"]) + 1, 60.0)
+            host = run_async(host_nms, frames, args.frames, sink, args.jobs, 60.0)
+    running = int(paced["jobs"])
+    rows = {
+        "sync, 1 request (baseline)": sync,
+        f"async, {running} running, unpaced": fast,
+        f"async, {running} running, 60 Hz camera": paced,
+        f"async, {running + 1} running, 60 Hz camera": queued,
+        f"async, {running} running, 60 Hz, host NMS": host,
+    }
+    cols = ["fps", "p50_ms", "p99_ms", "dropped_pct", "preprocess_ms", "inference_ms", "nms_ms", "deprojection_ms"]
+    cols.append("publish_ms")
+    print(f"{'pipeline':<40}" + "".join(f"{c:>16}" for c in cols))
     for name, r in rows.items():
-        print(f"{name:<34}" + "".join(f"{r.get(c, float('nan')):>16.2f}" for c in cols))
-    fast = rows[f"async, {args.jobs} requests, unpaced"]
-    paced = rows[f"async, {args.jobs} requests, 60 Hz source"]
-    base = rows["sync, 1 request (baseline)"]
-    print(f"speed-up over the synchronous pipeline: {fast['fps'] / base['fps']:.2f}x")
+        print(f"{name:<40}" + "".join(f"{r.get(c, float('nan')):>16.2f}" for c in cols))
+    print(
+        f"{running} running = the default (jobs 0: one inference per stream); {running + 1} running queues a frame "
+        "behind a busy stream. At 60 Hz the loop takes the newest frame when a slot is free; latency from capture."
+    )
+    print(f"speed-up over the synchronous pipeline: {fast['fps'] / sync['fps']:.2f}x")
     print(
         f"goals: FPS >= 60: {fast['fps']:.1f} {'met' if fast['fps'] >= 60 else 'MISSED'}; "
         f"p99 frame-to-publish < 25 ms at 60 Hz: {paced['p99_ms']:.1f} {'met' if paced['p99_ms'] < 25 else 'MISSED'}; "
@@ -287,7 +303,6 @@ def main() -> int:
         f"CPU time of the callback thread p99 {paced['nms_deproj_cpu_p99_ms']:.3f} ms "
         "(wall minus CPU = time the OS ran other threads instead)"
     )
-    host = rows["async, 60 Hz, NMS on the host"]
     print(
         f"the same at 60 Hz with decode + NMS on the host (OpenCV) instead of in the graph: "
         f"p50 {host['nms_deproj_p50_ms']:.3f} ms, p99 {host['nms_deproj_p99_ms']:.3f} ms, "

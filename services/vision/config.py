@@ -50,8 +50,10 @@ class VisionConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     """The CPU plugin would pick bf16 where the CPU has it; f32 keeps results reproducible."""
     ov_nms_in_graph: bool = True
     """Decode + class-aware NMS folded into the OpenVINO graph (False: on the host, OpenCV)."""
-    ov_jobs: Annotated[int, Meta(ge=0, le=16)] = 2
-    """Infer requests in flight (AsyncInferQueue size); 0: the plugin's optimal number (at least 2)."""
+    ov_jobs: Annotated[int, Meta(ge=0, le=16)] = 0
+    """Inferences running at once; 0: one per stream of the compiled model (NUM_STREAMS: 1 under the
+    latency hint). More than the streams queues frames behind each other: more FPS where host work is
+    a large share of a frame, a whole inference more latency once the detector is slower than the camera."""
     stall_s: Annotated[float, Meta(gt=0.0)] = 2.0
     """No frame for this long: reported as a stalled camera (health degraded)."""
     reconnect_s: Annotated[float, Meta(gt=0.0)] = 1.0

@@ -1,9 +1,11 @@
 """Frame -> detections -> 3-D points, synchronously or through an AsyncInferQueue.
 
-Async: `submit` hands the frame to a free infer request (blocking only when every request is
-busy, so capture, inference and post-processing of consecutive frames overlap); the request's
-callback decodes, suppresses, localises and calls `sink` on OpenVINO's callback thread.
-With more than one request in flight results may complete out of order; each carries its frame
+Async: `submit` starts the frame's inference as soon as fewer than `jobs` inferences run (by
+default one per stream of the compiled model); the request's callback frees that slot first, then
+decodes, suppresses, localises and calls `sink` on OpenVINO's callback thread, so post-processing of
+one frame overlaps the next frame's inference. A caller that waits with `wait_for_slot` before taking
+its next frame gets one that starts at once: no frame waits behind another for the same stream.
+With more than one inference running results may complete out of order; each carries its frame
 sequence and capture stamp, so consumers order by those.
 """
 
@@ -96,37 +98,80 @@ class Pipeline:
 
 
 class AsyncPipeline:
-    """The overlapped path the service runs; `close` waits for requests in flight."""
+    """The overlapped path the service runs; `close` waits for requests in flight.
+
+    `jobs`: inferences running at once; 0: NUM_STREAMS of the compiled model. Queueing a second frame
+    behind a busy stream buys only the host work it overlaps and adds a whole inference of latency once
+    the detector is slower than the camera (bench/vision.py, AVX2 2-core machine: p99 frame-to-publish
+    ~2x); the queue holds one request more than `jobs` so a finished frame's post-processing never holds
+    a stream back."""
 
     def __init__(self, pipeline: Pipeline, sink: Sink, jobs: int = 0, on_error: Callable[[str], None] | None = None):
+        if jobs < 0:
+            raise ValueError(f"Expected jobs >= 0 (0: one per stream), got {jobs}")
         self.pipeline = pipeline
         self._sink = sink
         self._jobs = jobs
         self._on_error = on_error or (lambda _msg: None)
         self._queues: dict[tuple[int, int], tuple[ov.AsyncInferQueue, Letterbox]] = {}
         self._lock = threading.Lock()
+        self._slots = threading.Condition()
+        self._running = 0
+        self._limit = max(1, jobs)
+        """Until the first frame compiles a model, a jobs=0 pipeline admits one inference."""
 
     def _queue_for(self, frame_wh: tuple[int, int]) -> tuple[ov.AsyncInferQueue, Letterbox]:
         entry = self._queues.get(frame_wh)
         if entry is None:
             compiled, letterbox = self.pipeline.detector.compiled_for(frame_wh)
-            jobs = self._jobs or int(compiled.get_property("OPTIMAL_NUMBER_OF_INFER_REQUESTS"))
-            queue = ov.AsyncInferQueue(compiled, max(2, jobs))
+            limit = self._jobs or max(1, int(compiled.get_property("NUM_STREAMS")))
+            queue = ov.AsyncInferQueue(compiled, limit + 1)
             queue.set_callback(self._on_done)
             entry = (queue, letterbox)
             self._queues[frame_wh] = entry
+            with self._slots:
+                self._limit = limit
         return entry
 
+    @property
+    def jobs(self) -> int:
+        """Inferences allowed to run at once (known for jobs=0 once the first frame compiled the model)."""
+        return self._limit
+
+    def wait_for_slot(self, stop: threading.Event | None = None, poll_s: float = 0.05) -> bool:
+        """Block until an inference could start now (False: `stop` was set first)."""
+        with self._slots:
+            while self._running >= self._limit:
+                if stop is not None and stop.is_set():
+                    return False
+                self._slots.wait(poll_s)
+        return True
+
+    def _release_slot(self) -> None:
+        with self._slots:
+            self._running -= 1
+            self._slots.notify_all()
+
     def submit(self, frame: Frame) -> None:
+        """Start the frame's inference, first waiting for a free slot if `jobs` already run."""
         perf = self.pipeline._perf_ns
         t0 = perf()
         _, _, tensor = self.pipeline.detector.prepare(frame.color_bgr)
         queue, letterbox = self._queue_for((frame.color_bgr.shape[1], frame.color_bgr.shape[0]))
         times = StageTimes(preprocess_ns=perf() - t0)
-        queue.start_async({0: tensor}, (frame, letterbox, times))
+        with self._slots:
+            while self._running >= self._limit:
+                self._slots.wait()
+            self._running += 1
+        try:
+            queue.start_async({0: tensor}, (frame, letterbox, times))
+        except BaseException:
+            self._release_slot()
+            raise
 
     def _on_done(self, request: ov.InferRequest, userdata: tuple[Frame, Letterbox, StageTimes]) -> None:
         frame, letterbox, times = userdata
+        self._release_slot()  # the stream is free: the next frame may start while this one is post-processed
         try:
             times.inference_ns = int(request.latency * 1e6)
             outputs = [tensor.data for tensor in request.output_tensors]

@@ -119,6 +119,8 @@ def run_frames(ctx: ServiceContext[VisionConfig], source: FrameSource, pipeline:
             for frame in source.frames(stop):
                 ctx.health.incr("frames")
                 pipeline.submit(frame)
+                # the next frame is taken only when its inference can start: the freshest, not one queued
+                pipeline.wait_for_slot(stop)
         except SourceEndedError as exc:
             pipeline.wait_all()
             ctx.log.warning("%s; the service stays up", exc)

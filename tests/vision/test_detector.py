@@ -119,6 +119,65 @@ def test_async_pipeline_gives_the_sync_results(detector: CompiledDetector) -> No
         assert results[frame.seq].times.inference_ns > 0
 
 
+def _frame(seq: int) -> Frame:
+    return Frame("cam0", seq, seq, scene([(400, 170, 130, RED)]), np.full((480, 848), 1500, np.uint16), 0.001, K)
+
+
+def test_a_slot_frees_when_inference_ends_not_when_the_sink_returns(detector: CompiledDetector) -> None:
+    """jobs=1: the next frame may start while the last one is still being post-processed and published."""
+    release, published = threading.Event(), []
+
+    def slow_sink(result: FrameResult) -> None:
+        release.wait(10.0)
+        published.append(result.frame.seq)
+
+    overlapped = AsyncPipeline(Pipeline(detector, DepthPolicy(), Extrinsics.identity()), slow_sink, jobs=1)
+    giving_up = threading.Event()
+    timer = threading.Timer(5.0, giving_up.set)
+    timer.start()
+    try:
+        overlapped.submit(_frame(0))
+        assert overlapped.wait_for_slot(giving_up), "the slot stayed taken while the sink ran"
+        assert not published  # frame 0 is still in its sink
+    finally:
+        timer.cancel()
+        release.set()
+        overlapped.close()
+    assert published == [0]
+
+
+@pytest.mark.parametrize(("hint", "streams"), [("latency", 1), ("throughput", 2)])
+def test_jobs_zero_runs_one_inference_per_stream(grid_model_path: Path, hint: str, streams: int) -> None:
+    core = ov.Core()
+    settings = OvSettings(hint=hint, streams=streams, threads=streams)  # type: ignore[arg-type]
+    pipeline = Pipeline(
+        CompiledDetector(core, load_model(core, grid_model_path), settings), DepthPolicy(), Extrinsics.identity()
+    )
+    results: list[FrameResult] = []
+    overlapped = AsyncPipeline(pipeline, results.append, jobs=0)
+    for seq in range(3):
+        overlapped.submit(_frame(seq))
+        overlapped.wait_for_slot()
+    overlapped.close()
+    assert overlapped.jobs == streams
+    assert sorted(r.frame.seq for r in results) == [0, 1, 2]
+
+
+def test_wait_for_slot_gives_up_when_stopped(detector: CompiledDetector) -> None:
+    overlapped = AsyncPipeline(Pipeline(detector, DepthPolicy(), Extrinsics.identity()), lambda _r: None, jobs=1)
+    stop = threading.Event()
+    stop.set()
+    overlapped._running = 1  # a slot taken by an inference that has not ended
+    assert overlapped.wait_for_slot(stop) is False
+    overlapped._running = 0
+    assert overlapped.wait_for_slot(stop) is True
+
+
+def test_negative_jobs_are_refused(detector: CompiledDetector) -> None:
+    with pytest.raises(ValueError, match="jobs >= 0"):
+        AsyncPipeline(Pipeline(detector, DepthPolicy(), Extrinsics.identity()), lambda _r: None, jobs=-1)
+
+
 def test_rejects_a_non_bgr_image(detector: CompiledDetector) -> None:
     with pytest.raises(ValueError, match="H x W x 3 uint8"):
         detector.detect(np.zeros((480, 848), np.uint8))
