@@ -3,7 +3,9 @@
 The stepping thread advances the world by `step_s` of simulated time, then the ManualClock that
 every front-end sleeps on, and publishes ClockTick so services started with `clock=bus` follow it.
 Pacing holds simulated time to `rate` x real time; a machine that cannot keep up simply runs slower
-(simulated time stays consistent, nothing is skipped).
+(simulated time stays consistent, nothing is skipped). It never sprints to win back lost time: the
+services share the machine, and a burst of simulated seconds they cannot follow ages every fix
+they act on (the APF then read pre-move mocap fixes as IMU drift, AVX2 2-core machine, rate 4).
 """
 
 from __future__ import annotations
@@ -30,6 +32,10 @@ class Frontend(Protocol):
     def start(self) -> None: ...
 
     def close(self) -> None: ...
+
+
+MAX_PACING_DEBT_S = 0.05
+"""Real seconds the stepping may fall behind `rate` before it re-anchors instead of catching up."""
 
 
 class SimLab:
@@ -116,8 +122,7 @@ class SimLab:
             ahead_s = (self.clock.now_s() - anchor_sim) / self.rate - (time.monotonic() - anchor_real)
             if ahead_s > 0:
                 time.sleep(ahead_s)
-            elif ahead_s < -1.0:
-                # Far behind (a loaded machine): re-anchor instead of sprinting to catch up.
+            elif ahead_s < -MAX_PACING_DEBT_S:
                 anchor_real, anchor_sim = time.monotonic(), self.clock.now_s()
 
     def close(self) -> None:
@@ -157,8 +162,8 @@ def run_world(
         pause = next_wall - time.monotonic()
         if pause > 0:
             stop.wait(pause)
-        elif pause < -1.0:
-            next_wall = time.monotonic()  # far behind (a stall): do not race to catch up
+        elif pause < -MAX_PACING_DEBT_S:
+            next_wall = time.monotonic()
 
 
 def serve(

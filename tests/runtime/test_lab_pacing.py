@@ -1,0 +1,33 @@
+"""The simulated lab's pacing: a stall costs simulated time, never a sprint the services cannot follow."""
+
+from __future__ import annotations
+
+import time
+
+from services.common.config import RuntimeConfig
+from sim.lab import SimLab
+from sim.world import World
+
+
+def test_after_a_stall_the_lab_does_not_sprint_to_catch_up() -> None:
+    rate, stall_steps = 2.0, 20
+    lab = SimLab(World(), RuntimeConfig(lab="pacing"), rate=rate, step_s=0.01)
+    steps = 0
+    stall_end: list[tuple[float, float]] = []
+
+    def loaded_machine() -> None:
+        nonlocal steps
+        steps += 1
+        if steps <= stall_steps:
+            time.sleep(0.02)  # 4x the 5 ms of real time a step may take at this rate
+            if steps == stall_steps:
+                stall_end.append((lab.time_s, time.monotonic()))
+
+    lab.step_hooks.append(loaded_machine)
+    with lab:
+        lab.resume()
+        time.sleep(0.4 + stall_steps * 0.02)
+        sim_now, real_now = lab.time_s, time.monotonic()
+    ((sim0, real0),) = stall_end
+    # The stall left 0.3 s of real-time debt: winning it back would put 0.6 simulated s into an instant.
+    assert (sim_now - sim0) / (real_now - real0) < rate * 1.25
