@@ -1,6 +1,11 @@
 """Export a trained checkpoint to ONNX and OpenVINO IR for services/vision.
 
     python -m tools.export_detector --checkpoint /tmp/marvin_ds/detector.pt --out services/vision/models
+    python -m tools.export_detector --checkpoint tools/checkpoints/marvin_det_run4.pt --input-hw 256,448 --out /tmp/fast
+
+The network is fully convolutional: `--input-hw` exports the same weights for another input size (the
+decode grid is baked in per size), a lighter model for a slower board at some cost in small-part AP
+(the model card has the measured trade-off).
 
 Writes marvin_det.onnx (opset 17, legacy TorchScript exporter) and marvin_det.xml/.bin (OpenVINO IR,
 FP16-compressed weights). Input `images` 1x3xHxW RGB float 0..1, letterboxed; output `output0`
@@ -16,6 +21,7 @@ from pathlib import Path
 import torch
 
 from schemas.vision import PART_CLASSES
+from tools.detect_utils import stride_hw
 from tools.yolo_model import TinyYolo
 
 MODEL_NAME = "marvin_det"
@@ -31,11 +37,14 @@ def load_model(checkpoint: Path) -> tuple[TinyYolo, dict]:
     return model, meta
 
 
-def export(checkpoint: Path, out_dir: Path) -> tuple[Path, Path]:
+def export(checkpoint: Path, out_dir: Path, input_hw: tuple[int, int] | None = None) -> tuple[Path, Path]:
+    """input_hw: the model input to export for (default: the size the checkpoint was trained at)."""
     import onnx
     import openvino as ov
 
     model, meta = load_model(checkpoint)
+    if input_hw is not None:
+        meta = {**meta, "trained_input_hw": meta["input_hw"], "input_hw": list(input_hw)}
     height, width = meta["input_hw"]
     out_dir.mkdir(parents=True, exist_ok=True)
     onnx_path = out_dir / f"{MODEL_NAME}.onnx"
@@ -67,8 +76,11 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--checkpoint", type=Path, default=Path("/tmp/marvin_ds/detector.pt"))
     parser.add_argument("--out", type=Path, default=Path("services/vision/models"))
+    parser.add_argument(
+        "--input-hw", type=stride_hw, help="export for this input height,width (multiples of 32; default: as trained)"
+    )
     args = parser.parse_args(argv)
-    for path in export(args.checkpoint, args.out):
+    for path in export(args.checkpoint, args.out, args.input_hw):
         print(f"wrote {path} ({path.stat().st_size / 1e6:.2f} MB)")
     return 0
 
