@@ -2,10 +2,13 @@
 
 The stepping thread advances the world by `step_s` of simulated time, then the ManualClock that
 every front-end sleeps on, and publishes ClockTick so services started with `clock=bus` follow it.
-Pacing holds simulated time to `rate` x real time; a machine that cannot keep up simply runs slower
-(simulated time stays consistent, nothing is skipped). It never sprints to win back lost time: the
-services share the machine, and a burst of simulated seconds they cannot follow ages every fix
-they act on (the APF then read pre-move mocap fixes as IMU drift, AVX2 2-core machine, rate 4).
+Pacing holds simulated time to `rate` x real time; a machine that cannot keep up runs slower
+(simulated time stays consistent, nothing is skipped). It never sprints to win back lost time, and
+when the stepping falls behind it lowers its own pace (`effective_rate`, x0.8 each time) and then
+creeps back (+5 % of `rate` per quarter second on time): the services share the machine and their
+work grows with simulated time, so a lab that runs flat out starves them. On an AVX2 2-core machine
+at rate 4, catch-up bursts aged the APF's mocap fixes past whole moves (read as IMU drift) and
+starved the drones' status (read as a lost link).
 """
 
 from __future__ import annotations
@@ -35,7 +38,12 @@ class Frontend(Protocol):
 
 
 MAX_PACING_DEBT_S = 0.05
-"""Real seconds the stepping may fall behind `rate` before it re-anchors instead of catching up."""
+"""Real seconds the stepping may fall behind its pace before it slows down instead of catching up."""
+PACE_DOWN = 0.8
+PACE_UP_PERIOD_S = 0.25
+PACE_UP_FRACTION = 0.05
+MIN_PACE_FRACTION = 0.05
+"""The slowest pace, as a fraction of `rate`."""
 
 
 class SimLab:
@@ -58,6 +66,9 @@ class SimLab:
         self.lock = threading.RLock()
         self.clock = ManualClock()
         self.rate = rate
+        self.effective_rate = rate
+        """The pace the stepping holds now: `rate`, or less while the machine cannot keep up."""
+        self.slowdowns = 0
         self.step_s = step_s
         self.tick_every = max(1, round(tick_period_s / step_s))
         self.context: ServiceContext[RuntimeConfig] = ServiceContext("sim", config, clock=self.clock)
@@ -99,7 +110,8 @@ class SimLab:
         return self.clock.now_s()
 
     def _publish_tick(self) -> None:
-        self._tick_pub.put(ClockTick(header=self._tick_pub.header(), sim_time_ns=self.clock.now_ns(), rate=self.rate))
+        tick = ClockTick(header=self._tick_pub.header(), sim_time_ns=self.clock.now_ns(), rate=self.effective_rate)
+        self._tick_pub.put(tick)
 
     def _run(self) -> None:
         steps = 0
@@ -119,10 +131,16 @@ class SimLab:
             steps += 1
             if steps % self.tick_every == 0:
                 self._publish_tick()
-            ahead_s = (self.clock.now_s() - anchor_sim) / self.rate - (time.monotonic() - anchor_real)
+            now_real = time.monotonic()
+            ahead_s = (self.clock.now_s() - anchor_sim) / self.effective_rate - (now_real - anchor_real)
             if ahead_s > 0:
                 time.sleep(ahead_s)
+                if self.effective_rate < self.rate and now_real - anchor_real > PACE_UP_PERIOD_S:
+                    self.effective_rate = min(self.rate, self.effective_rate + PACE_UP_FRACTION * self.rate)
+                    anchor_real, anchor_sim = time.monotonic(), self.clock.now_s()
             elif ahead_s < -MAX_PACING_DEBT_S:
+                self.effective_rate = max(MIN_PACE_FRACTION * self.rate, self.effective_rate * PACE_DOWN)
+                self.slowdowns += 1
                 anchor_real, anchor_sim = time.monotonic(), self.clock.now_s()
 
     def close(self) -> None:

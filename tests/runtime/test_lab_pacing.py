@@ -31,3 +31,26 @@ def test_after_a_stall_the_lab_does_not_sprint_to_catch_up() -> None:
     ((sim0, real0),) = stall_end
     # The stall left 0.3 s of real-time debt: winning it back would put 0.6 simulated s into an instant.
     assert (sim_now - sim0) / (real_now - real0) < rate * 1.25
+
+
+def test_a_lab_that_cannot_keep_up_lowers_its_pace_then_regains_it() -> None:
+    rate = 4.0
+    lab = SimLab(World(), RuntimeConfig(lab="pacing"), rate=rate, step_s=0.01)
+    slow = True
+
+    def machine() -> None:
+        if slow:
+            time.sleep(0.01)  # 4x the 2.5 ms of real time a step may take at this rate
+
+    lab.step_hooks.append(machine)
+    with lab:
+        lab.resume()
+        time.sleep(1.5)
+        slowed = lab.effective_rate
+        slow = False
+        deadline = time.monotonic() + 10.0
+        while lab.effective_rate < rate and time.monotonic() < deadline:
+            time.sleep(0.05)
+        regained = lab.effective_rate
+    assert slowed < rate / 2 and lab.slowdowns > 0
+    assert regained == rate
