@@ -1,7 +1,9 @@
 """RgbdFrame messages from the simulated camera (or any publisher of them) over Zenoh.
 
-The bus subscription decodes on its own worker thread; frames are handed over through a
-two-slot drop-oldest buffer, so a slow detector sees the newest frames and never stalls Zenoh.
+The bus subscription decodes on its own worker thread; frames are handed over through a one-slot
+buffer that keeps the newest, so a slow detector never stalls Zenoh. The service asks for its next
+frame only when that frame's inference can start at once, so it always gets the freshest one; every
+frame replaced unread is counted in `dropped`.
 No frame for `stall_s` (on the service clock) is reported as a stalled camera; the source keeps
 listening, so a camera that comes back is picked up without reconnecting.
 """
@@ -34,7 +36,7 @@ class BusFrameSource:
         clock: Clock,
         *,
         stall_s: float = 2.0,
-        buffer: int = 2,
+        buffer: int = 1,
         on_stall: Callable[[bool, str], None] | None = None,
     ) -> None:
         self.name = f"synthetic:{key}"

@@ -1,0 +1,41 @@
+"""The synthetic camera source over a real Zenoh session: a busy detector gets the newest frame."""
+
+from __future__ import annotations
+
+import threading
+import time
+import uuid
+
+from schemas.vision import RgbdFrame
+from services.common.config import RuntimeConfig
+from services.common.service import ServiceContext
+from services.vision.sources.synthetic import BusFrameSource
+from tests.vision.test_service import rgbd
+
+
+def test_a_detector_that_was_busy_gets_the_newest_frame_not_the_oldest() -> None:
+    lab = f"t{uuid.uuid4().hex[:8]}"
+    with (
+        ServiceContext.open("vision", RuntimeConfig(lab=lab)) as vision,
+        ServiceContext.open("camera", RuntimeConfig(lab=lab)) as camera,
+    ):
+        key = vision.keys.camera_frame("cam0")
+        source = BusFrameSource(vision.bus, key, vision.clock)
+        source.open()
+        publisher = camera.bus.publisher(key, RgbdFrame)
+        stop = threading.Event()
+        try:
+            deadline = time.monotonic() + 30.0
+            seq = 0
+            while source.dropped < 2 and time.monotonic() < deadline:  # the detector is busy meanwhile
+                publisher.put(rgbd(seq, 1.5, camera))
+                seq += 1
+                time.sleep(0.05)
+            newest_sent = seq - 1
+            time.sleep(0.3)  # let the last one land
+            frame = next(source.frames(stop))
+        finally:
+            stop.set()
+            source.close()
+    assert source.dropped >= 2
+    assert frame.seq == newest_sent
