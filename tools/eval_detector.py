@@ -10,6 +10,7 @@ the target at 24 yaw angles: renders the training set never contained.
 from __future__ import annotations
 
 import argparse
+import itertools
 import time
 from pathlib import Path
 
@@ -113,6 +114,55 @@ def error_breakdown(detections: list[np.ndarray], truths: list[np.ndarray], scor
             )
 
 
+CONTRAST_BINS = (0, 5, 10, 20, 40, 256)
+"""Grey levels between a part and its surroundings: below ~10 a part is hard to see by eye."""
+
+
+def local_contrast(image_bgr: np.ndarray, box: np.ndarray) -> float:
+    """|median grey inside the box (its middle 60 %) - median grey of a ring around it| (30 % of the
+    larger side, at least 3 px): how far a part stands out from what surrounds it."""
+    grey = image_bgr.astype(np.float32).mean(axis=2)
+    h, w = grey.shape
+    x1, y1, x2, y2 = (float(v) for v in box)
+    bw, bh = x2 - x1, y2 - y1
+    ix1, iy1 = round(x1 + 0.2 * bw), round(y1 + 0.2 * bh)
+    ix2, iy2 = max(round(x2 - 0.2 * bw), ix1 + 1), max(round(y2 - 0.2 * bh), iy1 + 1)
+    margin = max(3.0, 0.3 * max(bw, bh))
+    ox1, oy1 = max(0, int(x1 - margin)), max(0, int(y1 - margin))
+    ox2, oy2 = min(w, int(np.ceil(x2 + margin))), min(h, int(np.ceil(y2 + margin)))
+    ring = np.ones((oy2 - oy1, ox2 - ox1), bool)
+    ring[max(0, int(y1) - oy1) : int(np.ceil(y2)) - oy1, max(0, int(x1) - ox1) : int(np.ceil(x2)) - ox1] = False
+    inner, outer = grey[iy1:iy2, ix1:ix2], grey[oy1:oy2, ox1:ox2][ring]
+    if inner.size == 0 or outer.size == 0:
+        return float("nan")
+    return abs(float(np.median(inner)) - float(np.median(outer)))
+
+
+def contrast_breakdown(images: np.ndarray, detections: list[np.ndarray], truths: list[np.ndarray]) -> None:
+    """Per class: the share of truths found (IoU 0.5, score 0.05) in each band of local contrast, which
+    tells parts nobody could see from parts the network misses."""
+    for c, cls in enumerate(PART_CLASSES):
+        rows = []
+        for image, det, gt in zip(images, detections, truths, strict=True):
+            seen = det[(det[:, 5] == c) & (det[:, 4] >= 0.05), :4]
+            for box in gt[gt[:, 0] == c, 1:5]:
+                iou = float(box_iou(box[None], seen).max()) if len(seen) else 0.0
+                rows.append((local_contrast(image, box), iou >= 0.5))
+        if not rows:
+            continue
+        contrast, found = (np.array(col) for col in zip(*rows, strict=True))
+        bands = []
+        for lo, hi in itertools.pairwise(CONTRAST_BINS):
+            band = (contrast >= lo) & (contrast < hi)
+            if band.any():
+                bands.append(f"{lo}-{hi}: {band.sum()} ({found[band].mean():.0%} found)")
+        dim_missed = int(np.sum(~found & (contrast < 10)))
+        print(
+            f"  {cls:12s} by contrast (grey levels) " + ", ".join(bands) + f"; missed {np.sum(~found)}, "
+            f"{dim_missed} of them below 10"
+        )
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--model", type=Path, default=Path("services/vision/models/marvin_det.xml"))
@@ -138,6 +188,7 @@ def main(argv: list[str] | None = None) -> int:
         report("held-out", dets, truths)
         if args.breakdown:
             error_breakdown(dets, truths)
+            contrast_breakdown(images, dets, truths)
     images, truths = campaign_set(input_hw)
     dets, ms = detect_all(compiled, images, args.conf)
     print(f"campaign ({ms:.1f} ms/inference):")
