@@ -87,7 +87,11 @@ def make_source(ctx: ServiceContext[VisionConfig]) -> FrameSource:
             ctx.health.set_state("degraded" if stalled else "running", detail)
 
         key = ctx.keys.camera_frame(config.camera_id)
-        return BusFrameSource(ctx.bus, key, ctx.clock, stall_s=config.stall_s, on_stall=on_stall)
+
+        def on_drop() -> None:
+            ctx.health.incr("frames_dropped")  # replaced by a newer one while the detector was busy
+
+        return BusFrameSource(ctx.bus, key, ctx.clock, stall_s=config.stall_s, on_stall=on_stall, on_drop=on_drop)
     if config.source == "playback" and not config.playback_path:
         raise ConfigError("setting `playback_path`: Expected a .bag or .db3 file for source=playback, got none")
     try:

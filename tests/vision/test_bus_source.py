@@ -20,7 +20,8 @@ def test_a_detector_that_was_busy_gets_the_newest_frame_not_the_oldest() -> None
         ServiceContext.open("camera", RuntimeConfig(lab=lab)) as camera,
     ):
         key = vision.keys.camera_frame("cam0")
-        source = BusFrameSource(vision.bus, key, vision.clock)
+        reported: list[int] = []
+        source = BusFrameSource(vision.bus, key, vision.clock, on_drop=lambda: reported.append(1))
         source.open()
         publisher = camera.bus.publisher(key, RgbdFrame)
         stop = threading.Event()
@@ -37,5 +38,5 @@ def test_a_detector_that_was_busy_gets_the_newest_frame_not_the_oldest() -> None
         finally:
             stop.set()
             source.close()
-    assert source.dropped >= 2
+    assert source.dropped >= 2 and len(reported) == source.dropped
     assert frame.seq == newest_sent

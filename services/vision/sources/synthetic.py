@@ -3,7 +3,7 @@
 The bus subscription decodes on its own worker thread; frames are handed over through a one-slot
 buffer that keeps the newest, so a slow detector never stalls Zenoh. The service asks for its next
 frame only when that frame's inference can start at once, so it always gets the freshest one; every
-frame replaced unread is counted in `dropped`.
+frame replaced unread is counted in `dropped` and reported through `on_drop` (the service's health).
 No frame for `stall_s` (on the service clock) is reported as a stalled camera; the source keeps
 listening, so a camera that comes back is picked up without reconnecting.
 """
@@ -38,6 +38,7 @@ class BusFrameSource:
         stall_s: float = 2.0,
         buffer: int = 1,
         on_stall: Callable[[bool, str], None] | None = None,
+        on_drop: Callable[[], None] | None = None,
     ) -> None:
         self.name = f"synthetic:{key}"
         self._bus = bus
@@ -51,6 +52,7 @@ class BusFrameSource:
         self.dropped = 0
         self.stalled = False
         self._on_stall = on_stall or (lambda _stalled, _detail: None)
+        self._on_drop = on_drop or (lambda: None)
 
     def open(self) -> None:
         if self._subscription is None:
@@ -60,10 +62,13 @@ class BusFrameSource:
     def _on_frame(self, message: RgbdFrame, _key: str) -> None:
         frame = Frame.from_message(message)
         with self._cond:
-            if len(self._buffer) == self._buffer.maxlen:
+            replaced = len(self._buffer) == self._buffer.maxlen
+            if replaced:
                 self.dropped += 1
             self._buffer.append(frame)
             self._cond.notify()
+        if replaced:
+            self._on_drop()
 
     def frames(self, stop: threading.Event) -> Iterator[Frame]:
         if self._subscription is None:
