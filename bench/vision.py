@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import os
 import sys
 import tempfile
 import threading
@@ -261,6 +262,9 @@ def main() -> int:
         pipeline = Pipeline(detector, policy, Extrinsics.identity())
         print(f"model: {model_path.name} ({origin}), input {loaded.input_wh}, {loaded.num_rows} rows")
         print(f"frames: 848x480, {frames_origin}; OpenVINO {ov.__version__}, {settings.properties()}")
+        # The figures depend on the CPU kind (AMX against AVX2 only was 4.4x in inference): name it.
+        caps = ", ".join(core.get_property("CPU", "OPTIMIZATION_CAPABILITIES"))
+        print(f"cpu: {core.get_property('CPU', 'FULL_DEVICE_NAME')} ({caps}), {os.cpu_count()} cores")
         print(nms_micro())
         lab = f"bench{uuid.uuid4().hex[:6]}"
         with ServiceContext.open("vision", RuntimeConfig(lab=lab)) as ctx:
