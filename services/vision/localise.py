@@ -155,8 +155,10 @@ def window_depth_m(depth: np.ndarray, depth_scale_m: float, pixels: np.ndarray, 
 def reject_background(z: np.ndarray, xyxy: np.ndarray, intrinsics: CameraIntrinsics, policy: DepthPolicy) -> np.ndarray:
     """(N, 5) depths with the points that lie off their part (further than its size) set to NaN."""
     finite = np.isfinite(z)
-    median, count = _median_of_valid(z, finite)
-    reference = np.where(finite[:, 0], z[:, 0], np.where(count > 0, median, np.nan))
+    reference = z[:, 0]
+    if not finite[:, 0].all():  # rare: a centroid on a hole; the median costs a dozen numpy calls
+        median, count = _median_of_valid(z, finite)
+        reference = np.where(finite[:, 0], reference, np.where(count > 0, median, np.nan))
     # The box's larger side, in metres at the part's depth (pinhole: pixels / focal length x depth).
     side = np.maximum((xyxy[:, 2] - xyxy[:, 0]) / intrinsics.fx, (xyxy[:, 3] - xyxy[:, 1]) / intrinsics.fy)
     allowed = np.maximum(policy.min_spread_m, policy.spread_factor * side * reference)

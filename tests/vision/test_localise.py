@@ -112,3 +112,14 @@ def test_a_tilted_face_keeps_every_point() -> None:
     depth[:, :] = np.clip(3000 + (cols - 390) * 4.2, 2500, 4000).astype(np.uint16)[None, :]
     (det,) = localise(one_box((390, 200, 460, 280)), depth, 0.001, K, Extrinsics.identity(), POLICY)
     assert all(p.valid for p in det.points)
+
+
+def test_with_the_centroid_on_a_hole_the_corners_median_is_the_reference() -> None:
+    # P1 reads a hole; three corners see the part at 3 m, one the wall 1.5 m behind: that one is off.
+    depth = plane(3.0)
+    box = (390, 200, 460, 280)
+    depth[235:245, 420:430] = 0  # the hole under P1 (425, 240)
+    depth[262:275, 395:410] = 4500  # the bottom-left inset corner (400.5, 268)
+    (det,) = localise(one_box(box), depth, 0.001, K, Extrinsics.identity(), POLICY)
+    assert [p.valid for p in det.points] == [False, True, True, True, False]
+    assert det.points[1].z_m == pytest.approx(3.0)
