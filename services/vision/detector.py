@@ -240,7 +240,9 @@ class CompiledDetector:
     def runtime_properties(self, frame_wh: tuple[int, int]) -> Mapping[str, str]:
         compiled, _ = self.compiled_for(frame_wh)
         names = ("INFERENCE_PRECISION_HINT", "NUM_STREAMS", "INFERENCE_NUM_THREADS", "OPTIMAL_NUMBER_OF_INFER_REQUESTS")
-        return {name: str(compiled.get_property(name)) for name in names}
+        values = {name: compiled.get_property(name) for name in names}
+        # an element type prints as "<Type: 'float32'>"; its short name is what a setting takes
+        return {k: v.get_type_name() if isinstance(v, ov.Type) else str(v) for k, v in values.items()}
 
 
 def check_color(color_bgr: np.ndarray) -> np.ndarray:

@@ -131,6 +131,8 @@ class AsyncPipeline:
             self._queues[frame_wh] = entry
             with self._slots:
                 self._limit = limit
+            props = self.pipeline.detector.runtime_properties(frame_wh)
+            log.info("compiled for %dx%d frames: %s; %d inference(s) at a time", *frame_wh, dict(props), limit)
         return entry
 
     @property

@@ -160,6 +160,7 @@ def test_jobs_zero_runs_one_inference_per_stream(grid_model_path: Path, hint: st
         overlapped.wait_for_slot()
     overlapped.close()
     assert overlapped.jobs == streams
+    assert pipeline.detector.runtime_properties((848, 480))["NUM_STREAMS"] == str(streams)
     assert sorted(r.frame.seq for r in results) == [0, 1, 2]
 
 
@@ -171,6 +172,10 @@ def test_wait_for_slot_gives_up_when_stopped(detector: CompiledDetector) -> None
     assert overlapped.wait_for_slot(stop) is False
     overlapped._running = 0
     assert overlapped.wait_for_slot(stop) is True
+
+
+def test_runtime_properties_name_the_precision_as_a_setting_would(detector: CompiledDetector) -> None:
+    assert detector.runtime_properties((848, 480))["INFERENCE_PRECISION_HINT"] == "f32"
 
 
 def test_negative_jobs_are_refused(detector: CompiledDetector) -> None:
