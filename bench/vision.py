@@ -31,7 +31,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from schemas.vision import CameraIntrinsics, TargetObservation
 from services.common.config import RuntimeConfig
 from services.common.service import ServiceContext
-from services.vision.config import MODELS_DIR
+from services.vision.config import shipped_model
 from services.vision.detector import CompiledDetector, OvSettings, load_model
 from services.vision.frames import Frame
 from services.vision.localise import DepthPolicy, Extrinsics, localise
@@ -69,10 +69,9 @@ def make_frames(n: int) -> tuple[list[Frame], str]:
 def resolve_model(arg: str | None, size: int, tmp: Path) -> tuple[Path, str]:
     if arg:
         return Path(arg), "given"
-    for pattern in ("*.xml", "*.onnx"):
-        found = sorted(MODELS_DIR.glob(pattern))
-        if found:
-            return found[0], "shipped"
+    shipped = shipped_model()
+    if shipped is not None:
+        return shipped, "shipped"
     import torch
 
     from tools.yolo_model import TinyYolo, initialise_biases

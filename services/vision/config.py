@@ -70,13 +70,21 @@ class VisionConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     hole_filling: bool = False
 
 
+SHIPPED_MODELS = ("marvin_det.xml", "marvin_det.onnx")
+"""The default detector, IR before ONNX. `marvin_det_256x448.xml` beside it is the same weights for a
+slower CPU (MODEL_CARD.md, "Input size on a slower CPU"): chosen only through `model_path`."""
+
+
+def shipped_model() -> Path | None:
+    return next((MODELS_DIR / name for name in SHIPPED_MODELS if (MODELS_DIR / name).is_file()), None)
+
+
 def resolve_model_path(config: VisionConfig) -> Path:
     if config.model_path:
         return Path(config.model_path)
-    for pattern in ("*.xml", "*.onnx"):
-        found = sorted(MODELS_DIR.glob(pattern))
-        if found:
-            return found[0]
+    shipped = shipped_model()
+    if shipped is not None:
+        return shipped
     raise ConfigError(f"setting `model_path`: Expected a model file, got none given and none shipped in {MODELS_DIR}")
 
 

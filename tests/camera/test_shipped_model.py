@@ -14,14 +14,16 @@ from sim.world import Target
 from tools.detect_utils import box_iou, decode, letterbox, to_input_tensor
 
 ov = pytest.importorskip("openvino", reason="openvino is not installed (pip install marvin-z[vision])")
-MODEL = Path(__file__).resolve().parents[2] / "services" / "vision" / "models" / "marvin_det.xml"
+MODELS = Path(__file__).resolve().parents[2] / "services" / "vision" / "models"
 
 
-@pytest.fixture(scope="module")
-def compiled():
-    if not MODEL.exists():
-        pytest.skip(f"no shipped model at {MODEL}")
-    return ov.Core().compile_model(str(MODEL), "CPU", {"INFERENCE_PRECISION_HINT": "f32", "INFERENCE_NUM_THREADS": 1})
+@pytest.fixture(scope="module", params=["marvin_det.xml", "marvin_det_256x448.xml"])
+def compiled(request: pytest.FixtureRequest):
+    """The default detector and its lighter export for slower CPUs: both must find the parts."""
+    model = MODELS / request.param
+    if not model.exists():
+        pytest.skip(f"no shipped model at {model}")
+    return ov.Core().compile_model(str(model), "CPU", {"INFERENCE_PRECISION_HINT": "f32", "INFERENCE_NUM_THREADS": 1})
 
 
 def test_model_contract(compiled) -> None:

@@ -14,7 +14,7 @@ import pytest
 from schemas.vision import CameraIntrinsics, RgbdFrame, TargetObservation
 from services.common.config import ConfigError, RuntimeConfig
 from services.common.service import ServiceContext
-from services.vision.config import VisionConfig
+from services.vision.config import MODELS_DIR, VisionConfig, resolve_model_path
 from services.vision.service import body, build_pipeline
 from tests.vision.grid_model import write_grid_model
 
@@ -127,3 +127,11 @@ def test_main_exits_2_with_one_line_for_a_bad_model(tmp_path: Path, capsys: pyte
     lab = f"t{uuid.uuid4().hex[:8]}"
     assert main(["--lab", lab, "--model-path", str(tmp_path / "missing.onnx")]) == 2
     assert "no such file" in capsys.readouterr().err
+
+
+def test_the_default_model_is_the_384x640_detector_not_its_lighter_export() -> None:
+    if not (MODELS_DIR / "marvin_det.xml").exists():
+        pytest.skip("no shipped model")
+    assert resolve_model_path(VisionConfig()) == MODELS_DIR / "marvin_det.xml"
+    light = MODELS_DIR / "marvin_det_256x448.xml"
+    assert resolve_model_path(VisionConfig(model_path=str(light))) == light
