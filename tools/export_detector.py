@@ -1,7 +1,8 @@
 """Export a trained checkpoint to ONNX and OpenVINO IR for services/vision.
 
     python -m tools.export_detector --checkpoint /tmp/marvin_ds/detector.pt --out services/vision/models
-    python -m tools.export_detector --checkpoint tools/checkpoints/marvin_det_run4.pt --input-hw 256,448 --out /tmp/fast
+    python -m tools.export_detector --checkpoint tools/checkpoints/marvin_det_run4.pt --input-hw 256,448 \
+        --name marvin_det_256x448 --out /tmp/fast
 
 The network is fully convolutional: `--input-hw` exports the same weights for another input size (the
 decode grid is baked in per size), a lighter model for a slower board at some cost in small-part AP
@@ -37,7 +38,9 @@ def load_model(checkpoint: Path) -> tuple[TinyYolo, dict]:
     return model, meta
 
 
-def export(checkpoint: Path, out_dir: Path, input_hw: tuple[int, int] | None = None) -> tuple[Path, Path]:
+def export(
+    checkpoint: Path, out_dir: Path, input_hw: tuple[int, int] | None = None, name: str = MODEL_NAME
+) -> tuple[Path, Path]:
     """input_hw: the model input to export for (default: the size the checkpoint was trained at)."""
     import onnx
     import openvino as ov
@@ -47,7 +50,7 @@ def export(checkpoint: Path, out_dir: Path, input_hw: tuple[int, int] | None = N
         meta = {**meta, "trained_input_hw": meta["input_hw"], "input_hw": list(input_hw)}
     height, width = meta["input_hw"]
     out_dir.mkdir(parents=True, exist_ok=True)
-    onnx_path = out_dir / f"{MODEL_NAME}.onnx"
+    onnx_path = out_dir / f"{name}.onnx"
     dummy = torch.zeros(1, 3, height, width)
     torch.onnx.export(
         model,
@@ -67,7 +70,7 @@ def export(checkpoint: Path, out_dir: Path, input_hw: tuple[int, int] | None = N
     onnx.save(proto, str(onnx_path))
     ov_model = ov.convert_model(str(onnx_path))
     ov_model.set_rt_info(json.dumps(names), ["model_info", "labels"])
-    xml_path = out_dir / f"{MODEL_NAME}.xml"
+    xml_path = out_dir / f"{name}.xml"
     ov.save_model(ov_model, str(xml_path))
     return onnx_path, xml_path
 
@@ -79,8 +82,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--input-hw", type=stride_hw, help="export for this input height,width (multiples of 32; default: as trained)"
     )
+    parser.add_argument("--name", default=MODEL_NAME, help=f"file stem of the outputs (default {MODEL_NAME})")
     args = parser.parse_args(argv)
-    for path in export(args.checkpoint, args.out, args.input_hw):
+    for path in export(args.checkpoint, args.out, args.input_hw, args.name):
         print(f"wrote {path} ({path.stat().st_size / 1e6:.2f} MB)")
     return 0
 
