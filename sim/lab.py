@@ -9,6 +9,9 @@ creeps back (+5 % of `rate` per quarter second on time): the services share the 
 work grows with simulated time, so a lab that runs flat out starves them. On an AVX2 2-core machine
 at rate 4, catch-up bursts aged the APF's mocap fixes past whole moves (read as IMU drift) and
 starved the drones' status (read as a lost link).
+`hold_checks` go further: while one says a service the lab waits for is behind (the campaign watches
+the gateway's drone status), simulated time stands still, for at most MAX_HOLD_S of real time per
+stretch, so a service that is really down is still seen to be down.
 """
 
 from __future__ import annotations
@@ -44,6 +47,8 @@ PACE_UP_PERIOD_S = 0.25
 PACE_UP_FRACTION = 0.05
 MIN_PACE_FRACTION = 0.05
 """The slowest pace, as a fraction of `rate`."""
+MAX_HOLD_S = 1.5
+"""Real seconds simulated time may stand still for one stretch of a hold check saying "behind"."""
 
 
 class SimLab:
@@ -75,6 +80,9 @@ class SimLab:
         self.frontends: list[Frontend] = []
         self.step_hooks: list[Callable[[], None]] = []
         """Callables run under the lock after every step (the campaign's truth recorder)."""
+        self.hold_checks: list[Callable[[], bool]] = []
+        """Asked before every step: True while a service the lab waits for is behind simulated time."""
+        self.holds = 0
         self._running = threading.Event()
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
@@ -117,7 +125,24 @@ class SimLab:
         steps = 0
         anchor_real = time.monotonic()
         anchor_sim = self.clock.now_s()
+        hold_since: float | None = None
+        hold_spent = False  # this stretch already stood still for MAX_HOLD_S: let time go on
         while not self._stop.is_set():
+            behind = any(check() for check in self.hold_checks)
+            if behind and not hold_spent:
+                now_real = time.monotonic()
+                if hold_since is None:
+                    hold_since = now_real
+                    self.holds += 1
+                    self.effective_rate = max(MIN_PACE_FRACTION * self.rate, self.effective_rate * PACE_DOWN)
+                if now_real - hold_since < MAX_HOLD_S:
+                    time.sleep(0.002)
+                    continue
+                hold_spent = True
+                log.warning("a service is still behind after %.1f s of held time; time goes on", MAX_HOLD_S)
+            if not behind and (hold_since is not None or hold_spent):
+                hold_since, hold_spent = None, False
+                anchor_real, anchor_sim = time.monotonic(), self.clock.now_s()
             if not self._running.is_set():
                 self._publish_tick()  # paused services still see time (standing still)
                 self._running.wait(0.1)

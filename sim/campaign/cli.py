@@ -155,10 +155,13 @@ def run(args: argparse.Namespace) -> int:
     # The lab slows below the asked rate where the machine cannot keep up (sim/lab.py): say so.
     flown_s, flying_wall_s = sum(r.sim_duration_s for r in results), sum(r.wall_s for r in results)
     pace = flown_s / flying_wall_s if flying_wall_s > 0 else float("nan")
+    holds, slowdowns = sum(r.lab_holds for r in results), sum(r.lab_slowdowns for r in results)
     extra = {
         "wall_s": round(wall_s, 1),
         "rate": args.rate,
         "pace": round(pace, 2),
+        "lab_holds": holds,
+        "lab_slowdowns": slowdowns,
         "preset": args.preset,
         "seed": args.seed,
     }
@@ -166,7 +169,8 @@ def run(args: argparse.Namespace) -> int:
     write_summary(out / "summary.json", results, extra)
     print(
         f"campaign wall time {wall_s:.0f} s; {flown_s:.0f} simulated s in {flying_wall_s:.0f} s of the tests' wall "
-        f"time, start-up included: {pace:.1f}x (asked {args.rate:g}x); outputs in {out}"
+        f"time, start-up included: {pace:.1f}x (asked {args.rate:g}x; the lab slowed {slowdowns} times and held "
+        f"time {holds} times for a late service); outputs in {out}"
     )
     return 0 if all(not r.error for r in results) else 1
 

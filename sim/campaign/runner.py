@@ -22,6 +22,7 @@ import msgspec
 
 from schemas.mission import Docked, Failed, MissionControl, MissionEvent, MissionSummary, PhaseChanged
 from schemas.tello import DroneStatus
+from schemas.tracker import ChaserStates
 from services.common.config import RuntimeConfig
 from sim.camera.geometry import recommended_pose
 from sim.campaign.labsetup import CAMERA_ID, addresses, build_lab
@@ -79,6 +80,10 @@ class TestResult:
     paper_outcome: list[str]
     messages_recorded: int = 0
     service_restarts: dict[str, int] = field(default_factory=dict)
+    lab_holds: int = 0
+    """Times the lab stood still for a late drone status or mocap frame (sim/lab.py hold_checks)."""
+    lab_slowdowns: int = 0
+    """Times the lab's stepping fell behind and lowered its pace."""
     error: str = ""
 
     def to_json(self) -> dict:
@@ -94,6 +99,8 @@ class TestResult:
             "paper_outcome": self.paper_outcome,
             "messages_recorded": self.messages_recorded,
             "service_restarts": self.service_restarts,
+            "lab_holds": self.lab_holds,
+            "lab_slowdowns": self.lab_slowdowns,
             "error": self.error,
         }
 
@@ -222,6 +229,45 @@ def _wait_for_drone_status(lab: SimLab, drone_ids: tuple[str, ...], timeout_s: f
         subscription.undeclare()
 
 
+FEED_LAG_S = 0.5
+"""Simulated seconds without a drone status or a mocap frame before the lab holds its time: the gateway
+publishes status every 0.1 s and the bridge frames at 25-100 Hz, and the APF fails a chaser after 3 s."""
+
+
+class FeedWatch:
+    """A hold check for the lab: True while the gateway's status of any drone, or the tracker bridge's
+    frames, are older than FEED_LAG_S of simulated time. On the AVX2 2-core machine both went quiet for
+    1.1 s of real time (4.4 simulated s at 4x) in one test, and the APF failed every chaser for "no drone
+    status" although nothing was wrong but the machine's load."""
+
+    def __init__(self, lab: SimLab, drone_ids: tuple[str, ...], lag_s: float = FEED_LAG_S) -> None:
+        self._clock = lab.clock
+        self._lag_s = lag_s
+        now = self._clock.now_s()
+        self._last = {f"status:{d}": now for d in drone_ids} | {"tracker": now}
+        bus, keys = lab.context.bus, lab.context.keys
+        self._subscriptions = [
+            bus.subscribe(keys.status(), self._on_status, schema=DroneStatus),
+            bus.subscribe(keys.chasers(), self._on_chasers, schema=ChaserStates),
+        ]
+
+    def _on_status(self, message: DroneStatus, _key: str) -> None:
+        name = f"status:{message.drone_id}"
+        if name in self._last:
+            self._last[name] = self._clock.now_s()
+
+    def _on_chasers(self, _message: ChaserStates, _key: str) -> None:
+        self._last["tracker"] = self._clock.now_s()
+
+    def behind(self) -> bool:
+        now = self._clock.now_s()
+        return any(now - seen > self._lag_s for seen in self._last.values())
+
+    def close(self) -> None:
+        for subscription in self._subscriptions:
+            subscription.undeclare()
+
+
 def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None = None) -> TestResult:
     run = run or TestRun(scenario)
     test_dir = options.out_dir / f"test-{scenario.test:02d}"
@@ -249,6 +295,7 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
     )
     run.services = services
     recorder: McapRecorder | None = None
+    feeds: FeedWatch | None = None
     error = ""
     try:
         lab.start()
@@ -262,6 +309,8 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
         lab.resume()
         lab.clock.sleep(1.0)  # let links, streams and the first frames settle in simulated time
         _wait_for_drone_status(lab, DRONE_IDS, options.startup_timeout_s, services)
+        feeds = FeedWatch(lab, DRONE_IDS)
+        lab.hold_checks.append(feeds.behind)
         mission_id = f"test-{scenario.test:02d}"
         control.put(
             MissionControl(
@@ -291,6 +340,9 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
         close_chaos = getattr(options.chaos, "close", None)
         if close_chaos is not None:
             close_chaos()
+        if feeds is not None:
+            lab.hold_checks.remove(feeds.behind)
+            feeds.close()
         if recorder is not None:
             recorder.close()
         services.stop()
@@ -298,6 +350,7 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
     result = _result(scenario, run, truth, error, time.monotonic() - started)
     result.messages_recorded = recorder.messages if recorder else 0
     result.service_restarts = {n: s.restarts for n, s in services.services.items() if s.restarts}
+    result.lab_holds, result.lab_slowdowns = lab.holds, lab.slowdowns
     run.state = "done"
     (test_dir / "result.json").write_text(json.dumps(result.to_json(), indent=2) + "\n")
     return result

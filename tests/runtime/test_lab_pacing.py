@@ -5,7 +5,7 @@ from __future__ import annotations
 import time
 
 from services.common.config import RuntimeConfig
-from sim.lab import SimLab
+from sim.lab import MAX_HOLD_S, SimLab
 from sim.world import World
 
 
@@ -54,3 +54,32 @@ def test_a_lab_that_cannot_keep_up_lowers_its_pace_then_regains_it() -> None:
         regained = lab.effective_rate
     assert slowed < rate / 2 and lab.slowdowns > 0
     assert regained == rate
+
+
+def test_time_stands_still_while_a_service_is_behind_then_goes_on() -> None:
+    behind = True
+    lab = SimLab(World(), RuntimeConfig(lab="pacing"), rate=4.0, step_s=0.01)
+    lab.hold_checks.append(lambda: behind)
+    with lab:
+        lab.resume()
+        time.sleep(0.3)
+        held_at = lab.time_s
+        time.sleep(0.3)
+        still_held = lab.time_s
+        behind = False
+        time.sleep(0.3)
+        released = lab.time_s
+    assert held_at == still_held == 0.0 and lab.holds == 1
+    assert released > 0.2
+
+
+def test_a_service_that_stays_behind_holds_time_only_for_a_while() -> None:
+    lab = SimLab(World(), RuntimeConfig(lab="pacing"), rate=4.0, step_s=0.01)
+    lab.hold_checks.append(lambda: True)  # a service that is down, not slow
+    with lab:
+        lab.resume()
+        time.sleep(MAX_HOLD_S * 0.5)
+        during = lab.time_s
+        time.sleep(MAX_HOLD_S * 0.5 + 0.5)
+        after = lab.time_s
+    assert during == 0.0 and after > 0.0 and lab.holds == 1
