@@ -134,7 +134,7 @@ class SimLab:
                 if hold_since is None:
                     hold_since = now_real
                     self.holds += 1
-                    self.effective_rate = max(MIN_PACE_FRACTION * self.rate, self.effective_rate * PACE_DOWN)
+                    self._lower_pace()
                 if now_real - hold_since < MAX_HOLD_S:
                     time.sleep(0.002)
                     continue
@@ -164,9 +164,12 @@ class SimLab:
                     self.effective_rate = min(self.rate, self.effective_rate + PACE_UP_FRACTION * self.rate)
                     anchor_real, anchor_sim = time.monotonic(), self.clock.now_s()
             elif ahead_s < -MAX_PACING_DEBT_S:
-                self.effective_rate = max(MIN_PACE_FRACTION * self.rate, self.effective_rate * PACE_DOWN)
+                self._lower_pace()
                 self.slowdowns += 1
                 anchor_real, anchor_sim = time.monotonic(), self.clock.now_s()
+
+    def _lower_pace(self) -> None:
+        self.effective_rate = max(MIN_PACE_FRACTION * self.rate, self.effective_rate * PACE_DOWN)
 
     def close(self) -> None:
         self._stop.set()

@@ -143,10 +143,14 @@ class AsyncPipeline:
     def wait_for_slot(self, stop: threading.Event | None = None, poll_s: float = 0.05) -> bool:
         """Block until an inference could start now (False: `stop` was set first)."""
         with self._slots:
-            while self._running >= self._limit:
-                if stop is not None and stop.is_set():
-                    return False
-                self._slots.wait(poll_s)
+            return self._wait_locked(stop, poll_s)
+
+    def _wait_locked(self, stop: threading.Event | None, poll_s: float | None) -> bool:
+        """Under `_slots`: wait until fewer than `jobs` run (poll_s None: no wake-up to look at `stop`)."""
+        while self._running >= self._limit:
+            if stop is not None and stop.is_set():
+                return False
+            self._slots.wait(poll_s)
         return True
 
     def _release_slot(self) -> None:
@@ -162,8 +166,7 @@ class AsyncPipeline:
         queue, letterbox = self._queue_for((frame.color_bgr.shape[1], frame.color_bgr.shape[0]))
         times = StageTimes(preprocess_ns=perf() - t0)
         with self._slots:
-            while self._running >= self._limit:
-                self._slots.wait()
+            self._wait_locked(None, None)
             self._running += 1
         try:
             queue.start_async({0: tensor}, (frame, letterbox, times))
