@@ -72,4 +72,4 @@ def hflip(image: np.ndarray, labels: np.ndarray) -> tuple[np.ndarray, np.ndarray
     width = image.shape[1]
     out = labels.copy()
     out[:, [1, 3]] = width - labels[:, [3, 1]]
-    return image[:, ::-1], out
+    return cv2.flip(image, 1), out  # a contiguous copy: storing a ::-1 view is 15x slower

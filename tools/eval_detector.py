@@ -1,6 +1,7 @@
 """mAP@0.5 per class of the shipped model with OpenVINO (f32), on the held-out set and on campaign renders.
 
     python -m tools.eval_detector --model services/vision/models/marvin_det.xml --data /tmp/marvin_ds
+    python -m tools.eval_detector --checkpoint /tmp/ds/run.pt --data /tmp/ds   # torch, no export
 
 Held-out: tools/gen_dataset.py --split heldout (own seeds, other geometry ranges). Campaign: the lab's
 mock-up (sim.world defaults) through sim.camera's LabCameraRig at 1-4 m around the recommended pose with
@@ -12,6 +13,7 @@ from __future__ import annotations
 import argparse
 import itertools
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -20,26 +22,59 @@ from schemas.vision import PART_CLASSES
 from sim.camera.geometry import D435I_COLOR_848X480, RECOMMENDED_CAMERA_POSITION_M, CameraPose
 from sim.camera.rig import LabCameraRig
 from sim.world import Target
-from tools.detect_utils import average_precision, box_iou, decode, letterbox, to_input_tensor
+from tools.detect_utils import average_precision, box_iou, decode, letterbox, stride_hw, to_input_tensor
 from tools.gen_dataset import MIN_VISIBLE_PX
 
+Infer = Callable[[np.ndarray], np.ndarray]
+"""One 1x3xHxW input tensor -> the model's 1xNx(5 + nc) output rows."""
 
-def compile_model(model_path: Path):
+
+def openvino_runner(model_path: Path) -> tuple[Infer, tuple[int, int], str]:
+    """The exported model as the service runs it: OpenVINO CPU, f32, 2 threads."""
     import openvino as ov
 
     core = ov.Core()
-    return core.compile_model(str(model_path), "CPU", {"INFERENCE_PRECISION_HINT": "f32", "INFERENCE_NUM_THREADS": 2})
-
-
-def detect_all(compiled, images: np.ndarray, conf: float) -> tuple[list[np.ndarray], float]:
+    compiled = core.compile_model(
+        str(model_path), "CPU", {"INFERENCE_PRECISION_HINT": "f32", "INFERENCE_NUM_THREADS": 2}
+    )
     request = compiled.create_infer_request()
+
+    def infer(tensor: np.ndarray) -> np.ndarray:
+        request.infer({0: tensor})
+        return request.get_output_tensor(0).data
+
+    input_hw = (int(compiled.input(0).shape[2]), int(compiled.input(0).shape[3]))
+    return infer, input_hw, f"model {model_path}, input {compiled.input(0).get_partial_shape()}, OpenVINO CPU f32"
+
+
+def torch_runner(checkpoint: Path, input_hw: tuple[int, int] | None) -> tuple[Infer, tuple[int, int], str]:
+    """A training checkpoint straight from torch (f32, on the GPU where there is one): a run scored on
+    the machine that trained it, with no export and no OpenVINO."""
+    import torch
+
+    from tools.yolo_model import load_checkpoint
+
+    device = torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    model, meta = load_checkpoint(checkpoint, len(PART_CLASSES), device)
+    model.eval()
+    model.export_mode = True
+
+    def infer(tensor: np.ndarray) -> np.ndarray:
+        with torch.no_grad():
+            return model(torch.from_numpy(tensor).to(device)).float().cpu().numpy()
+
+    hw = input_hw or (int(meta["input_hw"][0]), int(meta["input_hw"][1]))
+    return infer, hw, f"checkpoint {checkpoint} ({meta.get('steps')} steps), input {hw}, torch {device.type} f32"
+
+
+def detect_all(infer: Infer, images: np.ndarray, conf: float) -> tuple[list[np.ndarray], float]:
     out, total = [], 0.0
     for image in images:
         tensor = to_input_tensor(image)
         t0 = time.perf_counter()
-        request.infer({0: tensor})
+        output = infer(tensor)
         total += time.perf_counter() - t0
-        out.append(decode(request.get_output_tensor(0).data, conf=conf))
+        out.append(decode(output, conf=conf))
     return out, 1000.0 * total / max(len(images), 1)
 
 
@@ -166,6 +201,12 @@ def contrast_breakdown(images: np.ndarray, detections: list[np.ndarray], truths:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--model", type=Path, default=Path("services/vision/models/marvin_det.xml"))
+    parser.add_argument(
+        "--checkpoint", type=Path, help="score a training checkpoint with torch instead of --model with OpenVINO"
+    )
+    parser.add_argument(
+        "--input-hw", type=stride_hw, help="with --checkpoint: run at this height,width (default: as trained)"
+    )
     parser.add_argument("--data", type=Path, default=Path("/tmp/marvin_ds"))
     parser.add_argument(
         "--conf", type=float, default=0.001, help="score floor for the PR curve (YOLOv5 val uses 0.001)"
@@ -173,9 +214,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--skip-heldout", action="store_true")
     parser.add_argument("--breakdown", action="store_true", help="also print where the held-out AP is lost")
     args = parser.parse_args(argv)
-    compiled = compile_model(args.model)
-    input_hw = (int(compiled.input(0).shape[2]), int(compiled.input(0).shape[3]))
-    print(f"model {args.model}, input {compiled.input(0).get_partial_shape()}, OpenVINO CPU f32")
+    if args.checkpoint is not None:
+        infer, input_hw, description = torch_runner(args.checkpoint, args.input_hw)
+    else:
+        infer, input_hw, description = openvino_runner(args.model)
+    print(description, flush=True)
     if not args.skip_heldout:
         images, truths = heldout_set(args.data)
         if images.shape[1:3] != input_hw:
@@ -183,14 +226,14 @@ def main(argv: list[str] | None = None) -> int:
                 f"Expected held-out images of the model's input {input_hw}, got {images.shape[1:3]} in {args.data} "
                 "(render them with gen_dataset --input-hw)"
             )
-        dets, ms = detect_all(compiled, images, args.conf)
+        dets, ms = detect_all(infer, images, args.conf)
         print(f"held-out ({ms:.1f} ms/inference):")
         report("held-out", dets, truths)
         if args.breakdown:
             error_breakdown(dets, truths)
             contrast_breakdown(images, dets, truths)
     images, truths = campaign_set(input_hw)
-    dets, ms = detect_all(compiled, images, args.conf)
+    dets, ms = detect_all(infer, images, args.conf)
     print(f"campaign ({ms:.1f} ms/inference):")
     report("campaign", dets, truths)
     return 0

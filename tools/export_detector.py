@@ -23,16 +23,13 @@ import torch
 
 from schemas.vision import PART_CLASSES
 from tools.detect_utils import stride_hw
-from tools.yolo_model import TinyYolo
+from tools.yolo_model import TinyYolo, load_checkpoint
 
 MODEL_NAME = "marvin_det"
 
 
 def load_model(checkpoint: Path) -> tuple[TinyYolo, dict]:
-    state = torch.load(checkpoint, map_location="cpu", weights_only=False)
-    meta = state["meta"]
-    model = TinyYolo(len(PART_CLASSES), meta["anchors"])
-    model.load_state_dict(state["state_dict"])
+    model, meta = load_checkpoint(checkpoint, len(PART_CLASSES))
     model.eval()
     model.export_mode = True
     return model, meta

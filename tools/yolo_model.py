@@ -7,6 +7,8 @@ loader (services/vision) reads it unchanged. In training mode the heads return r
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import torch
 from torch import nn
 
@@ -66,24 +68,38 @@ class SPPF(nn.Module):
         return self.cv2(torch.cat([x, y1, y2, self.pool(y2)], dim=1))
 
 
-class TinyYolo(nn.Module):
-    """Widths (16, 32, 48, 96, 128): about 0.4 M parameters."""
+DEFAULT_WIDTHS = (16, 32, 48, 96, 128)
+"""Channels after the stem's two strides and at strides 8, 16 and 32: the shipped model (0.43 M parameters)."""
 
-    def __init__(self, num_classes: int, anchors_px: list[list[tuple[float, float]]]) -> None:
+
+class TinyYolo(nn.Module):
+    """`widths` sets the backbone (see DEFAULT_WIDTHS); the neck follows from it: stride-16 and stride-32
+    heads read widths[4] // 2 and widths[4] channels, the stride-8 head widths[2]."""
+
+    def __init__(
+        self,
+        num_classes: int,
+        anchors_px: list[list[tuple[float, float]]],
+        widths: tuple[int, int, int, int, int] = DEFAULT_WIDTHS,
+    ) -> None:
         super().__init__()
+        if len(widths) != 5 or any(w <= 0 or w % 2 for w in widths):
+            raise ValueError(f"Expected 5 even positive widths, got {widths}")
+        c1, c2, c3, c4, c5 = widths
         self.nc = num_classes
         self.no = num_classes + 5
+        self.widths = tuple(widths)
         self.register_buffer("anchors", torch.tensor(anchors_px, dtype=torch.float32))  # (3 levels, 3, 2)
-        self.stem = nn.Sequential(ConvBnAct(3, 16, 3, 2), ConvBnAct(16, 32, 3, 2), C3(32, 32, 1))
-        self.down3 = nn.Sequential(ConvBnAct(32, 48, 3, 2), C3(48, 48, 2))
-        self.down4 = nn.Sequential(ConvBnAct(48, 96, 3, 2), C3(96, 96, 2))
-        self.down5 = nn.Sequential(ConvBnAct(96, 128, 3, 2), C3(128, 128, 1), SPPF(128, 128))
-        self.lat5 = ConvBnAct(128, 64)
+        self.stem = nn.Sequential(ConvBnAct(3, c1, 3, 2), ConvBnAct(c1, c2, 3, 2), C3(c2, c2, 1))
+        self.down3 = nn.Sequential(ConvBnAct(c2, c3, 3, 2), C3(c3, c3, 2))
+        self.down4 = nn.Sequential(ConvBnAct(c3, c4, 3, 2), C3(c4, c4, 2))
+        self.down5 = nn.Sequential(ConvBnAct(c4, c5, 3, 2), C3(c5, c5, 1), SPPF(c5, c5))
+        self.lat5 = ConvBnAct(c5, c5 // 2)
         self.up = nn.Upsample(scale_factor=2, mode="nearest")
-        self.merge4 = C3(64 + 96, 64, 1, shortcut=False)
-        self.lat4 = ConvBnAct(64, 48)
-        self.merge3 = C3(48 + 48, 48, 1, shortcut=False)
-        self.heads = nn.ModuleList(nn.Conv2d(c, 3 * self.no, 1) for c in (48, 64, 128))
+        self.merge4 = C3(c5 // 2 + c4, c5 // 2, 1, shortcut=False)
+        self.lat4 = ConvBnAct(c5 // 2, c3)
+        self.merge3 = C3(2 * c3, c3, 1, shortcut=False)
+        self.heads = nn.ModuleList(nn.Conv2d(c, 3 * self.no, 1) for c in (c3, c5 // 2, c5))
         self.export_mode = False
 
     def forward(self, x: torch.Tensor) -> torch.Tensor | list[torch.Tensor]:
@@ -122,3 +138,15 @@ def initialise_biases(model: TinyYolo, image_area_px: float) -> None:
         bias[:, 4] += math.log(8 / (image_area_px / stride**2))
         bias[:, 5:] += math.log(0.6 / (model.nc - 0.99))
         head.bias = nn.Parameter(bias.view(-1), requires_grad=True)
+
+
+def load_checkpoint(
+    path: str | Path, num_classes: int, map_location: str | torch.device = "cpu"
+) -> tuple[TinyYolo, dict]:
+    """A checkpoint written by tools/train_detector.py: the EMA weights and their meta (anchors, input
+    size, widths; a checkpoint from before widths were a setting has the default ones)."""
+    state = torch.load(path, map_location=map_location, weights_only=False)
+    meta = state["meta"]
+    model = TinyYolo(num_classes, meta["anchors"], tuple(meta.get("widths", DEFAULT_WIDTHS)))
+    model.load_state_dict(state["state_dict"])
+    return model, meta

@@ -1,0 +1,125 @@
+"""The training tools (torch): batches as the network sees them, the worker stream, a short run, and the
+committed run-4 checkpoint against the shipped IR. Skipped where torch is not installed (the `train` extra)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+torch = pytest.importorskip("torch")
+
+from schemas.vision import PART_CLASSES  # noqa: E402
+from sim.camera.geometry import D435I_COLOR_848X480, CameraPose  # noqa: E402
+from sim.camera.rig import LabCameraRig  # noqa: E402
+from sim.world import Target  # noqa: E402
+from tools.detect_utils import letterbox, to_input_tensor  # noqa: E402
+from tools.train_detector import Batches, BatchPrefetcher, main, network_input  # noqa: E402
+from tools.yolo_model import DEFAULT_WIDTHS, TinyYolo, load_checkpoint  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+H, W = 128, 192
+
+
+@pytest.fixture
+def tiny_dataset(tmp_path: Path) -> Path:
+    """12 grey frames, each with a body and an antenna (the class `--crop` centres on)."""
+    rng = np.random.default_rng(3)
+    images = np.full((12, H, W, 3), 114, np.uint8)
+    rows = []
+    for i in range(12):
+        x, y = rng.uniform(10, W - 80), rng.uniform(10, H - 60)
+        images[i, int(y) : int(y) + 40, int(x) : int(x) + 60] = (30, 160, 220)
+        images[i, int(y) - 8 : int(y), int(x) + 20 : int(x) + 24] = (250, 250, 250)
+        rows.append((i, 0, x, y, x + 60, y + 40))
+        rows.append((i, PART_CLASSES.index("antenna"), x + 20, y - 8, x + 24, y))
+    np.save(tmp_path / "train_images.npy", images)
+    np.save(tmp_path / "train_labels.npy", np.array(rows, np.float32))
+    return tmp_path
+
+
+def test_network_input_is_rgb_scaled_clipped_and_channels_last() -> None:
+    bgr = torch.tensor([[[[10, 20, 250]]], [[[0, 128, 255]]]], dtype=torch.uint8)  # (2, 1, 1, 3)
+    gains = torch.tensor([[1.0, 1.0, 1.0], [1.1, 0.9, 1.0]])
+    x = network_input(bgr, gains, torch.device("cpu"))
+    assert x.shape == (2, 3, 1, 1)
+    assert x.is_contiguous(memory_format=torch.channels_last)
+    np.testing.assert_allclose(x[0, :, 0, 0].numpy(), [250 / 255, 20 / 255, 10 / 255], rtol=1e-6)
+    # red 255 x 1.1 clips to 1; green 128 x 0.9; blue 0
+    np.testing.assert_allclose(x[1, :, 0, 0].numpy(), [1.0, 128 * 0.9 / 255, 0.0], rtol=1e-6)
+
+
+def test_batches_alternate_frames_and_crops(tiny_dataset: Path) -> None:
+    batches = BatchPrefetcher(Batches(tiny_dataset, "train"), 0, batch=4, crop_hw=(64, 96), crop_batch=6, workers=2)
+    shapes = [tuple(next(batches)[0].shape) for _ in range(6)]
+    batches.close()
+    whole, crop = (4, H, W, 3), (6, 64, 96, 3)
+    assert shapes == [whole, crop, whole, crop, whole, crop]
+
+
+def test_batches_depend_on_the_seed_not_on_the_worker_count(tiny_dataset: Path) -> None:
+    data = Batches(tiny_dataset, "train")
+
+    def first(seed: int, workers: int, n: int = 4) -> list:
+        batches = BatchPrefetcher(data, seed, batch=4, crop_hw=(64, 96), crop_batch=4, workers=workers)
+        out = [next(batches) for _ in range(n)]
+        batches.close()
+        return out
+
+    inline, threaded, other_seed = first(0, 0), first(0, 3), first(1, 0)
+    for a, b in zip(inline, threaded, strict=True):
+        assert all(torch.equal(x, y) for x, y in zip(a, b, strict=True))
+    assert not torch.equal(inline[0][0], inline[2][0])  # batch k has its own draw
+    assert not torch.equal(inline[0][0], other_seed[0][0])
+
+
+def test_short_run_from_scratch_saves_a_loadable_checkpoint_with_its_widths(tiny_dataset: Path) -> None:
+    out = tiny_dataset / "run.pt"
+    widths = (8, 16, 16, 32, 32)
+    argv = ["--data", str(tiny_dataset), "--out", str(out), "--device", "cpu", "--workers", "0"]
+    argv += ["--batch", "4", "--max-steps", "3", "--widths", ",".join(map(str, widths))]
+    argv += ["--crop", "64,96", "--crop-batch", "4"]
+    assert main(argv) == 0
+    model, meta = load_checkpoint(out, len(PART_CLASSES))
+    assert model.widths == widths and meta["widths"] == list(widths)
+    assert meta["steps"] == 3 and tuple(meta["input_hw"]) == (H, W)
+    model.eval()
+    model.export_mode = True
+    with torch.no_grad():
+        rows = model(torch.zeros(1, 3, H, W))
+    assert rows.shape == (1, 3 * (H * W // 64 + H * W // 256 + H * W // 1024), 5 + len(PART_CLASSES))
+    assert torch.isfinite(rows).all()
+
+
+def test_widths_must_be_five_even_numbers() -> None:
+    anchors = [[(1.0, 1.0)] * 3] * 3
+    with pytest.raises(ValueError, match="5 even positive widths"):
+        TinyYolo(4, anchors, (16, 32, 48, 96))
+    with pytest.raises(ValueError, match="5 even positive widths"):
+        TinyYolo(4, anchors, (16, 32, 47, 96, 128))
+
+
+def test_shipped_ir_is_the_committed_run4_checkpoint() -> None:
+    """The model card's claim, checked: the IR the service loads computes what run 4's EMA weights do
+    (to the IR's FP16 weight compression)."""
+    ov = pytest.importorskip("openvino")
+    model, meta = load_checkpoint(ROOT / "tools/checkpoints/marvin_det_run4.pt", len(PART_CLASSES))
+    assert tuple(meta.get("widths", DEFAULT_WIDTHS)) == DEFAULT_WIDTHS
+    model.eval()
+    model.export_mode = True
+    rig = LabCameraRig(D435I_COLOR_848X480, CameraPose.look_at((-2.9, 0.6, 1.3)), seed=11)
+    shot = rig.capture(Target(yaw_rad=0.3), [], 3.0)
+    x = to_input_tensor(letterbox(shot.color_bgr8, tuple(meta["input_hw"]))[0])
+    with torch.no_grad():
+        expected = model(torch.from_numpy(x)).numpy()
+    compiled = ov.Core().compile_model(
+        str(ROOT / "services/vision/models/marvin_det.xml"), "CPU", {"INFERENCE_PRECISION_HINT": "f32"}
+    )
+    got = compiled(x)[0]
+    assert got.shape == expected.shape
+    scores = expected[..., 4]
+    np.testing.assert_allclose(got[..., 4], scores, atol=0.02)
+    confident = scores > 0.3
+    assert confident.any()
+    np.testing.assert_allclose(got[confident][:, :4], expected[confident][:, :4], rtol=0.02, atol=0.5)
