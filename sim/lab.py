@@ -163,10 +163,15 @@ class SimLab:
                 if self.effective_rate < self.rate and now_real - anchor_real > PACE_UP_PERIOD_S:
                     self.effective_rate = min(self.rate, self.effective_rate + PACE_UP_FRACTION * self.rate)
                     anchor_real, anchor_sim = time.monotonic(), self.clock.now_s()
-            elif ahead_s < -MAX_PACING_DEBT_S:
-                self._lower_pace()
-                self.slowdowns += 1
-                anchor_real, anchor_sim = time.monotonic(), self.clock.now_s()
+            else:
+                # Behind: step again, but first give up the GIL. The front-ends woken by this step wait
+                # for the world lock, and the lock is not fair: without a yield this thread takes it
+                # straight back, and the drones' state and the mocap frames can stall for a second.
+                time.sleep(0)
+                if ahead_s < -MAX_PACING_DEBT_S:
+                    self._lower_pace()
+                    self.slowdowns += 1
+                    anchor_real, anchor_sim = time.monotonic(), self.clock.now_s()
 
     def _lower_pace(self) -> None:
         self.effective_rate = max(MIN_PACE_FRACTION * self.rate, self.effective_rate * PACE_DOWN)
@@ -208,8 +213,10 @@ def run_world(
         pause = next_wall - time.monotonic()
         if pause > 0:
             stop.wait(pause)
-        elif pause < -MAX_PACING_DEBT_S:
-            next_wall = time.monotonic()
+        else:
+            time.sleep(0)  # let the front-ends take the world lock (see SimLab._run)
+            if pause < -MAX_PACING_DEBT_S:
+                next_wall = time.monotonic()
 
 
 def serve(

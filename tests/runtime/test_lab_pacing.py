@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import threading
 import time
 
 from services.common.config import RuntimeConfig
@@ -83,3 +84,47 @@ def test_a_service_that_stays_behind_holds_time_only_for_a_while() -> None:
         time.sleep(MAX_HOLD_S * 0.5 + 0.5)
         after = lab.time_s
     assert during == 0.0 and after > 0.0 and lab.holds == 1
+
+
+def test_a_lab_that_steps_back_to_back_still_lets_the_front_ends_read_the_world() -> None:
+    """The Tello and NatNet front-ends read the world under the lab's lock between steps. A stepper that
+    is behind steps again at once, and an unfair lock let it take the lock straight back: one campaign's
+    drone status and mocap frames both went quiet for 1.1 s while the clock ran on."""
+    lab = SimLab(World(), RuntimeConfig(lab="pacing"), rate=400.0, step_s=0.01)  # always behind
+
+    def heavy_step() -> None:  # 2 ms of Python under the lock, holding the GIL, as a loaded world step does
+        until = time.perf_counter() + 0.002
+        while time.perf_counter() < until:
+            pass
+
+    lab.step_hooks.append(heavy_step)
+    reads, period_s = 0, 0.02
+    stop = threading.Event()
+
+    def front_end() -> None:  # the Tello simulator's tick loop: sleep in simulated time, then read
+        nonlocal reads
+        while lab.clock.sleep(period_s, stop):
+            with lab.lock:
+                reads += 1
+
+    def renderer() -> None:  # the synthetic camera: Python work that wants the GIL, not the lock
+        while not stop.is_set():
+            heavy_step()
+
+    reader = threading.Thread(target=front_end, daemon=True)
+    camera = threading.Thread(target=renderer, daemon=True)
+    with lab:
+        lab.resume()
+        reader.start()
+        camera.start()
+        time.sleep(0.3)
+        sim0, reads0 = lab.time_s, reads
+        time.sleep(2.0)
+        sim1, reads1 = lab.time_s, reads
+        stop.set()
+    reader.join(timeout=2.0)
+    camera.join(timeout=2.0)
+    due = (sim1 - sim0) / period_s
+    assert due > 20  # the lab did move on
+    # 42-68 % of the reads before the stepper yielded between steps; 93-100 % since
+    assert reads1 - reads0 >= 0.8 * due, f"{reads1 - reads0} reads of the world in {due:.0f} periods"
