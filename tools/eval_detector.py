@@ -55,8 +55,8 @@ def torch_runner(checkpoint: Path, input_hw: tuple[int, int] | None) -> tuple[In
     from tools.yolo_model import load_checkpoint
 
     device = torch.device("cuda" if torch.cuda.is_available() else "cpu")
-    model, meta = load_checkpoint(checkpoint, len(PART_CLASSES), device)
-    model.eval()
+    model, meta = load_checkpoint(checkpoint, len(PART_CLASSES))
+    model.to(device).eval()
     model.export_mode = True
 
     def infer(tensor: np.ndarray) -> np.ndarray:
@@ -212,6 +212,7 @@ def main(argv: list[str] | None = None) -> int:
         "--conf", type=float, default=0.001, help="score floor for the PR curve (YOLOv5 val uses 0.001)"
     )
     parser.add_argument("--skip-heldout", action="store_true")
+    parser.add_argument("--skip-campaign", action="store_true")
     parser.add_argument("--breakdown", action="store_true", help="also print where the held-out AP is lost")
     args = parser.parse_args(argv)
     if args.checkpoint is not None:
@@ -232,6 +233,8 @@ def main(argv: list[str] | None = None) -> int:
         if args.breakdown:
             error_breakdown(dets, truths)
             contrast_breakdown(images, dets, truths)
+    if args.skip_campaign:
+        return 0
     images, truths = campaign_set(input_hw)
     dets, ms = detect_all(infer, images, args.conf)
     print(f"campaign ({ms:.1f} ms/inference):")

@@ -40,6 +40,16 @@ if [ "$DEVICE" = cuda ]; then
 fi
 
 cores=$(nproc)
+train_args=(--gains 0.1,0.7,0.15 --class-weights 1,1,3,2 --obj-iou-ratio 0.6 --crop 256,320)
+init_args=()
+[ -n "$INIT" ] && init_args=(--init "$INIT")
+# Pre-flight, 30 s or so: train a few steps on a few renders and score them, so a broken GPU path fails
+# before the long render.
+python3 -m tools.gen_dataset --split train --count 64 --workers "$cores" --input-hw "$HW" --out "$DATA.preflight"
+python3 -m tools.train_detector --device "$DEVICE" --data "$DATA.preflight" --minutes 2 --max-steps 4 \
+    "${init_args[@]}" --widths "$WIDTHS" --batch 8 --crop-batch 8 "${train_args[@]}" --out "$DATA.preflight/run.pt"
+python3 -m tools.gen_dataset --split heldout --count 16 --workers "$cores" --input-hw "$HW" --out "$DATA.preflight"
+python3 -m tools.eval_detector --checkpoint "$DATA.preflight/run.pt" --data "$DATA.preflight" --skip-campaign
 python3 -m tools.gen_dataset --split train --count "$COUNT" --workers "$cores" --input-hw "$HW" --out "$DATA"
 python3 -m tools.gen_dataset --split heldout --count 600 --workers "$cores" --input-hw "$HW" --out "$DATA"
 
@@ -49,10 +59,8 @@ if [ "$left" -lt 60 ]; then
     exit 3
 fi
 minutes=$(python3 -c "print(round($left / 60, 2))")
-init_args=()
-[ -n "$INIT" ] && init_args=(--init "$INIT")
 python3 -m tools.train_detector --device "$DEVICE" --data "$DATA" --minutes "$minutes" "${init_args[@]}" \
-    --widths "$WIDTHS" --batch "$BATCH" --lr "$LR" --gains 0.1,0.7,0.15 --class-weights 1,1,3,2 \
-    --obj-iou-ratio 0.6 --crop 256,320 --crop-batch "$CROP_BATCH" --out "$OUT/run.pt" 2>&1 | tee "$OUT/train.log"
+    --widths "$WIDTHS" --batch "$BATCH" --lr "$LR" --crop-batch "$CROP_BATCH" "${train_args[@]}" \
+    --out "$OUT/run.pt" 2>&1 | tee "$OUT/train.log"
 python3 -m tools.eval_detector --checkpoint "$OUT/run.pt" --data "$DATA" 2>&1 | tee "$OUT/eval.log"
 echo "total $(($(date +%s) - started)) s"

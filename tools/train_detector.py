@@ -118,7 +118,7 @@ class YoloLoss:
                     obj_target.dtype
                 )
                 onehot = torch.zeros_like(ps[:, 5:])
-                onehot[torch.arange(len(tcls)), tcls] = 1.0
+                onehot[torch.arange(len(tcls), device=device), tcls] = 1.0
                 loss_cls = loss_cls + (self.bce_rows(ps[:, 5:], onehot).mean(dim=1) * weight).mean()
             loss_obj = loss_obj + BALANCE[level] * self.bce(raw[..., 4], obj_target)
         gain_box, gain_obj, gain_cls = self.gains

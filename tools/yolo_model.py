@@ -140,12 +140,10 @@ def initialise_biases(model: TinyYolo, image_area_px: float) -> None:
         head.bias = nn.Parameter(bias.view(-1), requires_grad=True)
 
 
-def load_checkpoint(
-    path: str | Path, num_classes: int, map_location: str | torch.device = "cpu"
-) -> tuple[TinyYolo, dict]:
-    """A checkpoint written by tools/train_detector.py: the EMA weights and their meta (anchors, input
-    size, widths; a checkpoint from before widths were a setting has the default ones)."""
-    state = torch.load(path, map_location=map_location, weights_only=False)
+def load_checkpoint(path: str | Path, num_classes: int) -> tuple[TinyYolo, dict]:
+    """A checkpoint written by tools/train_detector.py, on the CPU: the EMA weights and their meta
+    (anchors, input size, widths; a checkpoint from before widths were a setting has the default ones)."""
+    state = torch.load(path, map_location="cpu", weights_only=False)
     meta = state["meta"]
     model = TinyYolo(num_classes, meta["anchors"], tuple(meta.get("widths", DEFAULT_WIDTHS)))
     model.load_state_dict(state["state_dict"])
