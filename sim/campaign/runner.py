@@ -210,51 +210,50 @@ def _wait_during_start_up(
             raise RuntimeError(f"{missing()} after {timeout_s:.0f} s")
 
 
-def _wait_for_drone_status(lab: SimLab, drone_ids: tuple[str, ...], timeout_s: float, services: ServiceSet) -> None:
-    """As an operator checks every drone reports before a start: a gateway that is alive but slow to
-    its first status (a loaded machine at 4x) would otherwise fail its chasers with "no drone status"
-    3 simulated seconds into the mission, which at 4x is under a second of wall time."""
-    seen: set[str] = set()
-    all_seen = threading.Event()
-
-    def on_status(message: DroneStatus, _key: str) -> None:
-        seen.add(message.drone_id)
-        if seen >= set(drone_ids):
-            all_seen.set()
-
-    subscription = lab.context.bus.subscribe(lab.context.keys.status(), on_status, schema=DroneStatus)
-    try:
-        _wait_during_start_up(all_seen, timeout_s, services, lambda: f"no status from {sorted(set(drone_ids) - seen)}")
-    finally:
-        subscription.undeclare()
-
-
 FEED_LAG_S = 0.5
 """Simulated seconds without a drone status or a mocap frame before the lab holds its time: the gateway
 publishes status every 0.1 s and the bridge frames at 25-100 Hz, and the APF fails a chaser after 3 s."""
 
 
 class FeedWatch:
-    """A hold check for the lab: True while the gateway's status of any drone, or the tracker bridge's
-    frames, are older than FEED_LAG_S of simulated time. On the AVX2 2-core machine both went quiet for
-    1.1 s of real time (4.4 simulated s at 4x) in one test, and the APF failed every chaser for "no drone
-    status" although nothing was wrong but the machine's load."""
+    """What the campaign knows of the drone status and mocap feeds, from its own subscriptions.
+
+    `all_reported` is set once every drone has sent a status: as an operator checks every drone
+    reports before a start (a gateway alive but slow to its first status, on a loaded machine at 4x,
+    would otherwise fail its chasers with "no drone status" 3 simulated seconds in, under a second of
+    wall time). `behind` is the lab's hold check once the mission runs: True while any drone's status or
+    the tracker bridge's frames are older than FEED_LAG_S of simulated time (both feeds went quiet for
+    1.1 s of real time once on the AVX2 2-core machine; see sim/lab.py for why)."""
 
     def __init__(self, lab: SimLab, drone_ids: tuple[str, ...], lag_s: float = FEED_LAG_S) -> None:
         self._clock = lab.clock
         self._lag_s = lag_s
-        now = self._clock.now_s()
-        self._last = {f"status:{d}": now for d in drone_ids} | {"tracker": now}
+        self._drone_ids = frozenset(drone_ids)
+        self._reported: set[str] = set()
+        self.all_reported = threading.Event()
+        self._last: dict[str, float] = {}
+        self.arm()
         bus, keys = lab.context.bus, lab.context.keys
         self._subscriptions = [
             bus.subscribe(keys.status(), self._on_status, schema=DroneStatus),
             bus.subscribe(keys.chasers(), self._on_chasers, schema=ChaserStates),
         ]
 
+    def arm(self) -> None:
+        """Count every feed's lag from now (the start-up wait is not lag)."""
+        now = self._clock.now_s()
+        self._last = {f"status:{d}": now for d in self._drone_ids} | {"tracker": now}
+
+    def silent_drones(self) -> list[str]:
+        return sorted(self._drone_ids - self._reported)
+
     def _on_status(self, message: DroneStatus, _key: str) -> None:
         name = f"status:{message.drone_id}"
         if name in self._last:
             self._last[name] = self._clock.now_s()
+            self._reported.add(message.drone_id)
+            if self._reported >= self._drone_ids:
+                self.all_reported.set()
 
     def _on_chasers(self, _message: ChaserStates, _key: str) -> None:
         self._last["tracker"] = self._clock.now_s()
@@ -308,8 +307,11 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
         _wait_for_services(lab, SERVICES, options.startup_timeout_s, services)
         lab.resume()
         lab.clock.sleep(1.0)  # let links, streams and the first frames settle in simulated time
-        _wait_for_drone_status(lab, DRONE_IDS, options.startup_timeout_s, services)
         feeds = FeedWatch(lab, DRONE_IDS)
+        _wait_during_start_up(
+            feeds.all_reported, options.startup_timeout_s, services, lambda: f"no status from {feeds.silent_drones()}"
+        )
+        feeds.arm()
         lab.hold_checks.append(feeds.behind)
         mission_id = f"test-{scenario.test:02d}"
         control.put(

@@ -1,0 +1,66 @@
+"""The campaign's FeedWatch over a real bus: every drone must report before a start, and a feed that goes
+quiet in simulated time makes the lab hold."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+import msgspec
+
+from schemas.tello import DroneStatus
+from schemas.tracker import ChaserStates
+from services.common.config import RuntimeConfig
+from sim.campaign.runner import FEED_LAG_S, FeedWatch
+from sim.lab import SimLab
+from sim.world import World
+from tests.contract.examples import EXAMPLES
+
+
+def _until(condition: Callable[[], bool], timeout_s: float = 5.0) -> bool:
+    deadline = time.monotonic() + timeout_s
+    while not condition():
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(0.01)
+    return True
+
+
+def test_all_reported_waits_for_every_drone_and_behind_follows_each_feed() -> None:
+    lab = SimLab(World(), RuntimeConfig(lab="feedwatch"))
+    lab.open()
+    try:
+        bus, keys = lab.context.bus, lab.context.keys
+        status_pub = bus.publisher(keys.status(), DroneStatus)
+        chasers_pub = bus.publisher(keys.chasers(), ChaserStates)
+        feeds = FeedWatch(lab, ("d1", "d2"))
+
+        def status(drone_id: str) -> None:
+            status_pub.put(msgspec.structs.replace(EXAMPLES[DroneStatus], drone_id=drone_id))
+
+        status("d1")
+        status("d9")  # not in this mission: neither counts nor lags
+        assert _until(lambda: "d1" not in feeds.silent_drones())
+        assert feeds.silent_drones() == ["d2"] and not feeds.all_reported.is_set()
+        status("d2")
+        assert feeds.all_reported.wait(5.0)
+
+        feeds.arm()
+        assert not feeds.behind()
+        lab.clock.advance(FEED_LAG_S * 0.8)
+        status("d1")
+        status("d2")
+        chasers_pub.put(EXAMPLES[ChaserStates])
+        time.sleep(0.3)  # delivered
+        lab.clock.advance(FEED_LAG_S * 0.8)
+        assert not feeds.behind()  # each feed is 0.8 lag old
+        status("d1")
+        chasers_pub.put(EXAMPLES[ChaserStates])
+        time.sleep(0.3)
+        lab.clock.advance(FEED_LAG_S * 0.4)
+        assert feeds.behind()  # d2's status is now 1.2 lag old
+        status("d2")
+        assert _until(lambda: not feeds.behind())
+        feeds.close()
+    finally:
+        lab.close()
