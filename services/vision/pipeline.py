@@ -7,6 +7,15 @@ one frame overlaps the next frame's inference. A caller that waits with `wait_fo
 its next frame gets one that starts at once: no frame waits behind another for the same stream.
 With more than one inference running results may complete out of order; each carries its frame
 sequence and capture stamp, so consumers order by those.
+
+A queue must outlive the ends of its callback tasks. `wait_all` returns once each request is done, while
+OpenVINO's stream thread is still dropping its copies of the request and the callback. Freeing the queue
+and the compiled model then either deadlocks (this thread holds the GIL and joins the stream thread,
+which waits for the GIL to drop the Python callback) or ends the process (the stream thread drops the
+last reference to its own executor and joins itself: "terminate called after throwing std::system_error:
+Resource deadlock avoided"). Both were seen: the abort in the test suite, the hang in a loop of
+pipelines (gdb: ~CPUStreamsExecutor joining a thread in PyEval_AcquireThread). So `close` waits for every
+callback to return, then retires the queues: they are kept for RETIRE_S, and freed by a later `close`.
 """
 
 from __future__ import annotations
@@ -117,6 +126,8 @@ class AsyncPipeline:
         self._lock = threading.Lock()
         self._slots = threading.Condition()
         self._running = 0
+        self._unfinished = 0
+        """Frames submitted whose callback has not returned (`close` waits for none)."""
         self._limit = max(1, jobs)
         """Until the first frame compiles a model, a jobs=0 pipeline admits one inference."""
 
@@ -168,13 +179,26 @@ class AsyncPipeline:
         with self._slots:
             self._wait_locked(None, None)
             self._running += 1
+            self._unfinished += 1
         try:
             queue.start_async({0: tensor}, (frame, letterbox, times))
         except BaseException:
             self._release_slot()
+            self._callback_returned()
             raise
 
     def _on_done(self, request: ov.InferRequest, userdata: tuple[Frame, Letterbox, StageTimes]) -> None:
+        try:
+            self._post_process(request, userdata)
+        finally:
+            self._callback_returned()
+
+    def _callback_returned(self) -> None:
+        with self._slots:
+            self._unfinished -= 1
+            self._slots.notify_all()
+
+    def _post_process(self, request: ov.InferRequest, userdata: tuple[Frame, Letterbox, StageTimes]) -> None:
         frame, letterbox, times = userdata
         self._release_slot()  # the stream is free: the next frame may start while this one is post-processed
         try:
@@ -193,6 +217,30 @@ class AsyncPipeline:
         for queue, _ in list(self._queues.values()):
             queue.wait_all()
 
-    def close(self) -> None:
+    def close(self, timeout_s: float = 10.0) -> None:
+        """Wait for every submitted frame, its callback included; then retire OpenVINO's queues (see the
+        module's docstring)."""
         self.wait_all()
+        with self._slots:
+            if not self._slots.wait_for(lambda: self._unfinished == 0, timeout_s):
+                log.warning("%d frame callback(s) still running after %.0f s at close", self._unfinished, timeout_s)
+        queues = [queue for queue, _ in self._queues.values()]
         self._queues.clear()
+        _retire(queues)
+
+
+RETIRE_S = 1.0
+"""How long a closed pipeline's queues (and through their requests, the compiled model) stay alive: the
+stream threads finish their tasks in microseconds; a second covers a loaded machine."""
+_retired: list[tuple[float, list[ov.AsyncInferQueue]]] = []
+_retired_lock = threading.Lock()
+
+
+def _retire(queues: list[ov.AsyncInferQueue]) -> None:
+    now = time.monotonic()
+    with _retired_lock:
+        expired = [entry for entry in _retired if now - entry[0] >= RETIRE_S]
+        _retired[:] = [entry for entry in _retired if now - entry[0] < RETIRE_S]
+        if queues:
+            _retired.append((now, queues))
+    expired.clear()  # freed here, on the closing thread, long after their last callback ended
