@@ -5,6 +5,10 @@ each chaser from its first tracked position plus every move the drone confirmed 
 the residual (tracked - dead-reckoned). A healthy drone's residual wanders by centimetres per move;
 an IMU that drifts makes it grow steadily. More than `limit_m` of growth within `window_s` fails
 the chaser, before the drift carries it into a panel or a neighbour.
+
+A fix counts only if it arrived after the last confirmed move: an older one shows the drone where the
+move began, and its residual is the whole move (a mocap feed that lags on a loaded machine once failed
+three healthy chasers that way).
 """
 
 from __future__ import annotations
@@ -35,28 +39,34 @@ class DriftMonitor:
     moves: dict[int, np.ndarray] = field(default_factory=dict)
     """Sent, not yet confirmed moves: command id -> APF displacement (m)."""
     residuals: deque[tuple[float, np.ndarray]] = field(default_factory=deque)
+    confirmed_s: float = float("-inf")
+    """When the last move was confirmed: fixes received until then predate it."""
 
     def sent(self, command_id: int, displacement_m: np.ndarray) -> None:
         self.moves[command_id] = np.asarray(displacement_m, dtype=float)
 
-    def confirmed(self, command_id: int, ok: bool) -> None:
+    def confirmed(self, command_id: int, ok: bool, now_s: float) -> None:
         move = self.moves.pop(command_id, None)
         if move is None or self.reckoned is None:
             return
         if ok:
             self.reckoned = self.reckoned + move
+            self.confirmed_s = now_s
         else:
             # Where a refused or lost move left the drone is unknown: start again from the next fix.
             self.reckoned = None
             self.residuals.clear()
 
-    def observe(self, position_m: np.ndarray, now_s: float, idle: bool) -> str:
-        """Feed a good fix; returns a failure reason, or "" while the drone flies as told.
+    def observe(self, position_m: np.ndarray, now_s: float, idle: bool, received_s: float | None = None) -> str:
+        """Feed a good fix (received at `received_s`, default now); returns a failure reason, or "" while
+        the drone flies as told.
 
         Only fixes taken while the drone is idle count: mid-move the residual is the unfinished move.
         """
         if not self.settings.enabled or not idle or not np.isfinite(position_m).all():
             return ""
+        if (now_s if received_s is None else received_s) <= self.confirmed_s:
+            return ""  # from before the last confirmed move
         if self.reckoned is None:
             self.reckoned = np.array(position_m, dtype=float)
             return ""

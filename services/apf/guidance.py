@@ -158,7 +158,7 @@ class Guidance:
             progress.pending_id = None
         monitor = self.drift.get(reply.drone_id)
         if monitor is not None:
-            monitor.confirmed(reply.command_id, reply.outcome == "ok")
+            monitor.confirmed(reply.command_id, reply.outcome == "ok", now_s)
         if reply.outcome == "ok":
             progress.command_errors = 0
         elif reply.outcome in ("error", "timeout"):
@@ -279,7 +279,7 @@ class Guidance:
             return progress.fail(now_s, "lost tracking")
         if progress.phase in AIRBORNE and track is not None and track.usable:
             idle = entry is not None and not entry[0].busy and progress.pending_id is None
-            drifting = self.drift[cid].observe(track.position, now_s, idle)
+            drifting = self.drift[cid].observe(track.position, now_s, idle, track.received_s)
             if drifting:
                 return progress.fail(now_s, self._explain_drift(track.position, drifting))
         return []

@@ -21,7 +21,7 @@ def fly(monitor: DriftMonitor, drift_per_move_m: np.ndarray, moves: int = 30) ->
         true = true + move + drift_per_move_m
         now += 0.5
         assert monitor.observe(true + 0.5, now, idle=False) == "", "mid-move fixes must not count"
-        monitor.confirmed(command_id, ok=True)
+        monitor.confirmed(command_id, ok=True, now_s=now)
         reason = monitor.observe(true, now + 0.1, idle=True)
         if reason:
             return reason
@@ -38,8 +38,9 @@ def test_a_drone_that_flies_as_told_with_centimetre_errors_is_healthy() -> None:
         monitor.sent(command_id, move)
         true = true + move + rng.normal(0, 0.02, 3)  # a Tello's ordinary error per move
         now += 0.5
-        monitor.confirmed(command_id, ok=True)
-        assert monitor.observe(true, now, idle=True) == ""
+        monitor.confirmed(command_id, ok=True, now_s=now)
+        assert monitor.observe(true, now + 0.05, idle=True) == ""
+    assert len(monitor.residuals) > 1  # the fixes were counted, not skipped
 
 
 def test_steady_drift_fails_within_the_window() -> None:
@@ -51,10 +52,29 @@ def test_a_lost_move_restarts_dead_reckoning_instead_of_blaming_the_imu() -> Non
     monitor = DriftMonitor(SETTINGS)
     monitor.observe(np.zeros(3), 0.0, idle=True)
     monitor.sent(1, np.array([0.2, 0.0, 0.0]))
-    monitor.confirmed(1, ok=False)
+    monitor.confirmed(1, ok=False, now_s=0.5)
     assert monitor.reckoned is None
     assert monitor.observe(np.array([3.0, 0.0, 0.0]), 1.0, idle=True) == ""
     assert monitor.observe(np.array([3.0, 0.0, 0.0]), 2.0, idle=True) == ""
+
+
+def test_a_fix_from_before_the_last_confirmed_move_does_not_count() -> None:
+    """A lagging mocap feed: the drone flew its move as told, but the newest fix still shows where the
+    move began. Paired with the move, that fix looks like the whole move gone astray."""
+    monitor = DriftMonitor(SETTINGS)
+    monitor.observe(np.zeros(3), 0.0, idle=True)
+    start = np.zeros(3)
+    for command_id, move in enumerate([np.array([0.0, 0.4, 0.4]), np.array([0.0, -0.4, -0.4])]):
+        monitor.sent(command_id, move)
+        monitor.confirmed(command_id, ok=True, now_s=1.0 + command_id)
+        stale = monitor.observe(start, 1.2 + command_id, idle=True, received_s=0.9 + command_id)
+        assert stale == "", "a fix received before the confirmation must wait for a newer one"
+        start = start + move
+        assert monitor.observe(start, 1.3 + command_id, idle=True, received_s=1.25 + command_id) == ""
+    # the same stale fix counted as fresh is exactly the false failure
+    monitor.sent(9, np.array([0.0, 0.4, 0.4]))
+    monitor.confirmed(9, ok=True, now_s=3.0)
+    assert monitor.observe(start, 3.2, idle=True, received_s=3.1).startswith("IMU drift")
 
 
 def test_ideal_drones_never_trip_it_in_the_closed_loop() -> None:
