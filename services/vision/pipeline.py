@@ -20,6 +20,7 @@ callback to return, then retires the queues: they are kept for RETIRE_S, and fre
 
 from __future__ import annotations
 
+import atexit
 import logging
 import threading
 import time
@@ -244,3 +245,15 @@ def _retire(queues: list[ov.AsyncInferQueue]) -> None:
         if queues:
             _retired.append((now, queues))
     expired.clear()  # freed here, on the closing thread, long after their last callback ended
+
+
+@atexit.register
+def _free_retired_before_exit() -> None:
+    """Free what is still retired while the interpreter can run the stream threads' last GIL-holding
+    step: left to the interpreter's own teardown, a queue closed just before exit could hang it."""
+    with _retired_lock:
+        newest = max((closed_at for closed_at, _ in _retired), default=None)
+    if newest is not None:
+        time.sleep(max(0.0, RETIRE_S - (time.monotonic() - newest)))
+    with _retired_lock:
+        _retired.clear()
