@@ -32,7 +32,8 @@ mkdir -p "$OUT"
 
 if ! python3 -c "import msgspec" 2>/dev/null; then
     ls .whl/msgspec-*.whl >/dev/null 2>&1 || { echo "no msgspec here and no .whl/msgspec-*.whl: see the header" >&2; exit 2; }
-    python3 -m pip install -q --no-index --no-deps --no-compile --target /tmp/site .whl/msgspec-*.whl
+    # a wheel is a zip archive: unpacked onto the path it imports, with no pip needed
+    python3 -c "import sys, zipfile; [zipfile.ZipFile(w).extractall('/tmp/site') for w in sys.argv[1:]]" .whl/msgspec-*.whl
     export PYTHONPATH=/tmp/site
 fi
 if [ "$DEVICE" = cuda ]; then
