@@ -1,7 +1,7 @@
 """Export a trained checkpoint to ONNX and OpenVINO IR for services/vision.
 
     python -m tools.export_detector --checkpoint /tmp/marvin_ds/detector.pt --out services/vision/models
-    python -m tools.export_detector --checkpoint tools/checkpoints/marvin_det_run4.pt --input-hw 256,448 \
+    python -m tools.export_detector --checkpoint tools/checkpoints/marvin_det_run5.pt --input-hw 256,448 \
         --name marvin_det_256x448 --out /tmp/fast
 
 The network is fully convolutional: `--input-hw` exports the same weights for another input size (the

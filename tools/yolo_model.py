@@ -13,6 +13,8 @@ import torch
 from torch import nn
 
 STRIDES = (8, 16, 32)
+# The checkpoint the shipped IR was exported from; the model card names the run.
+SHIPPED_CHECKPOINT = Path(__file__).parent / "checkpoints" / "marvin_det_run5.pt"
 
 
 class ConvBnAct(nn.Module):

@@ -1,5 +1,6 @@
 """The training tools (torch): batches as the network sees them, the worker stream, a short run, and the
-committed run-4 checkpoint against the shipped IR. Skipped where torch is not installed (the `train` extra)."""
+committed checkpoint of the shipped run against the shipped IR. Skipped where torch is not installed
+(the `train` extra)."""
 
 from __future__ import annotations
 
@@ -16,7 +17,7 @@ from sim.camera.rig import LabCameraRig  # noqa: E402
 from sim.world import Target  # noqa: E402
 from tools.detect_utils import letterbox, to_input_tensor  # noqa: E402
 from tools.train_detector import Batches, BatchPrefetcher, main, network_input  # noqa: E402
-from tools.yolo_model import DEFAULT_WIDTHS, TinyYolo, load_checkpoint  # noqa: E402
+from tools.yolo_model import DEFAULT_WIDTHS, SHIPPED_CHECKPOINT, TinyYolo, load_checkpoint  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 H, W = 128, 192
@@ -100,11 +101,11 @@ def test_widths_must_be_five_even_numbers() -> None:
         TinyYolo(4, anchors, (16, 32, 47, 96, 128))
 
 
-def test_shipped_ir_is_the_committed_run4_checkpoint() -> None:
-    """The model card's claim, checked: the IR the service loads computes what run 4's EMA weights do
+def test_shipped_ir_is_the_committed_shipped_checkpoint() -> None:
+    """The model card's claim, checked: the IR the service loads computes what the shipped run's EMA weights do
     (to the IR's FP16 weight compression)."""
     ov = pytest.importorskip("openvino")
-    model, meta = load_checkpoint(ROOT / "tools/checkpoints/marvin_det_run4.pt", len(PART_CLASSES))
+    model, meta = load_checkpoint(SHIPPED_CHECKPOINT, len(PART_CLASSES))
     assert tuple(meta.get("widths", DEFAULT_WIDTHS)) == DEFAULT_WIDTHS
     model.eval()
     model.export_mode = True

@@ -9170,11 +9170,11 @@
 		<info name="OpenVINO Runtime" value="2026.5.0-23836-f36b4c17f38-releases/2026/5" />
 		<Runtime_version value="2026.5.0-23836-f36b4c17f38-releases/2026/5" />
 		<conversion_parameters>
-			<input_model value="DIR/marvin_det.onnx" />
+			<input_model value="DIR/marvin_det_256x448.onnx" />
 			<is_python_object value="False" />
 		</conversion_parameters>
 		<framework>
-			<marvin_meta value="{&quot;anchors&quot;: [[[7.0, 5.866668701171875], [12.599990844726562, 14.0], [25.20000457763672, 17.962265014648438]], [[29.333328247070312, 33.599998474121094], [61.33331298828125, 24.5], [49.660377502441406, 48.60377502441406]], [[83.20001220703125, 64.5333251953125], [122.49998474121094, 105.13206481933594], [202.867919921875, 172.1999969482422]]], &quot;input_hw&quot;: [256, 448], &quot;steps&quot;: 8507, &quot;train_seconds&quot;: 8100.726085220998, &quot;batch&quot;: 32, &quot;trained_input_hw&quot;: [384, 640]}" />
+			<marvin_meta value="{&quot;anchors&quot;: [[[7.0, 5.866668701171875], [12.599990844726562, 14.0], [25.20000457763672, 17.962265014648438]], [[29.333328247070312, 33.599998474121094], [61.33331298828125, 24.5], [49.660377502441406, 48.60377502441406]], [[83.20001220703125, 64.5333251953125], [122.49998474121094, 105.13206481933594], [202.867919921875, 172.1999969482422]]], &quot;input_hw&quot;: [256, 448], &quot;widths&quot;: [16, 32, 48, 96, 128], &quot;steps&quot;: 3337, &quot;train_seconds&quot;: 6600.734528159001, &quot;batch&quot;: 32, &quot;trained_input_hw&quot;: [384, 640]}" />
 			<names value="{0: 'body', 1: 'solar_panel', 2: 'antenna', 3: 'thruster'}" />
 			<stride value="32" />
 		</framework>

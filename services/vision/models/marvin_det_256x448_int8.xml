@@ -655,25 +655,25 @@
 			</output>
 		</layer>
 		<layer id="43" name="/stem/stem.2/m/m.0/cv1/conv/Conv/WithoutBiases/fq_input_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="44" name="/stem/stem.2/m/m.0/cv1/conv/Conv/WithoutBiases/fq_input_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5964" size="4" />
+			<data element_type="f32" shape="" offset="540" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="45" name="/stem/stem.2/m/m.0/cv1/conv/Conv/WithoutBiases/fq_input_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="46" name="/stem/stem.2/m/m.0/cv1/conv/Conv/WithoutBiases/fq_input_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5964" size="4" />
+			<data element_type="f32" shape="" offset="540" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -702,7 +702,7 @@
 			</output>
 		</layer>
 		<layer id="48" name="Constant_283078" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 1, 1" offset="5968" size="256" />
+			<data element_type="i8" shape="16, 16, 1, 1" offset="5960" size="256" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -732,7 +732,7 @@
 			</output>
 		</layer>
 		<layer id="50" name="Constant_283080" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="6224" size="64" />
+			<data element_type="f32" shape="16, 1, 1, 1" offset="6216" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -793,7 +793,7 @@
 			</output>
 		</layer>
 		<layer id="53" name="Reshape_66_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 16, 1, 1" offset="6288" size="32" />
+			<data element_type="f16" shape="1, 16, 1, 1" offset="6280" size="32" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -869,25 +869,25 @@
 			</output>
 		</layer>
 		<layer id="57" name="/stem/stem.2/m/m.0/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="6320" size="4" />
+			<data element_type="f32" shape="" offset="6312" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="58" name="/stem/stem.2/m/m.0/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="6324" size="4" />
+			<data element_type="f32" shape="" offset="6316" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="59" name="/stem/stem.2/m/m.0/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="6320" size="4" />
+			<data element_type="f32" shape="" offset="6312" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="60" name="/stem/stem.2/m/m.0/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="6324" size="4" />
+			<data element_type="f32" shape="" offset="6316" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -916,7 +916,7 @@
 			</output>
 		</layer>
 		<layer id="62" name="Constant_283083" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="6328" size="2304" />
+			<data element_type="i8" shape="16, 16, 3, 3" offset="6320" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -946,7 +946,7 @@
 			</output>
 		</layer>
 		<layer id="64" name="Constant_283085" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="8632" size="64" />
+			<data element_type="f32" shape="16, 1, 1, 1" offset="8624" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -1007,7 +1007,7 @@
 			</output>
 		</layer>
 		<layer id="67" name="Reshape_83_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 16, 1, 1" offset="8696" size="32" />
+			<data element_type="f16" shape="1, 16, 1, 1" offset="8688" size="32" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -1108,25 +1108,25 @@
 			</output>
 		</layer>
 		<layer id="72" name="/stem/stem.2/m/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8728" size="4" />
+			<data element_type="f32" shape="" offset="8720" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="73" name="/stem/stem.2/m/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8732" size="4" />
+			<data element_type="f32" shape="" offset="8724" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="74" name="/stem/stem.2/m/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8728" size="4" />
+			<data element_type="f32" shape="" offset="8720" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="75" name="/stem/stem.2/m/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8732" size="4" />
+			<data element_type="f32" shape="" offset="8724" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1155,7 +1155,7 @@
 			</output>
 		</layer>
 		<layer id="77" name="Constant_283088" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 32, 1, 1" offset="8736" size="512" />
+			<data element_type="i8" shape="16, 32, 1, 1" offset="8728" size="512" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -1185,7 +1185,7 @@
 			</output>
 		</layer>
 		<layer id="79" name="Constant_283090" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="9248" size="64" />
+			<data element_type="f32" shape="16, 1, 1, 1" offset="9240" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -1246,7 +1246,7 @@
 			</output>
 		</layer>
 		<layer id="82" name="Reshape_101_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 16, 1, 1" offset="9312" size="32" />
+			<data element_type="f16" shape="1, 16, 1, 1" offset="9304" size="32" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -1322,25 +1322,25 @@
 			</output>
 		</layer>
 		<layer id="86" name="/stem/stem.2/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8728" size="4" />
+			<data element_type="f32" shape="" offset="8720" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="87" name="/stem/stem.2/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8732" size="4" />
+			<data element_type="f32" shape="" offset="8724" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="88" name="/stem/stem.2/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8728" size="4" />
+			<data element_type="f32" shape="" offset="8720" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="89" name="/stem/stem.2/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8732" size="4" />
+			<data element_type="f32" shape="" offset="8724" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1394,7 +1394,7 @@
 			</output>
 		</layer>
 		<layer id="92" name="Constant_283093" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 32, 1, 1" offset="9344" size="1024" />
+			<data element_type="i8" shape="32, 32, 1, 1" offset="9336" size="1024" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -1424,7 +1424,7 @@
 			</output>
 		</layer>
 		<layer id="94" name="Constant_283095" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="10368" size="128" />
+			<data element_type="f32" shape="32, 1, 1, 1" offset="10360" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -1485,7 +1485,7 @@
 			</output>
 		</layer>
 		<layer id="97" name="Reshape_119_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 32, 1, 1" offset="10496" size="64" />
+			<data element_type="f16" shape="1, 32, 1, 1" offset="10488" size="64" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -1561,25 +1561,25 @@
 			</output>
 		</layer>
 		<layer id="101" name="/stem/stem.2/cv3/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="10560" size="4" />
+			<data element_type="f32" shape="" offset="10552" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="102" name="/stem/stem.2/cv3/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="10564" size="4" />
+			<data element_type="f32" shape="" offset="10556" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="103" name="/stem/stem.2/cv3/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="10560" size="4" />
+			<data element_type="f32" shape="" offset="10552" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="104" name="/stem/stem.2/cv3/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="10564" size="4" />
+			<data element_type="f32" shape="" offset="10556" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1608,7 +1608,7 @@
 			</output>
 		</layer>
 		<layer id="106" name="Constant_283098" type="Const" version="opset1">
-			<data element_type="i8" shape="48, 32, 3, 3" offset="10568" size="13824" />
+			<data element_type="i8" shape="48, 32, 3, 3" offset="10560" size="13824" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>48</dim>
@@ -1638,7 +1638,7 @@
 			</output>
 		</layer>
 		<layer id="108" name="Constant_283100" type="Const" version="opset1">
-			<data element_type="f32" shape="48, 1, 1, 1" offset="24392" size="192" />
+			<data element_type="f32" shape="48, 1, 1, 1" offset="24384" size="192" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>48</dim>
@@ -1699,7 +1699,7 @@
 			</output>
 		</layer>
 		<layer id="111" name="Reshape_136_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 48, 1, 1" offset="24584" size="96" />
+			<data element_type="f16" shape="1, 48, 1, 1" offset="24576" size="96" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -1775,25 +1775,25 @@
 			</output>
 		</layer>
 		<layer id="115" name="/down3/down3.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="116" name="/down3/down3.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5964" size="4" />
+			<data element_type="f32" shape="" offset="540" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="117" name="/down3/down3.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="118" name="/down3/down3.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5964" size="4" />
+			<data element_type="f32" shape="" offset="540" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1822,7 +1822,7 @@
 			</output>
 		</layer>
 		<layer id="120" name="Constant_283103" type="Const" version="opset1">
-			<data element_type="i8" shape="24, 48, 1, 1" offset="24680" size="1152" />
+			<data element_type="i8" shape="24, 48, 1, 1" offset="24672" size="1152" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>24</dim>
@@ -1852,7 +1852,7 @@
 			</output>
 		</layer>
 		<layer id="122" name="Constant_283105" type="Const" version="opset1">
-			<data element_type="f32" shape="24, 1, 1, 1" offset="25832" size="96" />
+			<data element_type="f32" shape="24, 1, 1, 1" offset="25824" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>24</dim>
@@ -1913,7 +1913,7 @@
 			</output>
 		</layer>
 		<layer id="125" name="Reshape_153_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 24, 1, 1" offset="25928" size="48" />
+			<data element_type="f16" shape="1, 24, 1, 1" offset="25920" size="48" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -1989,25 +1989,25 @@
 			</output>
 		</layer>
 		<layer id="129" name="/down3/down3.1/m/m.0/cv1/conv/Conv/WithoutBiases/fq_input_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="25976" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="130" name="/down3/down3.1/m/m.0/cv1/conv/Conv/WithoutBiases/fq_input_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="25980" size="4" />
+			<data element_type="f32" shape="" offset="25968" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="131" name="/down3/down3.1/m/m.0/cv1/conv/Conv/WithoutBiases/fq_input_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="25976" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="132" name="/down3/down3.1/m/m.0/cv1/conv/Conv/WithoutBiases/fq_input_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="25980" size="4" />
+			<data element_type="f32" shape="" offset="25968" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2036,7 +2036,7 @@
 			</output>
 		</layer>
 		<layer id="134" name="Constant_283108" type="Const" version="opset1">
-			<data element_type="i8" shape="24, 24, 1, 1" offset="25984" size="576" />
+			<data element_type="i8" shape="24, 24, 1, 1" offset="25972" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>24</dim>
@@ -2066,7 +2066,7 @@
 			</output>
 		</layer>
 		<layer id="136" name="Constant_283110" type="Const" version="opset1">
-			<data element_type="f32" shape="24, 1, 1, 1" offset="26560" size="96" />
+			<data element_type="f32" shape="24, 1, 1, 1" offset="26548" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>24</dim>
@@ -2127,7 +2127,7 @@
 			</output>
 		</layer>
 		<layer id="139" name="Reshape_170_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 24, 1, 1" offset="26656" size="48" />
+			<data element_type="f16" shape="1, 24, 1, 1" offset="26644" size="48" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -2203,25 +2203,25 @@
 			</output>
 		</layer>
 		<layer id="143" name="/down3/down3.1/m/m.0/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="26704" size="4" />
+			<data element_type="f32" shape="" offset="26692" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="144" name="/down3/down3.1/m/m.0/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="26708" size="4" />
+			<data element_type="f32" shape="" offset="26696" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="145" name="/down3/down3.1/m/m.0/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="26704" size="4" />
+			<data element_type="f32" shape="" offset="26692" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="146" name="/down3/down3.1/m/m.0/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="26708" size="4" />
+			<data element_type="f32" shape="" offset="26696" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2250,7 +2250,7 @@
 			</output>
 		</layer>
 		<layer id="148" name="Constant_283113" type="Const" version="opset1">
-			<data element_type="i8" shape="24, 24, 3, 3" offset="26712" size="5184" />
+			<data element_type="i8" shape="24, 24, 3, 3" offset="26700" size="5184" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>24</dim>
@@ -2280,7 +2280,7 @@
 			</output>
 		</layer>
 		<layer id="150" name="Constant_283115" type="Const" version="opset1">
-			<data element_type="f32" shape="24, 1, 1, 1" offset="31896" size="96" />
+			<data element_type="f32" shape="24, 1, 1, 1" offset="31884" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>24</dim>
@@ -2341,7 +2341,7 @@
 			</output>
 		</layer>
 		<layer id="153" name="Reshape_187_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 24, 1, 1" offset="31992" size="48" />
+			<data element_type="f16" shape="1, 24, 1, 1" offset="31980" size="48" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -2442,25 +2442,25 @@
 			</output>
 		</layer>
 		<layer id="158" name="/down3/down3.1/m/m.1/cv1/conv/Conv/WithoutBiases/fq_input_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="32040" size="4" />
+			<data element_type="f32" shape="" offset="32028" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="159" name="/down3/down3.1/m/m.1/cv1/conv/Conv/WithoutBiases/fq_input_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="32044" size="4" />
+			<data element_type="f32" shape="" offset="32032" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="160" name="/down3/down3.1/m/m.1/cv1/conv/Conv/WithoutBiases/fq_input_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="32040" size="4" />
+			<data element_type="f32" shape="" offset="32028" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="161" name="/down3/down3.1/m/m.1/cv1/conv/Conv/WithoutBiases/fq_input_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="32044" size="4" />
+			<data element_type="f32" shape="" offset="32032" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2489,7 +2489,7 @@
 			</output>
 		</layer>
 		<layer id="163" name="Constant_283118" type="Const" version="opset1">
-			<data element_type="i8" shape="24, 24, 1, 1" offset="32048" size="576" />
+			<data element_type="i8" shape="24, 24, 1, 1" offset="32036" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>24</dim>
@@ -2519,7 +2519,7 @@
 			</output>
 		</layer>
 		<layer id="165" name="Constant_283120" type="Const" version="opset1">
-			<data element_type="f32" shape="24, 1, 1, 1" offset="32624" size="96" />
+			<data element_type="f32" shape="24, 1, 1, 1" offset="32612" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>24</dim>
@@ -2580,7 +2580,7 @@
 			</output>
 		</layer>
 		<layer id="168" name="Reshape_205_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 24, 1, 1" offset="32720" size="48" />
+			<data element_type="f16" shape="1, 24, 1, 1" offset="32708" size="48" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -2656,25 +2656,25 @@
 			</output>
 		</layer>
 		<layer id="172" name="/down3/down3.1/m/m.1/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="173" name="/down3/down3.1/m/m.1/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="32768" size="4" />
+			<data element_type="f32" shape="" offset="25968" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="174" name="/down3/down3.1/m/m.1/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="175" name="/down3/down3.1/m/m.1/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="32768" size="4" />
+			<data element_type="f32" shape="" offset="25968" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2703,7 +2703,7 @@
 			</output>
 		</layer>
 		<layer id="177" name="Constant_283123" type="Const" version="opset1">
-			<data element_type="i8" shape="24, 24, 3, 3" offset="32772" size="5184" />
+			<data element_type="i8" shape="24, 24, 3, 3" offset="32756" size="5184" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>24</dim>
@@ -2733,7 +2733,7 @@
 			</output>
 		</layer>
 		<layer id="179" name="Constant_283125" type="Const" version="opset1">
-			<data element_type="f32" shape="24, 1, 1, 1" offset="37956" size="96" />
+			<data element_type="f32" shape="24, 1, 1, 1" offset="37940" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>24</dim>
@@ -2794,7 +2794,7 @@
 			</output>
 		</layer>
 		<layer id="182" name="Reshape_222_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 24, 1, 1" offset="38052" size="48" />
+			<data element_type="f16" shape="1, 24, 1, 1" offset="38036" size="48" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -2895,25 +2895,25 @@
 			</output>
 		</layer>
 		<layer id="187" name="/down3/down3.1/m/m.1/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="38100" size="4" />
+			<data element_type="f32" shape="" offset="38084" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="188" name="/down3/down3.1/m/m.1/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="38104" size="4" />
+			<data element_type="f32" shape="" offset="38088" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="189" name="/down3/down3.1/m/m.1/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="38100" size="4" />
+			<data element_type="f32" shape="" offset="38084" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="190" name="/down3/down3.1/m/m.1/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="38104" size="4" />
+			<data element_type="f32" shape="" offset="38088" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2942,7 +2942,7 @@
 			</output>
 		</layer>
 		<layer id="192" name="Constant_283128" type="Const" version="opset1">
-			<data element_type="i8" shape="24, 48, 1, 1" offset="38108" size="1152" />
+			<data element_type="i8" shape="24, 48, 1, 1" offset="38092" size="1152" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>24</dim>
@@ -2972,7 +2972,7 @@
 			</output>
 		</layer>
 		<layer id="194" name="Constant_283130" type="Const" version="opset1">
-			<data element_type="f32" shape="24, 1, 1, 1" offset="39260" size="96" />
+			<data element_type="f32" shape="24, 1, 1, 1" offset="39244" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>24</dim>
@@ -3033,7 +3033,7 @@
 			</output>
 		</layer>
 		<layer id="197" name="Reshape_240_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 24, 1, 1" offset="39356" size="48" />
+			<data element_type="f16" shape="1, 24, 1, 1" offset="39340" size="48" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -3109,25 +3109,25 @@
 			</output>
 		</layer>
 		<layer id="201" name="/down3/down3.1/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="38100" size="4" />
+			<data element_type="f32" shape="" offset="38084" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="202" name="/down3/down3.1/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="38104" size="4" />
+			<data element_type="f32" shape="" offset="38088" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="203" name="/down3/down3.1/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="38100" size="4" />
+			<data element_type="f32" shape="" offset="38084" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="204" name="/down3/down3.1/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="38104" size="4" />
+			<data element_type="f32" shape="" offset="38088" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3181,7 +3181,7 @@
 			</output>
 		</layer>
 		<layer id="207" name="Constant_283133" type="Const" version="opset1">
-			<data element_type="i8" shape="48, 48, 1, 1" offset="39404" size="2304" />
+			<data element_type="i8" shape="48, 48, 1, 1" offset="39388" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>48</dim>
@@ -3211,7 +3211,7 @@
 			</output>
 		</layer>
 		<layer id="209" name="Constant_283135" type="Const" version="opset1">
-			<data element_type="f32" shape="48, 1, 1, 1" offset="41708" size="192" />
+			<data element_type="f32" shape="48, 1, 1, 1" offset="41692" size="192" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>48</dim>
@@ -3272,7 +3272,7 @@
 			</output>
 		</layer>
 		<layer id="212" name="Reshape_258_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 48, 1, 1" offset="41900" size="96" />
+			<data element_type="f16" shape="1, 48, 1, 1" offset="41884" size="96" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -3348,25 +3348,25 @@
 			</output>
 		</layer>
 		<layer id="216" name="/down3/down3.1/cv3/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="41996" size="4" />
+			<data element_type="f32" shape="" offset="41980" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="217" name="/down3/down3.1/cv3/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="42000" size="4" />
+			<data element_type="f32" shape="" offset="41984" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="218" name="/down3/down3.1/cv3/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="41996" size="4" />
+			<data element_type="f32" shape="" offset="41980" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="219" name="/down3/down3.1/cv3/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="42000" size="4" />
+			<data element_type="f32" shape="" offset="41984" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3395,7 +3395,7 @@
 			</output>
 		</layer>
 		<layer id="221" name="Constant_283138" type="Const" version="opset1">
-			<data element_type="i8" shape="96, 48, 3, 3" offset="42004" size="41472" />
+			<data element_type="i8" shape="96, 48, 3, 3" offset="41988" size="41472" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>96</dim>
@@ -3425,7 +3425,7 @@
 			</output>
 		</layer>
 		<layer id="223" name="Constant_283140" type="Const" version="opset1">
-			<data element_type="f32" shape="96, 1, 1, 1" offset="83476" size="384" />
+			<data element_type="f32" shape="96, 1, 1, 1" offset="83460" size="384" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>96</dim>
@@ -3486,7 +3486,7 @@
 			</output>
 		</layer>
 		<layer id="226" name="Reshape_275_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 96, 1, 1" offset="83860" size="192" />
+			<data element_type="f16" shape="1, 96, 1, 1" offset="83844" size="192" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -3562,25 +3562,25 @@
 			</output>
 		</layer>
 		<layer id="230" name="/down4/down4.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="231" name="/down4/down4.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="84052" size="4" />
+			<data element_type="f32" shape="" offset="84036" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="232" name="/down4/down4.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="233" name="/down4/down4.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="84052" size="4" />
+			<data element_type="f32" shape="" offset="84036" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3609,7 +3609,7 @@
 			</output>
 		</layer>
 		<layer id="235" name="Constant_283143" type="Const" version="opset1">
-			<data element_type="i8" shape="48, 96, 1, 1" offset="84056" size="4608" />
+			<data element_type="i8" shape="48, 96, 1, 1" offset="84040" size="4608" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>48</dim>
@@ -3639,7 +3639,7 @@
 			</output>
 		</layer>
 		<layer id="237" name="Constant_283145" type="Const" version="opset1">
-			<data element_type="f32" shape="48, 1, 1, 1" offset="88664" size="192" />
+			<data element_type="f32" shape="48, 1, 1, 1" offset="88648" size="192" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>48</dim>
@@ -3700,7 +3700,7 @@
 			</output>
 		</layer>
 		<layer id="240" name="Reshape_292_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 48, 1, 1" offset="88856" size="96" />
+			<data element_type="f16" shape="1, 48, 1, 1" offset="88840" size="96" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -3776,25 +3776,25 @@
 			</output>
 		</layer>
 		<layer id="244" name="/down4/down4.1/m/m.0/cv1/conv/Conv/WithoutBiases/fq_input_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="88952" size="4" />
+			<data element_type="f32" shape="" offset="88936" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="245" name="/down4/down4.1/m/m.0/cv1/conv/Conv/WithoutBiases/fq_input_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="88956" size="4" />
+			<data element_type="f32" shape="" offset="88940" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="246" name="/down4/down4.1/m/m.0/cv1/conv/Conv/WithoutBiases/fq_input_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="88952" size="4" />
+			<data element_type="f32" shape="" offset="88936" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="247" name="/down4/down4.1/m/m.0/cv1/conv/Conv/WithoutBiases/fq_input_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="88956" size="4" />
+			<data element_type="f32" shape="" offset="88940" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3823,7 +3823,7 @@
 			</output>
 		</layer>
 		<layer id="249" name="Constant_283148" type="Const" version="opset1">
-			<data element_type="i8" shape="48, 48, 1, 1" offset="88960" size="2304" />
+			<data element_type="i8" shape="48, 48, 1, 1" offset="88944" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>48</dim>
@@ -3853,7 +3853,7 @@
 			</output>
 		</layer>
 		<layer id="251" name="Constant_283150" type="Const" version="opset1">
-			<data element_type="f32" shape="48, 1, 1, 1" offset="91264" size="192" />
+			<data element_type="f32" shape="48, 1, 1, 1" offset="91248" size="192" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>48</dim>
@@ -3914,7 +3914,7 @@
 			</output>
 		</layer>
 		<layer id="254" name="Reshape_309_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 48, 1, 1" offset="91456" size="96" />
+			<data element_type="f16" shape="1, 48, 1, 1" offset="91440" size="96" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -3990,25 +3990,25 @@
 			</output>
 		</layer>
 		<layer id="258" name="/down4/down4.1/m/m.0/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="91552" size="4" />
+			<data element_type="f32" shape="" offset="91536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="259" name="/down4/down4.1/m/m.0/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="91556" size="4" />
+			<data element_type="f32" shape="" offset="91540" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="260" name="/down4/down4.1/m/m.0/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="91552" size="4" />
+			<data element_type="f32" shape="" offset="91536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="261" name="/down4/down4.1/m/m.0/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="91556" size="4" />
+			<data element_type="f32" shape="" offset="91540" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4037,7 +4037,7 @@
 			</output>
 		</layer>
 		<layer id="263" name="Constant_283153" type="Const" version="opset1">
-			<data element_type="i8" shape="48, 48, 3, 3" offset="91560" size="20736" />
+			<data element_type="i8" shape="48, 48, 3, 3" offset="91544" size="20736" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>48</dim>
@@ -4067,7 +4067,7 @@
 			</output>
 		</layer>
 		<layer id="265" name="Constant_283155" type="Const" version="opset1">
-			<data element_type="f32" shape="48, 1, 1, 1" offset="112296" size="192" />
+			<data element_type="f32" shape="48, 1, 1, 1" offset="112280" size="192" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>48</dim>
@@ -4128,7 +4128,7 @@
 			</output>
 		</layer>
 		<layer id="268" name="Reshape_326_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 48, 1, 1" offset="112488" size="96" />
+			<data element_type="f16" shape="1, 48, 1, 1" offset="112472" size="96" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -4229,25 +4229,25 @@
 			</output>
 		</layer>
 		<layer id="273" name="/down4/down4.1/m/m.1/cv1/conv/Conv/WithoutBiases/fq_input_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="112584" size="4" />
+			<data element_type="f32" shape="" offset="112568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="274" name="/down4/down4.1/m/m.1/cv1/conv/Conv/WithoutBiases/fq_input_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="112588" size="4" />
+			<data element_type="f32" shape="" offset="112572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="275" name="/down4/down4.1/m/m.1/cv1/conv/Conv/WithoutBiases/fq_input_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="112584" size="4" />
+			<data element_type="f32" shape="" offset="112568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="276" name="/down4/down4.1/m/m.1/cv1/conv/Conv/WithoutBiases/fq_input_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="112588" size="4" />
+			<data element_type="f32" shape="" offset="112572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4276,7 +4276,7 @@
 			</output>
 		</layer>
 		<layer id="278" name="Constant_283158" type="Const" version="opset1">
-			<data element_type="i8" shape="48, 48, 1, 1" offset="112592" size="2304" />
+			<data element_type="i8" shape="48, 48, 1, 1" offset="112576" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>48</dim>
@@ -4306,7 +4306,7 @@
 			</output>
 		</layer>
 		<layer id="280" name="Constant_283160" type="Const" version="opset1">
-			<data element_type="f32" shape="48, 1, 1, 1" offset="114896" size="192" />
+			<data element_type="f32" shape="48, 1, 1, 1" offset="114880" size="192" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>48</dim>
@@ -4367,7 +4367,7 @@
 			</output>
 		</layer>
 		<layer id="283" name="Reshape_344_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 48, 1, 1" offset="115088" size="96" />
+			<data element_type="f16" shape="1, 48, 1, 1" offset="115072" size="96" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -4443,25 +4443,25 @@
 			</output>
 		</layer>
 		<layer id="287" name="/down4/down4.1/m/m.1/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="288" name="/down4/down4.1/m/m.1/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="32768" size="4" />
+			<data element_type="f32" shape="" offset="25968" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="289" name="/down4/down4.1/m/m.1/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="290" name="/down4/down4.1/m/m.1/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="32768" size="4" />
+			<data element_type="f32" shape="" offset="25968" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4490,7 +4490,7 @@
 			</output>
 		</layer>
 		<layer id="292" name="Constant_283163" type="Const" version="opset1">
-			<data element_type="i8" shape="48, 48, 3, 3" offset="115184" size="20736" />
+			<data element_type="i8" shape="48, 48, 3, 3" offset="115168" size="20736" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>48</dim>
@@ -4520,7 +4520,7 @@
 			</output>
 		</layer>
 		<layer id="294" name="Constant_283165" type="Const" version="opset1">
-			<data element_type="f32" shape="48, 1, 1, 1" offset="135920" size="192" />
+			<data element_type="f32" shape="48, 1, 1, 1" offset="135904" size="192" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>48</dim>
@@ -4581,7 +4581,7 @@
 			</output>
 		</layer>
 		<layer id="297" name="Reshape_361_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 48, 1, 1" offset="136112" size="96" />
+			<data element_type="f16" shape="1, 48, 1, 1" offset="136096" size="96" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -4682,25 +4682,25 @@
 			</output>
 		</layer>
 		<layer id="302" name="/down4/down4.1/m/m.1/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="136208" size="4" />
+			<data element_type="f32" shape="" offset="136192" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="303" name="/down4/down4.1/m/m.1/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="136212" size="4" />
+			<data element_type="f32" shape="" offset="136196" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="304" name="/down4/down4.1/m/m.1/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="136208" size="4" />
+			<data element_type="f32" shape="" offset="136192" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="305" name="/down4/down4.1/m/m.1/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="136212" size="4" />
+			<data element_type="f32" shape="" offset="136196" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4729,7 +4729,7 @@
 			</output>
 		</layer>
 		<layer id="307" name="Constant_283168" type="Const" version="opset1">
-			<data element_type="i8" shape="48, 96, 1, 1" offset="136216" size="4608" />
+			<data element_type="i8" shape="48, 96, 1, 1" offset="136200" size="4608" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>48</dim>
@@ -4759,7 +4759,7 @@
 			</output>
 		</layer>
 		<layer id="309" name="Constant_283170" type="Const" version="opset1">
-			<data element_type="f32" shape="48, 1, 1, 1" offset="140824" size="192" />
+			<data element_type="f32" shape="48, 1, 1, 1" offset="140808" size="192" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>48</dim>
@@ -4820,7 +4820,7 @@
 			</output>
 		</layer>
 		<layer id="312" name="Reshape_379_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 48, 1, 1" offset="141016" size="96" />
+			<data element_type="f16" shape="1, 48, 1, 1" offset="141000" size="96" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -4896,25 +4896,25 @@
 			</output>
 		</layer>
 		<layer id="316" name="/down4/down4.1/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="136208" size="4" />
+			<data element_type="f32" shape="" offset="136192" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="317" name="/down4/down4.1/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="136212" size="4" />
+			<data element_type="f32" shape="" offset="136196" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="318" name="/down4/down4.1/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="136208" size="4" />
+			<data element_type="f32" shape="" offset="136192" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="319" name="/down4/down4.1/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="136212" size="4" />
+			<data element_type="f32" shape="" offset="136196" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4968,7 +4968,7 @@
 			</output>
 		</layer>
 		<layer id="322" name="Constant_283173" type="Const" version="opset1">
-			<data element_type="i8" shape="96, 96, 1, 1" offset="141112" size="9216" />
+			<data element_type="i8" shape="96, 96, 1, 1" offset="141096" size="9216" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>96</dim>
@@ -4998,7 +4998,7 @@
 			</output>
 		</layer>
 		<layer id="324" name="Constant_283175" type="Const" version="opset1">
-			<data element_type="f32" shape="96, 1, 1, 1" offset="150328" size="384" />
+			<data element_type="f32" shape="96, 1, 1, 1" offset="150312" size="384" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>96</dim>
@@ -5059,7 +5059,7 @@
 			</output>
 		</layer>
 		<layer id="327" name="Reshape_397_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 96, 1, 1" offset="150712" size="192" />
+			<data element_type="f16" shape="1, 96, 1, 1" offset="150696" size="192" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -5135,25 +5135,25 @@
 			</output>
 		</layer>
 		<layer id="331" name="/down4/down4.1/cv3/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="150904" size="4" />
+			<data element_type="f32" shape="" offset="150888" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="332" name="/down4/down4.1/cv3/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="150908" size="4" />
+			<data element_type="f32" shape="" offset="150892" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="333" name="/down4/down4.1/cv3/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="150904" size="4" />
+			<data element_type="f32" shape="" offset="150888" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="334" name="/down4/down4.1/cv3/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="150908" size="4" />
+			<data element_type="f32" shape="" offset="150892" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5182,7 +5182,7 @@
 			</output>
 		</layer>
 		<layer id="336" name="Constant_283178" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 96, 3, 3" offset="150912" size="110592" />
+			<data element_type="i8" shape="128, 96, 3, 3" offset="150896" size="110592" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -5212,7 +5212,7 @@
 			</output>
 		</layer>
 		<layer id="338" name="Constant_283180" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="261504" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="261488" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -5273,7 +5273,7 @@
 			</output>
 		</layer>
 		<layer id="341" name="Reshape_414_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 128, 1, 1" offset="262016" size="256" />
+			<data element_type="f16" shape="1, 128, 1, 1" offset="262000" size="256" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -5349,25 +5349,25 @@
 			</output>
 		</layer>
 		<layer id="345" name="/down5/down5.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="262272" size="4" />
+			<data element_type="f32" shape="" offset="262256" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="346" name="/down5/down5.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="262276" size="4" />
+			<data element_type="f32" shape="" offset="262260" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="347" name="/down5/down5.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="262272" size="4" />
+			<data element_type="f32" shape="" offset="262256" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="348" name="/down5/down5.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="262276" size="4" />
+			<data element_type="f32" shape="" offset="262260" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5396,7 +5396,7 @@
 			</output>
 		</layer>
 		<layer id="350" name="Constant_283183" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="262280" size="8192" />
+			<data element_type="i8" shape="64, 128, 1, 1" offset="262264" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -5426,7 +5426,7 @@
 			</output>
 		</layer>
 		<layer id="352" name="Constant_283185" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="270472" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="270456" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -5487,7 +5487,7 @@
 			</output>
 		</layer>
 		<layer id="355" name="Reshape_431_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 64, 1, 1" offset="270728" size="128" />
+			<data element_type="f16" shape="1, 64, 1, 1" offset="270712" size="128" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -5563,25 +5563,25 @@
 			</output>
 		</layer>
 		<layer id="359" name="/down5/down5.1/m/m.0/cv1/conv/Conv/WithoutBiases/fq_input_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="270856" size="4" />
+			<data element_type="f32" shape="" offset="270840" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="360" name="/down5/down5.1/m/m.0/cv1/conv/Conv/WithoutBiases/fq_input_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="270860" size="4" />
+			<data element_type="f32" shape="" offset="270844" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="361" name="/down5/down5.1/m/m.0/cv1/conv/Conv/WithoutBiases/fq_input_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="270856" size="4" />
+			<data element_type="f32" shape="" offset="270840" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="362" name="/down5/down5.1/m/m.0/cv1/conv/Conv/WithoutBiases/fq_input_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="270860" size="4" />
+			<data element_type="f32" shape="" offset="270844" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5610,7 +5610,7 @@
 			</output>
 		</layer>
 		<layer id="364" name="Constant_283188" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 1, 1" offset="270864" size="4096" />
+			<data element_type="i8" shape="64, 64, 1, 1" offset="270848" size="4096" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -5640,7 +5640,7 @@
 			</output>
 		</layer>
 		<layer id="366" name="Constant_283190" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="274960" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="274944" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -5701,7 +5701,7 @@
 			</output>
 		</layer>
 		<layer id="369" name="Reshape_448_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 64, 1, 1" offset="275216" size="128" />
+			<data element_type="f16" shape="1, 64, 1, 1" offset="275200" size="128" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -5777,25 +5777,25 @@
 			</output>
 		</layer>
 		<layer id="373" name="/down5/down5.1/m/m.0/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="275344" size="4" />
+			<data element_type="f32" shape="" offset="275328" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="374" name="/down5/down5.1/m/m.0/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="275348" size="4" />
+			<data element_type="f32" shape="" offset="275332" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="375" name="/down5/down5.1/m/m.0/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="275344" size="4" />
+			<data element_type="f32" shape="" offset="275328" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="376" name="/down5/down5.1/m/m.0/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="275348" size="4" />
+			<data element_type="f32" shape="" offset="275332" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5824,7 +5824,7 @@
 			</output>
 		</layer>
 		<layer id="378" name="Constant_283193" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="275352" size="36864" />
+			<data element_type="i8" shape="64, 64, 3, 3" offset="275336" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -5854,7 +5854,7 @@
 			</output>
 		</layer>
 		<layer id="380" name="Constant_283195" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="312216" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="312200" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -5915,7 +5915,7 @@
 			</output>
 		</layer>
 		<layer id="383" name="Reshape_465_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 64, 1, 1" offset="312472" size="128" />
+			<data element_type="f16" shape="1, 64, 1, 1" offset="312456" size="128" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -6016,25 +6016,25 @@
 			</output>
 		</layer>
 		<layer id="388" name="/down5/down5.1/m/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="312600" size="4" />
+			<data element_type="f32" shape="" offset="312584" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="389" name="/down5/down5.1/m/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="312604" size="4" />
+			<data element_type="f32" shape="" offset="312588" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="390" name="/down5/down5.1/m/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="312600" size="4" />
+			<data element_type="f32" shape="" offset="312584" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="391" name="/down5/down5.1/m/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="312604" size="4" />
+			<data element_type="f32" shape="" offset="312588" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6063,7 +6063,7 @@
 			</output>
 		</layer>
 		<layer id="393" name="Constant_283198" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="312608" size="8192" />
+			<data element_type="i8" shape="64, 128, 1, 1" offset="312592" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -6093,7 +6093,7 @@
 			</output>
 		</layer>
 		<layer id="395" name="Constant_283200" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="320800" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="320784" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -6154,7 +6154,7 @@
 			</output>
 		</layer>
 		<layer id="398" name="Reshape_483_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 64, 1, 1" offset="321056" size="128" />
+			<data element_type="f16" shape="1, 64, 1, 1" offset="321040" size="128" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -6230,25 +6230,25 @@
 			</output>
 		</layer>
 		<layer id="402" name="/down5/down5.1/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="312600" size="4" />
+			<data element_type="f32" shape="" offset="312584" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="403" name="/down5/down5.1/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="312604" size="4" />
+			<data element_type="f32" shape="" offset="312588" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="404" name="/down5/down5.1/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="312600" size="4" />
+			<data element_type="f32" shape="" offset="312584" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="405" name="/down5/down5.1/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="312604" size="4" />
+			<data element_type="f32" shape="" offset="312588" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6302,7 +6302,7 @@
 			</output>
 		</layer>
 		<layer id="408" name="Constant_283203" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 128, 1, 1" offset="321184" size="16384" />
+			<data element_type="i8" shape="128, 128, 1, 1" offset="321168" size="16384" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -6332,7 +6332,7 @@
 			</output>
 		</layer>
 		<layer id="410" name="Constant_283205" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="337568" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="337552" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -6393,7 +6393,7 @@
 			</output>
 		</layer>
 		<layer id="413" name="Reshape_501_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 128, 1, 1" offset="338080" size="256" />
+			<data element_type="f16" shape="1, 128, 1, 1" offset="338064" size="256" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -6469,25 +6469,25 @@
 			</output>
 		</layer>
 		<layer id="417" name="/down5/down5.1/cv3/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="338336" size="4" />
+			<data element_type="f32" shape="" offset="338320" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="418" name="/down5/down5.1/cv3/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="338340" size="4" />
+			<data element_type="f32" shape="" offset="338324" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="419" name="/down5/down5.1/cv3/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="338336" size="4" />
+			<data element_type="f32" shape="" offset="338320" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="420" name="/down5/down5.1/cv3/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="338340" size="4" />
+			<data element_type="f32" shape="" offset="338324" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6516,7 +6516,7 @@
 			</output>
 		</layer>
 		<layer id="422" name="Constant_283208" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="338344" size="8192" />
+			<data element_type="i8" shape="64, 128, 1, 1" offset="338328" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -6546,7 +6546,7 @@
 			</output>
 		</layer>
 		<layer id="424" name="Constant_283210" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="346536" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="346520" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -6607,7 +6607,7 @@
 			</output>
 		</layer>
 		<layer id="427" name="Reshape_518_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 64, 1, 1" offset="346792" size="128" />
+			<data element_type="f16" shape="1, 64, 1, 1" offset="346776" size="128" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -6683,25 +6683,25 @@
 			</output>
 		</layer>
 		<layer id="431" name="/down5/down5.2/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="346920" size="4" />
+			<data element_type="f32" shape="" offset="346904" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="432" name="/down5/down5.2/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="346924" size="4" />
+			<data element_type="f32" shape="" offset="346908" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="433" name="/down5/down5.2/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="346920" size="4" />
+			<data element_type="f32" shape="" offset="346904" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="434" name="/down5/down5.2/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="346924" size="4" />
+			<data element_type="f32" shape="" offset="346908" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6842,7 +6842,7 @@
 			</output>
 		</layer>
 		<layer id="440" name="Constant_283213" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="346928" size="32768" />
+			<data element_type="i8" shape="128, 256, 1, 1" offset="346912" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -6872,7 +6872,7 @@
 			</output>
 		</layer>
 		<layer id="442" name="Constant_283215" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="379696" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="379680" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -6933,7 +6933,7 @@
 			</output>
 		</layer>
 		<layer id="445" name="Reshape_539_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 128, 1, 1" offset="380208" size="256" />
+			<data element_type="f16" shape="1, 128, 1, 1" offset="380192" size="256" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -7009,25 +7009,25 @@
 			</output>
 		</layer>
 		<layer id="449" name="/down5/down5.2/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="380464" size="4" />
+			<data element_type="f32" shape="" offset="380448" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="450" name="/down5/down5.2/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="380468" size="4" />
+			<data element_type="f32" shape="" offset="380452" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="451" name="/down5/down5.2/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="380464" size="4" />
+			<data element_type="f32" shape="" offset="380448" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="452" name="/down5/down5.2/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="380468" size="4" />
+			<data element_type="f32" shape="" offset="380452" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7056,7 +7056,7 @@
 			</output>
 		</layer>
 		<layer id="454" name="Constant_283218" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="380472" size="8192" />
+			<data element_type="i8" shape="64, 128, 1, 1" offset="380456" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -7086,7 +7086,7 @@
 			</output>
 		</layer>
 		<layer id="456" name="Constant_283220" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="388664" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="388648" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -7147,7 +7147,7 @@
 			</output>
 		</layer>
 		<layer id="459" name="Reshape_556_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 64, 1, 1" offset="388920" size="128" />
+			<data element_type="f16" shape="1, 64, 1, 1" offset="388904" size="128" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -7223,25 +7223,25 @@
 			</output>
 		</layer>
 		<layer id="463" name="/lat5/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="389048" size="4" />
+			<data element_type="f32" shape="" offset="389032" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="464" name="/lat5/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="389052" size="4" />
+			<data element_type="f32" shape="" offset="389036" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="465" name="/lat5/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="389048" size="4" />
+			<data element_type="f32" shape="" offset="389032" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="466" name="/lat5/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="389052" size="4" />
+			<data element_type="f32" shape="" offset="389036" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7270,7 +7270,7 @@
 			</output>
 		</layer>
 		<layer id="468" name="/up/Constant" type="Const" version="opset1">
-			<data element_type="f32" shape="4" offset="389056" size="16" />
+			<data element_type="f32" shape="4" offset="389040" size="16" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -7303,25 +7303,25 @@
 			</output>
 		</layer>
 		<layer id="470" name="/up/Resize/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="150904" size="4" />
+			<data element_type="f32" shape="" offset="150888" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="471" name="/up/Resize/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="150908" size="4" />
+			<data element_type="f32" shape="" offset="150892" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="472" name="/up/Resize/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="150904" size="4" />
+			<data element_type="f32" shape="" offset="150888" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="473" name="/up/Resize/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="150908" size="4" />
+			<data element_type="f32" shape="" offset="150892" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7375,7 +7375,7 @@
 			</output>
 		</layer>
 		<layer id="476" name="Constant_283223" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 160, 1, 1" offset="389072" size="5120" />
+			<data element_type="i8" shape="32, 160, 1, 1" offset="389056" size="5120" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -7405,7 +7405,7 @@
 			</output>
 		</layer>
 		<layer id="478" name="Constant_283225" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="394192" size="128" />
+			<data element_type="f32" shape="32, 1, 1, 1" offset="394176" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -7466,7 +7466,7 @@
 			</output>
 		</layer>
 		<layer id="481" name="Reshape_577_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 32, 1, 1" offset="394320" size="64" />
+			<data element_type="f16" shape="1, 32, 1, 1" offset="394304" size="64" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -7542,25 +7542,25 @@
 			</output>
 		</layer>
 		<layer id="485" name="/merge4/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="394368" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="486" name="/merge4/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="394384" size="4" />
+			<data element_type="f32" shape="" offset="394372" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="487" name="/merge4/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="394368" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="488" name="/merge4/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="394384" size="4" />
+			<data element_type="f32" shape="" offset="394372" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7589,7 +7589,7 @@
 			</output>
 		</layer>
 		<layer id="490" name="Constant_283228" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 32, 1, 1" offset="394388" size="1024" />
+			<data element_type="i8" shape="32, 32, 1, 1" offset="394376" size="1024" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -7619,7 +7619,7 @@
 			</output>
 		</layer>
 		<layer id="492" name="Constant_283230" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="395412" size="128" />
+			<data element_type="f32" shape="32, 1, 1, 1" offset="395400" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -7680,7 +7680,7 @@
 			</output>
 		</layer>
 		<layer id="495" name="Reshape_594_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 32, 1, 1" offset="395540" size="64" />
+			<data element_type="f16" shape="1, 32, 1, 1" offset="395528" size="64" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -7756,25 +7756,25 @@
 			</output>
 		</layer>
 		<layer id="499" name="/merge4/m/m.0/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="395592" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="500" name="/merge4/m/m.0/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="84052" size="4" />
+			<data element_type="f32" shape="" offset="395596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="501" name="/merge4/m/m.0/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="395592" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="502" name="/merge4/m/m.0/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="84052" size="4" />
+			<data element_type="f32" shape="" offset="395596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7803,7 +7803,7 @@
 			</output>
 		</layer>
 		<layer id="504" name="Constant_283233" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 32, 3, 3" offset="395604" size="9216" />
+			<data element_type="i8" shape="32, 32, 3, 3" offset="395600" size="9216" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -7833,7 +7833,7 @@
 			</output>
 		</layer>
 		<layer id="506" name="Constant_283235" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="404820" size="128" />
+			<data element_type="f32" shape="32, 1, 1, 1" offset="404816" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -7894,7 +7894,7 @@
 			</output>
 		</layer>
 		<layer id="509" name="Reshape_611_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 32, 1, 1" offset="404948" size="64" />
+			<data element_type="f16" shape="1, 32, 1, 1" offset="404944" size="64" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -7970,25 +7970,25 @@
 			</output>
 		</layer>
 		<layer id="513" name="/merge4/m/m.0/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="405012" size="4" />
+			<data element_type="f32" shape="" offset="405008" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="514" name="/merge4/m/m.0/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="405016" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="515" name="/merge4/m/m.0/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="405012" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="515" name="/merge4/m/m.0/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="405008" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="516" name="/merge4/m/m.0/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="405016" size="4" />
+			<data element_type="f32" shape="" offset="405012" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8017,7 +8017,7 @@
 			</output>
 		</layer>
 		<layer id="518" name="Constant_283238" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 160, 1, 1" offset="405020" size="5120" />
+			<data element_type="i8" shape="32, 160, 1, 1" offset="405016" size="5120" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -8047,7 +8047,7 @@
 			</output>
 		</layer>
 		<layer id="520" name="Constant_283240" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="410140" size="128" />
+			<data element_type="f32" shape="32, 1, 1, 1" offset="410136" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -8108,7 +8108,7 @@
 			</output>
 		</layer>
 		<layer id="523" name="Reshape_628_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 32, 1, 1" offset="410268" size="64" />
+			<data element_type="f16" shape="1, 32, 1, 1" offset="410264" size="64" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -8184,25 +8184,25 @@
 			</output>
 		</layer>
 		<layer id="527" name="/merge4/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="405012" size="4" />
+			<data element_type="f32" shape="" offset="405008" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="528" name="/merge4/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="405016" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="529" name="/merge4/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="405012" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="529" name="/merge4/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="405008" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="530" name="/merge4/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="405016" size="4" />
+			<data element_type="f32" shape="" offset="405012" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8256,7 +8256,7 @@
 			</output>
 		</layer>
 		<layer id="533" name="Constant_283243" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 1, 1" offset="410332" size="4096" />
+			<data element_type="i8" shape="64, 64, 1, 1" offset="410328" size="4096" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -8286,7 +8286,7 @@
 			</output>
 		</layer>
 		<layer id="535" name="Constant_283245" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="414428" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="414424" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -8347,7 +8347,7 @@
 			</output>
 		</layer>
 		<layer id="538" name="Reshape_646_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 64, 1, 1" offset="414684" size="128" />
+			<data element_type="f16" shape="1, 64, 1, 1" offset="414680" size="128" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -8423,25 +8423,25 @@
 			</output>
 		</layer>
 		<layer id="542" name="/merge4/cv3/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="414812" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="543" name="/merge4/cv3/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="414816" size="4" />
+			<data element_type="f32" shape="" offset="414808" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="544" name="/merge4/cv3/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="414812" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="545" name="/merge4/cv3/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="414816" size="4" />
+			<data element_type="f32" shape="" offset="414808" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8470,7 +8470,7 @@
 			</output>
 		</layer>
 		<layer id="547" name="Constant_283248" type="Const" version="opset1">
-			<data element_type="i8" shape="48, 64, 1, 1" offset="414820" size="3072" />
+			<data element_type="i8" shape="48, 64, 1, 1" offset="414812" size="3072" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>48</dim>
@@ -8500,7 +8500,7 @@
 			</output>
 		</layer>
 		<layer id="549" name="Constant_283250" type="Const" version="opset1">
-			<data element_type="f32" shape="48, 1, 1, 1" offset="417892" size="192" />
+			<data element_type="f32" shape="48, 1, 1, 1" offset="417884" size="192" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>48</dim>
@@ -8561,7 +8561,7 @@
 			</output>
 		</layer>
 		<layer id="552" name="Reshape_663_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 48, 1, 1" offset="418084" size="96" />
+			<data element_type="f16" shape="1, 48, 1, 1" offset="418076" size="96" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -8637,25 +8637,25 @@
 			</output>
 		</layer>
 		<layer id="556" name="/lat4/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="41996" size="4" />
+			<data element_type="f32" shape="" offset="41980" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="557" name="/lat4/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="42000" size="4" />
+			<data element_type="f32" shape="" offset="41984" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="558" name="/lat4/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="41996" size="4" />
+			<data element_type="f32" shape="" offset="41980" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="559" name="/lat4/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="42000" size="4" />
+			<data element_type="f32" shape="" offset="41984" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8684,7 +8684,7 @@
 			</output>
 		</layer>
 		<layer id="561" name="/up_1/Constant" type="Const" version="opset1">
-			<data element_type="f32" shape="4" offset="389056" size="16" />
+			<data element_type="f32" shape="4" offset="389040" size="16" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -8717,25 +8717,25 @@
 			</output>
 		</layer>
 		<layer id="563" name="/up_1/Resize/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="41996" size="4" />
+			<data element_type="f32" shape="" offset="41980" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="564" name="/up_1/Resize/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="42000" size="4" />
+			<data element_type="f32" shape="" offset="41984" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="565" name="/up_1/Resize/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="41996" size="4" />
+			<data element_type="f32" shape="" offset="41980" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="566" name="/up_1/Resize/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="42000" size="4" />
+			<data element_type="f32" shape="" offset="41984" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8789,7 +8789,7 @@
 			</output>
 		</layer>
 		<layer id="569" name="Constant_283253" type="Const" version="opset1">
-			<data element_type="i8" shape="24, 96, 1, 1" offset="418180" size="2304" />
+			<data element_type="i8" shape="24, 96, 1, 1" offset="418172" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>24</dim>
@@ -8819,7 +8819,7 @@
 			</output>
 		</layer>
 		<layer id="571" name="Constant_283255" type="Const" version="opset1">
-			<data element_type="f32" shape="24, 1, 1, 1" offset="420484" size="96" />
+			<data element_type="f32" shape="24, 1, 1, 1" offset="420476" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>24</dim>
@@ -8880,7 +8880,7 @@
 			</output>
 		</layer>
 		<layer id="574" name="Reshape_684_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 24, 1, 1" offset="420580" size="48" />
+			<data element_type="f16" shape="1, 24, 1, 1" offset="420572" size="48" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -8956,25 +8956,25 @@
 			</output>
 		</layer>
 		<layer id="578" name="/merge3/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="420628" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="579" name="/merge3/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="420632" size="4" />
+			<data element_type="f32" shape="" offset="420620" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="580" name="/merge3/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="420628" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="581" name="/merge3/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="420632" size="4" />
+			<data element_type="f32" shape="" offset="420620" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9003,7 +9003,7 @@
 			</output>
 		</layer>
 		<layer id="583" name="Constant_283258" type="Const" version="opset1">
-			<data element_type="i8" shape="24, 24, 1, 1" offset="420636" size="576" />
+			<data element_type="i8" shape="24, 24, 1, 1" offset="420624" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>24</dim>
@@ -9033,7 +9033,7 @@
 			</output>
 		</layer>
 		<layer id="585" name="Constant_283260" type="Const" version="opset1">
-			<data element_type="f32" shape="24, 1, 1, 1" offset="421212" size="96" />
+			<data element_type="f32" shape="24, 1, 1, 1" offset="421200" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>24</dim>
@@ -9094,7 +9094,7 @@
 			</output>
 		</layer>
 		<layer id="588" name="Reshape_701_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 24, 1, 1" offset="421308" size="48" />
+			<data element_type="f16" shape="1, 24, 1, 1" offset="421296" size="48" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -9170,25 +9170,25 @@
 			</output>
 		</layer>
 		<layer id="592" name="/merge3/m/m.0/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="421356" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="593" name="/merge3/m/m.0/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="421360" size="4" />
+			<data element_type="f32" shape="" offset="84036" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="594" name="/merge3/m/m.0/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="421356" size="4" />
+			<data element_type="f32" shape="" offset="536" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="595" name="/merge3/m/m.0/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="421360" size="4" />
+			<data element_type="f32" shape="" offset="84036" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9217,7 +9217,7 @@
 			</output>
 		</layer>
 		<layer id="597" name="Constant_283263" type="Const" version="opset1">
-			<data element_type="i8" shape="24, 24, 3, 3" offset="421364" size="5184" />
+			<data element_type="i8" shape="24, 24, 3, 3" offset="421344" size="5184" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>24</dim>
@@ -9247,7 +9247,7 @@
 			</output>
 		</layer>
 		<layer id="599" name="Constant_283265" type="Const" version="opset1">
-			<data element_type="f32" shape="24, 1, 1, 1" offset="426548" size="96" />
+			<data element_type="f32" shape="24, 1, 1, 1" offset="426528" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>24</dim>
@@ -9308,7 +9308,7 @@
 			</output>
 		</layer>
 		<layer id="602" name="Reshape_718_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 24, 1, 1" offset="426644" size="48" />
+			<data element_type="f16" shape="1, 24, 1, 1" offset="426624" size="48" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -9384,25 +9384,25 @@
 			</output>
 		</layer>
 		<layer id="606" name="/merge3/m/m.0/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="426672" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="607" name="/merge3/m/m.0/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="32768" size="4" />
+			<data element_type="f32" shape="" offset="426676" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="608" name="/merge3/m/m.0/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="426672" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="609" name="/merge3/m/m.0/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="32768" size="4" />
+			<data element_type="f32" shape="" offset="426676" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9431,7 +9431,7 @@
 			</output>
 		</layer>
 		<layer id="611" name="Constant_283268" type="Const" version="opset1">
-			<data element_type="i8" shape="24, 96, 1, 1" offset="426692" size="2304" />
+			<data element_type="i8" shape="24, 96, 1, 1" offset="426680" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>24</dim>
@@ -9461,7 +9461,7 @@
 			</output>
 		</layer>
 		<layer id="613" name="Constant_283270" type="Const" version="opset1">
-			<data element_type="f32" shape="24, 1, 1, 1" offset="428996" size="96" />
+			<data element_type="f32" shape="24, 1, 1, 1" offset="428984" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>24</dim>
@@ -9522,7 +9522,7 @@
 			</output>
 		</layer>
 		<layer id="616" name="Reshape_735_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 24, 1, 1" offset="429092" size="48" />
+			<data element_type="f16" shape="1, 24, 1, 1" offset="429080" size="48" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -9598,25 +9598,25 @@
 			</output>
 		</layer>
 		<layer id="620" name="/merge3/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="426672" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="621" name="/merge3/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="32768" size="4" />
+			<data element_type="f32" shape="" offset="426676" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="622" name="/merge3/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="5960" size="4" />
+			<data element_type="f32" shape="" offset="426672" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="623" name="/merge3/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="32768" size="4" />
+			<data element_type="f32" shape="" offset="426676" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9670,7 +9670,7 @@
 			</output>
 		</layer>
 		<layer id="626" name="Constant_283273" type="Const" version="opset1">
-			<data element_type="i8" shape="48, 48, 1, 1" offset="429140" size="2304" />
+			<data element_type="i8" shape="48, 48, 1, 1" offset="429128" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>48</dim>
@@ -9700,7 +9700,7 @@
 			</output>
 		</layer>
 		<layer id="628" name="Constant_283275" type="Const" version="opset1">
-			<data element_type="f32" shape="48, 1, 1, 1" offset="431444" size="192" />
+			<data element_type="f32" shape="48, 1, 1, 1" offset="431432" size="192" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>48</dim>
@@ -9761,7 +9761,7 @@
 			</output>
 		</layer>
 		<layer id="631" name="Reshape_753_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 48, 1, 1" offset="431636" size="96" />
+			<data element_type="f16" shape="1, 48, 1, 1" offset="431624" size="96" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -9837,25 +9837,25 @@
 			</output>
 		</layer>
 		<layer id="635" name="/merge3/cv3/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="431732" size="4" />
+			<data element_type="f32" shape="" offset="431720" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="636" name="/merge3/cv3/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="431736" size="4" />
+			<data element_type="f32" shape="" offset="431724" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="637" name="/merge3/cv3/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="431732" size="4" />
+			<data element_type="f32" shape="" offset="431720" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="638" name="/merge3/cv3/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="431736" size="4" />
+			<data element_type="f32" shape="" offset="431724" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9884,7 +9884,7 @@
 			</output>
 		</layer>
 		<layer id="640" name="Constant_283278" type="Const" version="opset1">
-			<data element_type="i8" shape="27, 48, 1, 1" offset="431740" size="1296" />
+			<data element_type="i8" shape="27, 48, 1, 1" offset="431728" size="1296" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>27</dim>
@@ -9914,7 +9914,7 @@
 			</output>
 		</layer>
 		<layer id="642" name="Constant_283280" type="Const" version="opset1">
-			<data element_type="f32" shape="27, 1, 1, 1" offset="433036" size="108" />
+			<data element_type="f32" shape="27, 1, 1, 1" offset="433024" size="108" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>27</dim>
@@ -9975,7 +9975,7 @@
 			</output>
 		</layer>
 		<layer id="645" name="Reshape_770_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 27, 1, 1" offset="433144" size="54" />
+			<data element_type="f16" shape="1, 27, 1, 1" offset="433132" size="54" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -10033,7 +10033,7 @@
 			</output>
 		</layer>
 		<layer id="648" name="/Constant" type="Const" version="opset1">
-			<data element_type="i64" shape="5" offset="433200" size="40" />
+			<data element_type="i64" shape="5" offset="433192" size="40" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -10067,7 +10067,7 @@
 			</output>
 		</layer>
 		<layer id="650" name="Constant_774" type="Const" version="opset1">
-			<data element_type="i64" shape="5" offset="433240" size="40" />
+			<data element_type="i64" shape="5" offset="433232" size="40" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>5</dim>
@@ -10118,7 +10118,7 @@
 			</output>
 		</layer>
 		<layer id="653" name="/Constant_10" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433280" size="8" />
+			<data element_type="i64" shape="1" offset="433272" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_10_output_0">
 					<dim>1</dim>
@@ -10126,7 +10126,7 @@
 			</output>
 		</layer>
 		<layer id="654" name="/Constant_11" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433288" size="8" />
+			<data element_type="i64" shape="1" offset="433280" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_11_output_0">
 					<dim>1</dim>
@@ -10134,7 +10134,7 @@
 			</output>
 		</layer>
 		<layer id="655" name="/Constant_12" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433296" size="8" />
+			<data element_type="i64" shape="1" offset="433288" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_12_output_0">
 					<dim>1</dim>
@@ -10142,7 +10142,7 @@
 			</output>
 		</layer>
 		<layer id="656" name="/Constant_9" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433304" size="8" />
+			<data element_type="i64" shape="1" offset="433296" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_9_output_0">
 					<dim>1</dim>
@@ -10182,7 +10182,7 @@
 			</output>
 		</layer>
 		<layer id="658" name="Constant_6110_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="433312" size="2" />
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="433304" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -10246,7 +10246,7 @@
 			</output>
 		</layer>
 		<layer id="661" name="Constant_6053_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 32, 56, 2" offset="433314" size="7168" />
+			<data element_type="f16" shape="1, 1, 32, 56, 2" offset="433306" size="7168" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -10310,7 +10310,7 @@
 			</output>
 		</layer>
 		<layer id="664" name="/Constant_17" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433288" size="8" />
+			<data element_type="i64" shape="1" offset="433280" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_17_output_0">
 					<dim>1</dim>
@@ -10318,7 +10318,7 @@
 			</output>
 		</layer>
 		<layer id="665" name="/Constant_18" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433304" size="8" />
+			<data element_type="i64" shape="1" offset="433296" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_18_output_0">
 					<dim>1</dim>
@@ -10326,7 +10326,7 @@
 			</output>
 		</layer>
 		<layer id="666" name="/Constant_19" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433296" size="8" />
+			<data element_type="i64" shape="1" offset="433288" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_19_output_0">
 					<dim>1</dim>
@@ -10334,7 +10334,7 @@
 			</output>
 		</layer>
 		<layer id="667" name="/Constant_16" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433304" size="8" />
+			<data element_type="i64" shape="1" offset="433296" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_16_output_0">
 					<dim>1</dim>
@@ -10374,7 +10374,7 @@
 			</output>
 		</layer>
 		<layer id="669" name="Constant_6111_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="440482" size="2" />
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="440474" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -10438,7 +10438,7 @@
 			</output>
 		</layer>
 		<layer id="672" name="Constant_6112_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="440482" size="2" />
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="440474" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -10502,7 +10502,7 @@
 			</output>
 		</layer>
 		<layer id="675" name="onnx::Mul_1010_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="440484" size="12" />
+			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="440476" size="12" />
 			<output>
 				<port id="0" precision="FP16" names="onnx::Mul_1010">
 					<dim>1</dim>
@@ -10566,7 +10566,7 @@
 			</output>
 		</layer>
 		<layer id="678" name="/Constant_23" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433304" size="8" />
+			<data element_type="i64" shape="1" offset="433296" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_23_output_0">
 					<dim>1</dim>
@@ -10574,7 +10574,7 @@
 			</output>
 		</layer>
 		<layer id="679" name="/Constant_24" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="440496" size="8" />
+			<data element_type="i64" shape="1" offset="440488" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_24_output_0">
 					<dim>1</dim>
@@ -10582,7 +10582,7 @@
 			</output>
 		</layer>
 		<layer id="680" name="/Constant_25" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433296" size="8" />
+			<data element_type="i64" shape="1" offset="433288" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_25_output_0">
 					<dim>1</dim>
@@ -10590,7 +10590,7 @@
 			</output>
 		</layer>
 		<layer id="681" name="/Constant_22" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433304" size="8" />
+			<data element_type="i64" shape="1" offset="433296" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_22_output_0">
 					<dim>1</dim>
@@ -10665,7 +10665,7 @@
 			</output>
 		</layer>
 		<layer id="684" name="/Constant_26" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="440504" size="24" />
+			<data element_type="i64" shape="3" offset="440496" size="24" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -10698,7 +10698,7 @@
 			</output>
 		</layer>
 		<layer id="686" name="Constant_283283" type="Const" version="opset1">
-			<data element_type="i8" shape="27, 64, 1, 1" offset="440528" size="1728" />
+			<data element_type="i8" shape="27, 64, 1, 1" offset="440520" size="1728" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>27</dim>
@@ -10728,7 +10728,7 @@
 			</output>
 		</layer>
 		<layer id="688" name="Constant_283285" type="Const" version="opset1">
-			<data element_type="f32" shape="27, 1, 1, 1" offset="442256" size="108" />
+			<data element_type="f32" shape="27, 1, 1, 1" offset="442248" size="108" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>27</dim>
@@ -10789,7 +10789,7 @@
 			</output>
 		</layer>
 		<layer id="691" name="Reshape_789_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 27, 1, 1" offset="442364" size="54" />
+			<data element_type="f16" shape="1, 27, 1, 1" offset="442356" size="54" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -10847,7 +10847,7 @@
 			</output>
 		</layer>
 		<layer id="694" name="/Constant_1" type="Const" version="opset1">
-			<data element_type="i64" shape="5" offset="442424" size="40" />
+			<data element_type="i64" shape="5" offset="442416" size="40" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -10881,7 +10881,7 @@
 			</output>
 		</layer>
 		<layer id="696" name="Constant_793" type="Const" version="opset1">
-			<data element_type="i64" shape="5" offset="433240" size="40" />
+			<data element_type="i64" shape="5" offset="433232" size="40" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>5</dim>
@@ -10932,7 +10932,7 @@
 			</output>
 		</layer>
 		<layer id="699" name="/Constant_34" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433280" size="8" />
+			<data element_type="i64" shape="1" offset="433272" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_34_output_0">
 					<dim>1</dim>
@@ -10940,7 +10940,7 @@
 			</output>
 		</layer>
 		<layer id="700" name="/Constant_35" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433288" size="8" />
+			<data element_type="i64" shape="1" offset="433280" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_35_output_0">
 					<dim>1</dim>
@@ -10948,7 +10948,7 @@
 			</output>
 		</layer>
 		<layer id="701" name="/Constant_36" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433296" size="8" />
+			<data element_type="i64" shape="1" offset="433288" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_36_output_0">
 					<dim>1</dim>
@@ -10956,7 +10956,7 @@
 			</output>
 		</layer>
 		<layer id="702" name="/Constant_33" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433304" size="8" />
+			<data element_type="i64" shape="1" offset="433296" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_33_output_0">
 					<dim>1</dim>
@@ -10996,7 +10996,7 @@
 			</output>
 		</layer>
 		<layer id="704" name="Constant_6113_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="442464" size="2" />
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="442456" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -11060,7 +11060,7 @@
 			</output>
 		</layer>
 		<layer id="707" name="Constant_6063_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 16, 28, 2" offset="442466" size="1792" />
+			<data element_type="f16" shape="1, 1, 16, 28, 2" offset="442458" size="1792" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -11124,7 +11124,7 @@
 			</output>
 		</layer>
 		<layer id="710" name="/Constant_41" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433288" size="8" />
+			<data element_type="i64" shape="1" offset="433280" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_41_output_0">
 					<dim>1</dim>
@@ -11132,7 +11132,7 @@
 			</output>
 		</layer>
 		<layer id="711" name="/Constant_42" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433304" size="8" />
+			<data element_type="i64" shape="1" offset="433296" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_42_output_0">
 					<dim>1</dim>
@@ -11140,7 +11140,7 @@
 			</output>
 		</layer>
 		<layer id="712" name="/Constant_43" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433296" size="8" />
+			<data element_type="i64" shape="1" offset="433288" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_43_output_0">
 					<dim>1</dim>
@@ -11148,7 +11148,7 @@
 			</output>
 		</layer>
 		<layer id="713" name="/Constant_40" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433304" size="8" />
+			<data element_type="i64" shape="1" offset="433296" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_40_output_0">
 					<dim>1</dim>
@@ -11188,7 +11188,7 @@
 			</output>
 		</layer>
 		<layer id="715" name="Constant_6114_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="440482" size="2" />
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="440474" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -11252,7 +11252,7 @@
 			</output>
 		</layer>
 		<layer id="718" name="Constant_6115_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="440482" size="2" />
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="440474" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -11316,7 +11316,7 @@
 			</output>
 		</layer>
 		<layer id="721" name="onnx::Mul_1049_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="444258" size="12" />
+			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="444250" size="12" />
 			<output>
 				<port id="0" precision="FP16" names="onnx::Mul_1049">
 					<dim>1</dim>
@@ -11380,7 +11380,7 @@
 			</output>
 		</layer>
 		<layer id="724" name="/Constant_47" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433304" size="8" />
+			<data element_type="i64" shape="1" offset="433296" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_47_output_0">
 					<dim>1</dim>
@@ -11388,7 +11388,7 @@
 			</output>
 		</layer>
 		<layer id="725" name="/Constant_48" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="440496" size="8" />
+			<data element_type="i64" shape="1" offset="440488" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_48_output_0">
 					<dim>1</dim>
@@ -11396,7 +11396,7 @@
 			</output>
 		</layer>
 		<layer id="726" name="/Constant_49" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433296" size="8" />
+			<data element_type="i64" shape="1" offset="433288" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_49_output_0">
 					<dim>1</dim>
@@ -11404,7 +11404,7 @@
 			</output>
 		</layer>
 		<layer id="727" name="/Constant_46" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433304" size="8" />
+			<data element_type="i64" shape="1" offset="433296" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_46_output_0">
 					<dim>1</dim>
@@ -11479,7 +11479,7 @@
 			</output>
 		</layer>
 		<layer id="730" name="/Constant_50" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="444272" size="24" />
+			<data element_type="i64" shape="3" offset="444264" size="24" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -11512,7 +11512,7 @@
 			</output>
 		</layer>
 		<layer id="732" name="Constant_283288" type="Const" version="opset1">
-			<data element_type="i8" shape="27, 128, 1, 1" offset="444296" size="3456" />
+			<data element_type="i8" shape="27, 128, 1, 1" offset="444288" size="3456" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>27</dim>
@@ -11542,7 +11542,7 @@
 			</output>
 		</layer>
 		<layer id="734" name="Constant_283290" type="Const" version="opset1">
-			<data element_type="f32" shape="27, 1, 1, 1" offset="447752" size="108" />
+			<data element_type="f32" shape="27, 1, 1, 1" offset="447744" size="108" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>27</dim>
@@ -11603,7 +11603,7 @@
 			</output>
 		</layer>
 		<layer id="737" name="Reshape_808_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 27, 1, 1" offset="447860" size="54" />
+			<data element_type="f16" shape="1, 27, 1, 1" offset="447852" size="54" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -11661,7 +11661,7 @@
 			</output>
 		</layer>
 		<layer id="740" name="/Constant_2" type="Const" version="opset1">
-			<data element_type="i64" shape="5" offset="447920" size="40" />
+			<data element_type="i64" shape="5" offset="447912" size="40" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -11695,7 +11695,7 @@
 			</output>
 		</layer>
 		<layer id="742" name="Constant_812" type="Const" version="opset1">
-			<data element_type="i64" shape="5" offset="433240" size="40" />
+			<data element_type="i64" shape="5" offset="433232" size="40" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>5</dim>
@@ -11746,7 +11746,7 @@
 			</output>
 		</layer>
 		<layer id="745" name="/Constant_58" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433280" size="8" />
+			<data element_type="i64" shape="1" offset="433272" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_58_output_0">
 					<dim>1</dim>
@@ -11754,7 +11754,7 @@
 			</output>
 		</layer>
 		<layer id="746" name="/Constant_59" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433288" size="8" />
+			<data element_type="i64" shape="1" offset="433280" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_59_output_0">
 					<dim>1</dim>
@@ -11762,7 +11762,7 @@
 			</output>
 		</layer>
 		<layer id="747" name="/Constant_60" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433296" size="8" />
+			<data element_type="i64" shape="1" offset="433288" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_60_output_0">
 					<dim>1</dim>
@@ -11770,7 +11770,7 @@
 			</output>
 		</layer>
 		<layer id="748" name="/Constant_57" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433304" size="8" />
+			<data element_type="i64" shape="1" offset="433296" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_57_output_0">
 					<dim>1</dim>
@@ -11810,7 +11810,7 @@
 			</output>
 		</layer>
 		<layer id="750" name="Constant_6116_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="447960" size="2" />
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="447952" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -11874,7 +11874,7 @@
 			</output>
 		</layer>
 		<layer id="753" name="Constant_6073_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 8, 14, 2" offset="447962" size="448" />
+			<data element_type="f16" shape="1, 1, 8, 14, 2" offset="447954" size="448" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -11938,7 +11938,7 @@
 			</output>
 		</layer>
 		<layer id="756" name="/Constant_65" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433288" size="8" />
+			<data element_type="i64" shape="1" offset="433280" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_65_output_0">
 					<dim>1</dim>
@@ -11946,7 +11946,7 @@
 			</output>
 		</layer>
 		<layer id="757" name="/Constant_66" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433304" size="8" />
+			<data element_type="i64" shape="1" offset="433296" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_66_output_0">
 					<dim>1</dim>
@@ -11954,7 +11954,7 @@
 			</output>
 		</layer>
 		<layer id="758" name="/Constant_67" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433296" size="8" />
+			<data element_type="i64" shape="1" offset="433288" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_67_output_0">
 					<dim>1</dim>
@@ -11962,7 +11962,7 @@
 			</output>
 		</layer>
 		<layer id="759" name="/Constant_64" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433304" size="8" />
+			<data element_type="i64" shape="1" offset="433296" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_64_output_0">
 					<dim>1</dim>
@@ -12002,7 +12002,7 @@
 			</output>
 		</layer>
 		<layer id="761" name="Constant_6117_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="440482" size="2" />
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="440474" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -12066,7 +12066,7 @@
 			</output>
 		</layer>
 		<layer id="764" name="Constant_6118_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="440482" size="2" />
+			<data element_type="f16" shape="1, 1, 1, 1, 1" offset="440474" size="2" />
 			<output>
 				<port id="0" precision="FP16">
 					<dim>1</dim>
@@ -12130,7 +12130,7 @@
 			</output>
 		</layer>
 		<layer id="767" name="onnx::Mul_1088_compressed" type="Const" version="opset1">
-			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="448410" size="12" />
+			<data element_type="f16" shape="1, 3, 1, 1, 2" offset="448402" size="12" />
 			<output>
 				<port id="0" precision="FP16" names="onnx::Mul_1088">
 					<dim>1</dim>
@@ -12194,7 +12194,7 @@
 			</output>
 		</layer>
 		<layer id="770" name="/Constant_71" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433304" size="8" />
+			<data element_type="i64" shape="1" offset="433296" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_71_output_0">
 					<dim>1</dim>
@@ -12202,7 +12202,7 @@
 			</output>
 		</layer>
 		<layer id="771" name="/Constant_72" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="440496" size="8" />
+			<data element_type="i64" shape="1" offset="440488" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_72_output_0">
 					<dim>1</dim>
@@ -12210,7 +12210,7 @@
 			</output>
 		</layer>
 		<layer id="772" name="/Constant_73" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433296" size="8" />
+			<data element_type="i64" shape="1" offset="433288" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_73_output_0">
 					<dim>1</dim>
@@ -12218,7 +12218,7 @@
 			</output>
 		</layer>
 		<layer id="773" name="/Constant_70" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="433304" size="8" />
+			<data element_type="i64" shape="1" offset="433296" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_70_output_0">
 					<dim>1</dim>
@@ -12293,7 +12293,7 @@
 			</output>
 		</layer>
 		<layer id="776" name="/Constant_74" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="448424" size="24" />
+			<data element_type="i64" shape="3" offset="448416" size="24" />
 			<rt_info>
 				<attribute name="DisablePrecisionConversion" version="0" value="dynamic:f16" />
 			</rt_info>
@@ -13172,11 +13172,11 @@
 		<info name="OpenVINO Runtime" value="2026.5.0-23836-f36b4c17f38-releases/2026/5" />
 		<Runtime_version value="2026.5.0-23836-f36b4c17f38-releases/2026/5" />
 		<conversion_parameters>
-			<input_model value="DIR/marvin_det.onnx" />
+			<input_model value="DIR/marvin_det_256x448.onnx" />
 			<is_python_object value="False" />
 		</conversion_parameters>
 		<framework>
-			<marvin_meta value="{&quot;anchors&quot;: [[[7.0, 5.866668701171875], [12.599990844726562, 14.0], [25.20000457763672, 17.962265014648438]], [[29.333328247070312, 33.599998474121094], [61.33331298828125, 24.5], [49.660377502441406, 48.60377502441406]], [[83.20001220703125, 64.5333251953125], [122.49998474121094, 105.13206481933594], [202.867919921875, 172.1999969482422]]], &quot;input_hw&quot;: [256, 448], &quot;steps&quot;: 8507, &quot;train_seconds&quot;: 8100.726085220998, &quot;batch&quot;: 32, &quot;trained_input_hw&quot;: [384, 640]}" />
+			<marvin_meta value="{&quot;anchors&quot;: [[[7.0, 5.866668701171875], [12.599990844726562, 14.0], [25.20000457763672, 17.962265014648438]], [[29.333328247070312, 33.599998474121094], [61.33331298828125, 24.5], [49.660377502441406, 48.60377502441406]], [[83.20001220703125, 64.5333251953125], [122.49998474121094, 105.13206481933594], [202.867919921875, 172.1999969482422]]], &quot;input_hw&quot;: [256, 448], &quot;widths&quot;: [16, 32, 48, 96, 128], &quot;steps&quot;: 3337, &quot;train_seconds&quot;: 6600.734528159001, &quot;batch&quot;: 32, &quot;trained_input_hw&quot;: [384, 640]}" />
 			<names value="{0: 'body', 1: 'solar_panel', 2: 'antenna', 3: 'thruster'}" />
 			<stride value="32" />
 		</framework>
