@@ -135,6 +135,10 @@ class ApfService:
 
     def _publish(self, out: CycleOutput) -> None:
         mission_id = self.guidance.mission_id
+        # Events first: a cycle that ends a hold says so before the moves it sends, so no recording shows
+        # a move stamped inside a hold when the bus clock ticks between the two puts.
+        for event in out.events:
+            self._publish_event(mission_id, event)
         for command in out.commands:
             publisher = self._command_publisher(command.drone_id)
             publisher.put(
@@ -146,8 +150,6 @@ class ApfService:
                 )
             )
             self.ctx.health.incr("commands")
-        for event in out.events:
-            self._publish_event(mission_id, event)
         if out.cycle and self.ctx.config.record_guidance:
             self._publish_record(mission_id, out)
         if out.finished:
