@@ -4,7 +4,6 @@ quiet in simulated time makes the lab hold."""
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
 
 import msgspec
 
@@ -15,15 +14,7 @@ from sim.campaign.runner import FEED_LAG_S, FeedWatch
 from sim.lab import SimLab
 from sim.world import World
 from tests.contract.examples import EXAMPLES
-
-
-def _until(condition: Callable[[], bool], timeout_s: float = 5.0) -> bool:
-    deadline = time.monotonic() + timeout_s
-    while not condition():
-        if time.monotonic() > deadline:
-            return False
-        time.sleep(0.01)
-    return True
+from tests.waiting import wait_until
 
 
 def test_all_reported_waits_for_every_drone_and_behind_follows_each_feed() -> None:
@@ -40,7 +31,7 @@ def test_all_reported_waits_for_every_drone_and_behind_follows_each_feed() -> No
 
         status("d1")
         status("d9")  # not in this mission: neither counts nor lags
-        assert _until(lambda: "d1" not in feeds.silent_drones())
+        assert wait_until(lambda: "d1" not in feeds.silent_drones(), 5.0)
         assert feeds.silent_drones() == ["d2"] and not feeds.all_reported.is_set()
         status("d2")
         assert feeds.all_reported.wait(5.0)
@@ -60,7 +51,7 @@ def test_all_reported_waits_for_every_drone_and_behind_follows_each_feed() -> No
         lab.clock.advance(FEED_LAG_S * 0.4)
         assert feeds.behind()  # d2's status is now 1.2 lag old
         status("d2")
-        assert _until(lambda: not feeds.behind())
+        assert wait_until(lambda: not feeds.behind(), 5.0)
         feeds.close()
     finally:
         lab.close()

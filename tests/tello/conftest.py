@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 import threading
-import time
 import uuid
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 import pytest
@@ -18,20 +17,11 @@ from services.tello_gateway.service import TelloGateway
 from sim.lab import run_world
 from sim.tello.simulator import TelloSimulator
 from sim.world import World
+from tests.waiting import wait_until
 
 DRONES = ("d1", "d2", "d3")
 RATE = 5.0
 """Simulated seconds per real second in these tests."""
-
-
-def wait_until(predicate: Callable[[], bool], timeout_s: float = 10.0) -> bool:
-    """Poll in real time (a wait, not a timed assertion)."""
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        if predicate():
-            return True
-        time.sleep(0.01)
-    return predicate()
 
 
 @dataclass

@@ -9,7 +9,8 @@ import pytest
 
 from schemas.system import EStop
 from schemas.tello import DroneCommand, Go, Land, Takeoff
-from tests.tello.conftest import DRONES, Lab, wait_until
+from tests.tello.conftest import DRONES, Lab
+from tests.waiting import wait_until
 
 _ids = itertools.count(1)
 
