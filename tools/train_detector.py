@@ -364,8 +364,8 @@ def train(
         initialise_biases(model, height * width)
     model = model.to(device, memory_format=torch.channels_last)
     ema = Ema(model)
-    # inductor fuses the batch-norm and SiLU passes oneDNN leaves apart: forward + backward of 32 frames
-    # at 384x640 took 2.4 s against 3.1 s eager on the 2-core AVX2 EPYC, after 143 s of compiling
+    # worth it on a CPU for a run of an hour or more: on the 2-core AVX2 EPYC, run 6's steps took 2.08 s
+    # compiled against 2.52 s eager, after about 2 min of compiling the two graphs (MODEL_CARD.md)
     network = torch.compile(model, dynamic=False) if compile_network else model
     loss_fn = YoloLoss(model, class_weights, obj_iou_ratio, gains)
     decay, no_decay = [], []
@@ -374,7 +374,9 @@ def train(
     opt = torch.optim.AdamW([{"params": decay, "weight_decay": 5e-4}, {"params": no_decay, "weight_decay": 0.0}], lr=lr)
     print(
         f"anchors {anchors}; widths {model.widths}, {sum(p.numel() for p in model.parameters())} parameters; "
-        f"input {height}x{width}; {device.type} {precision}; batch {batch}; {workers} batch workers"
+        f"input {height}x{width}; {device.type} {precision}"
+        + (" compiled" if compile_network else "")
+        + f"; batch {batch}; {workers} batch workers"
         + (f"; every 2nd step {crop_batch} crops of {crop_hw[0]}x{crop_hw[1]}" if crop_hw else ""),
         flush=True,
     )
@@ -498,7 +500,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--compile",
         action="store_true",
-        help="run the network through torch.compile (about 1.3x faster steps on a CPU, after minutes of compiling)",
+        help="run the network through torch.compile (1.2x faster steps on a 2-core CPU, after 2 min of compiling)",
     )
     args = parser.parse_args(argv)
     if len(args.widths) != 5:
