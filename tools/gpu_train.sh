@@ -10,8 +10,9 @@
 #   Back here: python -m tools.export_detector --checkpoint <files_at>/run.pt --out services/vision/models
 #
 # Settings (environment): HW (model input, default the shipped 384,640), COUNT (training renders),
-# INIT (checkpoint to continue; empty: from scratch with WIDTHS), BATCH, CROP_BATCH, LR, DEADLINE_S,
-# DEVICE (cpu for a dry run of the script on a machine without a GPU).
+# INIT (checkpoint to continue; empty: from scratch with WIDTHS), WIDEN (widths to widen INIT to first,
+# keeping what it computes: tools/widen_detector.py; e.g. 16,32,64,128,192), BATCH, CROP_BATCH, LR,
+# DEADLINE_S, DEVICE (cpu for a dry run of the script on a machine without a GPU).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 started=$(date +%s)
@@ -20,6 +21,7 @@ HW=${HW:-384,640}
 COUNT=${COUNT:-16000}
 INIT=${INIT-tools/checkpoints/marvin_det_run5.pt}
 WIDTHS=${WIDTHS:-16,32,48,96,128}
+WIDEN=${WIDEN:-}
 BATCH=${BATCH:-128}
 CROP_BATCH=${CROP_BATCH:-256}
 LR=${LR:-1.5e-3}
@@ -41,6 +43,12 @@ if [ "$DEVICE" = cuda ]; then
 fi
 
 cores=$(nproc)
+if [ -n "$WIDEN" ]; then
+    [ -n "$INIT" ] || { echo "WIDEN needs an INIT checkpoint to widen" >&2; exit 2; }
+    # a wider network that starts at INIT's accuracy: a 9-minute call could not train one from scratch
+    python3 -m tools.widen_detector --checkpoint "$INIT" --widths "$WIDEN" --out "$OUT/init_widened.pt"
+    INIT="$OUT/init_widened.pt"
+fi
 train_args=(--gains 0.1,0.7,0.15 --class-weights 1,1,3,2 --obj-iou-ratio 0.6 --crop 256,320)
 init_args=()
 [ -n "$INIT" ] && init_args=(--init "$INIT")
