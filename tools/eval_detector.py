@@ -78,9 +78,13 @@ def detect_all(infer: Infer, images: np.ndarray, conf: float) -> tuple[list[np.n
     return out, 1000.0 * total / max(len(images), 1)
 
 
-def heldout_set(data_dir: Path) -> tuple[np.ndarray, list[np.ndarray]]:
-    images = np.load(data_dir / "heldout_images.npy", mmap_mode="r")
-    labels = np.load(data_dir / "heldout_labels.npy")
+def rendered_set(data_dir: Path, split: str = "heldout", count: int = 0) -> tuple[np.ndarray, list[np.ndarray]]:
+    """A gen_dataset split: its images (the first `count`; 0: all) and each image's truth rows."""
+    images = np.load(data_dir / f"{split}_images.npy", mmap_mode="r")
+    if count > 0:
+        images = images[:count]
+    labels = np.load(data_dir / f"{split}_labels.npy")
+    labels = labels[labels[:, 0] < len(images)]
     return images, [labels[labels[:, 0] == i, 1:] for i in range(len(images))]
 
 
@@ -211,7 +215,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--conf", type=float, default=0.001, help="score floor for the PR curve (YOLOv5 val uses 0.001)"
     )
-    parser.add_argument("--skip-heldout", action="store_true")
+    parser.add_argument(
+        "--split",
+        choices=("heldout", "train"),
+        default="heldout",
+        help="the rendered set to score; train: how well the model fits scenes it learned from",
+    )
+    parser.add_argument("--count", type=int, default=0, help="score only the split's first COUNT images (0: all)")
+    parser.add_argument("--skip-heldout", action="store_true", help="score no rendered split, only the campaign")
     parser.add_argument("--skip-campaign", action="store_true")
     parser.add_argument("--breakdown", action="store_true", help="also print where the held-out AP is lost")
     args = parser.parse_args(argv)
@@ -221,15 +232,16 @@ def main(argv: list[str] | None = None) -> int:
         infer, input_hw, description = openvino_runner(args.model)
     print(description, flush=True)
     if not args.skip_heldout:
-        images, truths = heldout_set(args.data)
+        images, truths = rendered_set(args.data, args.split, args.count)
         if images.shape[1:3] != input_hw:
             parser.error(
-                f"Expected held-out images of the model's input {input_hw}, got {images.shape[1:3]} in {args.data} "
+                f"Expected {args.split} images of the model's input {input_hw}, got {images.shape[1:3]} in {args.data} "
                 "(render them with gen_dataset --input-hw)"
             )
         dets, ms = detect_all(infer, images, args.conf)
-        print(f"held-out ({ms:.1f} ms/inference):")
-        report("held-out", dets, truths)
+        name = "held-out" if args.split == "heldout" else args.split
+        print(f"{name} ({ms:.1f} ms/inference):")
+        report(name, dets, truths)
         if args.breakdown:
             error_breakdown(dets, truths)
             contrast_breakdown(images, dets, truths)

@@ -1,11 +1,13 @@
-"""The evaluation's local-contrast measure, on drawn boxes."""
+"""The evaluation's local-contrast measure, on drawn boxes, and how it reads a rendered split."""
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import numpy as np
 import pytest
 
-from tools.eval_detector import local_contrast
+from tools.eval_detector import local_contrast, rendered_set
 
 
 @pytest.mark.parametrize(("part", "around", "expected"), [(100, 100, 0.0), (60, 100, 40.0), (200, 20, 180.0)])
@@ -25,3 +27,14 @@ def test_a_box_at_the_image_edge_still_has_a_ring() -> None:
     image = np.full((120, 160, 3), 30, np.uint8)
     image[0:20, 0:20] = 130
     assert local_contrast(image, np.array([0, 0, 20, 20], np.float32)) == pytest.approx(100.0)
+
+
+def test_a_split_is_read_per_image_and_cut_to_its_first_images(tmp_path: Path) -> None:
+    np.save(tmp_path / "train_images.npy", np.zeros((4, 8, 8, 3), np.uint8))
+    rows = [(0, 1, 0, 0, 2, 2), (2, 0, 1, 1, 3, 3), (2, 3, 4, 4, 6, 6), (3, 2, 0, 0, 1, 1)]
+    np.save(tmp_path / "train_labels.npy", np.array(rows, np.float32))
+    images, truths = rendered_set(tmp_path, "train")
+    assert len(images) == 4 and [len(t) for t in truths] == [1, 0, 2, 1]
+    images, truths = rendered_set(tmp_path, "train", count=3)
+    assert len(images) == 3 and [len(t) for t in truths] == [1, 0, 2]
+    np.testing.assert_array_equal(truths[2][:, 0], [0, 3])  # class then box, the image index dropped
