@@ -29,7 +29,15 @@ from torch import nn
 from schemas.vision import PART_CLASSES
 from tools.augment import crop_around_part, hflip, zoom
 from tools.detect_utils import stride_hw
-from tools.yolo_model import DEFAULT_WIDTHS, STRIDES, TinyYolo, initialise_biases, load_checkpoint
+from tools.yolo_model import (
+    DEFAULT_WIDTHS,
+    STRIDES,
+    TinyYolo,
+    initialise_biases,
+    load_checkpoint,
+    parse_widths,
+    save_checkpoint,
+)
 
 BALANCE = (4.0, 1.0, 0.4)
 """Objectness loss weight per level (stride 8, 16, 32), as in YOLOv5."""
@@ -419,17 +427,8 @@ def train(
 def _save(
     out: Path, model: TinyYolo, anchors: list, input_hw: tuple[int, int], steps: int, seconds: float, batch: int
 ) -> None:
-    out.parent.mkdir(parents=True, exist_ok=True)
-    meta = {
-        "anchors": anchors,
-        "input_hw": input_hw,
-        "widths": list(model.widths),
-        "steps": steps,
-        "train_seconds": seconds,
-        "batch": batch,
-    }
-    weights = {name: value.detach().cpu() for name, value in model.state_dict().items()}
-    torch.save({"state_dict": weights, "meta": meta}, out)
+    meta = {"anchors": anchors, "input_hw": input_hw, "steps": steps, "train_seconds": seconds, "batch": batch}
+    save_checkpoint(out, model, meta)
 
 
 def comma_floats(text: str) -> tuple[float, ...]:
@@ -490,8 +489,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument(
         "--widths",
-        type=lambda text: tuple(int(v) for v in text.split(",")),
-        default=DEFAULT_WIDTHS,
+        default=",".join(map(str, DEFAULT_WIDTHS)),
         help="network widths for a run from scratch, e.g. 32,64,96,192,256 (default "
         + ",".join(map(str, DEFAULT_WIDTHS))
         + "; --init keeps the checkpoint's)",
@@ -503,8 +501,10 @@ def main(argv: list[str] | None = None) -> int:
         help="run the network through torch.compile (1.2x faster steps on a 2-core CPU, after 2 min of compiling)",
     )
     args = parser.parse_args(argv)
-    if len(args.widths) != 5:
-        parser.error(f"Expected 5 widths, got {len(args.widths)} - at --widths")
+    try:
+        widths = parse_widths(args.widths)
+    except ValueError as exc:
+        parser.error(f"{exc} - at --widths")
     try:
         device = training_device(args.device)
     except ValueError as exc:
@@ -533,7 +533,7 @@ def main(argv: list[str] | None = None) -> int:
         args.crop_batch,
         device,
         workers,
-        args.widths,
+        widths,
         args.max_steps,
         args.compile,
     )

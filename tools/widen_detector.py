@@ -23,34 +23,24 @@ import torch
 from torch import nn
 
 from schemas.vision import PART_CLASSES
-from tools.yolo_model import TinyYolo, load_checkpoint
+from tools.yolo_model import TinyYolo, load_checkpoint, parse_widths, save_checkpoint
 
 
-def input_segments(name: str, widths: tuple[int, ...]) -> list[int]:
-    """Sizes of the concatenated parts a convolution reads, in order, for a TinyYolo of these widths.
+def input_segments(name: str, conv: nn.Conv2d, widths: tuple[int, ...]) -> list[int]:
+    """Sizes of the concatenated parts a convolution of a TinyYolo of these widths reads, in order.
 
     `name` is the convolution's module path (e.g. `merge4.cv3.conv`). Only the convolutions after a
     torch.cat read more than one part; everything else reads one tensor of its whole in-channels."""
     _, _, c3, c4, c5 = widths
-    segments = {
-        "down5.2.cv2.conv": [c5 // 2] * 4,  # SPPF: x and its three poolings
-        "merge4.cv1.conv": [c5 // 2, c4],  # cat(up(lat5), p4)
-        "merge4.cv2.conv": [c5 // 2, c4],
-        "merge3.cv1.conv": [c3, c3],  # cat(up(lat4), p3)
-        "merge3.cv2.conv": [c3, c3],
-    }
-    if name in segments:
-        return segments[name]
-    if name.endswith(".cv3.conv"):  # C3: cat(bottlenecks(cv1), cv2), each half the block's out-channels
-        block_out = _module_out(name.removesuffix(".cv3.conv"), widths)
-        return [block_out // 2, block_out // 2]
-    return []  # a single part: the layer's whole input
-
-
-def _module_out(block: str, widths: tuple[int, ...]) -> int:
-    """Out-channels of a C3 block of TinyYolo by its path."""
-    _, c2, c3, c4, c5 = widths
-    return {"stem.2": c2, "down3.1": c3, "down4.1": c4, "down5.1": c5, "merge4": c5 // 2, "merge3": c3}[block]
+    if name.endswith(".cv3.conv"):  # C3: cat(bottlenecks(cv1), cv2), two equal halves
+        return [conv.in_channels // 2] * 2
+    if name == "down5.2.cv2.conv":  # SPPF: cat(x and its three poolings)
+        return [conv.in_channels // 4] * 4
+    if name in ("merge4.cv1.conv", "merge4.cv2.conv"):  # cat(up(lat5), p4)
+        return [c5 // 2, c4]
+    if name in ("merge3.cv1.conv", "merge3.cv2.conv"):  # cat(up(lat4), p3)
+        return [c3, c3]
+    return [conv.in_channels]
 
 
 def _in_map(old_sizes: list[int], new_sizes: list[int]) -> torch.Tensor:
@@ -68,14 +58,12 @@ def widen(trained: TinyYolo, widths: tuple[int, int, int, int, int], seed: int =
     if any(new < old for new, old in zip(widths, trained.widths, strict=True)):
         raise ValueError(f"Expected widths at least {trained.widths}, got {widths}")
     torch.manual_seed(seed)
-    anchors = trained.anchors.tolist()
-    wide = TinyYolo(trained.nc, anchors, widths)
+    wide = TinyYolo(trained.nc, trained.anchors.tolist(), widths)
     old_modules = dict(trained.named_modules())
     for name, module in wide.named_modules():
         old = old_modules[name]
         if isinstance(module, nn.Conv2d):
-            old_in = input_segments(name, trained.widths) or [old.in_channels]
-            new_in = input_segments(name, widths) or [module.in_channels]
+            old_in, new_in = input_segments(name, old, trained.widths), input_segments(name, module, widths)
             if sum(old_in) != old.in_channels or sum(new_in) != module.in_channels:
                 raise AssertionError(f"channel segments of {name} do not add up: {old_in}, {new_in}")
             columns = _in_map(old_in, new_in)
@@ -90,7 +78,6 @@ def widen(trained: TinyYolo, widths: tuple[int, int, int, int, int], seed: int =
             module.weight[:n], module.bias[:n] = old.weight, old.bias
             module.running_mean[:n], module.running_var[:n] = old.running_mean, old.running_var
             module.num_batches_tracked.copy_(old.num_batches_tracked)
-    wide.anchors.copy_(trained.anchors)
     return wide
 
 
@@ -101,20 +88,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, required=True)
     parser.add_argument("--seed", type=int, default=0, help="for the added channels' initial weights")
     args = parser.parse_args(argv)
-    widths = tuple(int(v) for v in args.widths.split(","))
-    if len(widths) != 5:
-        parser.error(f"Expected 5 widths, got {len(widths)} - at --widths")
     trained, meta = load_checkpoint(args.checkpoint, len(PART_CLASSES))
     try:
-        wide = widen(trained, widths, args.seed)  # type: ignore[arg-type]
+        wide = widen(trained, parse_widths(args.widths), args.seed)
     except ValueError as exc:
         parser.error(f"{exc} - at --widths")
-    meta = {**meta, "widths": list(widths), "widened_from": str(args.checkpoint)}
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    torch.save({"state_dict": {k: v.detach().clone() for k, v in wide.state_dict().items()}, "meta": meta}, args.out)
+    save_checkpoint(args.out, wide, {**meta, "widened_from": str(args.checkpoint)})
     count = sum(p.numel() for p in wide.parameters())
     was = sum(p.numel() for p in trained.parameters())
-    print(f"{args.checkpoint} widths {trained.widths} ({was} parameters) -> {args.out} widths {widths} ({count})")
+    print(f"{args.checkpoint} widths {trained.widths} ({was} parameters) -> {args.out} widths {wide.widths} ({count})")
     return 0
 
 

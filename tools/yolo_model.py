@@ -142,6 +142,22 @@ def initialise_biases(model: TinyYolo, image_area_px: float) -> None:
         head.bias = nn.Parameter(bias.view(-1), requires_grad=True)
 
 
+def parse_widths(text: str) -> tuple[int, int, int, int, int]:
+    """A --widths argument, "16,32,48,96,128" -> (16, 32, 48, 96, 128); ValueError unless five numbers."""
+    widths = tuple(int(v) for v in text.split(","))
+    if len(widths) != 5:
+        raise ValueError(f"Expected 5 widths, got {len(widths)}")
+    return widths  # type: ignore[return-value]
+
+
+def save_checkpoint(path: str | Path, model: TinyYolo, meta: dict) -> None:
+    """The checkpoint `load_checkpoint` reads: the weights on the CPU and `meta` with the model's widths."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    weights = {name: value.detach().cpu() for name, value in model.state_dict().items()}
+    torch.save({"state_dict": weights, "meta": {**meta, "widths": list(model.widths)}}, path)
+
+
 def load_checkpoint(path: str | Path, num_classes: int) -> tuple[TinyYolo, dict]:
     """A checkpoint written by tools/train_detector.py, on the CPU: the EMA weights and their meta
     (anchors, input size, widths; a checkpoint from before widths were a setting has the default ones)."""
