@@ -177,28 +177,43 @@ def local_contrast(image_bgr: np.ndarray, box: np.ndarray) -> float:
     return abs(float(np.median(inner)) - float(np.median(outer)))
 
 
-def contrast_breakdown(images: np.ndarray, detections: list[np.ndarray], truths: list[np.ndarray]) -> None:
-    """Per class: the share of truths found (IoU 0.5, score 0.05) in each band of local contrast, which
-    tells parts nobody could see from parts the network misses."""
+SHORT_SIDE_BINS = (0, 6, 10, 16, 32, 64, 100_000)
+"""Short side of a truth box in input pixels: under ~10 px a box 1 px off on each side is near IoU 0.5."""
+
+
+def short_side(_image_bgr: np.ndarray, box: np.ndarray) -> float:
+    return float(min(box[2] - box[0], box[3] - box[1]))
+
+
+def found_by_band(
+    images: np.ndarray,
+    detections: list[np.ndarray],
+    truths: list[np.ndarray],
+    measure: Callable[[np.ndarray, np.ndarray], float],
+    bins: tuple[float, ...],
+    title: str,
+) -> None:
+    """Per class: the share of truths found (IoU 0.5, score 0.05) in each band of `measure(image, box)`,
+    and how many of the missed ones lie in the two lowest bands."""
     for c, cls in enumerate(PART_CLASSES):
         rows = []
         for image, det, gt in zip(images, detections, truths, strict=True):
             seen = det[(det[:, 5] == c) & (det[:, 4] >= 0.05), :4]
             for box in gt[gt[:, 0] == c, 1:5]:
                 iou = float(box_iou(box[None], seen).max()) if len(seen) else 0.0
-                rows.append((local_contrast(image, box), iou >= 0.5))
+                rows.append((measure(image, box), iou >= 0.5))
         if not rows:
             continue
-        contrast, found = (np.array(col) for col in zip(*rows, strict=True))
+        value, found = (np.array(col) for col in zip(*rows, strict=True))
         bands = []
-        for lo, hi in itertools.pairwise(CONTRAST_BINS):
-            band = (contrast >= lo) & (contrast < hi)
+        for lo, hi in itertools.pairwise(bins):
+            band = (value >= lo) & (value < hi)
             if band.any():
-                bands.append(f"{lo}-{hi}: {band.sum()} ({found[band].mean():.0%} found)")
-        dim_missed = int(np.sum(~found & (contrast < 10)))
+                bands.append(f"{lo}-{hi if hi < bins[-1] else ''}: {band.sum()} ({found[band].mean():.0%} found)")
+        low_missed = int(np.sum(~found & (value < bins[2])))
         print(
-            f"  {cls:12s} by contrast (grey levels) " + ", ".join(bands) + f"; missed {np.sum(~found)}, "
-            f"{dim_missed} of them below 10"
+            f"  {cls:12s} by {title} " + ", ".join(bands) + f"; missed {np.sum(~found)}, "
+            f"{low_missed} of them below {bins[2]}"
         )
 
 
@@ -244,7 +259,8 @@ def main(argv: list[str] | None = None) -> int:
         report(name, dets, truths)
         if args.breakdown:
             error_breakdown(dets, truths)
-            contrast_breakdown(images, dets, truths)
+            found_by_band(images, dets, truths, local_contrast, CONTRAST_BINS, "contrast (grey levels)")
+            found_by_band(images, dets, truths, short_side, SHORT_SIDE_BINS, "short side (px)")
     if args.skip_campaign:
         return 0
     images, truths = campaign_set(input_hw)

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tools.eval_detector import local_contrast, rendered_set
+from tools.eval_detector import SHORT_SIDE_BINS, found_by_band, local_contrast, rendered_set, short_side
 
 
 @pytest.mark.parametrize(("part", "around", "expected"), [(100, 100, 0.0), (60, 100, 40.0), (200, 20, 180.0)])
@@ -38,3 +38,14 @@ def test_a_split_is_read_per_image_and_cut_to_its_first_images(tmp_path: Path) -
     images, truths = rendered_set(tmp_path, "train", count=3)
     assert len(images) == 3 and [len(t) for t in truths] == [1, 0, 2]
     np.testing.assert_array_equal(truths[2][:, 0], [0, 3])  # class then box, the image index dropped
+
+
+def test_found_by_band_counts_each_truth_in_its_band(capsys: pytest.CaptureFixture[str]) -> None:
+    images = np.zeros((1, 100, 100, 3), np.uint8)
+    truths = [np.array([[0, 10, 10, 14, 40], [0, 50, 50, 90, 90], [0, 20, 60, 25, 70]], np.float32)]
+    # the 40 px body is found; the 4 px one gets a box shifted 2 px (IoU 1/3), the 5 px one nothing
+    detections = [np.array([[50, 50, 90, 90, 0.9, 0], [12, 10, 16, 40, 0.8, 0]], np.float32)]
+    found_by_band(images, detections, truths, short_side, SHORT_SIDE_BINS, "short side (px)")
+    line = capsys.readouterr().out.splitlines()[0]
+    assert "0-6: 2 (0% found)" in line and "32-64: 1 (100% found)" in line
+    assert line.endswith("missed 2, 2 of them below 10")
