@@ -17,9 +17,12 @@ ov = pytest.importorskip("openvino", reason="openvino is not installed (pip inst
 MODELS = Path(__file__).resolve().parents[2] / "services" / "vision" / "models"
 
 
-@pytest.fixture(scope="module", params=["marvin_det.xml", "marvin_det_256x448.xml", "marvin_det_256x448_int8.xml"])
+@pytest.fixture(
+    scope="module",
+    params=["marvin_det.xml", "marvin_det_256x448.xml", "marvin_det_256x448_int8.xml", "marvin_det_480x864.xml"],
+)
 def compiled(request: pytest.FixtureRequest):
-    """The default detector and its lighter exports for slower CPUs: each must find the parts."""
+    """The default detector, its lighter exports for slower CPUs and the 480x864 run: each must find the parts."""
     model = MODELS / request.param
     if not model.exists():
         pytest.skip(f"no shipped model at {model}")
