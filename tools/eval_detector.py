@@ -13,7 +13,7 @@ from __future__ import annotations
 import argparse
 import itertools
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -120,16 +120,29 @@ def report(name: str, detections: list[np.ndarray], truths: list[np.ndarray]) ->
     return aps
 
 
+FOUND_SCORE = 0.05
+"""A truth counts as found by a detection of its class scoring at least this (the breakdowns' floor)."""
+
+
+def truth_best_iou(detections: list[np.ndarray], truths: list[np.ndarray], class_index: int) -> np.ndarray:
+    """Each truth box of the class, image by image in row order: its best IoU with a detection of the class
+    scoring FOUND_SCORE or more (0 where there is none)."""
+    best: list[float] = []
+    for det, gt in zip(detections, truths, strict=True):
+        gt_c = gt[gt[:, 0] == class_index, 1:5]
+        seen = det[(det[:, 5] == class_index) & (det[:, 4] >= FOUND_SCORE), :4]
+        if len(gt_c):
+            best += list(box_iou(gt_c, seen).max(axis=1) if len(seen) else np.zeros(len(gt_c)))
+    return np.asarray(best, np.float64)
+
+
 def error_breakdown(detections: list[np.ndarray], truths: list[np.ndarray], score: float = 0.4) -> None:
-    """Where the AP goes: truth found at IoU 0.5 and 0.3 (any score >= 0.05), and what each false
+    """Where the AP goes: truth found at IoU 0.5 and 0.3 (any score >= FOUND_SCORE), and what each false
     positive scoring >= `score` lies on (a loose box on a true part, a box over two parts, background)."""
     for c, cls in enumerate(PART_CLASSES):
-        best, kinds = [], {"loose (IoU 0.1-0.5)": 0, "over 2+ parts": 0, "other class": 0, "background": 0}
+        kinds = {"loose (IoU 0.1-0.5)": 0, "over 2+ parts": 0, "other class": 0, "background": 0}
         for det, gt in zip(detections, truths, strict=True):
             det_c, gt_c, gt_other = det[det[:, 5] == c], gt[gt[:, 0] == c, 1:5], gt[gt[:, 0] != c, 1:5]
-            if len(gt_c):
-                seen = det_c[det_c[:, 4] >= 0.05, :4]
-                best += list(box_iou(gt_c, seen).max(axis=1) if len(seen) else np.zeros(len(gt_c)))
             confident = det_c[det_c[:, 4] >= score]
             iou = box_iou(confident[:, :4], gt_c) if len(gt_c) else np.zeros((len(confident), 0))
             matched: set[int] = set()
@@ -145,8 +158,8 @@ def error_breakdown(detections: list[np.ndarray], truths: list[np.ndarray], scor
                     kinds["other class"] += 1
                 else:
                     kinds["background"] += 1
-        if best:
-            found = np.asarray(best)
+        found = truth_best_iou(detections, truths, c)
+        if len(found):
             print(
                 f"  {cls:12s} found at IoU 0.5: {np.mean(found >= 0.5):.0%}, at 0.3: {np.mean(found >= 0.3):.0%}; "
                 f"false positives >= {score}: " + ", ".join(f"{k} {v}" for k, v in kinds.items())
@@ -185,36 +198,43 @@ def short_side(_image_bgr: np.ndarray, box: np.ndarray) -> float:
     return float(min(box[2] - box[0], box[3] - box[1]))
 
 
+Measure = Callable[[np.ndarray, np.ndarray], float]
+"""(letterboxed image, truth box xyxy) -> a value to band the truths by."""
+
+
 def found_by_band(
     images: np.ndarray,
     detections: list[np.ndarray],
     truths: list[np.ndarray],
-    measure: Callable[[np.ndarray, np.ndarray], float],
-    bins: tuple[float, ...],
-    title: str,
+    bandings: Sequence[tuple[str, Measure, tuple[float, ...]]],
 ) -> None:
-    """Per class: the share of truths found (IoU 0.5, score 0.05) in each band of `measure(image, box)`,
-    and how many of the missed ones lie in the two lowest bands."""
-    for c, cls in enumerate(PART_CLASSES):
-        rows = []
-        for image, det, gt in zip(images, detections, truths, strict=True):
-            seen = det[(det[:, 5] == c) & (det[:, 4] >= 0.05), :4]
-            for box in gt[gt[:, 0] == c, 1:5]:
-                iou = float(box_iou(box[None], seen).max()) if len(seen) else 0.0
-                rows.append((measure(image, box), iou >= 0.5))
-        if not rows:
-            continue
-        value, found = (np.array(col) for col in zip(*rows, strict=True))
-        bands = []
-        for lo, hi in itertools.pairwise(bins):
-            band = (value >= lo) & (value < hi)
-            if band.any():
-                bands.append(f"{lo}-{hi if hi < bins[-1] else ''}: {band.sum()} ({found[band].mean():.0%} found)")
-        low_missed = int(np.sum(~found & (value < bins[2])))
-        print(
-            f"  {cls:12s} by {title} " + ", ".join(bands) + f"; missed {np.sum(~found)}, "
-            f"{low_missed} of them below {bins[2]}"
-        )
+    """For each (title, measure, bins) and class: the share of truths found (IoU 0.5, score FOUND_SCORE) in
+    each band of `measure(image, box)`, and how many of the missed ones lie in the two lowest bands. The
+    truths are matched once, whatever the number of bandings."""
+    found = [truth_best_iou(detections, truths, c) >= 0.5 for c in range(len(PART_CLASSES))]
+    for title, measure, bins in bandings:
+        for c, cls in enumerate(PART_CLASSES):
+            if not len(found[c]):
+                continue
+            value = np.array(
+                [
+                    measure(image, box)
+                    for image, gt in zip(images, truths, strict=True)
+                    for box in gt[gt[:, 0] == c, 1:5]
+                ]
+            )
+            bands = []
+            for lo, hi in itertools.pairwise(bins):
+                band = (value >= lo) & (value < hi)
+                if band.any():
+                    bands.append(
+                        f"{lo}-{hi if hi < bins[-1] else ''}: {band.sum()} ({found[c][band].mean():.0%} found)"
+                    )
+            low_missed = int(np.sum(~found[c] & (value < bins[2])))
+            print(
+                f"  {cls:12s} by {title} " + ", ".join(bands) + f"; missed {np.sum(~found[c])}, "
+                f"{low_missed} of them below {bins[2]}"
+            )
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -259,8 +279,15 @@ def main(argv: list[str] | None = None) -> int:
         report(name, dets, truths)
         if args.breakdown:
             error_breakdown(dets, truths)
-            found_by_band(images, dets, truths, local_contrast, CONTRAST_BINS, "contrast (grey levels)")
-            found_by_band(images, dets, truths, short_side, SHORT_SIDE_BINS, "short side (px)")
+            found_by_band(
+                images,
+                dets,
+                truths,
+                [
+                    ("contrast (grey levels)", local_contrast, CONTRAST_BINS),
+                    ("short side (px)", short_side, SHORT_SIDE_BINS),
+                ],
+            )
     if args.skip_campaign:
         return 0
     images, truths = campaign_set(input_hw)
