@@ -47,6 +47,8 @@ PACE_UP_PERIOD_S = 0.25
 PACE_UP_FRACTION = 0.05
 MIN_PACE_FRACTION = 0.05
 """The slowest pace, as a fraction of `rate`."""
+SETTLE_S = 0.01
+"""Real seconds a stepper that is behind waits, at most, for the front-ends its last step woke."""
 MAX_HOLD_S = 1.5
 """Real seconds simulated time may stand still for one stretch of a hold check saying "behind"."""
 
@@ -164,10 +166,10 @@ class SimLab:
                     self.effective_rate = min(self.rate, self.effective_rate + PACE_UP_FRACTION * self.rate)
                     anchor_real, anchor_sim = time.monotonic(), self.clock.now_s()
             else:
-                # Behind: step again, but first give up the GIL. The front-ends woken by this step wait
-                # for the world lock, and the lock is not fair: without a yield this thread takes it
+                # Behind: step again, but first let the front-ends this step woke leave their sleep and
+                # take the world lock. The lock is not fair: without waiting, this thread takes it
                 # straight back, and the drones' state and the mocap frames can stall for a second.
-                time.sleep(0)
+                self.clock.settle(SETTLE_S)
                 if ahead_s < -MAX_PACING_DEBT_S:
                     self._lower_pace()
                     self.slowdowns += 1
@@ -214,7 +216,7 @@ def run_world(
         if pause > 0:
             stop.wait(pause)
         else:
-            time.sleep(0)  # let the front-ends take the world lock (see SimLab._run)
+            clock.settle(SETTLE_S)  # let the front-ends take the world lock (see SimLab._run)
             if pause < -MAX_PACING_DEBT_S:
                 next_wall = time.monotonic()
 

@@ -105,6 +105,39 @@ def test_manual_clock_wakes_sleepers_only_when_time_passes() -> None:
         clock.set_ns(0)
 
 
+def test_manual_clock_settle_waits_for_the_sleepers_that_are_due_and_only_those() -> None:
+    clock = ManualClock()
+    rounds, reads = 200, 0
+    lock = threading.Lock()
+    stop = threading.Event()
+
+    def front_end() -> None:  # wakes every simulated 10 ms and reads
+        nonlocal reads
+        while clock.sleep(0.01, stop):
+            with lock:
+                reads += 1
+
+    def idle() -> None:  # due only long after the test
+        clock.sleep(1000.0, stop)
+
+    threads = [threading.Thread(target=front_end), threading.Thread(target=idle)]
+    for thread in threads:
+        thread.start()
+    while len(clock._deadlines) < len(threads):  # until both are asleep
+        time.sleep(0.001)
+    settled = 0
+    for _ in range(rounds):
+        clock.advance(0.01)
+        settled += clock.settle(5.0)  # False after 5 s if the idle sleeper held it
+    stop.set()
+    for thread in threads:
+        thread.join(timeout=2.0)
+    assert settled == rounds
+    # Each advance woke the front-end and settle returned once it had left its sleep, so it read in
+    # (200 of 200 rounds here, loaded or not). Advancing without settling, it read in none of them.
+    assert reads >= 0.9 * rounds
+
+
 def test_manual_clock_sleep_returns_false_on_stop() -> None:
     clock = ManualClock()
     stop = threading.Event()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import threading
 import time
 
@@ -98,14 +99,14 @@ def test_a_lab_that_steps_back_to_back_still_lets_the_front_ends_read_the_world(
             pass
 
     lab.step_hooks.append(heavy_step)
-    reads, period_s = 0, 0.02
+    period_s = 0.02
+    read_at: list[float] = []  # simulated time of every read
     stop = threading.Event()
 
     def front_end() -> None:  # the Tello simulator's tick loop: sleep in simulated time, then read
-        nonlocal reads
         while lab.clock.sleep(period_s, stop):
             with lab.lock:
-                reads += 1
+                read_at.append(lab.time_s)
 
     def renderer() -> None:  # the synthetic camera: Python work that wants the GIL, not the lock
         while not stop.is_set():
@@ -118,13 +119,18 @@ def test_a_lab_that_steps_back_to_back_still_lets_the_front_ends_read_the_world(
         reader.start()
         camera.start()
         time.sleep(0.3)
-        sim0, reads0 = lab.time_s, reads
+        sim0 = lab.time_s
         time.sleep(2.0)
-        sim1, reads1 = lab.time_s, reads
+        sim1 = lab.time_s
         stop.set()
     reader.join(timeout=2.0)
     camera.join(timeout=2.0)
     due = (sim1 - sim0) / period_s
     assert due > 20  # the lab did move on
-    # 42-68 % of the reads before the stepper yielded between steps; 93-100 % since
-    assert reads1 - reads0 >= 0.8 * due, f"{reads1 - reads0} reads of the world in {due:.0f} periods"
+    reads = [t for t in read_at if sim0 <= t <= sim1]
+    longest_quiet_s = max((b - a for a, b in itertools.pairwise(reads)), default=sim1 - sim0)
+    # A stepper that does not wait for the front-ends it woke: reads 1-5 % of the periods, quiet for up to
+    # 4.9 s (68 % and 0.08 s when other processes load the machine). Waiting (ManualClock.settle): 90-100 %, at
+    # most 0.06 s. A reader that re-enters its sleep a step late is due a step later, hence not 100 %.
+    assert longest_quiet_s < 10 * period_s, f"the world went unread for {longest_quiet_s:.2f} simulated s"
+    assert len(reads) >= 0.7 * due, f"{len(reads)} reads of the world in {due:.0f} periods"
