@@ -55,7 +55,6 @@ class ManualClock:
         self._cond = threading.Condition()
         self._settled = threading.Condition(self._cond)  # shares the lock; told when a due sleeper leaves
         self._deadlines: list[int] = []  # of the threads inside `sleep`
-        self._settlers = 0
 
     def now_ns(self) -> int:
         return self._now_ns
@@ -87,8 +86,7 @@ class ManualClock:
                     self._cond.wait(self._POLL_S)
             finally:
                 self._deadlines.remove(deadline)
-                if self._settlers:
-                    self._settled.notify_all()
+                self._settled.notify_all()
         return not (stop is not None and stop.is_set())
 
     def settle(self, timeout_s: float) -> bool:
@@ -98,18 +96,10 @@ class ManualClock:
         The simulated lab's stepper calls this between back-to-back steps. Woken sleepers need the GIL
         to leave `sleep` and then the world lock, and a stepper that only yields (`time.sleep(0)`) can
         win both back from them: under load one campaign's drone status went quiet for a second."""
-        deadline = time.monotonic() + max(0.0, timeout_s)
         with self._cond:
-            self._settlers += 1
-            try:
-                while any(due <= self._now_ns for due in self._deadlines):
-                    left = deadline - time.monotonic()
-                    if left <= 0:
-                        return False
-                    self._settled.wait(left)
-                return True
-            finally:
-                self._settlers -= 1
+            return self._settled.wait_for(
+                lambda: all(due > self._now_ns for due in self._deadlines), max(0.0, timeout_s)
+            )
 
 
 class BusClock(ManualClock):
