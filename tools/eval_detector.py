@@ -124,21 +124,26 @@ FOUND_SCORE = 0.05
 """A truth counts as found by a detection of its class scoring at least this (the breakdowns' floor)."""
 
 
-def truth_best_iou(detections: list[np.ndarray], truths: list[np.ndarray], class_index: int) -> np.ndarray:
-    """Each truth box of the class, image by image in row order: its best IoU with a detection of the class
-    scoring FOUND_SCORE or more (0 where there is none)."""
-    best: list[float] = []
-    for det, gt in zip(detections, truths, strict=True):
-        gt_c = gt[gt[:, 0] == class_index, 1:5]
-        seen = det[(det[:, 5] == class_index) & (det[:, 4] >= FOUND_SCORE), :4]
-        if len(gt_c):
-            best += list(box_iou(gt_c, seen).max(axis=1) if len(seen) else np.zeros(len(gt_c)))
-    return np.asarray(best, np.float64)
+def truth_best_ious(detections: list[np.ndarray], truths: list[np.ndarray]) -> list[np.ndarray]:
+    """Per class (PART_CLASSES order), each truth box of the class, image by image in row order: its best
+    IoU with a detection of the class scoring FOUND_SCORE or more (0 where there is none)."""
+    per_class: list[np.ndarray] = []
+    for c in range(len(PART_CLASSES)):
+        best: list[float] = []
+        for det, gt in zip(detections, truths, strict=True):
+            gt_c = gt[gt[:, 0] == c, 1:5]
+            seen = det[(det[:, 5] == c) & (det[:, 4] >= FOUND_SCORE), :4]
+            if len(gt_c):
+                best += list(box_iou(gt_c, seen).max(axis=1) if len(seen) else np.zeros(len(gt_c)))
+        per_class.append(np.asarray(best, np.float64))
+    return per_class
 
 
-def error_breakdown(detections: list[np.ndarray], truths: list[np.ndarray], score: float = 0.4) -> None:
-    """Where the AP goes: truth found at IoU 0.5 and 0.3 (any score >= FOUND_SCORE), and what each false
-    positive scoring >= `score` lies on (a loose box on a true part, a box over two parts, background)."""
+def error_breakdown(
+    detections: list[np.ndarray], truths: list[np.ndarray], best_ious: Sequence[np.ndarray], score: float = 0.4
+) -> None:
+    """Where the AP goes: truth found at IoU 0.5 and 0.3 (`best_ious` from truth_best_ious), and what each
+    false positive scoring >= `score` lies on (a loose box on a true part, a box over two parts, background)."""
     for c, cls in enumerate(PART_CLASSES):
         kinds = {"loose (IoU 0.1-0.5)": 0, "over 2+ parts": 0, "other class": 0, "background": 0}
         for det, gt in zip(detections, truths, strict=True):
@@ -158,7 +163,7 @@ def error_breakdown(detections: list[np.ndarray], truths: list[np.ndarray], scor
                     kinds["other class"] += 1
                 else:
                     kinds["background"] += 1
-        found = truth_best_iou(detections, truths, c)
+        found = best_ious[c]
         if len(found):
             print(
                 f"  {cls:12s} found at IoU 0.5: {np.mean(found >= 0.5):.0%}, at 0.3: {np.mean(found >= 0.3):.0%}; "
@@ -204,14 +209,14 @@ Measure = Callable[[np.ndarray, np.ndarray], float]
 
 def found_by_band(
     images: np.ndarray,
-    detections: list[np.ndarray],
     truths: list[np.ndarray],
+    best_ious: Sequence[np.ndarray],
     bandings: Sequence[tuple[str, Measure, tuple[float, ...]]],
 ) -> None:
-    """For each (title, measure, bins) and class: the share of truths found (IoU 0.5, score FOUND_SCORE) in
-    each band of `measure(image, box)`, and how many of the missed ones lie in the two lowest bands. The
-    truths are matched once, whatever the number of bandings."""
-    found = [truth_best_iou(detections, truths, c) >= 0.5 for c in range(len(PART_CLASSES))]
+    """For each (title, measure, bins) and class: the share of truths found (IoU 0.5 in `best_ious`, from
+    truth_best_ious) in each band of `measure(image, box)`, and how many of the missed ones lie in the two
+    lowest bands."""
+    found = [best >= 0.5 for best in best_ious]
     for title, measure, bins in bandings:
         for c, cls in enumerate(PART_CLASSES):
             if not len(found[c]):
@@ -278,11 +283,12 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{name} ({ms:.1f} ms/inference):")
         report(name, dets, truths)
         if args.breakdown:
-            error_breakdown(dets, truths)
+            best_ious = truth_best_ious(dets, truths)  # matched once for every breakdown
+            error_breakdown(dets, truths, best_ious)
             found_by_band(
                 images,
-                dets,
                 truths,
+                best_ious,
                 [
                     ("contrast (grey levels)", local_contrast, CONTRAST_BINS),
                     ("short side (px)", short_side, SHORT_SIDE_BINS),

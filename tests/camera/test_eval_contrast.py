@@ -7,7 +7,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tools.eval_detector import SHORT_SIDE_BINS, found_by_band, local_contrast, rendered_set, short_side
+from tools.eval_detector import (
+    SHORT_SIDE_BINS,
+    found_by_band,
+    local_contrast,
+    rendered_set,
+    short_side,
+    truth_best_ious,
+)
 
 
 @pytest.mark.parametrize(("part", "around", "expected"), [(100, 100, 0.0), (60, 100, 40.0), (200, 20, 180.0)])
@@ -45,7 +52,8 @@ def test_found_by_band_counts_each_truth_in_its_band(capsys: pytest.CaptureFixtu
     truths = [np.array([[0, 10, 10, 14, 40], [0, 50, 50, 90, 90], [0, 20, 60, 25, 70]], np.float32)]
     # the 40 px body is found; the 4 px one gets a box shifted 2 px (IoU 1/3), the 5 px one nothing
     detections = [np.array([[50, 50, 90, 90, 0.9, 0], [12, 10, 16, 40, 0.8, 0]], np.float32)]
-    found_by_band(images, detections, truths, [("short side (px)", short_side, SHORT_SIDE_BINS)])
+    best_ious = truth_best_ious(detections, truths)
+    found_by_band(images, truths, best_ious, [("short side (px)", short_side, SHORT_SIDE_BINS)])
     line = capsys.readouterr().out.splitlines()[0]
     assert "0-6: 2 (0% found)" in line and "32-64: 1 (100% found)" in line
     assert line.endswith("missed 2, 2 of them below 10")
