@@ -88,13 +88,18 @@ def random_mockup(
     tilt = 0.0 if rng.random() < 0.5 else rng.uniform(-1.2, 1.2)
     boom_mat = mats.painted(rng, _jitter(rng, (0.6, 0.6, 0.6)))
     for side in sides:
+        # A wing is one solar_panel instance, however many panels it has: two coplanar panels a tenth of
+        # their depth apart look like one panel with a grid line, and at an oblique view their boxes
+        # overlap past the NMS threshold, so per-panel truths could not all be found (held-out panel AP
+        # 0.55 on such wings against 0.95 on single-panel ones, run 8).
+        wing_label = len(parts)
         for k in range(per_side):
             x_off = 0.0 if per_side == 1 else (k - 0.5) * (depth * 1.1)
             center = np.array([x_off, side * (half[1] + gap + span / 2), z_off])
             parts.append(
                 (
                     PANEL,
-                    len(parts),
+                    wing_label,
                     center,
                     rotation_zyx(0.0, tilt, 0.0),
                     np.array([depth / 2, span / 2, thickness / 2]),

@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tools.gen_dataset import main, render_sample
+from tools.gen_dataset import SPLIT_RANGES, SPLIT_SEED, main, render_sample
+from tools.scene_random import PANEL, random_mockup
 
 
 @pytest.mark.parametrize("index", [0, 7])
@@ -37,3 +38,38 @@ def test_an_input_size_that_is_not_two_multiples_of_32_is_refused(bad: str, tmp_
         main(["--split", "heldout", "--count", "1", "--out", str(tmp_path), "--input-hw", bad])
     assert stop.value.code == 2 and "multiples of 32" in capsys.readouterr().err
     assert not any(tmp_path.iterdir())
+
+
+def _wings(split: str, index: int) -> dict[float, set[int]]:
+    """The instance labels of the solar_panel parts of a scene's mock-up, by side of the body."""
+    rng = np.random.default_rng([SPLIT_SEED[split], index])
+    wings: dict[float, set[int]] = {}
+    for cls, label, centre, *_ in random_mockup(rng, SPLIT_RANGES[split]):
+        if cls == PANEL:
+            wings.setdefault(float(np.sign(centre[1])), set()).add(label)
+    return wings
+
+
+def test_a_wing_of_two_panels_is_one_solar_panel_instance() -> None:
+    """Two coplanar panels a tenth of their depth apart are labelled as the wing they form, not one by one."""
+    panels_per_wing = []
+    for index in range(150):
+        rng = np.random.default_rng([SPLIT_SEED["train"], index])
+        parts = random_mockup(rng, SPLIT_RANGES["train"])
+        wings = _wings("train", index)
+        assert all(len(labels) == 1 for labels in wings.values()), f"scene {index}: {wings}"
+        assert len(set().union(*wings.values())) == len(wings)  # the two wings stay two instances
+        panels_per_wing.append(sum(cls == PANEL for cls, *_ in parts) / len(wings))
+    assert max(panels_per_wing) == 2 and min(panels_per_wing) == 1  # both kinds of wing were drawn
+
+
+def test_a_rendered_two_panel_wing_has_one_box() -> None:
+    index = next(i for i in range(100) if len(_wings("heldout", i)) < _panel_count("heldout", i))
+    _, labels = render_sample("heldout", index, (256, 448))
+    panels = labels[labels[:, 0] == PANEL]
+    assert 1 <= len(panels) <= len(_wings("heldout", index))
+
+
+def _panel_count(split: str, index: int) -> int:
+    rng = np.random.default_rng([SPLIT_SEED[split], index])
+    return sum(cls == PANEL for cls, *_ in random_mockup(rng, SPLIT_RANGES[split]))
