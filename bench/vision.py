@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import itertools
 import os
 import sys
 import tempfile
@@ -35,7 +36,7 @@ from services.vision.config import shipped_model
 from services.vision.detector import CompiledDetector, OvSettings, load_model
 from services.vision.frames import Frame
 from services.vision.localise import DepthPolicy, Extrinsics, localise
-from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline
+from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline, StageTimes
 from services.vision.postprocess import Boxes, Letterbox, decode, nms_opencv, nms_reference
 from services.vision.service import ObservationSink
 
@@ -166,6 +167,13 @@ def run_sync(
     return out
 
 
+def stream_idle_ms(times: list[StageTimes]) -> list[float]:
+    """Per consecutive pair of frames: from one inference's callback to the next one's start, in ms. With
+    one inference at a time and every frame there at once, that is how long the stream waited for the host."""
+    ordered = sorted(times, key=lambda t: t.started_ns)
+    return [(b.started_ns - a.completed_ns) * 1e-6 for a, b in itertools.pairwise(ordered)]
+
+
 def run_async(
     pipeline: Pipeline, frames: list[Frame], count: int, sink: ObservationSink, jobs: int, pace_hz: float | None
 ) -> dict[str, float]:
@@ -215,6 +223,8 @@ def run_async(
         "nms_deproj_p50_ms": pct([(t.nms_ns + t.localise_ns) * 1e-6 for t in times], 50),
         "nms_deproj_cpu_p99_ms": pct([t.postprocess_cpu_ns * 1e-6 for t in times], 99),
         "detections_per_frame": float(np.mean([len(r.detections) for r in recorder.results])),
+        "stream_idle_p50_ms": pct(stream_idle_ms(times), 50),
+        "stream_idle_p99_ms": pct(stream_idle_ms(times), 99),
     }
 
 
@@ -312,6 +322,10 @@ def main() -> int:
         f"inference {host['inference_ms']:.2f} ms (in-graph: {paced['inference_ms']:.2f} ms)"
     )
     print(f"detections per frame (async): {fast['detections_per_frame']:.1f}")
+    print(
+        f"stream idle between inferences, unpaced (callback to next start: the submitter's wake-up and host "
+        f"resize): p50 {fast['stream_idle_p50_ms']:.2f} ms, p99 {fast['stream_idle_p99_ms']:.2f} ms"
+    )
     print("preprocess = host u8 resize (OpenCV); BGR->RGB, pad, scale, layout run in-graph inside inference")
     return 0
 

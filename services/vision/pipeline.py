@@ -52,6 +52,10 @@ class StageTimes:
     """CPU time of this thread in NMS + localisation. The wall figures above also count time the OS gave
     other threads; comparing the two tells preemption from work (on the 2-core bench machine they match:
     the tail is work, slowed by the inference threads sharing the caches)."""
+    started_ns: int = 0
+    """perf_ns when the async inference was started (0 on the synchronous path)."""
+    completed_ns: int = 0
+    """perf_ns when its callback began: the next frame's started_ns minus this is the stream's idle time."""
 
 
 @dataclass(frozen=True)
@@ -182,6 +186,7 @@ class AsyncPipeline:
             self._running += 1
             self._unfinished += 1
         try:
+            times.started_ns = perf()
             queue.start_async({0: tensor}, (frame, letterbox, times))
         except BaseException:
             self._release_slot()
@@ -201,6 +206,7 @@ class AsyncPipeline:
 
     def _post_process(self, request: ov.InferRequest, userdata: tuple[Frame, Letterbox, StageTimes]) -> None:
         frame, letterbox, times = userdata
+        times.completed_ns = self.pipeline._perf_ns()
         self._release_slot()  # the stream is free: the next frame may start while this one is post-processed
         try:
             times.inference_ns = int(request.latency * 1e6)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import re
 import threading
 from pathlib import Path
@@ -121,6 +122,23 @@ def test_async_pipeline_gives_the_sync_results(detector: CompiledDetector) -> No
 
 def _frame(seq: int) -> Frame:
     return Frame("cam0", seq, seq, scene([(400, 170, 130, RED)]), np.full((480, 848), 1500, np.uint16), 0.001, K)
+
+
+def test_with_one_job_each_inference_starts_after_the_last_one_ended(detector: CompiledDetector) -> None:
+    """The stamps the bench's stream-idle figure reads: started before the callback, and with jobs=1 the
+    next start only after the previous callback began."""
+    results: list[FrameResult] = []
+    pipeline = Pipeline(detector, DepthPolicy(), Extrinsics.identity())
+    overlapped = AsyncPipeline(pipeline, results.append, jobs=1)
+    for seq in range(5):
+        overlapped.wait_for_slot()
+        overlapped.submit(_frame(seq))
+    overlapped.close()
+    times = sorted((r.times for r in results), key=lambda t: t.started_ns)
+    assert len(times) == 5
+    assert all(0 < t.started_ns < t.completed_ns for t in times)
+    assert all(b.started_ns >= a.completed_ns for a, b in itertools.pairwise(times))
+    assert pipeline.process(_frame(9)).times.started_ns == 0  # the synchronous path starts no request
 
 
 def test_a_slot_frees_when_inference_ends_not_when_the_sink_returns(detector: CompiledDetector) -> None:
