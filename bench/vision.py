@@ -208,6 +208,7 @@ def run_async(
     overlapped.close()
     wall = time.perf_counter() - start
     times = [r.times for r in recorder.results]
+    idle = stream_idle_ms(times)
     return {
         "fps": len(recorder.results) / wall,
         "dropped_pct": 100.0 * dropped / count,
@@ -223,8 +224,8 @@ def run_async(
         "nms_deproj_p50_ms": pct([(t.nms_ns + t.localise_ns) * 1e-6 for t in times], 50),
         "nms_deproj_cpu_p99_ms": pct([t.postprocess_cpu_ns * 1e-6 for t in times], 99),
         "detections_per_frame": float(np.mean([len(r.detections) for r in recorder.results])),
-        "stream_idle_p50_ms": pct(stream_idle_ms(times), 50),
-        "stream_idle_p99_ms": pct(stream_idle_ms(times), 99),
+        "stream_idle_p50_ms": pct(idle, 50),
+        "stream_idle_p99_ms": pct(idle, 99),
     }
 
 

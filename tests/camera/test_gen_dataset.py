@@ -40,36 +40,39 @@ def test_an_input_size_that_is_not_two_multiples_of_32_is_refused(bad: str, tmp_
     assert not any(tmp_path.iterdir())
 
 
-def _wings(split: str, index: int) -> dict[float, set[int]]:
-    """The instance labels of the solar_panel parts of a scene's mock-up, by side of the body."""
-    rng = np.random.default_rng([SPLIT_SEED[split], index])
+def _mockup(split: str, index: int) -> list:
+    """The mock-up parts of a scene, drawn as render_sample draws them (its first draws from the scene's seed)."""
+    return random_mockup(np.random.default_rng([SPLIT_SEED[split], index]), SPLIT_RANGES[split])
+
+
+def _wings(parts: list) -> dict[float, set[int]]:
+    """The instance labels of the solar_panel parts of a mock-up, by side of the body."""
     wings: dict[float, set[int]] = {}
-    for cls, label, centre, *_ in random_mockup(rng, SPLIT_RANGES[split]):
+    for cls, label, centre, *_ in parts:
         if cls == PANEL:
             wings.setdefault(float(np.sign(centre[1])), set()).add(label)
     return wings
+
+
+def _panel_count(parts: list) -> int:
+    return sum(cls == PANEL for cls, *_ in parts)
 
 
 def test_a_wing_of_two_panels_is_one_solar_panel_instance() -> None:
     """Two coplanar panels a tenth of their depth apart are labelled as the wing they form, not one by one."""
     panels_per_wing = []
     for index in range(150):
-        rng = np.random.default_rng([SPLIT_SEED["train"], index])
-        parts = random_mockup(rng, SPLIT_RANGES["train"])
-        wings = _wings("train", index)
+        parts = _mockup("train", index)
+        wings = _wings(parts)
         assert all(len(labels) == 1 for labels in wings.values()), f"scene {index}: {wings}"
         assert len(set().union(*wings.values())) == len(wings)  # the two wings stay two instances
-        panels_per_wing.append(sum(cls == PANEL for cls, *_ in parts) / len(wings))
+        panels_per_wing.append(_panel_count(parts) / len(wings))
     assert max(panels_per_wing) == 2 and min(panels_per_wing) == 1  # both kinds of wing were drawn
 
 
 def test_a_rendered_two_panel_wing_has_one_box() -> None:
-    index = next(i for i in range(100) if len(_wings("heldout", i)) < _panel_count("heldout", i))
+    mockups = (_mockup("heldout", i) for i in range(100))
+    index, wings = next((i, len(_wings(p))) for i, p in enumerate(mockups) if len(_wings(p)) < _panel_count(p))
     _, labels = render_sample("heldout", index, (256, 448))
     panels = labels[labels[:, 0] == PANEL]
-    assert 1 <= len(panels) <= len(_wings("heldout", index))
-
-
-def _panel_count(split: str, index: int) -> int:
-    rng = np.random.default_rng([SPLIT_SEED[split], index])
-    return sum(cls == PANEL for cls, *_ in random_mockup(rng, SPLIT_RANGES[split]))
+    assert 1 <= len(panels) <= wings
