@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
+import tempfile
 from pathlib import Path
 
 import torch
@@ -65,7 +67,11 @@ def export(
         entry = proto.metadata_props.add()
         entry.key, entry.value = key, value
     onnx.save(proto, str(onnx_path))
-    ov_model = ov.convert_model(str(onnx_path))
+    with tempfile.TemporaryDirectory() as tmp:
+        # OpenVINO's converter reads its input path as a comma-separated list of files, so an --out such as
+        # /tmp/m_384,640 failed with "not existing file": it converts a copy from a path without a comma.
+        source = Path(shutil.copy(onnx_path, tmp)) if "," in str(onnx_path) else onnx_path
+        ov_model = ov.convert_model(str(source))
     ov_model.set_rt_info(json.dumps(names), ["model_info", "labels"])
     xml_path = out_dir / f"{name}.xml"
     ov.save_model(ov_model, str(xml_path))
