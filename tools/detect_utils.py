@@ -8,6 +8,7 @@ the tools pass around differ.
 from __future__ import annotations
 
 import argparse
+from dataclasses import dataclass
 
 import cv2
 import numpy as np
@@ -68,36 +69,91 @@ def box_iou(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return inter / (area_a[:, None] + area_b[None, :] - inter + 1e-9)
 
 
-def average_precision(
+@dataclass(frozen=True)
+class ClassMatches:
+    """One class's detections over a set of images, each matched once to the class's truths at an IoU: all that
+    AP needs, so a resampling of the images (`average_precision_of`'s weights) costs no matching."""
+
+    scores: np.ndarray
+    """(R,) every detection's score, best first (ties keep image order, then the image's own order)."""
+    hits: np.ndarray
+    """(R,) bool: the detection matched a truth no better-scored detection of its image had taken."""
+    image: np.ndarray
+    """(R,) the index of the image each detection is from."""
+    truths_per_image: np.ndarray
+    """(I,) the class's truth count in each image."""
+
+
+def match_class(
     detections: list[np.ndarray], truths: list[np.ndarray], class_index: int, iou: float = 0.5
-) -> float:
-    """VOC-style all-point AP of one class. detections[i]: (K, 6); truths[i]: (G, 5) (class, x1, y1, x2, y2)."""
-    scored: list[tuple[float, bool]] = []
-    total = 0
-    for det, gt in zip(detections, truths, strict=True):
+) -> ClassMatches:
+    """VOC matching: per image, detections best first each take the unmatched truth they overlap most, a hit if
+    at `iou` or more. detections[i]: (K, 6) xyxy, score, class; truths[i]: (G, 5) class, xyxy."""
+    scores: list[np.ndarray] = []
+    hits: list[np.ndarray] = []
+    counts = np.zeros(len(truths), np.int64)
+    for i, (det, gt) in enumerate(zip(detections, truths, strict=True)):
         gt_c = gt[gt[:, 0] == class_index, 1:5]
         det_c = det[det[:, 5] == class_index]
-        det_c = det_c[np.argsort(-det_c[:, 4])]
-        total += len(gt_c)
+        det_c = det_c[np.argsort(-det_c[:, 4], kind="stable")]
+        counts[i] = len(gt_c)
         matched = np.zeros(len(gt_c), bool)
-        ious = box_iou(det_c[:, :4], gt_c) if len(gt_c) and len(det_c) else np.zeros((len(det_c), 0))
-        for k in range(len(det_c)):
-            hit = False
-            if ious.shape[1]:
+        hit = np.zeros(len(det_c), bool)
+        if len(gt_c) and len(det_c):
+            ious = box_iou(det_c[:, :4], gt_c)
+            for k in range(len(det_c)):
                 j = int(np.argmax(np.where(matched, -1.0, ious[k])))
                 if ious[k, j] >= iou and not matched[j]:
-                    matched[j] = hit = True
-            scored.append((float(det_c[k, 4]), hit))
+                    matched[j] = hit[k] = True
+        scores.append(det_c[:, 4].astype(np.float64))
+        hits.append(hit)
+    image = np.concatenate([np.full(len(h), i, np.int64) for i, h in enumerate(hits)] or [np.zeros(0, np.int64)])
+    all_scores = np.concatenate(scores or [np.zeros(0)])
+    order = np.argsort(-all_scores, kind="stable")
+    all_hits = np.concatenate(hits or [np.zeros(0, bool)])
+    return ClassMatches(all_scores[order], all_hits[order], image[order], counts)
+
+
+def average_precision_of(matches: ClassMatches, image_weights: np.ndarray | None = None) -> float:
+    """VOC all-point AP from matched detections; `image_weights` (I,) counts each image that many times (a
+    bootstrap resample: how often the image was drawn). NaN where the weighted images hold no truth."""
+    weights = np.ones(len(matches.truths_per_image)) if image_weights is None else np.asarray(image_weights, float)
+    total = float(weights @ matches.truths_per_image)
     if total == 0:
         return float("nan")
-    scored.sort(key=lambda s: -s[0])
-    hits = np.array([s[1] for s in scored], bool)
-    tp = np.cumsum(hits)
-    fp = np.cumsum(~hits)
+    per_detection = weights[matches.image]
+    tp = np.cumsum(per_detection * matches.hits)
+    fp = np.cumsum(per_detection * ~matches.hits)
     recall = tp / total
-    precision = tp / np.maximum(tp + fp, 1)
+    # 0 before the first detection of a drawn image; the running maximum from the right below overrides it
+    precision = tp / np.maximum(tp + fp, 1e-12)
     mrec = np.concatenate([[0.0], recall, [1.0]])
     mpre = np.concatenate([[1.0], precision, [0.0]])
     mpre = np.maximum.accumulate(mpre[::-1])[::-1]
     steps = np.nonzero(mrec[1:] != mrec[:-1])[0]
     return float(np.sum((mrec[steps + 1] - mrec[steps]) * mpre[steps + 1]))
+
+
+def average_precision(
+    detections: list[np.ndarray], truths: list[np.ndarray], class_index: int, iou: float = 0.5
+) -> float:
+    """VOC-style all-point AP of one class. detections[i]: (K, 6); truths[i]: (G, 5) (class, x1, y1, x2, y2)."""
+    return average_precision_of(match_class(detections, truths, class_index, iou))
+
+
+def bootstrap_means(
+    matches: list[ClassMatches], rounds: int, seed: int = 0, paired: list[ClassMatches] | None = None
+) -> np.ndarray:
+    """(rounds,) mAP over `matches`' classes on resamples of the images (drawn with replacement, as many as
+    there are): how much the figure owes to which images the set happened to hold. With `paired` (another
+    model's matches on the same images), each round gives mAP(matches) - mAP(paired) on the same resample."""
+    count = len(matches[0].truths_per_image)
+    rng = np.random.default_rng(seed)
+    out = np.empty(rounds)
+    for r in range(rounds):
+        weights = np.bincount(rng.integers(0, count, count), minlength=count).astype(np.float64)
+        value = np.nanmean([average_precision_of(m, weights) for m in matches])
+        if paired is not None:
+            value -= np.nanmean([average_precision_of(m, weights) for m in paired])
+        out[r] = value
+    return out

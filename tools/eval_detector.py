@@ -2,6 +2,11 @@
 
     python -m tools.eval_detector --model services/vision/models/marvin_det.xml --data /tmp/marvin_ds
     python -m tools.eval_detector --checkpoint /tmp/ds/run.pt --data /tmp/ds   # torch, no export
+    python -m tools.eval_detector --model /tmp/new/marvin_det.xml --baseline services/vision/models/marvin_det.xml
+
+Each mAP comes with its 95 % interval over bootstrap resamples of the images (`--bootstrap`): how much of the
+figure is which 600 scenes the set holds. `--baseline` scores a second model on the same images and prints the
+difference with a paired interval, the one to read before calling a new model better or level.
 
 Held-out: tools/gen_dataset.py --split heldout (own seeds, other geometry ranges). Campaign: the lab's
 mock-up (sim.world defaults) through sim.camera's LabCameraRig at 1-4 m around the recommended pose with
@@ -22,7 +27,17 @@ from schemas.vision import PART_CLASSES
 from sim.camera.geometry import D435I_COLOR_848X480, RECOMMENDED_CAMERA_POSITION_M, CameraPose
 from sim.camera.rig import LabCameraRig
 from sim.world import Target
-from tools.detect_utils import average_precision, box_iou, decode, letterbox, stride_hw, to_input_tensor
+from tools.detect_utils import (
+    ClassMatches,
+    average_precision_of,
+    bootstrap_means,
+    box_iou,
+    decode,
+    letterbox,
+    match_class,
+    stride_hw,
+    to_input_tensor,
+)
 from tools.gen_dataset import MIN_VISIBLE_PX
 
 Infer = Callable[[np.ndarray], np.ndarray]
@@ -108,15 +123,39 @@ def campaign_set(input_hw: tuple[int, int]) -> tuple[np.ndarray, list[np.ndarray
     return np.stack(images), truths
 
 
-def report(name: str, detections: list[np.ndarray], truths: list[np.ndarray]) -> dict[str, float]:
+def report(
+    name: str,
+    detections: list[np.ndarray],
+    truths: list[np.ndarray],
+    rounds: int = 0,
+    baseline: list[np.ndarray] | None = None,
+) -> dict[str, float]:
+    """AP per class and mAP; with `rounds`, mAP's 95 % interval over resamples of the images (bootstrap), and
+    with `baseline` (another model's detections on the same images) the paired interval of the difference."""
     aps = {}
+    matches: list[ClassMatches] = []
+    paired: list[ClassMatches] = []
     for c, cls in enumerate(PART_CLASSES):
         n = int(sum((t[:, 0] == c).sum() for t in truths))
         if n:
-            aps[cls] = average_precision(detections, truths, c)
+            matches.append(match_class(detections, truths, c))
+            aps[cls] = average_precision_of(matches[-1])
+            if baseline is not None:
+                paired.append(match_class(baseline, truths, c))
         print(f"  {name:9s} {cls:12s} AP@0.5 {aps.get(cls, float('nan')):.3f}  ({n} boxes)")
     mean = float(np.mean(list(aps.values())))
-    print(f"  {name:9s} mAP@0.5 {mean:.3f} over {len(aps)} classes, {len(truths)} images")
+    spread = ""
+    if rounds and matches:
+        low, high = np.percentile(bootstrap_means(matches, rounds), [2.5, 97.5])
+        spread = f" (95 % over {rounds} image resamples: {low:.3f}-{high:.3f})"
+    print(f"  {name:9s} mAP@0.5 {mean:.3f} over {len(aps)} classes, {len(truths)} images{spread}")
+    if baseline is not None and matches:
+        base = float(np.mean([average_precision_of(m) for m in paired]))
+        line = f"  {name:9s} against the baseline's mAP@0.5 {base:.3f}: {mean - base:+.3f}"
+        if rounds:
+            low, high = np.percentile(bootstrap_means(matches, rounds, paired=paired), [2.5, 97.5])
+            line += f" (95 %, paired on the same resamples: {low:+.3f} to {high:+.3f})"
+        print(line)
     return aps
 
 
@@ -265,12 +304,31 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--skip-heldout", action="store_true", help="score no rendered split, only the campaign")
     parser.add_argument("--skip-campaign", action="store_true")
     parser.add_argument("--breakdown", action="store_true", help="also print where the held-out AP is lost")
+    parser.add_argument(
+        "--bootstrap",
+        type=int,
+        default=1000,
+        metavar="ROUNDS",
+        help="resamples of the images for mAP's 95 %% interval (0: none); 600 held-out images give about +-0.017",
+    )
+    parser.add_argument(
+        "--baseline",
+        type=Path,
+        help="another model (IR or ONNX, same input size) scored on the same images: the difference in mAP, with "
+        "its paired interval (tighter than the two intervals, which share most of their spread)",
+    )
     args = parser.parse_args(argv)
     if args.checkpoint is not None:
         infer, input_hw, description = torch_runner(args.checkpoint, args.input_hw)
     else:
         infer, input_hw, description = openvino_runner(args.model)
     print(description, flush=True)
+    baseline_infer = None
+    if args.baseline is not None:
+        baseline_infer, baseline_hw, baseline_description = openvino_runner(args.baseline)
+        if baseline_hw != input_hw:
+            parser.error(f"Expected a baseline of the model's input {input_hw}, got {baseline_hw} ({args.baseline})")
+        print(f"baseline: {baseline_description}", flush=True)
     if not args.skip_heldout:
         images, truths = rendered_set(args.data, args.split, args.count)
         if images.shape[1:3] != input_hw:
@@ -279,9 +337,10 @@ def main(argv: list[str] | None = None) -> int:
                 "(render them with gen_dataset --input-hw)"
             )
         dets, ms = detect_all(infer, images, args.conf)
+        base = detect_all(baseline_infer, images, args.conf)[0] if baseline_infer else None
         name = "held-out" if args.split == "heldout" else args.split
         print(f"{name} ({ms:.1f} ms/inference):")
-        report(name, dets, truths)
+        report(name, dets, truths, args.bootstrap, base)
         if args.breakdown:
             best_ious = truth_best_ious(dets, truths)  # matched once for every breakdown
             error_breakdown(dets, truths, best_ious)
@@ -298,8 +357,9 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     images, truths = campaign_set(input_hw)
     dets, ms = detect_all(infer, images, args.conf)
+    base = detect_all(baseline_infer, images, args.conf)[0] if baseline_infer else None
     print(f"campaign ({ms:.1f} ms/inference):")
-    report("campaign", dets, truths)
+    report("campaign", dets, truths, args.bootstrap, base)
     return 0
 
 
