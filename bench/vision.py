@@ -24,6 +24,7 @@ import uuid
 from pathlib import Path
 
 import cv2
+import msgspec
 import numpy as np
 import openvino as ov
 
@@ -242,11 +243,24 @@ def nms_micro(repeats: int = 300) -> str:
         out.append(f"{name} {(time.perf_counter() - t0) / repeats * 1e3:.3f} ms")
     ten = Boxes(boxes.xyxy[:10] * 2.0, boxes.scores[:10], boxes.classes[:10])
     depth = np.full((480, 848), 2500, np.uint16)
-    t0 = time.perf_counter()
-    for _ in range(repeats):
-        localise(ten, depth, 0.001, K, Extrinsics.identity(), DepthPolicy())
-    deproj = (time.perf_counter() - t0) / repeats * 1e3
-    return "NMS, 100 candidates: " + ", ".join(out) + f"; localise 10 boxes (50 points): {deproj:.3f} ms"
+    # A D435i colour stream reports inverse Brown-Conrady with zero coefficients, which deprojects as the
+    # pinhole; one non-zero coefficient runs the 10 undistortion rounds (what zero ones cost before).
+    lenses = {
+        "pinhole": K,
+        "D435i colour (inverse Brown-Conrady, zero coefficients)": msgspec.structs.replace(
+            K, model="inverse_brown_conrady"
+        ),
+        "with a coefficient (10 undistortion rounds)": msgspec.structs.replace(
+            K, model="inverse_brown_conrady", coeffs=(1e-9, 0.0, 0.0, 0.0, 0.0)
+        ),
+    }
+    deproj = []
+    for name, lens in lenses.items():
+        t0 = time.perf_counter()
+        for _ in range(repeats):
+            localise(ten, depth, 0.001, lens, Extrinsics.identity(), DepthPolicy())
+        deproj.append(f"{name} {(time.perf_counter() - t0) / repeats * 1e3:.3f} ms")
+    return "NMS, 100 candidates: " + ", ".join(out) + "\nlocalise 10 boxes (50 points): " + ", ".join(deproj)
 
 
 def main() -> int:

@@ -10,6 +10,8 @@ of the forward model so a point still lands on its ray. `project` matches
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from schemas.vision import CameraIntrinsics
@@ -76,6 +78,13 @@ def _undistort_modified(coeffs: np.ndarray, xo: np.ndarray, yo: np.ndarray) -> t
     return x, y
 
 
+def _distorts(intrinsics: CameraIntrinsics) -> bool:
+    """False where the lens model is the identity. A D435(i) colour stream reports inverse Brown-Conrady with all
+    five coefficients zero (librealsense issues 1430 and 10203), and the iterations would then return their input
+    exactly, at 10 (deproject) or 200 (project) rounds of numpy calls per frame."""
+    return intrinsics.model != "none" and any(c != 0.0 for c in intrinsics.coeffs)
+
+
 def deproject(intrinsics: CameraIntrinsics, pixels: np.ndarray, depth_m: np.ndarray) -> np.ndarray:
     """Pixels (N, 2) (u, v) and depths (N,) in metres -> camera-frame points (N, 3)."""
     uv = np.asarray(pixels, dtype=np.float64).reshape(-1, 2)
@@ -84,13 +93,8 @@ def deproject(intrinsics: CameraIntrinsics, pixels: np.ndarray, depth_m: np.ndar
         raise ValueError(f"Expected one depth per pixel ({uv.shape[0]}), got {z.shape[0]} - at deproject")
     x = (uv[:, 0] - intrinsics.ppx) / intrinsics.fx
     y = (uv[:, 1] - intrinsics.ppy) / intrinsics.fy
-    coeffs = np.asarray(intrinsics.coeffs, dtype=np.float64)
-    if intrinsics.model == "brown_conrady":
-        x, y = _undistort_brown(coeffs, x, y)
-    elif intrinsics.model == "inverse_brown_conrady":
-        x, y = _undistort_inverse_brown(coeffs, x, y)
-    elif intrinsics.model == "modified_brown_conrady":
-        x, y = _undistort_modified(coeffs, x, y)
+    if _distorts(intrinsics):
+        x, y = _UNDISTORT[intrinsics.model](np.asarray(intrinsics.coeffs, dtype=np.float64), x, y)
     return np.stack([x * z, y * z, z], axis=1)
 
 
@@ -98,13 +102,8 @@ def project(intrinsics: CameraIntrinsics, points: np.ndarray) -> np.ndarray:
     """Camera-frame points (N, 3) with z > 0 -> pixels (N, 2)."""
     p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     x, y = p[:, 0] / p[:, 2], p[:, 1] / p[:, 2]
-    coeffs = np.asarray(intrinsics.coeffs, dtype=np.float64)
-    if intrinsics.model == "brown_conrady":
-        x, y = _forward_brown(coeffs, x, y)
-    elif intrinsics.model == "modified_brown_conrady":
-        x, y = _forward_modified(coeffs, x, y)
-    elif intrinsics.model == "inverse_brown_conrady":
-        x, y = _distort_inverse_brown(coeffs, x, y)
+    if _distorts(intrinsics):
+        x, y = _DISTORT[intrinsics.model](np.asarray(intrinsics.coeffs, dtype=np.float64), x, y)
     return np.stack([x * intrinsics.fx + intrinsics.ppx, y * intrinsics.fy + intrinsics.ppy], axis=1)
 
 
@@ -118,3 +117,17 @@ def _distort_inverse_brown(
         xu, yu = _undistort_inverse_brown(coeffs, xd, yd)
         xd, yd = xd + (x_ideal - xu), yd + (y_ideal - yu)
     return xd, yd
+
+
+Lens = Callable[[np.ndarray, np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]
+"""(coeffs, x, y) normalised coordinates -> the same, through one direction of a lens model."""
+_UNDISTORT: dict[str, Lens] = {
+    "brown_conrady": _undistort_brown,
+    "inverse_brown_conrady": _undistort_inverse_brown,
+    "modified_brown_conrady": _undistort_modified,
+}
+_DISTORT: dict[str, Lens] = {
+    "brown_conrady": _forward_brown,
+    "inverse_brown_conrady": _distort_inverse_brown,
+    "modified_brown_conrady": _forward_modified,
+}

@@ -93,3 +93,22 @@ def test_matches_librealsense() -> None:
 def test_mismatched_lengths_raise() -> None:
     with pytest.raises(ValueError, match="one depth per pixel"):
         deproject(intrinsics(), np.zeros((3, 2)), np.ones(2))
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_zero_coefficients_are_the_pinhole_model_and_skip_the_iterations(
+    model: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A D435i colour stream reports inverse Brown-Conrady with zero coefficients: the pinhole result, bit for bit,
+    without the 10 (or 200) rounds of iterations."""
+    import services.vision.deproject as module
+
+    pixels = pixel_grid(24)
+    depth = np.linspace(0.4, 5.5, len(pixels))
+    pinhole = deproject(intrinsics(), pixels, depth)
+    for table in (module._UNDISTORT, module._DISTORT):
+        for key, lens in list(table.items()):
+            monkeypatch.setitem(table, key, lambda *_, lens=lens: pytest.fail(f"{lens.__name__} ran for zero coeffs"))
+    zero = intrinsics(model)
+    np.testing.assert_array_equal(deproject(zero, pixels, depth), pinhole)
+    np.testing.assert_array_equal(project(zero, pinhole), project(intrinsics(), pinhole))
