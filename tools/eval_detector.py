@@ -318,6 +318,8 @@ def main(argv: list[str] | None = None) -> int:
         "its paired interval (tighter than the two intervals, which share most of their spread)",
     )
     args = parser.parse_args(argv)
+    if args.bootstrap < 0:
+        parser.error(f"Expected --bootstrap >= 0 (0: no interval), got {args.bootstrap}")
     if args.checkpoint is not None:
         infer, input_hw, description = torch_runner(args.checkpoint, args.input_hw)
     else:

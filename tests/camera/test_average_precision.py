@@ -107,3 +107,12 @@ def test_the_report_prints_the_interval_and_the_paired_difference(capsys: pytest
     assert mean < base
     assert f"mAP@0.5 {mean:.3f} over 2 classes, 40 images (95 % over 200 image resamples: " in out
     assert f"against the baseline's mAP@0.5 {base:.3f}: {mean - base:+.3f} (95 %, paired" in out
+
+
+def test_a_negative_bootstrap_count_is_refused(capsys: pytest.CaptureFixture[str]) -> None:
+    from tools.eval_detector import main
+
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--bootstrap", "-5", "--skip-heldout", "--skip-campaign"])
+    assert exit_info.value.code == 2
+    assert "Expected --bootstrap >= 0" in capsys.readouterr().err
