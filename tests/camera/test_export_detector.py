@@ -59,3 +59,31 @@ def test_an_export_loads_in_the_service_and_computes_what_the_checkpoint_does(
     assert ast.literal_eval(meta["names"]) == dict(enumerate(PART_CLASSES))  # a dict literal, as YOLOv5 writes
     marvin = json.loads(meta["marvin_meta"])
     assert marvin["input_hw"] == [160, 256] and marvin["trained_input_hw"] == [128, 192]
+
+
+def test_averaged_checkpoints_hold_the_mean_weights_and_load(checkpoint: Path, tmp_path: Path) -> None:
+    from tools.average_checkpoints import main as average_main
+    from tools.yolo_model import load_checkpoint
+
+    torch.manual_seed(1)
+    other = TinyYolo(len(PART_CLASSES), ANCHORS, WIDTHS)
+    save_checkpoint(tmp_path / "other.pt", other, {"anchors": ANCHORS, "input_hw": (128, 192), "steps": 0})
+    out = tmp_path / "soup.pt"
+    assert average_main([str(checkpoint), str(tmp_path / "other.pt"), "--out", str(out)]) == 0
+    first, _ = load_checkpoint(checkpoint, len(PART_CLASSES))
+    soup, meta = load_checkpoint(out, len(PART_CLASSES))
+    a, b, mean = first.state_dict(), other.state_dict(), soup.state_dict()
+    name = next(k for k, v in a.items() if v.is_floating_point() and not torch.equal(v, b[k]))
+    torch.testing.assert_close(mean[name], (a[name] + b[name]) / 2)
+    assert meta["averaged_from"] == [str(checkpoint), str(tmp_path / "other.pt")]
+
+
+def test_checkpoints_of_different_networks_are_not_averaged(checkpoint: Path, tmp_path: Path) -> None:
+    from tools.average_checkpoints import main as average_main
+
+    wider = TinyYolo(len(PART_CLASSES), ANCHORS, (8, 16, 32, 32, 64))
+    save_checkpoint(tmp_path / "wide.pt", wider, {"anchors": ANCHORS, "input_hw": (128, 192), "steps": 0})
+    with pytest.raises(SystemExit) as exit_info:
+        average_main([str(checkpoint), str(tmp_path / "wide.pt"), "--out", str(tmp_path / "x.pt")])
+    assert exit_info.value.code == 2
+    assert not (tmp_path / "x.pt").exists()
