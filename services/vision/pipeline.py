@@ -50,9 +50,9 @@ class StageTimes:
     publish_ns: int = 0
     postprocess_cpu_ns: int = 0
     """CPU time of this thread in NMS + localisation. The wall figures above also count time the OS gave
-    other threads; comparing the two tells preemption from work. On the 2-core Xeon they matched (the tail was
-    work, slowed by the inference threads sharing the caches); on the EPYC of 2026-12-18 the wall p99 was twice
-    the CPU p99 (1.2-1.8 against 0.59-0.85 ms): there the next inference's threads preempt the callback."""
+    other threads; comparing the two tells preemption from work. They once matched on the 2-core bench machine
+    (the tail was work, slowed by the inference threads sharing the caches); on the EPYC of 2026-12-18 the wall
+    p99 was twice the CPU p99 (1.2-1.8 against 0.59-0.85 ms): the next inference's threads preempted it."""
     started_ns: int = 0
     """perf_ns when the async inference was started (0 on the synchronous path)."""
     completed_ns: int = 0
