@@ -141,19 +141,15 @@ def average_precision(
     return average_precision_of(match_class(detections, truths, class_index, iou))
 
 
-def bootstrap_means(
-    matches: list[ClassMatches], rounds: int, seed: int = 0, paired: list[ClassMatches] | None = None
-) -> np.ndarray:
+def bootstrap_means(matches: list[ClassMatches], rounds: int, seed: int = 0) -> np.ndarray:
     """(rounds,) mAP over `matches`' classes on resamples of the images (drawn with replacement, as many as
-    there are): how much the figure owes to which images the set happened to hold. With `paired` (another
-    model's matches on the same images), each round gives mAP(matches) - mAP(paired) on the same resample."""
+    there are): how much the figure owes to which images the set happened to hold. The resamples depend only on
+    `seed` and the image count, so two models' rounds on the same images pair up: their difference, round by
+    round, is the paired spread of the difference."""
     count = len(matches[0].truths_per_image)
     rng = np.random.default_rng(seed)
     out = np.empty(rounds)
     for r in range(rounds):
         weights = np.bincount(rng.integers(0, count, count), minlength=count).astype(np.float64)
-        value = np.nanmean([average_precision_of(m, weights) for m in matches])
-        if paired is not None:
-            value -= np.nanmean([average_precision_of(m, weights) for m in paired])
-        out[r] = value
+        out[r] = np.nanmean([average_precision_of(m, weights) for m in matches])
     return out

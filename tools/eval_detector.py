@@ -145,15 +145,16 @@ def report(
         print(f"  {name:9s} {cls:12s} AP@0.5 {aps.get(cls, float('nan')):.3f}  ({n} boxes)")
     mean = float(np.mean(list(aps.values())))
     spread = ""
-    if rounds and matches:
-        low, high = np.percentile(bootstrap_means(matches, rounds), [2.5, 97.5])
+    resampled = bootstrap_means(matches, rounds) if rounds and matches else None
+    if resampled is not None:
+        low, high = np.percentile(resampled, [2.5, 97.5])
         spread = f" (95 % over {rounds} image resamples: {low:.3f}-{high:.3f})"
     print(f"  {name:9s} mAP@0.5 {mean:.3f} over {len(aps)} classes, {len(truths)} images{spread}")
     if baseline is not None and matches:
         base = float(np.mean([average_precision_of(m) for m in paired]))
         line = f"  {name:9s} against the baseline's mAP@0.5 {base:.3f}: {mean - base:+.3f}"
-        if rounds:
-            low, high = np.percentile(bootstrap_means(matches, rounds, paired=paired), [2.5, 97.5])
+        if resampled is not None:  # the same seed draws the same resamples for the baseline
+            low, high = np.percentile(resampled - bootstrap_means(paired, rounds), [2.5, 97.5])
             line += f" (95 %, paired on the same resamples: {low:+.3f} to {high:+.3f})"
         print(line)
     return aps

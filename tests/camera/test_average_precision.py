@@ -83,7 +83,7 @@ def test_weights_give_the_ap_of_the_set_with_each_image_repeated() -> None:
             assert got == pytest.approx(expected, nan_ok=True)
 
 
-def test_bootstrap_spreads_around_the_figure_and_a_model_against_itself_differs_by_nothing() -> None:
+def test_bootstrap_spreads_around_the_figure_and_is_seeded() -> None:
     detections, truths = random_set(np.random.default_rng(5), 60)
     matches = [match_class(detections, truths, c) for c in (0, 1)]
     point = float(np.mean([average_precision_of(m) for m in matches]))
@@ -91,7 +91,19 @@ def test_bootstrap_spreads_around_the_figure_and_a_model_against_itself_differs_
     low, high = np.percentile(rounds, [2.5, 97.5])
     assert low < point < high and high - low > 0.01
     np.testing.assert_array_equal(bootstrap_means(matches, 50, seed=1), rounds[:50])  # seeded
-    np.testing.assert_array_equal(bootstrap_means(matches, 50, paired=matches), np.zeros(50))
+
+
+def test_two_models_are_resampled_alike_so_their_rounds_pair_up() -> None:
+    """Round r of either model weights the images by the same draw: the paired difference the report prints."""
+    detections, truths = random_set(np.random.default_rng(7), 30)
+    fewer = [d[d[:, 4] > 0.5] for d in detections]
+    a = [match_class(detections, truths, c) for c in (0, 1)]
+    b = [match_class(fewer, truths, c) for c in (0, 1)]
+    rng = np.random.default_rng(3)
+    for got_a, got_b in zip(bootstrap_means(a, 5, seed=3), bootstrap_means(b, 5, seed=3), strict=True):
+        weights = np.bincount(rng.integers(0, 30, 30), minlength=30).astype(float)
+        assert got_a == pytest.approx(np.nanmean([average_precision_of(m, weights) for m in a]))
+        assert got_b == pytest.approx(np.nanmean([average_precision_of(m, weights) for m in b]))
 
 
 def test_the_report_prints_the_interval_and_the_paired_difference(capsys: pytest.CaptureFixture[str]) -> None:
