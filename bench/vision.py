@@ -175,6 +175,13 @@ def stream_idle_ms(times: list[StageTimes]) -> list[float]:
     return [(b.started_ns - a.completed_ns) * 1e-6 for a, b in itertools.pairwise(ordered)]
 
 
+def governed_ratio(overlapped: AsyncPipeline) -> float:
+    """The governor's last view: median inference run alone over the frame period (nan: not governed)."""
+    governor = overlapped.governor
+    alone, period = (governor.alone_inference_ns, governor.frame_period_ns) if governor else (None, None)
+    return alone / period if alone and period else float("nan")
+
+
 def run_async(
     pipeline: Pipeline, frames: list[Frame], count: int, sink: ObservationSink, jobs: int, pace_hz: float | None
 ) -> dict[str, float]:
@@ -214,6 +221,10 @@ def run_async(
         "fps": len(recorder.results) / wall,
         "dropped_pct": 100.0 * dropped / count,
         "jobs": float(overlapped.jobs),
+        "streams": float(overlapped.governor.streams if overlapped.governor else overlapped.jobs),
+        "trips": float(overlapped.governor.trips if overlapped.governor else 0),
+        "beside_pct": 100.0 * float(np.mean([t.beside_another for t in times])),
+        "alone_over_period": governed_ratio(overlapped),
         "p50_ms": pct(recorder.latency_ms, 50),
         "p99_ms": pct(recorder.latency_ms, 99),
         "preprocess_ms": float(np.mean([t.preprocess_ns for t in times])) * 1e-6,
@@ -268,7 +279,9 @@ def main() -> int:
     parser.add_argument("--model")
     parser.add_argument("--size", type=int, default=320, help="stand-in model size when none is shipped")
     parser.add_argument("--frames", type=int, default=300)
-    parser.add_argument("--jobs", type=int, default=0, help="inferences running at once; 0: one per stream")
+    parser.add_argument(
+        "--jobs", type=int, default=0, help="inferences running at once; 0: governed (services/vision/governor.py)"
+    )
     parser.add_argument("--precision", default="f32")
     parser.add_argument("--hint", default="latency")
     args = parser.parse_args()
@@ -299,24 +312,30 @@ def main() -> int:
             sync = run_sync(detector, raw, frames, args.frames, sink, policy)
             fast = run_async(pipeline, frames, args.frames, sink, args.jobs, None)
             paced = run_async(pipeline, frames, args.frames, sink, args.jobs, 60.0)
-            queued = run_async(pipeline, frames, args.frames, sink, int(paced["jobs"]) + 1, 60.0)
+            streams = int(paced["streams"])
+            alone = run_async(pipeline, frames, args.frames, sink, streams, 60.0)
+            beside = run_async(pipeline, frames, args.frames, sink, streams + 1, 60.0)
             host = run_async(host_nms, frames, args.frames, sink, args.jobs, 60.0)
-    running = int(paced["jobs"])
+    policy = "governed" if args.jobs == 0 else f"{args.jobs} running"
     rows = {
         "sync, 1 request (baseline)": sync,
-        f"async, {running} running, unpaced": fast,
-        f"async, {running} running, 60 Hz camera": paced,
-        f"async, {running + 1} running, 60 Hz camera": queued,
-        f"async, {running} running, 60 Hz, host NMS": host,
+        f"async, {policy}, unpaced": fast,
+        f"async, {policy}, 60 Hz camera": paced,
+        f"async, {streams} running, 60 Hz camera": alone,
+        f"async, {streams + 1} running, 60 Hz camera": beside,
+        f"async, {policy}, 60 Hz, host NMS": host,
     }
-    cols = ["fps", "p50_ms", "p99_ms", "dropped_pct", "preprocess_ms", "inference_ms", "nms_ms", "deprojection_ms"]
-    cols.append("publish_ms")
+    cols = ["fps", "p50_ms", "p99_ms", "dropped_pct", "beside_pct", "trips", "inference_ms", "nms_ms"]
+    cols += ["deprojection_ms", "preprocess_ms", "publish_ms"]
     print(f"{'pipeline':<40}" + "".join(f"{c:>16}" for c in cols))
     for name, r in rows.items():
         print(f"{name:<40}" + "".join(f"{r.get(c, float('nan')):>16.2f}" for c in cols))
     print(
-        f"{running} running = the default (jobs 0: one inference per stream); {running + 1} running queues a frame "
-        "behind a busy stream. At 60 Hz the loop takes the newest frame when a slot is free; latency from capture."
+        f"governed = the default (jobs 0): one inference per stream ({streams}), one more while the inferences "
+        "that ran alone take under 0.7 of the frame period, held back after a run of inferences side by side "
+        f"(trips); {streams} and {streams + 1} running are fixed counts. "
+        "beside_pct: inferences that ran beside another. At 60 Hz the loop takes the newest frame when a slot "
+        "is free; latency from capture."
     )
     print(f"speed-up over the synchronous pipeline: {fast['fps'] / sync['fps']:.2f}x")
     print(

@@ -1,7 +1,8 @@
 """Frame -> detections -> 3-D points, synchronously or through an AsyncInferQueue.
 
 Async: `submit` starts the frame's inference as soon as fewer than `jobs` inferences run (by
-default one per stream of the compiled model); the request's callback frees that slot first, then
+default one per stream of the compiled model, and one more while `governor.JobsGovernor` finds that
+inference leaves room for it); the request's callback frees that slot first, then
 decodes, suppresses, localises and calls `sink` on OpenVINO's callback thread, so post-processing of
 one frame overlaps the next frame's inference. A caller that waits with `wait_for_slot` before taking
 its next frame gets one that starts at once: no frame waits behind another for the same stream.
@@ -33,6 +34,7 @@ import openvino as ov
 from schemas.vision import Detection
 from services.vision.detector import CompiledDetector
 from services.vision.frames import Frame
+from services.vision.governor import JobsGovernor
 from services.vision.localise import DepthPolicy, Extrinsics, localise
 from services.vision.postprocess import Boxes, Letterbox
 
@@ -57,6 +59,8 @@ class StageTimes:
     """perf_ns when the async inference was started (0 on the synchronous path)."""
     completed_ns: int = 0
     """perf_ns when its callback began: the next frame's started_ns minus this is the stream's idle time."""
+    beside_another: bool = False
+    """Another inference ran during some part of this one (async path)."""
 
 
 @dataclass(frozen=True)
@@ -115,15 +119,16 @@ class Pipeline:
 class AsyncPipeline:
     """The overlapped path the service runs; `close` waits for requests in flight.
 
-    `jobs`: inferences running at once; 0: NUM_STREAMS of the compiled model. Queueing a second frame
-    behind a busy stream buys only the host work it overlaps and adds a whole inference of latency once
-    the detector is slower than the camera (bench/vision.py, AVX2 2-core machine: p99 frame-to-publish
-    ~2x); the queue holds one request more than `jobs` so a finished frame's post-processing never holds
-    a stream back."""
+    `jobs`: inferences running at once. 0: governed, NUM_STREAMS of the compiled model, and one more
+    while inference leaves room for it (`JobsGovernor`). A fixed count above the streams lets a frame start
+    beside a busy stream instead of waiting for it, which adds a whole inference of latency once the
+    detector is slower than the camera (bench/vision.py, AVX2 2-core machine: p99 frame-to-publish
+    ~2x). The queue holds one request more than the limit so a finished frame's post-processing never
+    holds a stream back."""
 
     def __init__(self, pipeline: Pipeline, sink: Sink, jobs: int = 0, on_error: Callable[[str], None] | None = None):
         if jobs < 0:
-            raise ValueError(f"Expected jobs >= 0 (0: one per stream), got {jobs}")
+            raise ValueError(f"Expected jobs >= 0 (0: governed), got {jobs}")
         self.pipeline = pipeline
         self._sink = sink
         self._jobs = jobs
@@ -134,27 +139,36 @@ class AsyncPipeline:
         self._running = 0
         self._unfinished = 0
         """Frames submitted whose callback has not returned (`close` waits for none)."""
+        self._in_flight: dict[int, StageTimes] = {}
+        """id -> times of the inferences running now, to mark the ones that run side by side."""
         self._limit = max(1, jobs)
         """Until the first frame compiles a model, a jobs=0 pipeline admits one inference."""
+        self.governor: JobsGovernor | None = None
+        """jobs=0: set when the first frame compiles the model (its stream count is known then)."""
 
     def _queue_for(self, frame_wh: tuple[int, int]) -> tuple[ov.AsyncInferQueue, Letterbox]:
         entry = self._queues.get(frame_wh)
         if entry is None:
             compiled, letterbox = self.pipeline.detector.compiled_for(frame_wh)
-            limit = self._jobs or max(1, int(compiled.get_property("NUM_STREAMS")))
-            queue = ov.AsyncInferQueue(compiled, limit + 1)
+            streams = max(1, int(compiled.get_property("NUM_STREAMS")))
+            with self._slots:
+                if not self._jobs and self.governor is None:
+                    self.governor = JobsGovernor(streams)
+                self._limit = self.governor.limit if self.governor else self._jobs
+            ceiling = streams + 1 if self.governor else self._jobs
+            queue = ov.AsyncInferQueue(compiled, ceiling + 1)
             queue.set_callback(self._on_done)
             entry = (queue, letterbox)
             self._queues[frame_wh] = entry
-            with self._slots:
-                self._limit = limit
             props = self.pipeline.detector.runtime_properties(frame_wh)
-            log.info("compiled for %dx%d frames: %s; %d inference(s) at a time", *frame_wh, dict(props), limit)
+            how = f"{streams}, {streams + 1} while inference leaves room" if self.governor else str(self._jobs)
+            log.info("compiled for %dx%d frames: %s; inferences at a time: %s", *frame_wh, dict(props), how)
         return entry
 
     @property
     def jobs(self) -> int:
-        """Inferences allowed to run at once (known for jobs=0 once the first frame compiled the model)."""
+        """Inferences allowed to run at once now (for jobs=0 known once the first frame compiled the
+        model, and then the governor's present limit)."""
         return self._limit
 
     def wait_for_slot(self, stop: threading.Event | None = None, poll_s: float = 0.05) -> bool:
@@ -170,10 +184,33 @@ class AsyncPipeline:
             self._slots.wait(poll_s)
         return True
 
-    def _release_slot(self) -> None:
+    def _release_slot(self, times: StageTimes | None = None) -> None:
         with self._slots:
             self._running -= 1
+            if times is not None:
+                self._in_flight.pop(id(times), None)
+                if self.governor is not None:
+                    trips = self.governor.trips
+                    self.governor.completed(times.beside_another, times.inference_ns)
+                    if self.governor.trips != trips:
+                        log.info(
+                            "inferences kept running side by side: one per stream for the next %d",
+                            self.governor.held_for,
+                        )
+                    self._follow_governor()
             self._slots.notify_all()
+
+    def _follow_governor(self) -> None:
+        """Under `_slots`: take the governor's limit, noting a change in the debug log."""
+        assert self.governor is not None
+        if self.governor.limit != self._limit:
+            log.debug(
+                "%d inference(s) at a time (alone %s ns, frame period %s ns)",
+                self.governor.limit,
+                self.governor.alone_inference_ns,
+                self.governor.frame_period_ns,
+            )
+            self._limit = self.governor.limit
 
     def submit(self, frame: Frame) -> None:
         """Start the frame's inference, first waiting for a free slot if `jobs` already run."""
@@ -186,10 +223,20 @@ class AsyncPipeline:
             self._wait_locked(None, None)
             self._running += 1
             self._unfinished += 1
+            if self._in_flight:
+                times.beside_another = True
+                for running in self._in_flight.values():
+                    running.beside_another = True
+            self._in_flight[id(times)] = times
+            if self.governor is not None:
+                self.governor.submitted(frame.seq, perf())
+                self._follow_governor()
         try:
             times.started_ns = perf()
             queue.start_async({0: tensor}, (frame, letterbox, times))
         except BaseException:
+            with self._slots:
+                self._in_flight.pop(id(times), None)
             self._release_slot()
             self._callback_returned()
             raise
@@ -208,9 +255,9 @@ class AsyncPipeline:
     def _post_process(self, request: ov.InferRequest, userdata: tuple[Frame, Letterbox, StageTimes]) -> None:
         frame, letterbox, times = userdata
         times.completed_ns = self.pipeline._perf_ns()
-        self._release_slot()  # the stream is free: the next frame may start while this one is post-processed
+        times.inference_ns = int(request.latency * 1e6)
+        self._release_slot(times)  # the stream is free: the next frame may start while this one is post-processed
         try:
-            times.inference_ns = int(request.latency * 1e6)
             outputs = [tensor.data for tensor in request.output_tensors]
             result = self.pipeline.finish(frame, outputs, letterbox, times)
             t0 = self.pipeline._perf_ns()

@@ -16,7 +16,7 @@ from schemas.vision import CameraIntrinsics
 from services.vision.detector import CompiledDetector, ModelError, OvSettings, append_nms, load_model
 from services.vision.frames import Frame
 from services.vision.localise import DepthPolicy, Extrinsics
-from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline
+from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline, StageTimes
 from services.vision.postprocess import Letterbox, Thresholds, decode, from_selected, nms_reference
 from tests.vision.grid_model import write_grid_model
 
@@ -165,7 +165,9 @@ def test_a_slot_frees_when_inference_ends_not_when_the_sink_returns(detector: Co
 
 
 @pytest.mark.parametrize(("hint", "streams"), [("latency", 1), ("throughput", 2)])
-def test_jobs_zero_runs_one_inference_per_stream(grid_model_path: Path, hint: str, streams: int) -> None:
+def test_jobs_zero_runs_one_inference_per_stream_plus_a_governed_one(
+    grid_model_path: Path, hint: str, streams: int
+) -> None:
     core = ov.Core()
     settings = OvSettings(hint=hint, streams=streams, threads=streams)  # type: ignore[arg-type]
     pipeline = Pipeline(
@@ -177,9 +179,86 @@ def test_jobs_zero_runs_one_inference_per_stream(grid_model_path: Path, hint: st
         overlapped.submit(_frame(seq))
         overlapped.wait_for_slot()
     overlapped.close()
-    assert overlapped.jobs == streams
+    assert overlapped.governor is not None and overlapped.governor.streams == streams
+    assert overlapped.jobs == streams  # three frames tell it neither the period nor the inference
     assert pipeline.detector.runtime_properties((848, 480))["NUM_STREAMS"] == str(streams)
     assert sorted(r.frame.seq for r in results) == [0, 1, 2]
+
+
+class _SetClock:
+    """perf_ns for a Pipeline: the time the test sets (a 20 Hz camera without waiting for it)."""
+
+    def __init__(self) -> None:
+        self.now_ns = 0
+
+    def __call__(self) -> int:
+        return self.now_ns
+
+
+def test_the_governed_pipeline_feeds_its_governor_and_follows_it(detector: CompiledDetector) -> None:
+    clock = _SetClock()
+    pipeline = Pipeline(detector, DepthPolicy(), Extrinsics.identity(), perf_ns=clock)
+    overlapped = AsyncPipeline(pipeline, lambda _r: None, jobs=0)
+    for seq in range(20):
+        clock.now_ns = seq * 50_000_000
+        overlapped.wait_for_slot()
+        overlapped.submit(_frame(seq))
+        overlapped.wait_all()  # each runs alone
+    governor = overlapped.governor
+    assert governor is not None and governor.frame_period_ns == pytest.approx(50e6)
+    alone = governor.alone_inference_ns
+    assert alone is not None and 0 < alone < 35e6  # OpenVINO's own latency of the grid model
+    assert overlapped.jobs == 2
+    for _ in range(8):  # JobsGovernor's default run: eight completions in a row, each beside another
+        overlapped._running += 1
+        overlapped._release_slot(StageTimes(beside_another=True, inference_ns=int(alone)))
+    assert governor.trips == 1 and overlapped.jobs == 1
+    results: list[FrameResult] = []
+    overlapped._sink = results.append
+    overlapped.submit(_frame(20))  # one at a time now: it waits for nothing and still runs
+    overlapped.close()
+    assert [r.frame.seq for r in results] == [20]
+
+
+def test_fixed_jobs_have_no_governor(detector: CompiledDetector) -> None:
+    overlapped = AsyncPipeline(Pipeline(detector, DepthPolicy(), Extrinsics.identity()), lambda _r: None, jobs=2)
+    overlapped.submit(_frame(0))
+    overlapped.close()
+    assert overlapped.governor is None and overlapped.jobs == 2
+
+
+def test_one_at_a_time_no_inference_is_marked_beside_another(detector: CompiledDetector) -> None:
+    results: list[FrameResult] = []
+    overlapped = AsyncPipeline(Pipeline(detector, DepthPolicy(), Extrinsics.identity()), results.append, jobs=1)
+    for seq in range(6):
+        overlapped.wait_for_slot()
+        overlapped.submit(_frame(seq))
+    overlapped.close()
+    assert len(results) == 6 and not any(r.times.beside_another for r in results)
+
+
+def test_inferences_that_ran_at_the_same_time_are_both_marked() -> None:
+    """Marked on start, under the slot lock: any two whose start-to-callback spans cross are both marked.
+    The shipped detector on one thread takes far longer than a frame's resize, so three submitted back to
+    back do run at the same time (the grid model is too quick to be sure of it)."""
+    model = Path(__file__).resolve().parents[2] / "services" / "vision" / "models" / "marvin_det.xml"
+    if not model.exists():
+        pytest.skip(f"no shipped model at {model}")
+    core = ov.Core()
+    detector = CompiledDetector(core, load_model(core, model), OvSettings(precision="f32", threads=1))
+    results: list[FrameResult] = []
+    overlapped = AsyncPipeline(Pipeline(detector, DepthPolicy(), Extrinsics.identity()), results.append, jobs=3)
+    for seq in range(9):
+        overlapped.submit(_frame(seq))
+    overlapped.close()
+    spans = [(r.times.started_ns, r.times.completed_ns, r.times.beside_another) for r in results]
+    assert len(spans) == 9
+    crossed = [
+        any(s < end and start < e for j, (s, e, _b) in enumerate(spans) if j != i)
+        for i, (start, end, _beside) in enumerate(spans)
+    ]
+    assert any(crossed)
+    assert all(beside for (_s, _e, beside), met in zip(spans, crossed, strict=True) if met)
 
 
 def test_wait_for_slot_gives_up_when_stopped(detector: CompiledDetector) -> None:
