@@ -255,8 +255,10 @@ class AsyncPipeline:
     def _post_process(self, request: ov.InferRequest, userdata: tuple[Frame, Letterbox, StageTimes]) -> None:
         frame, letterbox, times = userdata
         times.completed_ns = self.pipeline._perf_ns()
-        times.inference_ns = int(request.latency * 1e6)
-        self._release_slot(times)  # the stream is free: the next frame may start while this one is post-processed
+        try:
+            times.inference_ns = int(request.latency * 1e6)  # before the release: the governor reads it
+        finally:
+            self._release_slot(times)  # the stream is free: the next frame may start while this one is post-processed
         try:
             outputs = [tensor.data for tensor in request.output_tensors]
             result = self.pipeline.finish(frame, outputs, letterbox, times)
