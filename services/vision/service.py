@@ -76,6 +76,8 @@ class ObservationSink:
         h.gauge("inference_ms", t.inference_ns * 1e-6)
         h.gauge("nms_ms", t.nms_ns * 1e-6)
         h.gauge("localise_ms", t.localise_ns * 1e-6)
+        if t.beside_another:
+            h.incr("inferences_beside_another")  # many: the governor will hold the extra inference back
 
 
 def make_source(ctx: ServiceContext[VisionConfig]) -> FrameSource:
@@ -123,6 +125,7 @@ def run_frames(ctx: ServiceContext[VisionConfig], source: FrameSource, pipeline:
             for frame in source.frames(stop):
                 ctx.health.incr("frames")
                 pipeline.submit(frame)
+                ctx.health.gauge("inference_jobs", pipeline.jobs)
                 # the next frame is taken only when its inference can start: the freshest, not one queued
                 pipeline.wait_for_slot(stop)
         except SourceEndedError as exc:

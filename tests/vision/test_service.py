@@ -11,11 +11,17 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from schemas.common import Header
 from schemas.vision import CameraIntrinsics, RgbdFrame, TargetObservation
+from services.common.clock import WallClock
 from services.common.config import ConfigError, RuntimeConfig
+from services.common.health import Health
 from services.common.service import ServiceContext
 from services.vision.config import MODELS_DIR, VisionConfig, resolve_model_path
-from services.vision.service import body, build_pipeline
+from services.vision.frames import Frame
+from services.vision.pipeline import FrameResult, StageTimes
+from services.vision.postprocess import Boxes
+from services.vision.service import ObservationSink, body, build_pipeline
 from tests.vision.grid_model import write_grid_model
 
 K = CameraIntrinsics(width=848, height=480, fx=615.0, fy=615.0, ppx=424.0, ppy=240.0)
@@ -135,3 +141,29 @@ def test_the_default_model_is_the_384x640_detector_not_its_lighter_export() -> N
     assert resolve_model_path(VisionConfig()) == MODELS_DIR / "marvin_det.xml"
     light = MODELS_DIR / "marvin_det_256x448.xml"
     assert resolve_model_path(VisionConfig(model_path=str(light))) == light
+
+
+class _Publisher:
+    """What ObservationSink uses of a TypedPublisher: header and put."""
+
+    def __init__(self) -> None:
+        self.sent: list[TargetObservation] = []
+
+    def header(self, frame_id: str) -> Header:
+        return Header(stamp_mono_ns=0, stamp_wall_ns=0, seq=len(self.sent), frame_id=frame_id, source="vision/test")
+
+    def put(self, message: TargetObservation) -> None:
+        self.sent.append(message)
+
+
+def test_the_sink_counts_inferences_that_ran_beside_another() -> None:
+    health, publisher = Health(), _Publisher()
+    sink = ObservationSink(publisher, WallClock(), health)  # type: ignore[arg-type]
+    frame = Frame("cam0", 1, 0, np.zeros((480, 848, 3), np.uint8), None, 0.001, K)
+    empty = Boxes(np.zeros((0, 4)), np.zeros(0), np.zeros(0, np.int64))
+    for beside in (True, False, True):
+        sink(FrameResult(frame, empty, [], StageTimes(inference_ns=9_000_000, beside_another=beside)))
+    assert len(publisher.sent) == 3
+    assert health.count("inferences_beside_another") == 2
+    assert health.count("frames_without_depth") == 3
+    assert health.snapshot()[3]["inference_ms"] == pytest.approx(9.0)
