@@ -36,6 +36,7 @@ from services.common.service import ServiceContext
 from services.vision.config import shipped_model
 from services.vision.detector import CompiledDetector, OvSettings, load_model
 from services.vision.frames import Frame
+from services.vision.governor import ROOM_SHARE
 from services.vision.localise import DepthPolicy, Extrinsics, localise
 from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline, StageTimes
 from services.vision.postprocess import Boxes, Letterbox, decode, nms_opencv, nms_reference
@@ -332,7 +333,7 @@ def main() -> int:
         print(f"{name:<40}" + "".join(f"{r.get(c, float('nan')):>16.2f}" for c in cols))
     print(
         f"governed = the default (jobs 0): one inference per stream ({streams}), one more while the inferences "
-        "that ran alone take under 0.7 of the frame period, held back after a run of inferences side by side "
+        f"that ran alone take under {ROOM_SHARE} of the frame period, held back after a run of inferences side by side "
         f"(trips); {streams} and {streams + 1} running are fixed counts. "
         "beside_pct: inferences that ran beside another. At 60 Hz the loop takes the newest frame when a slot "
         "is free; latency from capture."

@@ -20,6 +20,8 @@ import statistics
 from collections import deque
 
 SECOND_NS = 1_000_000_000
+ROOM_SHARE = 0.6
+"""The default `share`: at 0.7 the 2-core EPYC flapped between room and lock-in at 60 Hz (bench/vision_jobs.py)."""
 
 
 class JobsGovernor:
@@ -29,7 +31,7 @@ class JobsGovernor:
         self,
         streams: int,
         *,
-        share: float = 0.6,
+        share: float = ROOM_SHARE,
         samples: int = 32,
         run: int = 8,
         hold: int = 600,
