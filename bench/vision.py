@@ -226,6 +226,7 @@ def run_async(
         "trips": float(overlapped.governor.trips if overlapped.governor else 0),
         "beside_pct": 100.0 * float(np.mean([t.beside_another for t in times])),
         "alone_over_period": governed_ratio(overlapped),
+        "alone_inference_ms": pct([t.inference_ns * 1e-6 for t in times if not t.beside_another], 50),
         "p50_ms": pct(recorder.latency_ms, 50),
         "p99_ms": pct(recorder.latency_ms, 99),
         "preprocess_ms": float(np.mean([t.preprocess_ns for t in times])) * 1e-6,

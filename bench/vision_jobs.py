@@ -5,8 +5,8 @@ alternating in rounds so the machine's drift falls on every policy alike.
 
 Each run is bench/vision.py's paced loop: a camera delivers frame i at i / rate, the loop takes the newest
 frame once a slot is free, and latency runs from that frame's capture to its publish. Prints each run's
-p50 / p99 frame-to-publish, the share of inferences that ran beside another, and the governor's trips,
-then each policy's mean p99 per rate.
+p50 / p99 frame-to-publish, the share of inferences that ran beside another, the governor's trips and the
+run's median inference that ran alone over the frame period, then each policy's mean p99 per rate.
 """
 
 from __future__ import annotations
@@ -63,8 +63,8 @@ def main() -> int:
                         p99.setdefault((rate, name), []).append(result["p99_ms"])
                         cells.append(
                             f"{name}: p50 {result['p50_ms']:5.1f} p99 {result['p99_ms']:5.1f} "
-                            f"beside {result['beside_pct']:3.0f} % trips {result['trips']:.0f}"
-                            + (f" alone/period {result['alone_over_period']:.2f}" if jobs == 0 else "")
+                            f"beside {result['beside_pct']:3.0f} % trips {result['trips']:.0f} "
+                            f"alone/period {result['alone_inference_ms'] * rate / 1000:.2f}"
                         )
                     print(f"round {round_no} {rate:3.0f} Hz | " + " | ".join(cells), flush=True)
     for rate in rates:
