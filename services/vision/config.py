@@ -52,8 +52,8 @@ class VisionConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     """Decode + class-aware NMS folded into the OpenVINO graph (False: on the host, OpenCV)."""
     ov_jobs: Annotated[int, Meta(ge=0, le=16)] = 0
     """Inferences running at once. 0: governed, one per stream of the compiled model (NUM_STREAMS: 1
-    under the latency hint), and one more while the inferences that ran alone take under 0.7 of the
-    camera's frame period (`services.vision.governor`). A fixed count above the streams lets a frame
+    under the latency hint), and one more while the inferences that ran alone take under 0.6 of the
+    camera's frame period (`services.vision.governor`, ROOM_SHARE). A fixed count above the streams lets a frame
     start beside a late inference instead of waiting for it, but once two inferences sharing the cores
     outlast a frame period they never part and every frame pays twice the inference."""
     stall_s: Annotated[float, Meta(gt=0.0)] = 2.0

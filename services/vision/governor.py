@@ -2,10 +2,11 @@
 
 A frame that arrives while its stream is still busy with a late inference waits for it; letting it
 start beside the late one removes that wait. On the 2-core EPYC with a 45 Hz camera (inference 11-14 ms,
-a quarter to a third of the 22 ms frame period spare) two inferences cut the p99 frame-to-publish from
-32 to 21 ms (bench/vision_jobs.py). But two inferences sharing the cores each take about twice as long, so
-once that outlasts a frame period the next frame arrives while both still run and they never part
-again: every frame pays a doubled inference (the same machine at 60 Hz: p99 52 against 33 ms).
+about half of the 22 ms frame period) two inferences cut the p99 frame-to-publish from 32 to 21 ms in
+one set of runs (bench/vision_jobs.py; level in others, the machine was noisy). But two inferences
+sharing the cores each take about twice as long, so once that outlasts a frame period the next frame
+arrives while both still run and they never part again: every frame pays a doubled inference (the same
+machine at 60 Hz: p99 52 against 33 ms).
 
 So the extra inference is admitted only while the median inference that ran alone is under `share` of
 the camera's frame period, as measured from the frames' sequence numbers and the submit clock. A

@@ -77,7 +77,7 @@ class ObservationSink:
         h.gauge("nms_ms", t.nms_ns * 1e-6)
         h.gauge("localise_ms", t.localise_ns * 1e-6)
         if t.beside_another:
-            h.incr("inferences_beside_another")  # many: the governor will hold the extra inference back
+            h.incr("inferences_beside_another")  # a long run of these trips the governor's backstop
 
 
 def make_source(ctx: ServiceContext[VisionConfig]) -> FrameSource:
