@@ -176,13 +176,6 @@ def stream_idle_ms(times: list[StageTimes]) -> list[float]:
     return [(b.started_ns - a.completed_ns) * 1e-6 for a, b in itertools.pairwise(ordered)]
 
 
-def governed_ratio(overlapped: AsyncPipeline) -> float:
-    """The governor's last view: median inference run alone over the frame period (nan: not governed)."""
-    governor = overlapped.governor
-    alone, period = (governor.alone_inference_ns, governor.frame_period_ns) if governor else (None, None)
-    return alone / period if alone and period else float("nan")
-
-
 def run_async(
     pipeline: Pipeline, frames: list[Frame], count: int, sink: ObservationSink, jobs: int, pace_hz: float | None
 ) -> dict[str, float]:
@@ -222,10 +215,8 @@ def run_async(
         "fps": len(recorder.results) / wall,
         "dropped_pct": 100.0 * dropped / count,
         "jobs": float(overlapped.jobs),
-        "streams": float(overlapped.governor.streams if overlapped.governor else overlapped.jobs),
         "trips": float(overlapped.governor.trips if overlapped.governor else 0),
         "beside_pct": 100.0 * float(np.mean([t.beside_another for t in times])),
-        "alone_over_period": governed_ratio(overlapped),
         "alone_inference_ms": pct([t.inference_ns * 1e-6 for t in times if not t.beside_another], 50),
         "p50_ms": pct(recorder.latency_ms, 50),
         "p99_ms": pct(recorder.latency_ms, 99),
@@ -314,11 +305,11 @@ def main() -> int:
             sync = run_sync(detector, raw, frames, args.frames, sink, policy)
             fast = run_async(pipeline, frames, args.frames, sink, args.jobs, None)
             paced = run_async(pipeline, frames, args.frames, sink, args.jobs, 60.0)
-            streams = int(paced["streams"])
+            streams = int(detector.runtime_properties((848, 480))["NUM_STREAMS"])
             alone = run_async(pipeline, frames, args.frames, sink, streams, 60.0)
             beside = run_async(pipeline, frames, args.frames, sink, streams + 1, 60.0)
             host = run_async(host_nms, frames, args.frames, sink, args.jobs, 60.0)
-    policy = "governed" if args.jobs == 0 else f"{args.jobs} running"
+    policy = "governed" if args.jobs == 0 else f"--jobs {args.jobs}"  # not "N running": a fixed row's name
     rows = {
         "sync, 1 request (baseline)": sync,
         f"async, {policy}, unpaced": fast,

@@ -49,7 +49,7 @@ def main() -> int:
         pipeline = Pipeline(detector, DepthPolicy(), Extrinsics.identity())
         frames, frames_origin = make_frames(args.frames)
         print(f"model: {model_path.name} ({origin}); frames: {frames_origin}; {args.frames} frames a run")
-        streams = int(detector.compiled_for((848, 480))[0].get_property("NUM_STREAMS"))
+        streams = int(detector.runtime_properties((848, 480))["NUM_STREAMS"])
         policies = {f"{streams} running": streams, f"{streams + 1} running": streams + 1, "governed": 0}
         p99: dict[tuple[float, str], list[float]] = {}
         with ServiceContext.open("vision", RuntimeConfig(lab=f"bench{uuid.uuid4().hex[:6]}")) as ctx:
