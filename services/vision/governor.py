@@ -59,11 +59,12 @@ class JobsGovernor:
         self._held_for = 0
         self._calm = 0
         self.trips = 0
-        self._limit = streams
 
     @property
     def limit(self) -> int:
-        return self._limit
+        period, alone = self.frame_period_ns, self.alone_inference_ns
+        room = period is not None and alone is not None and alone < self._share * period
+        return self.streams + 1 if room and not self._held_for else self.streams
 
     @property
     def held_for(self) -> int:
@@ -88,7 +89,6 @@ class JobsGovernor:
             if frames > 0 and 0 <= wall_ns < SECOND_NS:
                 self._periods_ns.append(wall_ns / frames)
         self._last = (seq, now_ns)
-        self._decide()
 
     def completed(self, beside_another: bool, inference_ns: int) -> None:
         """One inference ended; `beside_another`: another one ran during some part of it."""
@@ -106,9 +106,3 @@ class JobsGovernor:
                 self._beside_in_a_row = self._calm = 0
             elif self._calm >= 10 * self._hold:
                 self._next_hold = self._hold  # a later trip starts a new episode, not the same slow machine
-        self._decide()
-
-    def _decide(self) -> None:
-        period, alone = self.frame_period_ns, self.alone_inference_ns
-        room = period is not None and alone is not None and alone < self._share * period
-        self._limit = self.streams + 1 if room and not self._held_for else self.streams

@@ -203,14 +203,15 @@ class AsyncPipeline:
     def _follow_governor(self) -> None:
         """Under `_slots`: take the governor's limit, noting a change in the debug log."""
         assert self.governor is not None
-        if self.governor.limit != self._limit:
+        limit = self.governor.limit
+        if limit != self._limit:
             log.debug(
                 "%d inference(s) at a time (alone %s ns, frame period %s ns)",
-                self.governor.limit,
+                limit,
                 self.governor.alone_inference_ns,
                 self.governor.frame_period_ns,
             )
-            self._limit = self.governor.limit
+            self._limit = limit
 
     def submit(self, frame: Frame) -> None:
         """Start the frame's inference, first waiting for a free slot if `jobs` already run."""
