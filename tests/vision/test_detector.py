@@ -13,6 +13,7 @@ import openvino as ov
 import pytest
 
 from schemas.vision import CameraIntrinsics
+from services.common.clock import ManualClock
 from services.vision.detector import CompiledDetector, ModelError, OvSettings, append_nms, load_model
 from services.vision.frames import Frame
 from services.vision.localise import DepthPolicy, Extrinsics
@@ -185,22 +186,12 @@ def test_jobs_zero_runs_one_inference_per_stream_plus_a_governed_one(
     assert sorted(r.frame.seq for r in results) == [0, 1, 2]
 
 
-class _SetClock:
-    """perf_ns for a Pipeline: the time the test sets (a 20 Hz camera without waiting for it)."""
-
-    def __init__(self) -> None:
-        self.now_ns = 0
-
-    def __call__(self) -> int:
-        return self.now_ns
-
-
 def test_the_governed_pipeline_feeds_its_governor_and_follows_it(detector: CompiledDetector) -> None:
-    clock = _SetClock()
-    pipeline = Pipeline(detector, DepthPolicy(), Extrinsics.identity(), perf_ns=clock)
+    clock = ManualClock()  # a 20 Hz camera without waiting for it
+    pipeline = Pipeline(detector, DepthPolicy(), Extrinsics.identity(), perf_ns=clock.now_ns)
     overlapped = AsyncPipeline(pipeline, lambda _r: None, jobs=0)
     for seq in range(20):
-        clock.now_ns = seq * 50_000_000
+        clock.set_ns(seq * 50_000_000)
         overlapped.wait_for_slot()
         overlapped.submit(_frame(seq))
         overlapped.wait_all()  # each runs alone
