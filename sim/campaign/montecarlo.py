@@ -38,16 +38,15 @@ def _header(now_s: float) -> Header:
 
 
 def observe(world: World, rng: np.random.Generator, now_s: float, depth_scale: float = 1.0) -> TargetObservation:
-    """What the camera reports: per part, P1..P5 of the face turned most towards it, with range noise."""
+    """What the camera reports: per part, P1..P5 of the face that fills most of its view, with range noise."""
     camera = np.asarray(RECOMMENDED_CAMERA_POSITION_M)
     detections = []
     for part, center, rotation in world.target.parts_world():
         half = np.asarray(part.half_extents_m)
-        facing = [(float(rotation[:, i] @ (camera - center)) * sign, i, sign) for i in range(3) for sign in (1, -1)]
-        score, axis, sign = max(facing)  # each entry's score already carries its side's sign
-        if score <= 0:
+        seen = _largest_seen_face(camera, center, rotation, half)
+        if seen is None:
             continue
-        face = center + sign * rotation[:, axis] * half[axis]
+        face, axis = seen
         u, v = [k for k in range(3) if k != axis]
         corners = [face] + [
             face + su * (1 - 2 * INSET) * half[u] * rotation[:, u] + sv * (1 - 2 * INSET) * half[v] * rotation[:, v]
@@ -90,6 +89,28 @@ def track(world: World, rng: np.random.Generator, now_s: float, ghost: str = "")
 class _Pending:
     command_id: int
     kind: str
+
+
+def _largest_seen_face(
+    camera: np.ndarray, center: np.ndarray, rotation: np.ndarray, half: np.ndarray
+) -> tuple[np.ndarray, int] | None:
+    """(centre, normal axis) of the box face with the largest projected area, None if none faces the camera.
+
+    By area seen, not by the angle alone: a thin panel viewed from above fills the box a detector draws
+    with its broad face, and its edge, though square to the camera, is a sliver (reporting the edge
+    put the keep-out on a strip and let a chaser fly into the rest of the panel).
+    """
+    best: tuple[float, np.ndarray, int] | None = None
+    for axis in range(3):
+        u, v = [k for k in range(3) if k != axis]
+        area = 4.0 * half[u] * half[v]
+        for sign in (1.0, -1.0):
+            face = center + sign * rotation[:, axis] * half[axis]
+            ray = camera - face
+            seen = area * float(sign * rotation[:, axis] @ ray) / float(np.linalg.norm(ray))
+            if seen > 0 and (best is None or seen > best[0]):
+                best = (seen, face, axis)
+    return None if best is None else (best[1], best[2])
 
 
 def run_closed_loop(scenario: Scenario, *, preset: str = "paper", max_s: float = 300.0) -> TestResult:

@@ -51,13 +51,45 @@ def test_the_closed_loop_camera_reports_the_body_face_that_faces_it(yaw_deg: flo
     world = World(target=Target(yaw_rad=np.radians(yaw_deg)))
     camera = np.asarray(RECOMMENDED_CAMERA_POSITION_M)
     part, center, rotation = next(p for p in world.target.parts_world() if p[0].part == "body")
-    faces = [center + sign * rotation[:, i] * part.half_extents_m[i] for i in range(3) for sign in (1.0, -1.0)]
-    # The face turned most towards the camera: its outward normal closest to the camera's direction.
-    towards = [(face - center) / np.linalg.norm(face - center) @ (camera - center) for face in faces]
-    expected = WORLD_TO_APF @ faces[int(np.argmax(towards))]
+    half = np.asarray(part.half_extents_m)
+    faces = [(center + sign * rotation[:, i] * half[i], i) for i in range(3) for sign in (1.0, -1.0)]
+    # The face that fills most of the view: its area times the cosine between its normal and the camera.
+    seen = [
+        np.prod(np.delete(half, i))
+        * (face - center)
+        / np.linalg.norm(face - center)
+        @ (camera - face)
+        / np.linalg.norm(camera - face)
+        for face, i in faces
+    ]
+    expected = WORLD_TO_APF @ faces[int(np.argmax(seen))][0]
     body = next(d for d in observe(world, np.random.default_rng(0), 0.0).detections if d.part == "body")
     p1 = np.array([body.points[0].x_m, body.points[0].y_m, body.points[0].z_m])
     assert np.linalg.norm(p1 - expected) < 0.05
+
+
+@pytest.mark.parametrize("yaw_deg", [0.0, 30.0, 60.0])
+def test_the_closed_loop_camera_reports_a_level_panel_by_its_broad_face_not_its_edge(yaw_deg: float) -> None:
+    import numpy as np
+
+    from sim.campaign.montecarlo import observe
+    from sim.world import WORLD_TO_APF, Target, World
+
+    # The camera looks down on the level panels: their top faces fill its view, though their long edges
+    # face it more squarely. Reporting an edge put the guard's keep-out on a 2 cm strip (Monte Carlo
+    # run 552 of seed 0: a chaser flew into the panel's far half, 8 cm from it).
+    world = World(target=Target(yaw_rad=np.radians(yaw_deg)))
+    noiseless = observe(world, np.random.default_rng(0), 0.0, depth_scale=0.0)
+    panels = [d for d in noiseless.detections if d.part == "solar_panel"]
+    part, _, rotation = next(p for p in world.target.parts_world() if p[0].part == "solar_panel")
+    half = np.asarray(part.half_extents_m)
+    chord_apf = WORLD_TO_APF @ rotation[:, int(np.argsort(half)[1])]
+    assert len(panels) == 2
+    for panel in panels:
+        points = np.array([(p.x_m, p.y_m, p.z_m) for p in panel.points])
+        # The top face's inset corners lie +-0.7 half chords from its centre; the edge's all lie on it.
+        across_chord = np.abs((points[1:] - points[0]) @ chord_apf)
+        assert across_chord.min() > 0.5 * 0.7 * half[np.argsort(half)[1]]
 
 
 def test_the_closed_loop_camera_s_range_error_grows_with_range_squared() -> None:
