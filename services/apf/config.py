@@ -65,6 +65,8 @@ class ApfConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     fragile_repulsive: bool = True
     arm_root_ports: bool = False
     min_confidence: Annotated[float, Meta(ge=0.0, le=1.0)] = 0.0
+    chaser_exclusion_m: Annotated[float, Meta(ge=0.0, le=5.0)] = 0.2
+    """Panel, antenna and thruster points this close to a tracked chaser are that chaser (0: keep all)."""
     centroid_m: Annotated[list[Gain], Meta(min_length=3, max_length=3)] = msgspec.field(
         default_factory=lambda: [0.0, 0.0, 0.0]
     )
@@ -123,6 +125,7 @@ def guidance_settings(
                 fragile_repulsive=config.fragile_repulsive,
                 arm_root_ports=config.arm_root_ports,
                 min_confidence=config.min_confidence,
+                chaser_exclusion_m=config.chaser_exclusion_m,
             ),
             command=CommandSettings(mode=config.command_mode, deadband_m=config.deadband_m),
             mission=MissionSettings(**mission_fields),

@@ -35,6 +35,8 @@ GHOST_SURFACE_M = 0.06
 """Closer than this to the measured body, a track is on its surface: where no drone's centre can be."""
 _DRONE_TO_APF_CM = np.array([0.01, -0.01, -0.01])
 """Tello `go` (x forward, y left, z up; cm) -> APF displacement (m), the drone yawed along APF +x."""
+_MAX_CAPTURE_LAG_S = 0.5
+"""Move a track back by at most this to its frame's capture: beyond it the velocity says little."""
 
 
 @dataclass(frozen=True)
@@ -123,6 +125,8 @@ class Guidance:
         """Observations dropped for arriving after a newer capture of the same camera."""
         self.last_issued_id = -1
         """The newest command id this guidance sent."""
+        self.chaser_points = 0
+        """Observed target points dropped for lying on a chaser (the camera sees the drones too)."""
 
     # ---- inputs -------------------------------------------------------------------------------
 
@@ -314,7 +318,7 @@ class Guidance:
     def _model(self, now_s: float, out: CycleOutput) -> TargetModel | None:
         """This cycle's target model, or None with a Hold event when the inputs cannot make one."""
         t_stale = self.settings.mission.t_stale_s
-        fresh = [obs for obs, received_s in self.observations.values() if now_s - received_s <= t_stale]
+        fresh = [(obs, received_s) for obs, received_s in self.observations.values() if now_s - received_s <= t_stale]
         centroid: np.ndarray | tuple[float, float, float] = self.settings.centroid_m
         if self.target_centroid is not None and now_s - self.target_centroid[1] <= t_stale:
             centroid = self.target_centroid[0]
@@ -322,10 +326,13 @@ class Guidance:
         if not fresh:
             reason = f"no target observation for more than {t_stale} s"
         else:
+            chasers = [self._chasers_at_capture(obs, received_s, now_s) for obs, received_s in fresh]
             try:
-                model = build_target_model(fresh, centroid, self.settings.model)
+                model = build_target_model([obs for obs, _ in fresh], centroid, self.settings.model, chasers)
             except TargetModelError as exc:
                 reason = str(exc)
+            else:
+                self.chaser_points += model.chaser_points
         if reason and not self.hold_reason:
             out.events.append(Hold(reason=reason[:1024], held=True))
         elif not reason and self.hold_reason:
@@ -334,6 +341,18 @@ class Guidance:
         if model is not None:
             self.last_model = model
         return model
+
+    def _chasers_at_capture(self, observation: TargetObservation, received_s: float, now_s: float) -> np.ndarray:
+        """(K, 3) where every recently tracked chaser was when the frame was captured: each track moved
+        back by its velocity over the time from the capture (the frame's age on arrival, reported by
+        vision as its latency) to the track's sample; both read on this clock but the latency."""
+        captured_s = received_s - observation.latency_ns / 1e9
+        rows = [
+            track.position - track.velocity * min(max(track.received_s - captured_s, 0.0), _MAX_CAPTURE_LAG_S)
+            for track in self.tracks.values()
+            if now_s - track.received_s <= self.settings.mission.t_stale_s
+        ]
+        return np.array(rows).reshape(-1, 3)
 
     def _snapshot(self, now_s: float) -> tuple[list[str], np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """ids, positions (NaN where unknown), velocities, obstacle mask, usable (may be flown on) mask."""

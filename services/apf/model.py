@@ -7,7 +7,9 @@ SPEC section 3, rebuilt every cycle from the latest detections (APF frame, z ver
   and two attractive nodes are added on the unseen faces adjacent to the seen one;
 - every target node is inflated about the centroid by the safety scale (1.75);
 - docking ports are the two body face centres on the APF x axis, from the measured body size (the
-  paper's stationary docking ports), optionally two more at the solar-array arm roots (on y).
+  paper's stationary docking ports), optionally two more at the solar-array arm roots (on y);
+- a panel, antenna or thruster point where a tracked chaser was at capture time measures that chaser:
+  the camera sees the drones too, and a dark drone looks like a thruster. Such points are dropped.
 
 The centroid is an input: the APF frame is centred on the target, so it is the origin unless the
 tracker reports the target body. Invalid or non-finite points are ignored; several cameras' points
@@ -21,6 +23,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Literal
 
+import msgspec
 import numpy as np
 
 from schemas.common import LAB_LIMIT_M
@@ -47,10 +50,20 @@ class ModelSettings:
     min_confidence: float = 0.0
     point_inset: float = 0.15
     """Vision's inset of P2..P5; the guard rebuilds each part's full face from it."""
+    chaser_exclusion_m: float = 0.2
+    """A non-body point this close to a chaser (where it was at capture) is that chaser; 0 keeps all.
+    Half the paper's 18 cm drone, plus the depth error at 3 m and the box centre's offset from the
+    drone's: the campaign's chaser detections lie within 0.15 m of the chaser, the target's parts
+    beyond 0.3 m of any chaser the guard keeps clear. Body points are kept: a chaser the mocap pins to
+    the body (a foil ghost) must not delete the body the ghost check compares it with."""
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.inflation) and self.inflation > 0):
             raise ValueError(f"Expected inflation > 0, got {self.inflation} - at ModelSettings.inflation")
+        if not (np.isfinite(self.chaser_exclusion_m) and self.chaser_exclusion_m >= 0):
+            raise ValueError(
+                f"Expected chaser_exclusion_m >= 0, got {self.chaser_exclusion_m} - at ModelSettings.chaser_exclusion_m"
+            )
 
 
 @dataclass(frozen=True)
@@ -67,6 +80,8 @@ class TargetModel:
     """Panel (and fragile part) faces as measured, mirrored like the nodes, never inflated: the guard's."""
     body_keepout: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     """Samples through the body box as measured (seen face to mirrored face), never inflated."""
+    chaser_points: int = 0
+    """Valid points dropped for lying on a chaser (ModelSettings.chaser_exclusion_m)."""
 
 
 _DEFAULT_SETTINGS = ModelSettings()
@@ -99,6 +114,38 @@ def _collect(observations: Sequence[TargetObservation], settings: ModelSettings)
     return points[: len(body)][usable[: len(body)]], points[len(body) :][usable[len(body) :]]
 
 
+def without_chaser_points(
+    observation: TargetObservation, chasers_m: np.ndarray, radius_m: float
+) -> tuple[TargetObservation, int]:
+    """The observation with every valid non-body point within radius_m of a chaser marked invalid.
+
+    chasers_m (K, 3): where the chasers were when the frame was captured (APF). Returns the number dropped.
+    """
+    chasers = np.asarray(chasers_m, dtype=np.float64).reshape(-1, 3)
+    chasers = chasers[np.isfinite(chasers).all(axis=1)]
+    if radius_m <= 0 or len(chasers) == 0:
+        return observation, 0
+    detections, dropped = [], 0
+    for detection in observation.detections:
+        if detection.part == "body":
+            detections.append(detection)
+            continue
+        points = np.array([(p.x_m, p.y_m, p.z_m) for p in detection.points])
+        near = (np.linalg.norm(points[:, None, :] - chasers[None, :, :], axis=2) < radius_m).any(axis=1)
+        near &= np.array([p.valid for p in detection.points])
+        if near.any():
+            dropped += int(near.sum())
+            kept = [
+                msgspec.structs.replace(p, valid=False) if on_chaser else p
+                for p, on_chaser in zip(detection.points, near, strict=True)
+            ]
+            detection = msgspec.structs.replace(detection, points=kept)
+        detections.append(detection)
+    if not dropped:
+        return observation, 0
+    return msgspec.structs.replace(observation, detections=detections), dropped
+
+
 def mirror_about_vertical(points: np.ndarray, centroid: np.ndarray) -> np.ndarray:
     """Rotate 180 deg about the vertical (APF z) axis through the centroid: (x, y) -> (2c - x, 2c - y)."""
     mirrored = points.copy()
@@ -126,12 +173,26 @@ def build_target_model(
     observations: Sequence[TargetObservation],
     centroid: Sequence[float] | np.ndarray = (0.0, 0.0, 0.0),
     settings: ModelSettings | None = None,
+    chasers_m: Sequence[np.ndarray] | None = None,
 ) -> TargetModel:
-    """The nodes of one cycle from the latest observation of each camera; TargetModelError without a body."""
+    """The nodes of one cycle from the latest observation of each camera; TargetModelError without a body.
+
+    chasers_m: per observation, (K, 3) where the chasers were at its capture (see without_chaser_points).
+    """
     settings = _DEFAULT_SETTINGS if settings is None else settings
     center = np.asarray(centroid, dtype=np.float64).reshape(3)
     if not math.isfinite(center[0] + center[1] + center[2]):
         raise TargetModelError(f"Expected a finite target centroid, got {center.tolist()}")
+    chaser_points = 0
+    if chasers_m is not None:
+        if len(chasers_m) != len(observations):
+            raise ValueError(f"Expected chaser positions for {len(observations)} observations, got {len(chasers_m)}")
+        cleaned = []
+        for observation, chasers in zip(observations, chasers_m, strict=True):
+            observation, dropped = without_chaser_points(observation, chasers, settings.chaser_exclusion_m)
+            cleaned.append(observation)
+            chaser_points += dropped
+        observations = cleaned
     cameras = tuple(sorted({o.camera_id for o in observations}))
     body, repulsive = _collect(observations, settings)
     if len(body) == 0:
@@ -171,6 +232,7 @@ def build_target_model(
         centroid=center,
         body_half_extents_m=half,
         cameras=cameras,
+        chaser_points=chaser_points,
     )
 
 
@@ -181,4 +243,5 @@ __all__ = [
     "build_target_model",
     "inflate",
     "mirror_about_vertical",
+    "without_chaser_points",
 ]

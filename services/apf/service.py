@@ -230,12 +230,14 @@ class ApfService:
                 out = self.guidance.cycle(self.ctx.clock.now_s())
                 active = sum(1 for p in self.guidance.chasers.values() if not p.finished)
                 late = self.guidance.late_observations
+                chaser_points = self.guidance.chaser_points
                 mission_id = self.guidance.mission_id
             self._publish(out, mission_id)
         self.ctx.health.incr("cycles")
         self.ctx.health.gauge("cycle_ms", (time.perf_counter() - started) * 1e3)
         self.ctx.health.gauge("chasers_active", float(active))
         self.ctx.health.gauge("late_observations", float(late))
+        self.ctx.health.gauge("chaser_points", float(chaser_points))
 
 
 def _points(array: object) -> list[tuple[float, float, float]]:

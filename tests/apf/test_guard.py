@@ -4,9 +4,13 @@ from __future__ import annotations
 
 import itertools
 
+import msgspec
 import numpy as np
+import pytest
 
 from schemas.tello import go_refusal
+from schemas.tracker import ChaserStates, RigidBodyState
+from schemas.vision import Detection, TargetObservation, TargetPoint
 from services.apf.guard import HOLD, NONE, RETREAT, SLIDE, GuardSettings, guard_commands, keepout_points
 from services.apf.guidance import Guidance, GuidanceSettings
 from services.apf.model import build_target_model
@@ -109,3 +113,48 @@ def test_a_retreat_from_one_keep_out_does_not_step_towards_another() -> None:
     assert np.linalg.norm(end - antenna[0]) > np.linalg.norm(position[0] - antenna[0])  # still away
     assert margin(end) > margin(straight_back)
     assert np.linalg.norm(panel - end, axis=1).min() > np.linalg.norm(panel - straight_back, axis=1).min()
+
+
+def _seen_with_phantom(phantom_apf: np.ndarray, latency_s: float) -> TargetObservation:
+    """The mock-up, plus the chaser itself detected as a thruster (a dark drone looks like one)."""
+    plain = mockup_observation()
+    offsets = np.eye(3)[[0, 0, 1, 2, 0]] * 0.02
+    points = [TargetPoint(*(float(v) for v in phantom_apf + offset), True) for offset in offsets]
+    phantom = Detection(part="thruster", confidence=0.8, box_px=(0.0, 0.0, 4.0, 4.0), points=points)
+    return msgspec.structs.replace(plain, detections=[*plain.detections, phantom], latency_ns=int(latency_s * 1e9))
+
+
+def _moving(chaser_id: str, position: np.ndarray, velocity: np.ndarray) -> ChaserStates:
+    body = RigidBodyState(
+        id=chaser_id,
+        position_m=tuple(float(v) for v in position),
+        velocity_mps=tuple(float(v) for v in velocity),
+        orientation_xyzw=(0.0, 0.0, 0.0, 1.0),
+        tracking_valid=True,
+        mocap_stamp_ns=0,
+    )
+    return ChaserStates(header=chaser_states({}).header, chasers=[body])
+
+
+@pytest.mark.parametrize(
+    ("velocity", "latency_s"),
+    [((0.0, 0.0, 0.0), 0.05), ((0.5, 0.0, 0.0), 0.5)],
+    ids=["hovering", "moving-since-capture"],
+)
+def test_a_chaser_seen_by_the_camera_is_not_kept_out_of_its_own_position(
+    velocity: tuple[float, float, float], latency_s: float
+) -> None:
+    # Campaign test 12: the detector labelled d2 itself "thruster", and the guard stepped d2 back from
+    # its own image, diagonally into the body's lower edge (a graze 8 cm from the body).
+    guidance = Guidance(GuidanceSettings(), itertools.count(1))
+    position, v = np.array([-0.6, -0.9, 0.0]), np.array(velocity)
+    guidance.start("m", ["d1"], 0.0)
+    now = 1.0
+    guidance.on_status(status("d1", flying=True, last_command_id=guidance.last_issued_id), now)
+    guidance.on_observation(_seen_with_phantom(position - v * latency_s, latency_s), now)
+    guidance.on_chasers(_moving("d1", position, v), now)
+    out = guidance.cycle(now)
+    assert guidance.guard_interventions[RETREAT] == 0, "retreated from its own image"
+    assert guidance.chaser_points == 5
+    assert [type(c.action).__name__ for c in out.commands] == ["Go"]
+    assert np.linalg.norm(out.model.keepout - position, axis=1).min() > 0.35

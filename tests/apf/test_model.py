@@ -121,3 +121,38 @@ def test_fragile_parts_and_arm_root_ports_are_settings() -> None:
     np.testing.assert_allclose(arms.ports[2:], [[0, 1.75 * 0.14, 0], [0, -1.75 * 0.14, 0]], atol=1e-12)
     with pytest.raises(ValueError, match="inflation"):
         ModelSettings(inflation=0.0)
+
+
+def test_points_on_a_chaser_are_that_chaser_not_the_target() -> None:
+    # The camera sees the drones too: a dark drone beside the body comes back labelled "thruster".
+    chaser = np.array([-0.05, 0.42, 0.14])
+    on_chaser = [tuple(chaser + offset) for offset in np.array([[0, 0, 0], [0.03, 0, 0], [0, 0.03, 0], [0.4, 0, 0]])]
+    phantom = detection("thruster", [*on_chaser, (0.0, 0.0, 1.0)])
+    real = detection("thruster", [(0.25, 0.0, 0.3)] * 5)
+    seen = observation([detection("body", BODY), detection("solar_panel", PANEL), phantom, real])
+
+    model = build_target_model([seen], chasers_m=[chaser[None]])
+    assert model.chaser_points == 3, "P1 and the two corners on the drone, not the one 0.4 m off it"
+    # Nothing left on the drone (the nearest keep-out is the panel, 0.24 m off), nor its inflated node.
+    assert np.linalg.norm(model.keepout - chaser, axis=1).min() > 0.2
+    assert np.linalg.norm(model.repulsive - 1.75 * chaser, axis=1).min() > 0.2
+    # Everything else is as without chasers: the real thruster, the panel and the body.
+    plain = build_target_model([seen])
+    assert plain.chaser_points == 0 and np.linalg.norm(plain.keepout - chaser, axis=1).min() < 0.01
+    assert as_set(plain.attractive) == as_set(model.attractive)
+    far = build_target_model([seen], chasers_m=[np.array([[3.0, 3.0, 0.0]])])
+    assert as_set(far.keepout) == as_set(plain.keepout)
+
+
+def test_body_points_on_a_chaser_are_kept_and_the_exclusion_can_be_off() -> None:
+    # A chaser the mocap pins to the body face (a foil ghost) must not delete the body.
+    on_face = np.array([BODY[0]])
+    model = build_target_model([observation([detection("body", BODY)])], chasers_m=[on_face])
+    assert model.chaser_points == 0 and len(model.body_keepout) > 0
+    thruster = observation([detection("body", BODY), detection("thruster", [(0.25, 0.0, 0.3)] * 5)])
+    off = ModelSettings(chaser_exclusion_m=0.0)
+    assert build_target_model([thruster], settings=off, chasers_m=[np.array([[0.25, 0.0, 0.3]])]).chaser_points == 0
+    with pytest.raises(ValueError, match="chaser_exclusion_m"):
+        ModelSettings(chaser_exclusion_m=-0.1)
+    with pytest.raises(ValueError, match="2 observations"):
+        build_target_model([thruster, thruster], chasers_m=[on_face])
