@@ -76,6 +76,9 @@ class ApfConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     """Safety filter over the paper's field: keep panel_clearance_m to the measured panels (services/apf/guard.py)."""
     panel_clearance_m: Annotated[float, Meta(ge=0.0, le=5.0)] = 0.35
     body_clearance_m: Annotated[float, Meta(ge=0.0, le=5.0)] = 0.25
+    clear_before_landing: bool = True
+    """Lab mode: a docked chaser flies out of the circle the target's parts sweep before it lands."""
+    landing_separation_m: Annotated[float, Meta(ge=0.0, le=5.0)] = 0.5
     drift_check: bool = True
     """Fail a chaser whose tracked position leaves its confirmed moves (an IMU failure; services/apf/drift.py)."""
     drift_limit_m: Annotated[float, Meta(gt=0.0, le=100.0)] = 0.5
@@ -136,6 +139,8 @@ def guidance_settings(
                 enabled=config.panel_guard,
                 clearance_m=config.panel_clearance_m,
                 body_clearance_m=config.body_clearance_m,
+                clear_before_landing=config.clear_before_landing,
+                landing_separation_m=config.landing_separation_m,
             ),
             drift=DriftSettings(
                 enabled=config.drift_check, limit_m=config.drift_limit_m, window_s=config.drift_window_s

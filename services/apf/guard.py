@@ -6,13 +6,16 @@ panel roots a chaser passes on its way to a port; a spinning target can also swe
 chaser frozen while another docks. The guard keeps a clearance to the panels as measured (not
 inflated): a planned move that would end within the clearance slides to the nearest clear minimum
 move, and a chaser already within it (frozen or not) steps away from the nearest point, to where the
-clearance to every keep-out is largest.
+clearance to every keep-out is largest. A docked chaser that would land (straight down) through the
+circle the spinning target's parts sweep first flies out of it (`landing_clearance_move`).
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
@@ -37,9 +40,16 @@ class GuardSettings:
     face is still within 0.1 m of that face's inflated port (1.75 x the half extent), so it docks."""
     point_inset: float = 0.15
     """The inset vision uses for P2..P5, to rebuild each face's full corners."""
+    clear_before_landing: bool = True
+    """A docked chaser over the target's swept circle flies out of it before it lands: a Tello lands
+    straight down, and a chaser docked above the target would descend through a panel (Monte Carlo,
+    landings counted: 12 panel contacts in 1000 runs, all during the descent)."""
+    landing_separation_m: float = 0.5
+    """The way out keeps this far from the other flying chasers (twice the campaign's contact
+    distance); with none clear the chaser waits, docked, for them to move."""
 
     def __post_init__(self) -> None:
-        for name in ("clearance_m", "body_clearance_m"):
+        for name in ("clearance_m", "body_clearance_m", "landing_separation_m"):
             value = getattr(self, name)
             if not (np.isfinite(value) and value >= 0):
                 raise ValueError(f"Expected {name} >= 0, got {value} - at GuardSettings.{name}")
@@ -146,6 +156,84 @@ def guard_commands(
         else:
             verdict[k] = HOLD
     return verdict, instead
+
+
+LANDING_RADIUS_LIMIT_M = 2.0
+"""The widest swept circle a landing clears: the mock-up sweeps 1.2 m with the clearance, and a keep-out
+point farther out is a stray depth reading, not a reason to fly metres across the lab."""
+
+
+LANDING_BEARINGS_DEG = (0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0)
+"""Ways out of the swept circle, from straight out from the axis: the first clear of the others is flown."""
+
+
+def landing_clearance_move(
+    position: np.ndarray,
+    centroid: np.ndarray,
+    keepout: np.ndarray,
+    clearance_m: float,
+    others: np.ndarray | None = None,
+    separation_m: float = 0.0,
+    descending: np.ndarray | None = None,
+) -> np.ndarray | Literal["wait"] | None:
+    """The horizontal APF displacement that takes a chaser out of the target's swept circle; None if it
+    is out already (or nothing is known to sweep): land; "wait" if every way out passes another chaser.
+
+    The circle is about the vertical axis through the centroid, out to the farthest keep-out point plus
+    the clearance: whatever the target's spin, nothing crosses the column a chaser descends in outside
+    it. The move is straight out from the axis, or up to 90 deg off it where that passes closer than
+    separation_m to one of `others` (K, 3) (or closer than it is now, to one already nearer); at least
+    the minimum move a Tello accepts. A chaser in `descending` (L, 3), landing, passes every height
+    below it: it counts at this chaser's height where it is above it.
+    """
+    if len(keepout) == 0 or not np.isfinite(position).all():
+        return None
+    radius = float(np.linalg.norm(keepout[:, :2] - centroid[:2], axis=1).max()) + clearance_m
+    radius = min(radius, LANDING_RADIUS_LIMIT_M)
+    outward = position[:2] - centroid[:2]
+    distance = float(np.linalg.norm(outward))
+    if distance >= radius:
+        return None
+    # Straight over the axis any direction is outward: take +x (a port's side).
+    bearing = math.atan2(outward[1], outward[0]) if distance > 1e-6 else 0.0
+    near = _finite_rows(others)
+    landing = _finite_rows(descending)
+    # APF z points down: a lander above comes down through this height; one below only goes away.
+    landing[:, 2] = np.maximum(landing[:, 2], position[2])
+    near = np.vstack([near, landing])
+    for offset_deg in LANDING_BEARINGS_DEG:
+        angle = bearing + math.radians(offset_deg)
+        direction = np.array([math.cos(angle), math.sin(angle)])
+        # Out to the circle along this way: |outward + t direction| = radius, t > 0.
+        along = float(outward @ direction)
+        length = -along + math.sqrt(max(along * along - distance * distance + radius * radius, 0.0))
+        step = direction * length
+        # The largest axis at least the minimum move, or the drone refuses the command.
+        step *= max(1.0, GO_MIN_MOVE_CM / 100.0 / float(np.abs(step).max()))
+        move = np.array([step[0], step[1], 0.0])
+        # Never closer than separation_m to another, nor closer than it is now to one nearer already.
+        allowed = np.minimum(np.linalg.norm(near - position, axis=1), separation_m)
+        if len(near) == 0 or (_segment_distances(position, move, near) >= allowed - 1e-9).all():
+            return move
+    return "wait"
+
+
+def descent_blocked(position: np.ndarray, others: np.ndarray | None, separation_m: float) -> bool:
+    """A chaser hovers below this one, closer than separation_m across: landing would come down on it."""
+    below = _finite_rows(others)
+    below = below[below[:, 2] > position[2]]
+    return bool(len(below)) and float(np.linalg.norm(below[:, :2] - position[:2], axis=1).min()) < separation_m
+
+
+def _finite_rows(points: np.ndarray | None) -> np.ndarray:
+    rows = np.zeros((0, 3)) if points is None else np.array(points, dtype=np.float64).reshape(-1, 3)
+    return rows[np.isfinite(rows).all(axis=1)]
+
+
+def _segment_distances(start: np.ndarray, move: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """(K,) distance from each of `points` (K, 3) to the segment start -> start + move."""
+    t = np.clip((points - start) @ move / float(move @ move), 0.0, 1.0)
+    return np.linalg.norm(start + t[:, None] * move[None, :] - points, axis=1)
 
 
 _STEPS = np.array(

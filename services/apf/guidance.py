@@ -17,7 +17,16 @@ from schemas.tracker import ChaserStates
 from schemas.vision import TargetObservation
 from services.apf.drift import DriftMonitor, DriftSettings
 from services.apf.field import Gains, field_acceleration, hill_acceleration
-from services.apf.guard import HOLD, NONE, RETREAT, SLIDE, GuardSettings, guard_commands
+from services.apf.guard import (
+    HOLD,
+    NONE,
+    RETREAT,
+    SLIDE,
+    GuardSettings,
+    descent_blocked,
+    guard_commands,
+    landing_clearance_move,
+)
 from services.apf.integrate import CommandSettings, displacement, go_commands
 from services.apf.mission import (
     AIRBORNE,
@@ -250,8 +259,9 @@ class Guidance:
         out.model = model
         if model is not None:
             self._guide(model, now_s, out)
+        self._depart(model or self.last_model, now_s, out)
         self._record_separation(now_s)
-        if all(p.finished for p in self.chasers.values()):
+        if all(p.finished and not self._departing(p) for p in self.chasers.values()):
             self._end(now_s, out, "")
         elif now_s - self.started_s >= self.settings.mission.mission_timeout_s:
             self._end(now_s, out, "mission timeout")
@@ -416,9 +426,6 @@ class Guidance:
             out.events += dock_progress(progress, claims.get(cid), now_s, self.started_s, s)
             if progress.phase == "docked":
                 self.occupied[progress.docked_port or 0] = cid
-                if s.mode == "lab":
-                    out.commands.append(self._send(progress, Land(), now_s))
-                    progress.landing_sent = True
         if s.mode == "orbit" and len(model.ports) and len(self.occupied) >= len(model.ports):
             for progress in self.chasers.values():
                 if not progress.finished and progress.phase in AIRBORNE:
@@ -430,6 +437,60 @@ class Guidance:
             held = [c for c in ids if c != by and not self.chasers[c].finished] if by else []
             out.events.append(Frozen(by=by or self.frozen_by or "none", chaser_ids=held))
             self.frozen_by = by
+
+    def _departing(self, progress: ChaserProgress) -> bool:
+        """Lab mode: docked, and not yet told to land (it may be flying out of the target's way)."""
+        return self.settings.mission.mode == "lab" and progress.phase == "docked" and not progress.landing_sent
+
+    def _depart(self, model: TargetModel | None, now_s: float, out: CycleOutput) -> None:
+        """Land each docked chaser. One over the target's swept circle first flies out of it, past the
+        others; none lands on a chaser hovering below it. One that cannot do either within the pending
+        timeout (never idle, or hemmed in) lands where it is."""
+        guard = self.settings.guard
+        timeout_s = self.settings.mission.pending_timeout_s
+        for progress in self.chasers.values():
+            if not self._departing(progress):
+                continue
+            track = self.tracks.get(progress.chaser_id)
+            way_out: np.ndarray | str | None = None
+            blocked_below = False
+            if guard.enabled and guard.clear_before_landing and model is not None and track is not None:
+                hovering, descending = self._flying_others(progress.chaser_id, now_s)
+                separation = guard.landing_separation_m
+                blocked_below = descent_blocked(track.position, hovering, separation)
+                if not progress.departure_sent:  # one move out: a circle grown since is not chased
+                    keepout = np.concatenate([model.keepout, model.body_keepout])
+                    way_out = landing_clearance_move(
+                        track.position, model.centroid, keepout, guard.clearance_m, hovering, separation, descending
+                    )
+            if isinstance(way_out, np.ndarray):
+                if self._idle(progress, now_s):
+                    x, y, z = (round(float(v)) for v in way_out / _DRONE_TO_APF_CM)
+                    go = Go(x_cm=x, y_cm=y, z_cm=z, speed_cmps=GO_SPEED_MAX_CMPS)
+                    out.commands.append(self._send(progress, go, now_s))
+                    progress.departure_sent = True
+                    continue
+                ready = False
+            else:
+                moved_out = not progress.departure_sent or self._idle(progress, now_s)
+                ready = way_out is None and not blocked_below and moved_out
+            since_s = progress.pending_since_s if progress.departure_sent else progress.phase_since_s
+            if ready or now_s - since_s >= timeout_s:
+                out.commands.append(self._send(progress, Land(), now_s))
+                progress.landing_sent = True
+
+    def _flying_others(self, chaser_id: str, now_s: float) -> tuple[np.ndarray, np.ndarray]:
+        """The last fresh positions of the other chasers in the air: (hovering or moving (K, 3), told to
+        land (L, 3))."""
+        t_stale = self.settings.mission.t_stale_s
+        hovering: list[np.ndarray] = []
+        descending: list[np.ndarray] = []
+        for cid, track in self.tracks.items():
+            if cid == chaser_id or now_s - track.received_s > t_stale or not self._flying(cid):
+                continue
+            progress = self.chasers.get(cid)
+            (descending if progress is not None and progress.landing_sent else hovering).append(track.position)
+        return np.array(hovering).reshape(-1, 3), np.array(descending).reshape(-1, 3)
 
     def _commandable(self, progress: ChaserProgress, now_s: float) -> bool:
         if progress.finished or progress.phase not in ("approaching", "inspection_orbit") or self.frozen_by:

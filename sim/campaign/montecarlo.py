@@ -12,16 +12,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from schemas.common import Header
-from schemas.mission import Docked
 from schemas.tello import CommandReply, DroneStatus, Go, Land, Takeoff
 from schemas.tracker import ChaserStates, RigidBodyState
 from schemas.vision import Detection, TargetObservation, TargetPoint
+from services.apf.guard import GuardSettings
 from services.apf.guidance import Guidance, GuidanceSettings
 from services.apf.mission import MissionSettings
 from sim.camera.depth_model import D435I_SIGMA_PER_M2
 from sim.camera.geometry import RECOMMENDED_CAMERA_POSITION_M
 from sim.campaign.labsetup import DEPTH_ERROR_SCALE, GHOST_START_S, IMU_DRIFT_MPS, build_world
-from sim.campaign.runner import TestResult, build_result
+from sim.campaign.runner import LANDING_WAIT_S, TestResult, build_result
 from sim.campaign.scenarios import DRONE_IDS, Scenario
 from sim.campaign.truth import TruthRecorder
 from sim.drone import DroneRefusedError, TelloDrone
@@ -113,12 +113,15 @@ def _largest_seen_face(
     return None if best is None else (best[1], best[2])
 
 
-def run_closed_loop(scenario: Scenario, *, preset: str = "paper", max_s: float = 300.0) -> TestResult:
+def run_closed_loop(
+    scenario: Scenario, *, preset: str = "paper", max_s: float = 300.0, guard: GuardSettings | None = None
+) -> TestResult:
     rng = np.random.default_rng(scenario.seed)
     world = build_world(scenario)
     drones: dict[str, TelloDrone] = world.drones  # type: ignore[assignment]
     mission = MissionSettings(preset=preset)  # type: ignore[arg-type]
-    guidance = Guidance(GuidanceSettings(mission=mission), itertools.count(1))
+    settings = GuidanceSettings(mission=mission) if guard is None else GuidanceSettings(mission=mission, guard=guard)
+    guidance = Guidance(settings, itertools.count(1))
     truth = TruthRecorder(world)
     faults = {f.kind: f.drone for f in scenario.faults}
     if "imu" in faults:
@@ -182,9 +185,11 @@ def run_closed_loop(scenario: Scenario, *, preset: str = "paper", max_s: float =
             )
             guidance.on_status(status, now)
         out = guidance.cycle(now)
-        for event in out.events:
-            if isinstance(event, Docked):
-                truth.retire(event.chaser_id, now)
         commands = out.commands
         next_cycle += cycle_s
+    # The last chasers were told to land as the mission ended: the truth watches them come down.
+    landed_by = world.time_s + LANDING_WAIT_S
+    while any(drone.flying for drone in drones.values()) and world.time_s < landed_by:
+        world.step(STEP_S)
+        truth.sample()
     return build_result(scenario, guidance.summary, truth, sim_duration_s=now, wall_s=0.0, missing_reason="time limit")

@@ -169,10 +169,6 @@ class TestRun:
             self.events.append(f"{event.chaser_id}: {event.previous} -> {event.phase} {event.reason}".rstrip())
         elif isinstance(event, Docked):
             self.docked[event.chaser_id] = event
-            if self.truth is not None and self.lab is not None:
-                docked_s = message.header.stamp_mono_ns * 1e-9  # the APF's clock is the lab's
-                with self.lab.lock:
-                    self.truth.retire(event.chaser_id, docked_s)
         elif isinstance(event, Failed):
             self.failures[event.chaser_id] = event.reason
         elif isinstance(event, MissionSummary):
@@ -337,6 +333,7 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
                     error = f"no mission summary within {options.timeout_sim_s:.0f} s of simulated time"
                 break
         run.sim_time_s = lab.time_s
+        _wait_until_down(lab)
     except Exception as exc:
         log.exception("test %d failed to run", scenario.test)
         error = str(exc)
@@ -359,6 +356,20 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
     run.state = "done"
     (test_dir / "result.json").write_text(json.dumps(result.to_json(), indent=2) + "\n")
     return result
+
+
+LANDING_WAIT_S = 10.0
+"""After the mission, the truth watches the last landings for up to this much simulated time."""
+
+
+def _wait_until_down(lab: SimLab) -> None:
+    """A chaser told to land at the mission's end is still in the air: watch it come down."""
+    until_s = lab.time_s + LANDING_WAIT_S
+    while lab.time_s < until_s:
+        with lab.lock:
+            if not any(drone.flying for drone in lab.world.drones.values()):
+                return
+        lab.clock.sleep(0.2)
 
 
 def _result(scenario: Scenario, run: TestRun, truth: TruthRecorder, error: str, wall_s: float) -> TestResult:

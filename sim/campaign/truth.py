@@ -43,8 +43,8 @@ class TruthRecorder:
     """Called under the world lock after steps; samples every `period_s` of simulated time.
 
     Contacts: two chasers closer than CONTACT_CHASER_M; a chaser touching a panel, antenna or
-    thruster; a chaser touching the body away from its docking ports. Docked chasers are retired
-    (attached, then landing from the target) from the moment they docked.
+    thruster; a chaser touching the body away from its docking ports. A docked chaser counts until it
+    is down: it flies out of the target's way and lands in the lab, among the parts and the others.
     """
 
     world: World
@@ -53,18 +53,11 @@ class TruthRecorder:
     min_panel_m: dict[str, float] = field(default_factory=dict)
     found: list[Contact] = field(default_factory=list)
     paths: dict[str, list[tuple[float, float, float, float]]] = field(default_factory=dict)
-    retired: dict[str, float] = field(default_factory=dict)
     _next_s: float = 0.0
 
     @property
     def contacts(self) -> list[str]:
         return [str(c) for c in self.found]
-
-    def retire(self, drone_id: str, since_s: float | None = None) -> None:
-        """`since_s`: when it docked (simulated time); a docked event reaches the campaign a little later."""
-        since = self.world.time_s if since_s is None else since_s
-        self.retired[drone_id] = since
-        self.found = [c for c in self.found if not (drone_id in c.drones and c.time_s >= since)]
 
     def sample(self) -> None:
         if self.world.time_s < self._next_s:
@@ -79,7 +72,6 @@ class TruthRecorder:
         }
         for drone_id, position in airborne.items():
             self.paths.setdefault(drone_id, []).append((now, *map(float, position)))
-        airborne = {k: p for k, p in airborne.items() if k not in self.retired}
         ids = sorted(airborne)
         for i, a in enumerate(ids):
             for b in ids[i + 1 :]:

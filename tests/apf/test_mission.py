@@ -101,9 +101,17 @@ def test_docking_freezes_the_others_then_lands_the_docked_chaser() -> None:
     out = script.step()  # n_dock = 2 (paper preset)
     assert script.phase("d1") == "docked"
     assert [e.chaser_id for e in script.events(Docked)] == ["d1"]
-    assert (out.commands[0].drone_id, type(out.commands[0].action)) == ("d1", Land)
-    assert "d1" not in goes(out), "the others move again at once; the docked one only lands"
+    # Docked 0.74 m from the target's axis, inside the 1.21 m circle its panel tips sweep (with the
+    # clearance): it flies out along +x before it lands, straight down, past where any part can be.
+    departure = goes(out)["d1"]
+    assert departure.x_cm == round((np.hypot(0.15, 0.85) + 0.35 - 0.7375) * 100)
+    assert departure.y_cm == departure.z_cm == 0
+    assert not any(isinstance(c.action, Land) for c in out.commands)
+    assert {"d2", "d3"} <= set(goes(out)), "the others move again at once"
     assert script.events(Frozen)[-1] == Frozen(by="d1", chaser_ids=[])
+    script.positions["d1"] = script.positions["d1"] + np.array([departure.x_cm / 100, 0.0, 0.0])
+    out = script.step()
+    assert [type(c.action) for c in out.commands if c.drone_id == "d1"] == [Land]
     script.flying["d1"] = False
     script.positions["d1"] = PORT + np.array((0.3, 0.0, 1.0))
     out = script.step()
@@ -306,3 +314,27 @@ def test_a_reply_or_status_naming_a_command_id_never_issued_does_not_end_the_wai
     assert progress.pending_id == pending
     script.guidance.on_reply(msgspec.structs.replace(bogus, command_id=pending), script.now)
     assert progress.pending_id is None
+
+
+def test_the_mission_ends_only_once_the_last_docked_chaser_has_flown_out_and_been_told_to_land() -> None:
+    script = Script({"d1": tuple(PORT + np.array((0.3, 0.0, 0.0)))})
+    script.step()
+    script.step(reply=False)
+    assert script.phase("d1") == "docked" and not script.events(MissionSummary)
+    departure = script.all_commands[-1]
+    assert isinstance(departure.action, Go) and departure.action.x_cm > 0
+    out = script.step(reply=False)
+    assert not out.commands and not script.events(MissionSummary), "waits for the move to end"
+    script.reply(CycleOutput(commands=[departure]))
+    out = script.step()
+    assert [type(c.action) for c in out.commands] == [Land]
+    assert [s.chasers[0].outcome for s in script.events(MissionSummary)] == ["docked"]
+
+
+def test_without_clear_before_landing_a_docked_chaser_lands_at_once() -> None:
+    from services.apf.guard import GuardSettings
+
+    script = Script({"d1": tuple(PORT + np.array((0.3, 0.0, 0.0)))}, guard=GuardSettings(clear_before_landing=False))
+    out = script.step(2)
+    assert [type(c.action) for c in out.commands] == [Land]
+    assert script.events(MissionSummary)

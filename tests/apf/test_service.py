@@ -134,19 +134,21 @@ def test_service_turns_inputs_into_commands_events_records_and_a_plot(tmp_path: 
             assert {c.chaser_id: c.phase for c in record.chasers} == {"d1": "docking", "d2": "frozen"}
 
             feed()
-            clock.advance(0.25)  # cycle 2: docked -> land d1; d2 moves again
-            wait_for(lambda: bool(seen.event(Docked)) and bool(seen.actions(Go)), "docked and a go")
-            assert [c.drone_id for c in seen.actions(Land)] == ["d1"]
-            go = seen.actions(Go)[0]
-            assert go.drone_id == "d2" and go_refusal(go.action.x_cm, go.action.y_cm, go.action.z_cm, 100) is None
+            clock.advance(0.25)  # cycle 2: docked -> d1 flies out of the target's way to land; d2 moves again
+            wait_for(lambda: bool(seen.event(Docked)) and len(seen.actions(Go)) == 2, "docked and two goes")
+            assert not seen.actions(Land)
+            goes = {c.drone_id: c.action for c in seen.actions(Go)}
+            assert goes["d1"].x_cm > 0 and goes["d1"].y_cm == goes["d1"].z_cm == 0, "out along the port's +x"
+            for go in goes.values():
+                assert go_refusal(go.x_cm, go.y_cm, go.z_cm, go.speed_cmps) is None
 
             pubs["control"].put(MissionControl(header=pubs["control"].header(), mission_id="m1", command="abort"))
             wait_for(lambda: bool(seen.event(MissionSummary)), "the summary")
             summary = seen.event(MissionSummary)[0]
             assert {c.chaser_id: c.outcome for c in summary.chasers} == {"d1": "docked", "d2": "unfinished"}
             # Commands and events are different keys: their order of arrival is not guaranteed.
-            wait_for(lambda: len(seen.actions(Land)) >= 3, "the abort's landings")
-            assert sorted(c.drone_id for c in seen.actions(Land)) == ["d1", "d1", "d2"]
+            wait_for(lambda: len(seen.actions(Land)) >= 2, "the abort's landings")
+            assert sorted(c.drone_id for c in seen.actions(Land)) == ["d1", "d2"]
             wait_for(lambda: (tmp_path / "m1.png").exists(), "the Figure 9 plot")
             assert (tmp_path / "m1.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
             ids = [c.command_id for c in seen.commands]

@@ -109,3 +109,20 @@ def test_the_closed_loop_camera_s_range_error_grows_with_range_squared() -> None
         ranges.append(float(np.linalg.norm(p1 - camera)))
     distance = float(np.mean(ranges))
     assert np.std(ranges) == pytest.approx(D435I_SIGMA_PER_M2 * distance**2, rel=0.2)
+
+
+def test_a_chaser_docked_above_the_target_flies_out_of_its_way_before_it_lands() -> None:
+    import numpy as np
+
+    from services.apf.guard import GuardSettings
+    from sim.campaign.montecarlo import run_closed_loop
+    from sim.campaign.scenarios import random_scenario
+
+    # Run 111 of the Monte Carlo's seed 0: d1 docks 0.43 m above the spinning target and, landing
+    # straight down, passes 5 cm from a panel. The truth watches every landing to the floor.
+    rng = np.random.default_rng(0)
+    scenario = [random_scenario(i + 1, rng, with_faults=False) for i in range(111)][-1]
+    straight_down = run_closed_loop(scenario, guard=GuardSettings(clear_before_landing=False))
+    assert any(c.startswith("d1-solar_panel") for c in straight_down.contacts)
+    cleared = run_closed_loop(scenario)
+    assert cleared.contacts == [] and {d.outcome for d in cleared.drones} == {"docked"}
