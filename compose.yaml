@@ -61,6 +61,8 @@ services:
       MARVIN_SERVER_ADDRESS: ${MOTIVE_ADDRESS:-192.168.10.2}
       MARVIN_LOCAL_ADDRESS: ${MOTIVE_LOCAL_ADDRESS:-0.0.0.0}
       MARVIN_MULTICAST: ${MOTIVE_MULTICAST:-true}
+      # Only Motive's own datagrams are taken; true for a Motive that streams from another address.
+      MARVIN_ACCEPT_ANY_SOURCE: ${MOTIVE_ACCEPT_ANY_SOURCE:-false}
       MARVIN_DECIMATION: "2"
       MARVIN_CONFIRM_FRAMES: "600"
       MARVIN_V_MAX_MPS: "1.5"

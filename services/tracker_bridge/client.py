@@ -3,7 +3,8 @@
 Threads: one receiver per socket (datagrams -> `on_packet(data, arrival_ns)`), and one housekeeping
 loop on the injected clock that sends NAT_CONNECT until the server answers, NAT_KEEPALIVE in unicast
 mode, and whatever `request_model_definitions` queued. In unicast mode Motive sends frames to the
-command socket, so both receivers feed the same callback.
+command socket, so both receivers feed the same callback. Only the server's datagrams are passed on,
+unless `accept_any_source`.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from services.tracker_bridge.natnet.commands import connect_packet, keepalive_pa
 log = logging.getLogger("marvin.tracker_bridge.client")
 
 OnPacket = Callable[[bytes, int], None]
+MAX_FOREIGN_SOURCES = 16
 
 
 class NatNetClient:
@@ -36,8 +38,16 @@ class NatNetClient:
         on_packet: OnPacket,
         connect_retry_s: float = 1.0,
         keepalive_period_s: float = 1.0,
+        accept_any_source: bool = False,
     ) -> None:
         self.server = (server_address, command_port)
+        self.accept_any_source = accept_any_source
+        """False: a datagram from any address but the server's is dropped (another host on the
+        multicast group, or a forged packet, must not move a chaser's pose)."""
+        self.foreign_datagrams = 0
+        self.foreign_sources: dict[str, int] = {}
+        """Up to MAX_FOREIGN_SOURCES addresses that sent dropped datagrams, with their counts."""
+        self._server_ip = server_address
         self.data_port = data_port
         self.multicast = multicast
         self.multicast_group = multicast_group
@@ -55,6 +65,11 @@ class NatNetClient:
         self.errors = 0
 
     def start(self) -> NatNetClient:
+        try:
+            self._server_ip = socket.gethostbyname(self.server[0])
+        except OSError as exc:
+            # Sends fail the same way and are counted; nothing is accepted until the name resolves.
+            log.error("cannot resolve the NatNet server %r: %s", self.server[0], exc)
         command = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         command.bind((self.local_address, 0))
         command.settimeout(0.1)
@@ -113,7 +128,7 @@ class NatNetClient:
     def _receive_loop(self, sock: socket.socket) -> None:
         while not self._stop.is_set():
             try:
-                data = sock.recv(65535)
+                data, (source, _port) = sock.recvfrom(65535)
             except TimeoutError:
                 continue
             except OSError:
@@ -121,11 +136,27 @@ class NatNetClient:
                     return
                 self.errors += 1
                 continue
+            if source != self._server_ip and not self.accept_any_source:
+                self._foreign(source)
+                continue
             try:
                 self.on_packet(data, self.clock.now_ns())
             except Exception:
                 self.errors += 1
                 log.exception("packet handler failed")
+
+    def _foreign(self, source: str) -> None:
+        self.foreign_datagrams += 1
+        if source in self.foreign_sources:
+            self.foreign_sources[source] += 1
+        elif len(self.foreign_sources) < MAX_FOREIGN_SOURCES:
+            self.foreign_sources[source] = 1
+            log.warning(
+                "dropping NatNet datagrams from %s: not the server %s (set accept_any_source if Motive "
+                "sends from another address)",
+                source,
+                self._server_ip,
+            )
 
     def _housekeeping_loop(self) -> None:
         next_connect_ns = next_keepalive_ns = 0

@@ -31,6 +31,10 @@ class TrackerConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     multicast: bool = True
     """False: unicast (frames arrive on the command socket; keep-alives are sent)."""
     multicast_group: str = "239.255.42.99"
+    accept_any_source: bool = False
+    """Take NatNet datagrams from any address; by default only server_address's are (another host on
+    the multicast group, or a forged datagram, must not move a chaser). For a Motive that streams from
+    another address than it answers commands on."""
     natnet_version: str = ""
     """Force a NatNet version (e.g. '3.0'); empty = the server's from NAT_SERVERINFO (4.1 if a capture has none)."""
     connect_retry_s: Positive = 1.0
@@ -56,9 +60,9 @@ class TrackerConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     must not open the gate for a ghost at the target's foil)."""
     t_stale_s: Positive = 0.5
     confirm_frames: Annotated[int, Meta(ge=1, le=10000)] = 12
+    """A body that reappears beyond the gate is accepted after this many mutually consistent frames."""
     acquire_frames: Annotated[int, Meta(ge=1, le=10000)] = 3
     """A body's first fix needs this many mutually consistent frames (confirm_frames is for reappearing)."""
-    """A body that reappears beyond the gate is accepted after this many mutually consistent frames."""
     velocity_tau_s: Annotated[float, Meta(ge=0.0, le=10.0)] = 0.04
     """Time constant of the exponential filter on finite-difference velocity; 0 = raw difference."""
     max_gap_s: Positive = 0.25

@@ -3,7 +3,8 @@
 Publishes schemas.tracker.ChaserStates on keys.chasers() for every `decimation`-th mocap frame.
 Health: counters from the session/core (`invalid`, `jump_rejected`, `reacquired`, `missing`,
 `unknown_ids`, `bad_packets`, `model_requests`, ...), gauges `latency_ms` (mocap mid-exposure ->
-publish: Motive's reported latency plus our decode and publish time), `frame_rate_hz`.
+publish: Motive's reported latency plus our decode and publish time), `frame_rate_hz`, and
+`foreign_datagrams` (from another address than server_address, dropped unless accept_any_source).
 When no frame arrives for t_stale the last states are republished with stale=True.
 """
 
@@ -106,17 +107,32 @@ class TrackerBridge:
                     self.ctx.health.incr(name, delta)
                     self._reported[name] = value
 
+    def _report_foreign(self) -> None:
+        dropped = 0 if self.client is None else self.client.foreign_datagrams
+        delta = dropped - self._reported["foreign_datagrams"]
+        if delta > 0:
+            self.ctx.health.incr("foreign_datagrams", delta)
+            self._reported["foreign_datagrams"] = dropped
+
+    def _foreign_hint(self) -> str:
+        """Why no frames, where datagrams came from another address than the configured server's."""
+        if self.client is None or not self.client.foreign_sources:
+            return ""
+        sources = ", ".join(sorted(self.client.foreign_sources))
+        return f" (datagrams from {sources} dropped: not server_address {self.ctx.config.server_address})"
+
     def watchdog(self) -> None:
         """Republish the last states as stale while no frame arrives (Motive gone, cable out)."""
         period = self.ctx.config.t_stale_s
         while self.ctx.clock.sleep(period, self.ctx.stop):
             with self._lock:
+                self._report_foreign()
                 last = self._last_arrival_ns
                 now = self.ctx.clock.now_ns()
                 if last is None:
                     if not self._no_frames and now - self._started_ns >= period * 1e9:
                         self._no_frames = True  # Motive down, or not answering, since we started
-                        self.ctx.health.set_state("degraded", "no mocap frames yet")
+                        self.ctx.health.set_state("degraded", "no mocap frames yet" + self._foreign_hint())
                     continue
                 if now - last < period * 1e9:
                     continue
@@ -172,6 +188,7 @@ def body(ctx: ServiceContext[TrackerConfig]) -> None:
             on_packet=bridge.feed,
             connect_retry_s=config.connect_retry_s,
             keepalive_period_s=config.keepalive_period_s,
+            accept_any_source=config.accept_any_source,
         )
         # Attached before it starts: Motive's first reply can be handled before start() returns.
         bridge.client.start()

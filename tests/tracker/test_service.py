@@ -87,3 +87,47 @@ def test_health_says_when_motive_never_answered_and_when_its_frames_come_back() 
         finally:
             ctx.stop.set()
             watchdog.join(timeout=5)
+
+
+def test_health_names_the_address_whose_datagrams_were_dropped_when_no_frame_came_from_the_server() -> None:
+    import socket
+
+    from services.common.clock import ManualClock
+    from services.tracker_bridge.client import NatNetClient
+    from services.tracker_bridge.natnet import SUPPORTED_VERSIONS
+    from services.tracker_bridge.service import TrackerBridge
+
+    clock, server_ip, motive_elsewhere = ManualClock(), loopback_address(), loopback_address()
+    config = TrackerConfig(
+        lab=f"t{uuid.uuid4().hex[:8]}", zenoh_multicast_scouting=False, t_stale_s=0.5, server_address=server_ip
+    )
+    with ServiceContext.open(NAME, config, clock=clock) as ctx:
+        bridge = TrackerBridge(ctx)
+        bridge.client = NatNetClient(
+            server_address=server_ip, command_port=free_udp_port(), data_port=free_udp_port(), multicast=False,
+            multicast_group=config.multicast_group, local_address="127.0.0.1", clock=clock, on_packet=bridge.feed,
+        )  # fmt: skip
+        bridge.client.start()
+        watchdog = threading.Thread(target=bridge.watchdog)
+        watchdog.start()
+        try:
+            assert bridge.client._command is not None
+            with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as other:
+                other.bind((motive_elsewhere, 0))
+                port = bridge.client._command.getsockname()[1]
+                other.sendto(hand_built_frame(SUPPORTED_VERSIONS[-1]), ("127.0.0.1", port))
+            assert wait_until(lambda: bridge.client is not None and bridge.client.foreign_datagrams == 1, 5.0)
+
+            def degraded() -> bool:
+                clock.advance(0.1)  # the watchdog and the client's housekeeping both sleep on it
+                return ctx.health.snapshot()[0] == "degraded"
+
+            assert wait_until(degraded, 5.0)
+            detail = ctx.health.snapshot()[1]
+            assert detail.startswith("no mocap frames yet")
+            assert motive_elsewhere in detail and server_ip in detail
+            assert ctx.health.snapshot()[2].get("foreign_datagrams") == 1
+        finally:
+            ctx.stop.set()
+            watchdog.join(timeout=5)
+            bridge.client.close()
