@@ -7,7 +7,7 @@ chaser frozen while another docks. The guard keeps a clearance to the panels as 
 inflated): a planned move that would end within the clearance slides to the nearest clear minimum
 move, and a chaser already within it (frozen or not) steps away from the nearest point, to where the
 clearance to every keep-out is largest. A docked chaser that would land (straight down) through the
-circle the spinning target's parts sweep first flies out of it (`landing_clearance_move`).
+circle the spinning target's parts sweep first flies out of it (`landing_move`).
 """
 
 from __future__ import annotations
@@ -164,65 +164,79 @@ point farther out is a stray depth reading, not a reason to fly metres across th
 
 
 LANDING_BEARINGS_DEG = (0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0)
-"""Ways out of the swept circle, from straight out from the axis: the first clear of the others is flown."""
+"""Ways out of the swept circle, from straight out from the axis: the first that is clear is flown."""
+LANDING_EXTRA_M = (0.0, 0.25, 0.5)
+"""How much farther than the circle's edge a way out may go, where the spot at the edge is taken."""
 
 
-def landing_clearance_move(
+def landing_move(
     position: np.ndarray,
     centroid: np.ndarray,
     keepout: np.ndarray,
-    clearance_m: float,
+    clearance_m: np.ndarray | float,
     others: np.ndarray | None = None,
     separation_m: float = 0.0,
-    descending: np.ndarray | None = None,
+    columns: np.ndarray | None = None,
 ) -> np.ndarray | Literal["wait"] | None:
-    """The horizontal APF displacement that takes a chaser out of the target's swept circle; None if it
-    is out already (or nothing is known to sweep): land; "wait" if every way out passes another chaser.
+    """Where a docked chaser lands from. None: straight down from here; a horizontal APF displacement
+    to fly first; "wait" if no way out is clear.
 
-    The circle is about the vertical axis through the centroid, out to the farthest keep-out point plus
-    the clearance: whatever the target's spin, nothing crosses the column a chaser descends in outside
-    it. The move is straight out from the axis, or up to 90 deg off it where that passes closer than
-    separation_m to one of `others` (K, 3) (or closer than it is now, to one already nearer); at least
-    the minimum move a Tello accepts. A chaser in `descending` (L, 3), landing, passes every height
-    below it: it counts at this chaser's height where it is above it.
+    A Tello lands straight down. The column it descends in must be outside the circle the target's
+    parts sweep about the vertical axis through the centroid (out to the farthest keep-out point plus
+    its clearance: whatever the spin, nothing enters it there), and at least separation_m across from
+    every chaser below it (`others` (K, 3) lower down) and every chaser landing or landed (`columns`
+    (L, 3): each holds the column below it). The way there is straight out from the axis, or up to
+    90 deg off it and up to 0.5 m past the circle, the first that comes no closer than separation_m
+    to the others (a lander above counts at this height: it comes down through it) nor than
+    clearance_m (per keep-out point, or one for all) to the keep-outs, unless it is nearer already;
+    at least the minimum move a Tello accepts.
     """
     if len(keepout) == 0 or not np.isfinite(position).all():
         return None
-    radius = float(np.linalg.norm(keepout[:, :2] - centroid[:2], axis=1).max()) + clearance_m
+    clearance = np.broadcast_to(np.asarray(clearance_m, dtype=np.float64), (len(keepout),))
+    radius = float((np.linalg.norm(keepout[:, :2] - centroid[:2], axis=1) + clearance).max())
     radius = min(radius, LANDING_RADIUS_LIMIT_M)
+    flying = _finite_rows(others)
+    held = _finite_rows(columns)
+    # Below this chaser's height (APF z points down) a chaser holds the spot under it, as a lander does.
+    spots = np.vstack([held, flying[flying[:, 2] > position[2]]])[:, :2]
+    # A lander above comes down through this height; one below, or on the floor, only goes away.
+    passing = held.copy()
+    passing[:, 2] = np.maximum(passing[:, 2], position[2])
+    near = np.vstack([flying, passing])
+
+    def free_spot(end: np.ndarray) -> bool:
+        return len(spots) == 0 or float(np.linalg.norm(spots - end[:2], axis=1).min()) >= separation_m
+
     outward = position[:2] - centroid[:2]
     distance = float(np.linalg.norm(outward))
-    if distance >= radius:
+    if distance >= radius and free_spot(position):
         return None
     # Straight over the axis any direction is outward: take +x (a port's side).
     bearing = math.atan2(outward[1], outward[0]) if distance > 1e-6 else 0.0
-    near = _finite_rows(others)
-    landing = _finite_rows(descending)
-    # APF z points down: a lander above comes down through this height; one below only goes away.
-    landing[:, 2] = np.maximum(landing[:, 2], position[2])
-    near = np.vstack([near, landing])
+    keep_near = np.minimum(np.linalg.norm(near - position, axis=1), separation_m)
+    keep_off = np.minimum(np.linalg.norm(keepout - position, axis=1), clearance)
     for offset_deg in LANDING_BEARINGS_DEG:
         angle = bearing + math.radians(offset_deg)
         direction = np.array([math.cos(angle), math.sin(angle)])
-        # Out to the circle along this way: |outward + t direction| = radius, t > 0.
+        # Out to the circle along this way: |outward + t direction| = radius, t > 0 (0 if out already).
         along = float(outward @ direction)
-        length = -along + math.sqrt(max(along * along - distance * distance + radius * radius, 0.0))
-        step = direction * length
-        # The largest axis at least the minimum move, or the drone refuses the command.
-        step *= max(1.0, GO_MIN_MOVE_CM / 100.0 / float(np.abs(step).max()))
-        move = np.array([step[0], step[1], 0.0])
-        # Never closer than separation_m to another, nor closer than it is now to one nearer already.
-        allowed = np.minimum(np.linalg.norm(near - position, axis=1), separation_m)
-        if len(near) == 0 or (_segment_distances(position, move, near) >= allowed - 1e-9).all():
+        to_edge = max(-along + math.sqrt(max(along * along - distance * distance + radius * radius, 0.0)), 0.0)
+        for extra in LANDING_EXTRA_M:
+            step = direction * (to_edge + extra)
+            if not step.any():
+                continue
+            # The largest axis at least the minimum move, or the drone refuses the command.
+            step *= max(1.0, GO_MIN_MOVE_CM / 100.0 / float(np.abs(step).max()))
+            move = np.array([step[0], step[1], 0.0])
+            if not free_spot(position + move):
+                continue
+            if len(near) and (_segment_distances(position, move, near) < keep_near - 1e-9).any():
+                continue
+            if (_segment_distances(position, move, keepout) < keep_off - 1e-9).any():
+                continue
             return move
     return "wait"
-
-
-def descent_blocked(position: np.ndarray, others: np.ndarray | None, separation_m: float) -> bool:
-    """A chaser hovers below this one, closer than separation_m across: landing would come down on it."""
-    below = _finite_rows(others)
-    below = below[below[:, 2] > position[2]]
-    return bool(len(below)) and float(np.linalg.norm(below[:, :2] - position[:2], axis=1).min()) < separation_m
 
 
 def _finite_rows(points: np.ndarray | None) -> np.ndarray:

@@ -23,9 +23,8 @@ from services.apf.guard import (
     RETREAT,
     SLIDE,
     GuardSettings,
-    descent_blocked,
     guard_commands,
-    landing_clearance_move,
+    landing_move,
 )
 from services.apf.integrate import CommandSettings, displacement, go_commands
 from services.apf.mission import (
@@ -46,6 +45,8 @@ _DRONE_TO_APF_CM = np.array([0.01, -0.01, -0.01])
 """Tello `go` (x forward, y left, z up; cm) -> APF displacement (m), the drone yawed along APF +x."""
 _MAX_CAPTURE_LAG_S = 0.5
 """Move a track back by at most this to its frame's capture: beyond it the velocity says little."""
+MAX_DEPARTURES = 3
+"""Moves a docked chaser makes, at most, to where it may land."""
 
 
 @dataclass(frozen=True)
@@ -135,7 +136,10 @@ class Guidance:
         self.last_issued_id = -1
         """The newest command id this guidance sent."""
         self.chaser_points = 0
-        """Observed target points dropped for lying on a chaser (the camera sees the drones too)."""
+        """Observed target points dropped for lying on a chaser (the camera sees the drones too), over
+        the service's life, each frame counted once."""
+        self._filtered: dict[str, int] = {}
+        """Per camera, the capture stamp of the last frame whose dropped points were counted."""
 
     # ---- inputs -------------------------------------------------------------------------------
 
@@ -342,7 +346,11 @@ class Guidance:
             except TargetModelError as exc:
                 reason = str(exc)
             else:
-                self.chaser_points += model.chaser_points
+                # Each frame once: a frame stays the newest for several cycles and is filtered each time.
+                for (obs, _), dropped in zip(fresh, model.chaser_points, strict=True):
+                    if self._filtered.get(obs.camera_id) != obs.capture_stamp_ns:
+                        self._filtered[obs.camera_id] = obs.capture_stamp_ns
+                        self.chaser_points += dropped
         if reason and not self.hold_reason:
             out.events.append(Hold(reason=reason[:1024], held=True))
         elif not reason and self.hold_reason:
@@ -443,54 +451,61 @@ class Guidance:
         return self.settings.mission.mode == "lab" and progress.phase == "docked" and not progress.landing_sent
 
     def _depart(self, model: TargetModel | None, now_s: float, out: CycleOutput) -> None:
-        """Land each docked chaser. One over the target's swept circle first flies out of it, past the
-        others; none lands on a chaser hovering below it. One that cannot do either within the pending
-        timeout (never idle, or hemmed in) lands where it is."""
+        """Land each docked chaser: straight down where that column is clear (guard.landing_move),
+        else after at most MAX_DEPARTURES moves to where it is. One that finds no clear way, or never
+        stops to take it, within the pending timeout lands where it is: hovering for ever is no option."""
         guard = self.settings.guard
         timeout_s = self.settings.mission.pending_timeout_s
         for progress in self.chasers.values():
             if not self._departing(progress):
                 continue
-            track = self.tracks.get(progress.chaser_id)
-            way_out: np.ndarray | str | None = None
-            blocked_below = False
-            if guard.enabled and guard.clear_before_landing and model is not None and track is not None:
-                hovering, descending = self._flying_others(progress.chaser_id, now_s)
-                separation = guard.landing_separation_m
-                blocked_below = descent_blocked(track.position, hovering, separation)
-                if not progress.departure_sent:  # one move out: a circle grown since is not chased
-                    keepout = np.concatenate([model.keepout, model.body_keepout])
-                    way_out = landing_clearance_move(
-                        track.position, model.centroid, keepout, guard.clearance_m, hovering, separation, descending
-                    )
-            if isinstance(way_out, np.ndarray):
-                if self._idle(progress, now_s):
-                    x, y, z = (round(float(v)) for v in way_out / _DRONE_TO_APF_CM)
-                    go = Go(x_cm=x, y_cm=y, z_cm=z, speed_cmps=GO_SPEED_MAX_CMPS)
-                    out.commands.append(self._send(progress, go, now_s))
-                    progress.departure_sent = True
-                    continue
-                ready = False
-            else:
-                moved_out = not progress.departure_sent or self._idle(progress, now_s)
-                ready = way_out is None and not blocked_below and moved_out
-            since_s = progress.pending_since_s if progress.departure_sent else progress.phase_since_s
-            if ready or now_s - since_s >= timeout_s:
+            cid = progress.chaser_id
+            track = self.tracks.get(cid)
+            fresh = track is not None and track.usable and now_s - track.received_s <= self.settings.mission.t_stale_s
+            plan: np.ndarray | str | None = None
+            if guard.enabled and guard.clear_before_landing and model is not None and fresh and track is not None:
+                flying, columns = self._others_for_landing(cid, now_s)
+                keepout, clearance = self._keepout(model)
+                plan = landing_move(
+                    track.position, model.centroid, keepout, clearance, flying, guard.landing_separation_m, columns
+                )
+            idle = self._idle(progress, now_s)
+            if isinstance(plan, np.ndarray) and progress.departures < MAX_DEPARTURES and idle:
+                x, y, z = (round(float(v)) for v in plan / _DRONE_TO_APF_CM)
+                go = Go(x_cm=x, y_cm=y, z_cm=z, speed_cmps=GO_SPEED_MAX_CMPS)
+                out.commands.append(self._send(progress, go, now_s))
+                progress.departures += 1
+                continue
+            since_s = progress.pending_since_s if progress.departures else progress.phase_since_s
+            # Clear below, or out of moves (a drone that does not get there): land once it has stopped.
+            done_moving = plan is None or (isinstance(plan, np.ndarray) and progress.departures >= MAX_DEPARTURES)
+            clear_here = done_moving and (idle or not progress.departures)
+            if clear_here or now_s - since_s >= timeout_s:
                 out.commands.append(self._send(progress, Land(), now_s))
                 progress.landing_sent = True
 
-    def _flying_others(self, chaser_id: str, now_s: float) -> tuple[np.ndarray, np.ndarray]:
-        """The last fresh positions of the other chasers in the air: (hovering or moving (K, 3), told to
-        land (L, 3))."""
+    def _keepout(self, model: TargetModel) -> tuple[np.ndarray, np.ndarray]:
+        """The guard's keep-out points (panels and fragile parts, then the body) and each one's clearance."""
+        guard = self.settings.guard
+        keepout = np.concatenate([model.keepout, model.body_keepout])
+        clearance = np.concatenate(
+            [np.full(len(model.keepout), guard.clearance_m), np.full(len(model.body_keepout), guard.body_clearance_m)]
+        )
+        return keepout, clearance
+
+    def _others_for_landing(self, chaser_id: str, now_s: float) -> tuple[np.ndarray, np.ndarray]:
+        """The last fresh positions of the other chasers: (in the air and not told to land (K, 3), told
+        to land or on the ground (L, 3): each holds the column below it)."""
         t_stale = self.settings.mission.t_stale_s
-        hovering: list[np.ndarray] = []
-        descending: list[np.ndarray] = []
+        flying: list[np.ndarray] = []
+        columns: list[np.ndarray] = []
         for cid, track in self.tracks.items():
-            if cid == chaser_id or now_s - track.received_s > t_stale or not self._flying(cid):
+            if cid == chaser_id or now_s - track.received_s > t_stale:
                 continue
             progress = self.chasers.get(cid)
-            (descending if progress is not None and progress.landing_sent else hovering).append(track.position)
-        return np.array(hovering).reshape(-1, 3), np.array(descending).reshape(-1, 3)
+            landing = not self._flying(cid) or (progress is not None and progress.landing_sent)
+            (columns if landing else flying).append(track.position)
+        return np.array(flying).reshape(-1, 3), np.array(columns).reshape(-1, 3)
 
     def _commandable(self, progress: ChaserProgress, now_s: float) -> bool:
         if progress.finished or progress.phase not in ("approaching", "inspection_orbit") or self.frozen_by:
@@ -524,10 +539,7 @@ class Guidance:
         )
         planned = np.where((commandable & has_command)[:, None], commands[:, :3] * _DRONE_TO_APF_CM, 0.0)
         guard = self.settings.guard
-        keepout = np.concatenate([model.keepout, model.body_keepout])
-        clearance = np.concatenate(
-            [np.full(len(model.keepout), guard.clearance_m), np.full(len(model.body_keepout), guard.body_clearance_m)]
-        )
+        keepout, clearance = self._keepout(model)
         # Near the target the port is the goal: a diverted chaser slides round the body towards it.
         goals = positions + planned
         if len(model.ports):

@@ -109,8 +109,9 @@ class ChaserProgress:
     pending_id: int | None = None
     pending_since_s: float = 0.0
     landing_sent: bool = False
-    departure_sent: bool = False
-    """Lab mode: the move out of the target's swept circle a docked chaser makes before it lands."""
+    departures: int = 0
+    """Lab mode: moves a docked chaser made to where it may land (out of the target's swept circle,
+    clear of the others)."""
     path: list[tuple[float, float, float]] = field(default_factory=list)
 
     @property

@@ -80,8 +80,9 @@ class TargetModel:
     """Panel (and fragile part) faces as measured, mirrored like the nodes, never inflated: the guard's."""
     body_keepout: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     """Samples through the body box as measured (seen face to mirrored face), never inflated."""
-    chaser_points: int = 0
-    """Valid points dropped for lying on a chaser (ModelSettings.chaser_exclusion_m)."""
+    chaser_points: tuple[int, ...] = ()
+    """Per observation (in the order given), valid points dropped for lying on a chaser
+    (ModelSettings.chaser_exclusion_m)."""
 
 
 _DEFAULT_SETTINGS = ModelSettings()
@@ -123,27 +124,31 @@ def without_chaser_points(
     """
     chasers = np.asarray(chasers_m, dtype=np.float64).reshape(-1, 3)
     chasers = chasers[np.isfinite(chasers).all(axis=1)]
-    if radius_m <= 0 or len(chasers) == 0:
+    checked = [k for k, d in enumerate(observation.detections) if d.part != "body"]
+    if radius_m <= 0 or len(chasers) == 0 or not checked:
         return observation, 0
-    detections, dropped = [], 0
-    for detection in observation.detections:
-        if detection.part == "body":
-            detections.append(detection)
-            continue
-        points = np.array([(p.x_m, p.y_m, p.z_m) for p in detection.points])
-        near = (np.linalg.norm(points[:, None, :] - chasers[None, :, :], axis=2) < radius_m).any(axis=1)
-        near &= np.array([p.valid for p in detection.points])
-        if near.any():
-            dropped += int(near.sum())
+    points = np.array([(p.x_m, p.y_m, p.z_m) for k in checked for p in observation.detections[k].points])
+    valid = np.array([p.valid for k in checked for p in observation.detections[k].points])
+    # Only chasers near the target's points can lie on one; then one (points x chasers) pass.
+    low, high = points.min(axis=0) - radius_m, points.max(axis=0) + radius_m
+    chasers = chasers[((chasers >= low) & (chasers <= high)).all(axis=1)]
+    if len(chasers) == 0:
+        return observation, 0
+    squared = (points * points).sum(axis=1)[:, None] - 2.0 * points @ chasers.T + (chasers * chasers).sum(axis=1)
+    near = (squared.min(axis=1) < radius_m * radius_m) & valid
+    if not near.any():
+        return observation, 0
+    detections = list(observation.detections)
+    for row, k in enumerate(checked):
+        flags = near[5 * row : 5 * row + 5]
+        if flags.any():
+            detection = detections[k]
             kept = [
                 msgspec.structs.replace(p, valid=False) if on_chaser else p
-                for p, on_chaser in zip(detection.points, near, strict=True)
+                for p, on_chaser in zip(detection.points, flags, strict=True)
             ]
-            detection = msgspec.structs.replace(detection, points=kept)
-        detections.append(detection)
-    if not dropped:
-        return observation, 0
-    return msgspec.structs.replace(observation, detections=detections), dropped
+            detections[k] = msgspec.structs.replace(detection, points=kept)
+    return msgspec.structs.replace(observation, detections=detections), int(near.sum())
 
 
 def mirror_about_vertical(points: np.ndarray, centroid: np.ndarray) -> np.ndarray:
@@ -183,16 +188,16 @@ def build_target_model(
     center = np.asarray(centroid, dtype=np.float64).reshape(3)
     if not math.isfinite(center[0] + center[1] + center[2]):
         raise TargetModelError(f"Expected a finite target centroid, got {center.tolist()}")
-    chaser_points = 0
+    chaser_points: tuple[int, ...] = (0,) * len(observations)
     if chasers_m is not None:
         if len(chasers_m) != len(observations):
             raise ValueError(f"Expected chaser positions for {len(observations)} observations, got {len(chasers_m)}")
-        cleaned = []
-        for observation, chasers in zip(observations, chasers_m, strict=True):
-            observation, dropped = without_chaser_points(observation, chasers, settings.chaser_exclusion_m)
-            cleaned.append(observation)
-            chaser_points += dropped
-        observations = cleaned
+        cleaned = [
+            without_chaser_points(observation, chasers, settings.chaser_exclusion_m)
+            for observation, chasers in zip(observations, chasers_m, strict=True)
+        ]
+        observations = [observation for observation, _ in cleaned]
+        chaser_points = tuple(dropped for _, dropped in cleaned)
     cameras = tuple(sorted({o.camera_id for o in observations}))
     body, repulsive = _collect(observations, settings)
     if len(body) == 0:

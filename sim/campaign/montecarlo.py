@@ -133,7 +133,8 @@ def run_closed_loop(
     out = guidance.start(f"mc-{scenario.test}", list(DRONE_IDS), 0.0)
     next_cycle, now = cycle_s, 0.0
     commands = out.commands
-    while guidance.running and now < max_s:
+
+    def deliver(commands: list) -> None:
         for command in commands:
             drone = drones[command.drone_id]
             drone.heard_command()
@@ -155,6 +156,9 @@ def run_closed_loop(
                     detail=refused.reply,
                 )
                 guidance.on_reply(reply, now)
+
+    while guidance.running and now < max_s:
+        deliver(commands)
         commands = []
         while now < next_cycle:
             world.step(STEP_S)
@@ -187,7 +191,8 @@ def run_closed_loop(
         out = guidance.cycle(now)
         commands = out.commands
         next_cycle += cycle_s
-    # The last chasers were told to land as the mission ended: the truth watches them come down.
+    # The last cycle's commands (the mission's last landings) still fly; the truth watches them down.
+    deliver(commands)
     landed_by = world.time_s + LANDING_WAIT_S
     while any(drone.flying for drone in drones.values()) and world.time_s < landed_by:
         world.step(STEP_S)

@@ -158,76 +158,94 @@ def test_a_chaser_seen_by_the_camera_is_not_kept_out_of_its_own_position(
     assert guidance.chaser_points == 5
     assert [type(c.action).__name__ for c in out.commands] == ["Go"]
     assert np.linalg.norm(out.model.keepout - position, axis=1).min() > 0.35
+    guidance.cycle(now + 0.25)  # the same frame, still the newest: filtered again, counted once
+    assert guidance.chaser_points == 5
 
 
-def test_landing_clearance_move_leaves_the_swept_circle_radially() -> None:
-    from services.apf.guard import LANDING_RADIUS_LIMIT_M, landing_clearance_move
+def test_landing_move_leaves_the_swept_circle_radially() -> None:
+    from services.apf.guard import LANDING_RADIUS_LIMIT_M, landing_move
 
     centroid = np.array([0.1, -0.2, 0.0])
     panel_tip = centroid + np.array([0.0, 0.85, 0.0])
     keepout = np.array([centroid, panel_tip])
     radius = 0.85 + 0.35
     # Already outside the circle (at any height): land where it is.
-    assert landing_clearance_move(centroid + np.array([1.25, 0.0, -0.6]), centroid, keepout, 0.35) is None
+    assert landing_move(centroid + np.array([1.25, 0.0, -0.6]), centroid, keepout, 0.35) is None
     # Inside: out along its own bearing from the axis, to the circle, level.
     bearing = np.array([0.6, 0.8, 0.0])
     position = centroid + 0.5 * bearing + np.array([0.0, 0.0, -0.4])
-    move = landing_clearance_move(position, centroid, keepout, 0.35)
-    assert move is not None and move[2] == 0.0
+    move = landing_move(position, centroid, keepout, 0.35)
+    assert isinstance(move, np.ndarray) and move[2] == 0.0
     assert np.allclose(move[:2] / np.linalg.norm(move[:2]), bearing[:2])
     assert np.linalg.norm((position + move - centroid)[:2]) == pytest.approx(radius)
     # Just inside: still a move the Tello accepts (its larger axis at least 20 cm).
-    move = landing_clearance_move(centroid + np.array([radius - 0.01, 0.0, 0.0]), centroid, keepout, 0.35)
-    assert move is not None and go_refusal(*(round(v) for v in move * 100), 100) is None
+    move = landing_move(centroid + np.array([radius - 0.01, 0.0, 0.0]), centroid, keepout, 0.35)
+    assert isinstance(move, np.ndarray) and go_refusal(*(round(v) for v in move * 100), 100) is None
+    # Per-point clearances: the circle is the farthest point plus its own clearance.
+    wide = landing_move(position, centroid, keepout, np.array([0.35, 0.6]))
+    assert isinstance(wide, np.ndarray)
+    assert np.linalg.norm((position + wide - centroid)[:2]) == pytest.approx(0.85 + 0.6)
     # Over the axis any way is out; a stray keep-out point 9 m away does not send it across the lab.
-    assert landing_clearance_move(centroid.copy(), centroid, keepout, 0.35)[0] == pytest.approx(radius)
+    over = landing_move(centroid.copy(), centroid, keepout[1:], 0.35)
+    assert isinstance(over, np.ndarray) and over[0] == pytest.approx(radius)
     stray = np.vstack([keepout, centroid + np.array([9.0, 0.0, 0.0])])
-    far = landing_clearance_move(centroid + np.array([0.5, 0.0, 0.0]), centroid, stray, 0.35)
-    assert far is not None and far[0] == pytest.approx(LANDING_RADIUS_LIMIT_M - 0.5)
-    assert landing_clearance_move(centroid, centroid, np.zeros((0, 3)), 0.35) is None
-    assert landing_clearance_move(np.full(3, np.nan), centroid, keepout, 0.35) is None
+    far = landing_move(centroid + np.array([0.5, 0.0, 0.0]), centroid, stray, 0.35)
+    assert isinstance(far, np.ndarray) and far[0] == pytest.approx(LANDING_RADIUS_LIMIT_M - 0.5)
+    assert landing_move(centroid, centroid, np.zeros((0, 3)), 0.35) is None
+    assert landing_move(np.full(3, np.nan), centroid, keepout, 0.35) is None
 
 
-def test_the_way_out_to_land_passes_no_other_chaser() -> None:
-    from services.apf.guard import landing_clearance_move
+def test_the_way_out_to_land_passes_no_other_chaser_and_closes_on_no_keep_out() -> None:
+    from services.apf.guard import landing_move
 
     centroid = np.zeros(3)
     keepout = np.array([[0.0, 0.85, 0.0], [0.0, -0.85, 0.0]])
     position = np.array([0.5, 0.0, -0.4])
-    # Monte Carlo run 552's sibling 355: straight out ran into a chaser waiting beyond the circle.
+    # Monte Carlo run 355 of seed 0: straight out ran into a chaser waiting beyond the circle.
     waiting = np.array([[1.1, 0.0, -0.35]])
-    move = landing_clearance_move(position, centroid, keepout, 0.35, waiting, 0.5)
+    move = landing_move(position, centroid, keepout, 0.35, waiting, 0.5)
     assert isinstance(move, np.ndarray) and abs(move[1]) > 0.1, "turned off the straight way out"
     t = np.clip((waiting[0] - position) @ move / (move @ move), 0, 1)
     assert np.linalg.norm(position + t * move - waiting[0]) >= 0.5
-    assert np.linalg.norm((position + move)[:2]) == pytest.approx(np.hypot(0.0, 0.85) + 0.35)
+    # Turned off it, the way must not pass a panel either: with a panel point off to each side at
+    # 0.6 m, the +-30 deg ways pass them closer than 0.35 m, so it goes farther round.
+    panels = np.vstack([keepout, [[0.95, 0.45, -0.4], [0.95, -0.45, -0.4]]])
+    around = landing_move(position, centroid, panels, 0.35, waiting, 0.5)
+    assert isinstance(around, np.ndarray)
+    s = np.linspace(0, 1, 101)[:, None]
+    path = position + s * around
+    assert (np.linalg.norm(path[:, None, :] - panels[None, 2:, :], axis=2) >= 0.35 - 1e-9).all()
     # One already nearer than the separation: any way that does not close on it.
     close = np.array([[0.8, 0.0, -0.4]])
-    away = landing_clearance_move(position, centroid, keepout, 0.35, close, 0.5)
+    away = landing_move(position, centroid, keepout, 0.35, close, 0.5)
     assert isinstance(away, np.ndarray) and away[1] > 0
     # Hemmed in on every way out: wait; with no one near, straight out.
     ring = np.array([[0.5 + 0.45 * np.cos(a), 0.45 * np.sin(a), -0.4] for a in np.radians(np.arange(-90, 91, 15))])
-    assert landing_clearance_move(position, centroid, keepout, 0.35, ring, 0.5) == "wait"
-    straight = landing_clearance_move(position, centroid, keepout, 0.35, np.zeros((0, 3)), 0.5)
+    assert landing_move(position, centroid, keepout, 0.35, ring, 0.5) == "wait"
+    straight = landing_move(position, centroid, keepout, 0.35, np.zeros((0, 3)), 0.5)
     assert isinstance(straight, np.ndarray) and straight[1] == pytest.approx(0.0)
 
 
-def test_a_landing_chaser_blocks_every_height_below_it_and_none_lands_on_another() -> None:
-    from services.apf.guard import descent_blocked, landing_clearance_move
+def test_no_chaser_lands_on_another_nor_in_a_lander_s_column() -> None:
+    from services.apf.guard import landing_move
 
     centroid = np.zeros(3)
     keepout = np.array([[0.0, 0.85, 0.0]])
     position = np.array([0.5, 0.0, 0.4])  # APF z down: 0.4 m below the centroid's height
     # Monte Carlo seed 1 run 623: a chaser told to land 0.6 m higher up came down across the way out.
     lander_above = np.array([[1.0, 0.05, -0.2]])
-    move = landing_clearance_move(position, centroid, keepout, 0.35, None, 0.5, lander_above)
+    move = landing_move(position, centroid, keepout, 0.35, None, 0.5, lander_above)
     assert isinstance(move, np.ndarray) and abs(move[1]) > 0.1
-    # The same lander below this chaser only goes away from it: straight out is fine.
-    lander_below = np.array([[1.0, 0.05, 1.0]])
-    straight = landing_clearance_move(position, centroid, keepout, 0.35, None, 0.5, lander_below)
-    assert isinstance(straight, np.ndarray) and straight[1] == pytest.approx(0.0)
-    # Landing itself: not onto a chaser hovering below, closer than the separation across.
-    assert descent_blocked(position, np.array([[0.7, 0.1, 0.9]]), 0.5)
-    assert not descent_blocked(position, np.array([[0.7, 0.1, 0.2]]), 0.5), "above: the descent leaves it"
-    assert not descent_blocked(position, np.array([[1.2, 0.1, 0.9]]), 0.5), "0.7 m across"
-    assert not descent_blocked(position, None, 0.5)
+    # A chaser that landed (or is landing) holds its spot: the second one to leave by the same port
+    # does not come down on it, nor 0.2 m beside it.
+    landed = np.array([[1.2, 0.0, 1.0]])
+    beside = landing_move(position, centroid, keepout, 0.35, None, 0.5, landed)
+    assert isinstance(beside, np.ndarray)
+    assert np.linalg.norm((position + beside)[:2] - landed[0, :2]) >= 0.5
+    # Outside the circle already, but over a chaser hovering lower down: step aside, then land.
+    outside = np.array([1.4, 0.0, 0.4])
+    below = np.array([[1.45, 0.1, 0.9]])
+    aside = landing_move(outside, centroid, keepout, 0.35, below, 0.5)
+    assert isinstance(aside, np.ndarray) and np.linalg.norm((outside + aside)[:2] - below[0, :2]) >= 0.5
+    assert landing_move(outside, centroid, keepout, 0.35, np.array([[1.45, 0.1, 0.2]]), 0.5) is None, "it is above"
+    assert landing_move(outside, centroid, keepout, 0.35, np.array([[2.1, 0.1, 0.9]]), 0.5) is None, "0.7 m across"

@@ -326,9 +326,19 @@ def test_the_mission_ends_only_once_the_last_docked_chaser_has_flown_out_and_bee
     out = script.step(reply=False)
     assert not out.commands and not script.events(MissionSummary), "waits for the move to end"
     script.reply(CycleOutput(commands=[departure]))
+    script.positions["d1"] = script.positions["d1"] + np.array([departure.action.x_cm / 100, 0.0, 0.0])
     out = script.step()
     assert [type(c.action) for c in out.commands] == [Land]
     assert [s.chasers[0].outcome for s in script.events(MissionSummary)] == ["docked"]
+
+
+def test_a_docked_chaser_that_never_reaches_a_clear_spot_lands_after_at_most_three_moves() -> None:
+    # The hand-set drone never flies its moves: it stays inside the swept circle.
+    script = Script({"d1": tuple(PORT + np.array((0.3, 0.0, 0.0)))})
+    script.step(8)
+    moves = [c.action for c in script.all_commands if c.drone_id == "d1" and isinstance(c.action, Go)]
+    assert len(moves) == 3 and isinstance(script.all_commands[-1].action, Land), "not hovering for ever"
+    assert script.events(MissionSummary)
 
 
 def test_without_clear_before_landing_a_docked_chaser_lands_at_once() -> None:

@@ -132,13 +132,13 @@ def test_points_on_a_chaser_are_that_chaser_not_the_target() -> None:
     seen = observation([detection("body", BODY), detection("solar_panel", PANEL), phantom, real])
 
     model = build_target_model([seen], chasers_m=[chaser[None]])
-    assert model.chaser_points == 3, "P1 and the two corners on the drone, not the one 0.4 m off it"
+    assert model.chaser_points == (3,), "P1 and the two corners on the drone, not the one 0.4 m off it"
     # Nothing left on the drone (the nearest keep-out is the panel, 0.24 m off), nor its inflated node.
     assert np.linalg.norm(model.keepout - chaser, axis=1).min() > 0.2
     assert np.linalg.norm(model.repulsive - 1.75 * chaser, axis=1).min() > 0.2
     # Everything else is as without chasers: the real thruster, the panel and the body.
     plain = build_target_model([seen])
-    assert plain.chaser_points == 0 and np.linalg.norm(plain.keepout - chaser, axis=1).min() < 0.01
+    assert plain.chaser_points == (0,) and np.linalg.norm(plain.keepout - chaser, axis=1).min() < 0.01
     assert as_set(plain.attractive) == as_set(model.attractive)
     far = build_target_model([seen], chasers_m=[np.array([[3.0, 3.0, 0.0]])])
     assert as_set(far.keepout) == as_set(plain.keepout)
@@ -148,10 +148,10 @@ def test_body_points_on_a_chaser_are_kept_and_the_exclusion_can_be_off() -> None
     # A chaser the mocap pins to the body face (a foil ghost) must not delete the body.
     on_face = np.array([BODY[0]])
     model = build_target_model([observation([detection("body", BODY)])], chasers_m=[on_face])
-    assert model.chaser_points == 0 and len(model.body_keepout) > 0
+    assert model.chaser_points == (0,) and len(model.body_keepout) > 0
     thruster = observation([detection("body", BODY), detection("thruster", [(0.25, 0.0, 0.3)] * 5)])
     off = ModelSettings(chaser_exclusion_m=0.0)
-    assert build_target_model([thruster], settings=off, chasers_m=[np.array([[0.25, 0.0, 0.3]])]).chaser_points == 0
+    assert build_target_model([thruster], settings=off, chasers_m=[np.array([[0.25, 0.0, 0.3]])]).chaser_points == (0,)
     with pytest.raises(ValueError, match="chaser_exclusion_m"):
         ModelSettings(chaser_exclusion_m=-0.1)
     with pytest.raises(ValueError, match="2 observations"):

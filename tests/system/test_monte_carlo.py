@@ -126,3 +126,26 @@ def test_a_chaser_docked_above_the_target_flies_out_of_its_way_before_it_lands()
     assert any(c.startswith("d1-solar_panel") for c in straight_down.contacts)
     cleared = run_closed_loop(scenario)
     assert cleared.contacts == [] and {d.outcome for d in cleared.drones} == {"docked"}
+
+
+def test_the_closed_loop_flies_the_mission_s_last_landings_and_watches_them_down(monkeypatch) -> None:
+    import numpy as np
+
+    import sim.campaign.montecarlo as montecarlo
+    from sim.campaign.scenarios import random_scenario
+
+    # The mission ends in the cycle that tells its last docked chaser to land: that Land must still
+    # reach the drone, or the truth judges a chaser hovering by the target instead of its landing.
+    worlds, build = [], montecarlo.build_world
+
+    def keep(scenario):
+        world = build(scenario)
+        worlds.append(world)
+        return world
+
+    monkeypatch.setattr(montecarlo, "build_world", keep, raising=True)
+    rng = np.random.default_rng(0)
+    scenario = [random_scenario(i + 1, rng, with_faults=False) for i in range(3)][-1]
+    result = montecarlo.run_closed_loop(scenario)
+    assert {d.outcome for d in result.drones} == {"docked"}
+    assert {k: d.flying for k, d in worlds[0].drones.items()} == dict.fromkeys(worlds[0].drones, False)
