@@ -475,6 +475,8 @@ class Guidance:
                 go = Go(x_cm=x, y_cm=y, z_cm=z, speed_cmps=GO_SPEED_MAX_CMPS)
                 out.commands.append(self._send(progress, go, now_s))
                 progress.departures += 1
+                end = plan + (track.position if track is not None else 0.0)
+                progress.landing_spot = (float(end[0]), float(end[1]))
                 continue
             since_s = progress.pending_since_s if progress.departures else progress.phase_since_s
             # Clear below, or out of moves (a drone that does not get there): land once it has stopped.
@@ -483,6 +485,8 @@ class Guidance:
             if clear_here or now_s - since_s >= timeout_s:
                 out.commands.append(self._send(progress, Land(), now_s))
                 progress.landing_sent = True
+                if track is not None:
+                    progress.landing_spot = (float(track.position[0]), float(track.position[1]))
 
     def _keepout(self, model: TargetModel) -> tuple[np.ndarray, np.ndarray]:
         """The guard's keep-out points (panels and fragile parts, then the body) and each one's clearance."""
@@ -505,6 +509,9 @@ class Guidance:
             progress = self.chasers.get(cid)
             landing = not self._flying(cid) or (progress is not None and progress.landing_sent)
             (columns if landing else flying).append(track.position)
+            if progress is not None and progress.landing_spot is not None:
+                # Where it is going to come down, decided this cycle or before: held already.
+                columns.append(np.array([*progress.landing_spot, track.position[2]]))
         return np.array(flying).reshape(-1, 3), np.array(columns).reshape(-1, 3)
 
     def _commandable(self, progress: ChaserProgress, now_s: float) -> bool:

@@ -109,6 +109,9 @@ class ChaserProgress:
     pending_id: int | None = None
     pending_since_s: float = 0.0
     landing_sent: bool = False
+    landing_spot: tuple[float, float] | None = None
+    """Lab mode: the APF x, y a docked chaser will come down at (the end of its move there, or where it
+    was told to land); the others keep their landings clear of it."""
     departures: int = 0
     """Lab mode: moves a docked chaser made to where it may land (out of the target's swept circle,
     clear of the others)."""

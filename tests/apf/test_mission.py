@@ -348,3 +348,19 @@ def test_without_clear_before_landing_a_docked_chaser_lands_at_once() -> None:
     out = script.step(2)
     assert [type(c.action) for c in out.commands] == [Land]
     assert script.events(MissionSummary)
+
+
+def test_two_chasers_docked_in_one_cycle_do_not_pick_landing_spots_side_by_side() -> None:
+    # Monte Carlo (faults drawn, seed 0) run 76: d1 flew out to 0.24 m beside the column d3 was told
+    # to land in, in the same cycle; neither knew of the other's choice.
+    d1 = np.array([0.39, -0.1, 0.0])  # on the +x port, inside the 1.21 m circle the panels sweep
+    d3 = np.array([1.3, -0.1, -0.6])  # outside it, 0.6 m higher: free to land where it is, alone
+    script = Script({"d1": tuple(d1), "d3": tuple(d3)})
+    for progress in script.guidance.chasers.values():
+        progress.phase, progress.docked_port = "docked", 0
+    out = script.step(reply=False)
+    ends = {"d1": d1[:2], "d3": d3[:2]}
+    for cid, go in goes(out).items():
+        ends[cid] = ends[cid] + np.array([go.x_cm, -go.y_cm]) / 100
+    assert isinstance(goes(out).get("d1"), Go), "d1 flies out first"
+    assert np.linalg.norm(ends["d1"] - ends["d3"]) >= 0.5, out.commands
