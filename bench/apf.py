@@ -139,6 +139,8 @@ def cycle_case(chasers: int, detections: int, rng: np.random.Generator, quick: b
     budget = 0.2 if quick else 0.5
     f_best, f_med = timed(lambda: field_acceleration(positions, velocities, repulsive, attractive, GAINS), budget)
     m_best, _ = timed(lambda: build_target_model([obs]), budget)
+    # The chaser filter (every point against every chaser's position at capture) on the same model.
+    x_best, _ = timed(lambda: build_target_model([obs], chasers_m=[positions]), budget)
     c_best, c_med = timed(whole_cycle, budget)
     b_best, _ = timed(lambda: broadcast_reference(positions, velocities, repulsive, attractive, GAINS), budget)
     loops = 1 if chasers * k > 20_000 else 5
@@ -147,7 +149,7 @@ def cycle_case(chasers: int, detections: int, rng: np.random.Generator, quick: b
     error = float(np.abs(ours - np.array(loop_reference(positions, velocities, repulsive, attractive, GAINS))).max())
     print(f"\n{chasers} chasers x {k} nodes (model from {detections} detections = {5 * detections} points)")
     print(f"  field (Eq. 1-2)       best {fmt(f_best)}   median {fmt(f_med)}")
-    print(f"  target model build    best {fmt(m_best)}")
+    print(f"  target model build    best {fmt(m_best)}   with the chaser filter {fmt(x_best)}")
     print(f"  whole cycle           best {fmt(c_best)}   median {fmt(c_med)}   (model + field + integration)")
     print(f"  numpy broadcast       best {fmt(b_best)}   -> field is {b_best / f_best:6.1f}x faster")
     print(f"  plain-Python loop     best {fmt(l_best)}   -> field is {l_best / f_best:6.0f}x faster")
