@@ -47,6 +47,8 @@ _MAX_CAPTURE_LAG_S = 0.5
 """Move a track back by at most this to its frame's capture: beyond it the velocity says little."""
 MAX_DEPARTURES = 3
 """Moves a docked chaser makes, at most, to where it may land."""
+_UNKNOWN_HEIGHT_M = 1e3
+"""A held landing spot of a chaser never tracked counts from this high (APF -z): above everyone."""
 
 
 @dataclass(frozen=True)
@@ -463,7 +465,11 @@ class Guidance:
             track = self.tracks.get(cid)
             fresh = track is not None and track.usable and now_s - track.received_s <= self.settings.mission.t_stale_s
             plan: np.ndarray | str | None = None
-            if guard.enabled and guard.clear_before_landing and model is not None and fresh and track is not None:
+            guarded = guard.enabled and guard.clear_before_landing and model is not None
+            if guarded and not fresh:
+                # Not where it is now (one invalid frame, a gap): wait for a fix, landing at the timeout.
+                plan = "wait"
+            elif guarded and track is not None:
                 flying, columns = self._others_for_landing(cid, now_s)
                 keepout, clearance = self._keepout(model)
                 plan = landing_move(
@@ -509,9 +515,14 @@ class Guidance:
             progress = self.chasers.get(cid)
             landing = not self._flying(cid) or (progress is not None and progress.landing_sent)
             (columns if landing else flying).append(track.position)
-            if progress is not None and progress.landing_spot is not None:
-                # Where it is going to come down, decided this cycle or before: held already.
-                columns.append(np.array([*progress.landing_spot, track.position[2]]))
+        for cid, progress in self.chasers.items():
+            if cid == chaser_id or progress.landing_spot is None:
+                continue
+            # Where it comes down, decided this cycle or before, held whether or not the mocap sees it
+            # now; at its last known height, or through every height where none is known.
+            track = self.tracks.get(cid)
+            height = track.position[2] if track is not None else -_UNKNOWN_HEIGHT_M
+            columns.append(np.array([*progress.landing_spot, height]))
         return np.array(flying).reshape(-1, 3), np.array(columns).reshape(-1, 3)
 
     def _commandable(self, progress: ChaserProgress, now_s: float) -> bool:

@@ -364,3 +364,34 @@ def test_two_chasers_docked_in_one_cycle_do_not_pick_landing_spots_side_by_side(
         ends[cid] = ends[cid] + np.array([go.x_cm, -go.y_cm]) / 100
     assert isinstance(goes(out).get("d1"), Go), "d1 flies out first"
     assert np.linalg.norm(ends["d1"] - ends["d3"]) >= 0.5, out.commands
+
+
+def test_one_invalid_mocap_frame_does_not_land_a_docked_chaser_inside_the_swept_circle() -> None:
+    script = Script({"d1": tuple(PORT + np.array((0.3, 0.0, 0.0)))})
+    script.step()
+    out = script.step()  # docked: the move out goes, and is confirmed
+    assert isinstance(goes(out).get("d1"), Go)
+    g = script.guidance
+    script.now += 0.25
+    g.on_chasers(chaser_states(script.positions, valid=False), script.now)  # still inside the circle
+    out = g.cycle(script.now)
+    assert not any(isinstance(c.action, Land) for c in out.commands), "landed on a glitch, inside the circle"
+    script.step(40, feed=False)  # the mocap never comes back: it lands after the pending timeout
+    assert isinstance(script.all_commands[-1].action, Land)
+
+
+def test_a_landed_chaser_s_spot_is_held_while_the_mocap_cannot_see_it() -> None:
+    spot = np.array([1.25, 0.0, 1.0])  # d1 came down here, out of the +x port's way
+    script = Script({"d1": tuple(spot), "d2": tuple(PORT + np.array((0.3, 0.0, 0.0)))})
+    d1 = script.guidance.chasers["d1"]
+    d1.phase, d1.docked_port, d1.landing_sent, d1.landing_spot = "docked", 0, True, (1.25, 0.0)
+    script.flying["d1"] = False
+    script.step()
+    # d1 on the floor is hidden from Motive from now on: its track goes stale, its spot must not.
+    del script.positions["d1"]
+    script.now += 2.0
+    out = script.step(reply=False)
+    assert script.phase("d2") == "docked"
+    go = goes(out)["d2"]
+    end = (PORT + np.array((0.3, 0.0, 0.0)))[:2] + np.array([go.x_cm, -go.y_cm]) / 100
+    assert np.linalg.norm(end - spot[:2]) >= 0.5
