@@ -466,10 +466,11 @@ class Guidance:
             fresh = track is not None and track.usable and now_s - track.received_s <= self.settings.mission.t_stale_s
             plan: np.ndarray | str | None = None
             guarded = guard.enabled and guard.clear_before_landing and model is not None
-            if guarded and not fresh:
-                # Not where it is now (one invalid frame, a gap): wait for a fix, landing at the timeout.
+            lost = track is None or now_s - track.received_s > self.settings.mission.t_stale_s
+            if guarded and not fresh and not lost:
+                # One invalid frame: wait for a fix while the last good one still makes it an obstacle.
                 plan = "wait"
-            elif guarded and track is not None:
+            elif guarded and track is not None and not lost:
                 flying, columns = self._others_for_landing(cid, now_s)
                 keepout, clearance = self._keepout(model)
                 plan = landing_move(
@@ -488,7 +489,8 @@ class Guidance:
             # Clear below, or out of moves (a drone that does not get there): land once it has stopped.
             done_moving = plan is None or (isinstance(plan, np.ndarray) and progress.departures >= MAX_DEPARTURES)
             clear_here = done_moving and (idle or not progress.departures)
-            if clear_here or now_s - since_s >= timeout_s:
+            # No good fix for t_stale: nobody can steer round it, and it cannot steer: down at once.
+            if clear_here or lost or now_s - since_s >= timeout_s:
                 out.commands.append(self._send(progress, Land(), now_s))
                 progress.landing_sent = True
                 if track is not None:

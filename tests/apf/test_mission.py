@@ -376,7 +376,11 @@ def test_one_invalid_mocap_frame_does_not_land_a_docked_chaser_inside_the_swept_
     g.on_chasers(chaser_states(script.positions, valid=False), script.now)  # still inside the circle
     out = g.cycle(script.now)
     assert not any(isinstance(c.action, Land) for c in out.commands), "landed on a glitch, inside the circle"
-    script.step(40, feed=False)  # the mocap never comes back: it lands after the pending timeout
+    # The mocap does not come back: once its last good fix is t_stale old nobody can steer round it
+    # (a foil ghost: it hovered on at the port, and the next chaser flew into it). It lands at once.
+    script.step(3, feed=False)  # the last good fix (the docked cycle, 0.5 s) is 1.0 s old: t_stale
+    assert not any(isinstance(c.action, Land) for c in script.all_commands)
+    script.step(1, feed=False)
     assert isinstance(script.all_commands[-1].action, Land)
 
 
