@@ -463,26 +463,27 @@ class Guidance:
                 continue
             cid = progress.chaser_id
             track = self.tracks.get(cid)
-            fresh = track is not None and track.usable and now_s - track.received_s <= self.settings.mission.t_stale_s
+            # The last good fix (received_s is only moved by usable samples) is t_stale old, or none.
+            lost = track is None or now_s - track.received_s > self.settings.mission.t_stale_s
+            position = None if lost or track is None else track.position
             plan: np.ndarray | str | None = None
             guarded = guard.enabled and guard.clear_before_landing and model is not None
-            lost = track is None or now_s - track.received_s > self.settings.mission.t_stale_s
-            if guarded and not fresh and not lost:
+            if guarded and position is not None and track is not None and not track.usable:
                 # One invalid frame: wait for a fix while the last good one still makes it an obstacle.
                 plan = "wait"
-            elif guarded and track is not None and not lost:
+            elif guarded and position is not None:
                 flying, columns = self._others_for_landing(cid, now_s)
                 keepout, clearance = self._keepout(model)
                 plan = landing_move(
-                    track.position, model.centroid, keepout, clearance, flying, guard.landing_separation_m, columns
+                    position, model.centroid, keepout, clearance, flying, guard.landing_separation_m, columns
                 )
             idle = self._idle(progress, now_s)
-            if isinstance(plan, np.ndarray) and progress.departures < MAX_DEPARTURES and idle:
+            if isinstance(plan, np.ndarray) and position is not None and progress.departures < MAX_DEPARTURES and idle:
                 x, y, z = (round(float(v)) for v in plan / _DRONE_TO_APF_CM)
                 go = Go(x_cm=x, y_cm=y, z_cm=z, speed_cmps=GO_SPEED_MAX_CMPS)
                 out.commands.append(self._send(progress, go, now_s))
                 progress.departures += 1
-                end = plan + (track.position if track is not None else 0.0)
+                end = position + plan
                 progress.landing_spot = (float(end[0]), float(end[1]))
                 continue
             since_s = progress.pending_since_s if progress.departures else progress.phase_since_s

@@ -139,8 +139,10 @@ def without_chaser_points(
     if not near.any():
         return observation, 0
     detections = list(observation.detections)
-    for row, k in enumerate(checked):
-        flags = near[5 * row : 5 * row + 5]
+    start = 0
+    for k in checked:
+        count = len(detections[k].points)
+        flags, start = near[start : start + count], start + count
         if flags.any():
             detection = detections[k]
             kept = [

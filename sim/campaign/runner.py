@@ -160,7 +160,6 @@ class TestRun:
         self.services: ServiceSet | None = None
         self.lab = None
         self.events: list[str] = []
-        self.truth: TruthRecorder | None = None
 
     def on_event(self, message: MissionEvent, _key: str) -> None:
         event = message.event
@@ -284,7 +283,6 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
     )
     run.lab = lab
     truth = TruthRecorder(lab.world)
-    run.truth = truth
     lab.step_hooks.append(truth.sample)
     services = ServiceSet(
         []
