@@ -78,7 +78,12 @@ class TypedPublisher(Generic[M]):
 
 
 class _Worker:
-    """Bounded drop-oldest queue drained by one thread, so slow handlers never block Zenoh."""
+    """Bounded drop-oldest queue drained by one thread, so slow handlers never block Zenoh.
+
+    Not `zenoh.handlers.RingChannel`, which is the same ring but drops without a trace: the
+    `queue_dropped` and `received` counters need a Python hook on every arrival and every eviction
+    (docs/decisions/0001-bus-queue.md).
+    """
 
     def __init__(self, name: str, capacity: int, deliver: Callable[[bytes, str], None], health: Health) -> None:
         self._queue: collections.deque[tuple[bytes, str]] = collections.deque()
