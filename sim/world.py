@@ -1,10 +1,9 @@
 """The simulated lab's world: the target mock-up on its motion platform and the drones, no sockets.
 
-World frame ("lab"): origin at the lab's centre, where the target's centroid stands unless
-`Target.position_m` puts it elsewhere; x along the APF x axis (the target's velocity
-direction), y to the left, z up. It is the APF frame with y and z flipped, so APF = (x, -y, -z) of
-the world, and a drone yawed along +x moves in exactly the world axes when told `go x y z`.
-The floor lies at z = -floor_depth_m. Motive (Y-up) sees the world as (x, z, -y).
+Everything here is in the world frame of `schemas.frames` (x along the target's velocity, y to the left,
+z up); the target's centroid stands at the origin unless `Target.position_m` puts it elsewhere, and a
+drone yawed along +x moves in exactly the world axes when told `go x y z`. The floor lies at
+z = -floor_depth_m.
 """
 
 from __future__ import annotations
@@ -16,11 +15,6 @@ from typing import Protocol
 import numpy as np
 
 from schemas.vision import PartClass
-
-WORLD_TO_APF = np.diag([1.0, -1.0, -1.0])
-"""p_apf = WORLD_TO_APF @ p_world (both origins at the target centroid)."""
-WORLD_TO_MOTIVE = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
-"""p_motive = WORLD_TO_MOTIVE @ p_world (Motive's default Y-up axes, origin shared)."""
 
 
 def rotation_zyx(yaw_rad: float, pitch_rad: float, roll_rad: float) -> np.ndarray:
@@ -176,6 +170,3 @@ class World:
         for drone in self.drones.values():
             drone.step(dt_s)
         self.time_s += dt_s
-
-    def drone_positions_apf(self) -> dict[str, np.ndarray]:
-        return {k: WORLD_TO_APF @ d.position_m for k, d in self.drones.items()}

@@ -19,9 +19,9 @@ from typing import Literal
 
 import numpy as np
 
+from schemas.frames import apf_from_body, body_from_apf
 from schemas.tello import GO_MIN_MOVE_CM
 from schemas.vision import TargetObservation
-from services.apf.integrate import apf_from_body, body_from_apf
 
 GRID = 5
 """Keep-out points per panel edge (GRID x GRID over the reconstructed face)."""

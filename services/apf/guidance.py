@@ -12,6 +12,7 @@ from typing import Literal
 
 import numpy as np
 
+from schemas.frames import yaw_from_quaternion
 from schemas.mission import ChaserGuidance, Event, Frozen, Hold, MissionSummary
 from schemas.tello import GO_SPEED_MAX_CMPS, Action, CommandReply, DroneStatus, Go, Land, Takeoff
 from schemas.tracker import ChaserStates
@@ -33,7 +34,6 @@ from services.apf.integrate import (
     displacement,
     go_axes_cm,
     go_commands,
-    yaw_from_quaternion,
 )
 from services.apf.mission import (
     AIRBORNE,
@@ -134,7 +134,7 @@ class Track:
     usable: bool
     received_s: float
     yaw_rad: float = 0.0
-    """Heading in the APF frame (integrate.yaw_from_quaternion) of the same sample."""
+    """Heading in the APF frame (schemas.frames.yaw_from_quaternion) of the same sample."""
 
 
 def compute_commands(

@@ -1,8 +1,8 @@
 """Acceleration -> Tello `go` commands (SPEC section 3, "Cycle").
 
 Over each chaser's dt: d = v dt + a dt^2 / 2 (APF frame, metres), turned into the drone's body axes by
-its heading (`body_from_apf`; (x, -y, -z) for a drone yawed along APF +x) and converted to centimetres.
-The Tello's limits below hold in the body frame, where the drone flies `go`. An axis whose |d| is below
+its heading (`schemas.frames.body_from_apf`; (x, -y, -z) for a drone yawed along APF +x) and converted
+to centimetres. The Tello's limits below hold in the body frame, where the drone flies `go`. An axis whose |d| is below
 the deadband is 0. Paper mode (default): every other axis is the minimum move, +-20 cm in its sign, at
 100 cm/s. Proportional mode: each axis keeps its size, clamped to
 [20, 500] cm, and the speed follows |d| / dt within [10, 100] cm/s. A chaser whose three axes are 0
@@ -12,64 +12,17 @@ passes schemas.tello.go_refusal.
 
 from __future__ import annotations
 
-import math
-from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
 
+from schemas.frames import apf_from_body, body_from_apf
 from schemas.tello import GO_AXIS_LIMIT_CM, GO_MIN_MOVE_CM, GO_SPEED_MAX_CMPS, GO_SPEED_MIN_CMPS
 
 CommandMode = Literal["paper", "proportional"]
 
 _M_PER_CM = 0.01
-
-
-def yaw_from_quaternion(orientation_xyzw: Sequence[float]) -> float:
-    """A drone's heading (rad) in the APF frame from its mocap orientation there (RigidBodyState.orientation_xyzw).
-
-    The heading is the bearing atan2(f_y, f_x) of the drone's forward axis f = R e_x projected onto the
-    horizontal plane, so tilt does not count: a Tello flies `go` level whatever its attitude. The
-    identity faces APF +x: the rigid body is defined in Motive with its x axis along the drone's nose, and
-    the tracker's motive_to_apf rotation maps Motive's x onto APF x (as the default does). A lab whose
-    calibration turns Motive's x elsewhere must define its bodies' x along that rotated axis instead.
-    APF z points down, so a positive heading is a turn clockwise seen from above (towards APF +y, the
-    world's -y). 0 for a degenerate quaternion (the forward axis vertical).
-    """
-    x, y, z, w = (float(v) for v in orientation_xyzw)
-    forward_x = 1.0 - 2.0 * (y * y + z * z)
-    forward_y = 2.0 * (x * y + w * z)
-    yaw = math.atan2(forward_y, forward_x)
-    return yaw if math.isfinite(yaw) else 0.0
-
-
-def body_from_apf(yaw_apf_rad: float | np.ndarray, displacement_apf_m: np.ndarray) -> np.ndarray:
-    """A displacement in the APF frame -> the same displacement in a drone's `go` axes (x forward, y left, z up).
-
-    The one convention every Go is made by. The APF frame is the lab's world frame turned 180 deg about x
-    (APF = (x, -y, -z) of the world, z down); a drone with heading psi (`yaw_from_quaternion`) has its
-    forward axis along (cos psi, sin psi, 0), its left axis along (sin psi, -cos psi, 0) and up along
-    (0, 0, -1) in the APF frame. At psi = 0 this is exactly (x, -y, -z) of the APF vector.
-    yaw_apf_rad is a scalar or (N,); displacement_apf_m (3,) or (N, 3); the result has its shape.
-    """
-    d = np.asarray(displacement_apf_m, dtype=np.float64)
-    yaw = np.asarray(yaw_apf_rad, dtype=np.float64)
-    c, s = np.cos(yaw), np.sin(yaw)
-    out = np.empty(np.broadcast_shapes(d.shape, (*yaw.shape, 3)))
-    out[..., 0] = d[..., 0] * c + d[..., 1] * s
-    out[..., 1] = d[..., 0] * s - d[..., 1] * c
-    out[..., 2] = -d[..., 2]
-    return out
-
-
-def apf_from_body(yaw_apf_rad: float | np.ndarray, displacement_body_m: np.ndarray) -> np.ndarray:
-    """The inverse of `body_from_apf`: a move in a drone's `go` axes -> the APF displacement it flies.
-
-    The map is a reflection (z flips, and the horizontal plane turns and mirrors), so it is its own
-    inverse; the two names say which way a caller turns a vector.
-    """
-    return body_from_apf(yaw_apf_rad, displacement_body_m)
 
 
 def apf_move_m(yaw_apf_rad: float | np.ndarray, go_axes_cm: np.ndarray) -> np.ndarray:
@@ -131,7 +84,7 @@ def go_commands(
 ) -> tuple[np.ndarray, np.ndarray]:
     """(commands (N, 4) int: x_cm, y_cm, z_cm, speed_cmps in drone axes; has_command (N,) bool).
 
-    displacement_m (N, 3) APF; yaw_rad (N,) each drone's heading (`yaw_from_quaternion`), None for
+    displacement_m (N, 3) APF; yaw_rad (N,) each drone's heading (`schemas.frames.yaw_from_quaternion`), None for
     drones yawed along APF +x. A drone with a non-finite input gets no command."""
     d = np.asarray(displacement_m, dtype=np.float64).reshape(-1, 3)
     dt = np.asarray(dt_s, dtype=np.float64).reshape(-1)
@@ -169,11 +122,8 @@ def go_commands(
 __all__ = [
     "CommandMode",
     "CommandSettings",
-    "apf_from_body",
     "apf_move_m",
-    "body_from_apf",
     "displacement",
     "go_axes_cm",
     "go_commands",
-    "yaw_from_quaternion",
 ]

@@ -8,8 +8,8 @@ import msgspec
 import numpy as np
 from msgspec import Meta
 
+from schemas.frames import WORLD_TO_APF, WORLD_TO_MOTIVE
 from services.common.config import ConfigError, RuntimeConfig
-from sim.world import WORLD_TO_APF, WORLD_TO_MOTIVE
 
 # Default: Motive's Y-up frame of the simulated lab (world -> Motive is WORLD_TO_MOTIVE), so the
 # simulator works out of the box. A real lab measures its own and sets it.

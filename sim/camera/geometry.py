@@ -11,8 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from schemas.frames import WORLD_TO_APF
 from schemas.vision import CameraIntrinsics
-from sim.world import WORLD_TO_APF
 
 D435I_COLOR_848X480 = CameraIntrinsics(width=848, height=480, fx=615.0, fy=615.0, ppx=424.0, ppy=240.0)
 """A D435i colour stream at 848x480 (about 69 x 42 deg field of view), no distortion."""

@@ -13,6 +13,7 @@ import itertools
 import numpy as np
 
 from schemas.common import Header
+from schemas.frames import WORLD_TO_APF
 from schemas.tello import DroneCommand
 from schemas.tracker import ChaserStates, RigidBodyState
 from schemas.vision import Detection, TargetObservation, TargetPoint
@@ -45,7 +46,7 @@ from sim.drone import TelloDrone
 from sim.natnet.frames import FrameBuilder, NatNetFaults, snapshot, target_part_boxes
 from sim.natnet.realism import lab_mocap_realism
 from sim.perception.model import PerceptionModel, scene_of
-from sim.world import WORLD_TO_APF, World
+from sim.world import World
 
 STEP_S = 0.02
 INSET = 0.15

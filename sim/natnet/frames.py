@@ -6,10 +6,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from schemas.frames import WORLD_TO_MOTIVE
 from services.tracker_bridge.natnet.bodies import TRACKING_VALID, RigidBody
 from sim.natnet.realism import GhostState, MocapRealism, body_rng, quaternion_multiply, small_rotation_xyzw
 from sim.natnet.realism import visible_cameras as _visible_cameras
-from sim.world import WORLD_TO_MOTIVE, World
+from sim.world import World
 
 TARGET_NAME = "target"
 TARGET_ID = 100

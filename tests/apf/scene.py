@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from schemas.common import Header
+from schemas.frames import WORLD_TO_APF
 from schemas.tello import CommandReply, DroneStatus, Go, Land, Takeoff
 from schemas.tracker import ChaserStates, RigidBodyState
 from schemas.vision import Detection, TargetObservation, TargetPoint
@@ -21,7 +22,7 @@ from services.apf.guidance import Guidance, GuidanceSettings
 from services.tracker_bridge.config import DEFAULT_MOTIVE_TO_APF
 from services.tracker_bridge.core import CoreSettings, TrackerCore
 from sim.natnet.frames import to_motive_quaternion
-from sim.world import WORLD_TO_APF, MockupGeometry, quaternion_xyzw, rotation_zyx
+from sim.world import MockupGeometry, quaternion_xyzw, rotation_zyx
 
 INSET = 0.15
 FLOOR_APF_Z = 1.0

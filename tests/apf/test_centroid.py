@@ -13,6 +13,7 @@ import msgspec
 import numpy as np
 import pytest
 
+from schemas.frames import WORLD_TO_APF
 from schemas.tracker import ChaserStates, RigidBodyState
 from schemas.vision import TargetObservation, TargetPoint
 from services.apf.config import ApfConfig, guidance_settings
@@ -30,7 +31,7 @@ from services.vision.localise import DepthPolicy, Extrinsics, localise
 from services.vision.postprocess import Boxes
 from sim.camera.geometry import D435I_COLOR_848X480, RECOMMENDED_CAMERA_POSITION_M, CameraPose, scaled_intrinsics
 from sim.camera.rig import LabCameraRig
-from sim.world import WORLD_TO_APF, MockupGeometry, Target
+from sim.world import MockupGeometry, Target
 from tests.apf.scene import header, status
 
 INTRINSICS = scaled_intrinsics(D435I_COLOR_848X480, 424, 240)

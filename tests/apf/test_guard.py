@@ -8,13 +8,14 @@ import msgspec
 import numpy as np
 import pytest
 
+from schemas.frames import WORLD_TO_APF
 from schemas.tello import go_refusal
 from schemas.tracker import ChaserStates, RigidBodyState
 from schemas.vision import Detection, TargetObservation, TargetPoint
 from services.apf.guard import HOLD, NONE, RETREAT, SLIDE, GuardSettings, guard_commands, keepout_points
 from services.apf.guidance import CycleOutput, Guidance, GuidanceSettings
 from services.apf.model import build_target_model
-from sim.world import WORLD_TO_APF, MockupGeometry
+from sim.world import MockupGeometry
 from tests.apf.scene import chaser_states, mockup_observation, status
 
 SETTINGS = GuardSettings(clearance_m=0.25)

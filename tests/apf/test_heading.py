@@ -17,20 +17,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
+from schemas.frames import apf_from_body, body_from_apf, yaw_from_quaternion
 from schemas.mission import Failed
 from schemas.tello import Go, go_refusal
 from services.apf.drift import DriftSettings
 from services.apf.guard import RETREAT, GuardSettings, guard_commands, landing_move, minimum_moves
 from services.apf.guidance import Guidance, GuidanceSettings
-from services.apf.integrate import (
-    CommandSettings,
-    apf_from_body,
-    apf_move_m,
-    body_from_apf,
-    go_axes_cm,
-    go_commands,
-    yaw_from_quaternion,
-)
+from services.apf.integrate import CommandSettings, apf_move_m, go_axes_cm, go_commands
 from services.apf.mission import MissionSettings
 from tests.apf.scene import PointMassLab, chaser_states, flown_apf_m, mocap_orientation, mockup_observation, status
 from tests.apf.test_mission import PORT, Script, goes

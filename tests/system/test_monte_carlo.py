@@ -44,9 +44,10 @@ def test_paper_faults_are_detected_and_named_in_the_closed_loop() -> None:
 def test_the_closed_loop_camera_reports_the_body_face_that_faces_it(yaw_deg: float) -> None:
     import numpy as np
 
+    from schemas.frames import WORLD_TO_APF
     from sim.camera.geometry import RECOMMENDED_CAMERA_POSITION_M
     from sim.campaign.montecarlo import observe
-    from sim.world import WORLD_TO_APF, Target, World
+    from sim.world import Target, World
 
     world = World(target=Target(yaw_rad=np.radians(yaw_deg)))
     camera = np.asarray(RECOMMENDED_CAMERA_POSITION_M)
@@ -72,8 +73,9 @@ def test_the_closed_loop_camera_reports_the_body_face_that_faces_it(yaw_deg: flo
 def test_the_closed_loop_camera_reports_a_level_panel_by_its_broad_face_not_its_edge(yaw_deg: float) -> None:
     import numpy as np
 
+    from schemas.frames import WORLD_TO_APF
     from sim.campaign.montecarlo import observe
-    from sim.world import WORLD_TO_APF, Target, World
+    from sim.world import Target, World
 
     # The camera looks down on the level panels: their top faces fill its view, though their long edges
     # face it more squarely. Reporting an edge put the guard's keep-out on a 2 cm strip (Monte Carlo
@@ -95,10 +97,11 @@ def test_the_closed_loop_camera_reports_a_level_panel_by_its_broad_face_not_its_
 def test_the_closed_loop_camera_s_range_error_grows_with_range_squared() -> None:
     import numpy as np
 
+    from schemas.frames import WORLD_TO_APF
     from sim.camera.depth_model import D435I_SIGMA_PER_M2
     from sim.camera.geometry import RECOMMENDED_CAMERA_POSITION_M
     from sim.campaign.montecarlo import observe
-    from sim.world import WORLD_TO_APF, World
+    from sim.world import World
 
     world, rng = World(), np.random.default_rng(1)
     camera = np.asarray(RECOMMENDED_CAMERA_POSITION_M)
@@ -185,11 +188,11 @@ def test_the_lab_camera_tells_guidance_where_it_is_and_the_body_estimate_lands_o
     camera whose position is not sent is taken for a far one, and the centroid lands 0.2-0.3 m off."""
     import numpy as np
 
+    from schemas.frames import WORLD_TO_APF
     from services.apf.model import CentroidFilter, CentroidSettings, estimate_body
     from sim.campaign.labsetup import LabWorld, build_world
     from sim.campaign.montecarlo import observe
     from sim.perception.model import PerceptionModel
-    from sim.world import WORLD_TO_APF
 
     perception = PerceptionModel()
     world = build_world(scenario_for(1), LabWorld())

@@ -5,13 +5,13 @@ from __future__ import annotations
 import msgspec
 import numpy as np
 
+from schemas.frames import WORLD_TO_APF, WORLD_TO_MOTIVE
 from schemas.tracker import RigidBodyState
 from services.tracker_bridge.config import TrackerConfig, motive_to_apf
 from services.tracker_bridge.core import CoreSettings, TrackerCore
 from services.tracker_bridge.natnet.bodies import RigidBody
 from services.tracker_bridge.natnet.frame import FrameOfData
 from services.tracker_bridge.natnet.model_def import ModelDefinitions, RigidBodyDescription
-from sim.world import WORLD_TO_APF, WORLD_TO_MOTIVE
 
 
 def _core(**overrides: object) -> TrackerCore:

@@ -8,9 +8,10 @@ import dataclasses
 import numpy as np
 import pytest
 
+from schemas.frames import WORLD_TO_MOTIVE
 from sim.natnet.frames import TARGET_NAME, BodySnapshot, FrameBuilder, NatNetFaults, target_part_boxes
 from sim.natnet.realism import GhostState, MocapRealism, lab_mocap_realism, visible_cameras
-from sim.world import WORLD_TO_MOTIVE, Target, World
+from sim.world import Target, World
 
 RATE_HZ = 120.0
 OPEN = np.array([-1.5, 1.5, 0.5])

@@ -10,6 +10,7 @@ import uuid
 
 import numpy as np
 
+from schemas.frames import WORLD_TO_APF
 from schemas.tracker import ChaserStates
 from services.cli import main as marvin
 from services.common.service import ServiceContext
@@ -17,7 +18,7 @@ from services.tracker_bridge.config import TrackerConfig
 from services.tracker_bridge.natnet import Version
 from services.tracker_bridge.service import NAME, body
 from sim.natnet import NatNetServer
-from sim.world import WORLD_TO_APF, World
+from sim.world import World
 from tests.tracker.helpers import KinematicBody, SteppedLab, free_udp_port, loopback_address
 from tests.tracker.test_codec import hand_built_frame
 from tests.waiting import wait_until

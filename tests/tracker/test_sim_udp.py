@@ -9,13 +9,14 @@ import time
 import numpy as np
 import pytest
 
+from schemas.frames import WORLD_TO_APF
 from services.tracker_bridge import pcap
 from services.tracker_bridge.bridge import BridgeSession, Published
 from services.tracker_bridge.client import NatNetClient
 from services.tracker_bridge.config import TrackerConfig, motive_to_apf
 from services.tracker_bridge.core import CoreSettings, TrackerCore
 from sim.natnet import NatNetServer
-from sim.world import WORLD_TO_APF, World
+from sim.world import World
 from tests.tracker.helpers import KinematicBody, SteppedLab, free_udp_port, loopback_address
 
 V_D1 = np.array([0.4, -0.2, 0.1])

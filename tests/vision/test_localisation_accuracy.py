@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from schemas.frames import WORLD_TO_APF
 from schemas.vision import Detection
 from services.vision.detector import CompiledDetector, OvSettings, load_model
 from services.vision.frames import Frame
@@ -16,7 +17,7 @@ from services.vision.pipeline import Pipeline
 from services.vision.postprocess import Thresholds
 from sim.camera.geometry import D435I_COLOR_848X480, CameraPose
 from sim.camera.rig import LabCameraRig
-from sim.world import WORLD_TO_APF, MockupGeometry, Target
+from sim.world import MockupGeometry, Target
 
 ov = pytest.importorskip("openvino", reason="openvino is not installed (pip install marvin-z[vision])")
 MODEL = Path(__file__).resolve().parents[2] / "services" / "vision" / "models" / "marvin_det.xml"
