@@ -13,9 +13,10 @@ from hypothesis import strategies as st
 
 from schemas import SCHEMAS, SchemaError, SchemaVersionError, decode, decode_checked, encode
 from schemas.__main__ import DEFAULT_DIR, export_schemas
+from schemas.examples import EXAMPLES
 from schemas.keys import Keys, concrete_chunk
 from schemas.registry import TOPICS, decode_for_key
-from tests.contract.examples import EXAMPLES, golden_path
+from tests.contract.examples import golden_path
 from tests.contract.strategies import messages
 
 # RgbdFrame's byte lengths must match its intrinsics, which random generation almost never hits;

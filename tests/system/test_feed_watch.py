@@ -7,13 +7,13 @@ import uuid
 
 import msgspec
 
+from schemas.examples import EXAMPLES
 from schemas.tello import DroneStatus
 from schemas.tracker import ChaserStates
 from services.common.config import RuntimeConfig
 from sim.campaign.runner import FEED_LAG_S, FeedWatch
 from sim.lab import SimLab
 from sim.world import World
-from tests.contract.examples import EXAMPLES
 from tests.waiting import wait_until
 
 
