@@ -30,9 +30,9 @@ from services.common.clock import WallClock  # noqa: E402
 from services.common.service import ServiceContext  # noqa: E402
 from services.tello_gateway.config import GatewayConfig  # noqa: E402
 from services.tello_gateway.service import TelloGateway  # noqa: E402
-from sim.tello import netns  # noqa: E402
 from sim.tello.simulator import TelloSimulator  # noqa: E402
 from sim.world import World  # noqa: E402
+from tools import netns  # noqa: E402
 
 
 class TimedSimulator(TelloSimulator):

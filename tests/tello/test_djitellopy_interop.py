@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from sim.tello import netns
+from tools import netns
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -20,6 +20,7 @@ rs_source = pytest.importorskip(
     reason="pyrealsense2 not importable (no wheel, or libusb-1.0 missing)",
     exc_type=ImportError,  # a missing libusb is an ImportError, not ModuleNotFoundError
 )
+from tests.support.realsense_recording import write_recording  # noqa: E402  (needs pyrealsense2: after the skip)
 
 W, H = 160, 120
 COLOR_K = CameraIntrinsics(
@@ -41,7 +42,7 @@ def depth_image() -> np.ndarray:
 def recording(tmp_path_factory: pytest.TempPathFactory) -> Path:
     colors = [np.full((H, W, 3), (10, 20, 100 + n), np.uint8) for n in range(6)]
     path = tmp_path_factory.mktemp("rs") / "synthetic.db3"
-    return rs_source.write_recording(path, colors, [depth_image()] * 6, COLOR_K, DEPTH_K, BASELINE_M, DEPTH_UNITS)
+    return write_recording(path, colors, [depth_image()] * 6, COLOR_K, DEPTH_K, BASELINE_M, DEPTH_UNITS)
 
 
 @pytest.fixture(scope="module")
@@ -121,7 +122,7 @@ def test_missing_recording_is_a_source_error(tmp_path: Path) -> None:
 
 
 def _record(tmp_path: Path, name: str, colors: list[np.ndarray], color_format: str) -> Path:
-    return rs_source.write_recording(
+    return write_recording(
         tmp_path / name,
         colors,
         [depth_image()] * len(colors),

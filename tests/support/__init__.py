@@ -1,0 +1,1 @@
+"""Helpers the tests share that no shipped code uses."""
