@@ -256,7 +256,6 @@ class TelloDrone:
         self.flight_time_s = 0.0
         self.idle_since_s = 0.0
         self.commanded_speed_cmps = 100
-        self.moves_finished = 0
         self.auto_landings = 0
         self.yaw_rad = math.radians(self.params.initial_yaw_deg)
         self._ringing: _Ringing | None = None
@@ -511,7 +510,6 @@ class TelloDrone:
                 self._replies.append("ok")
             return
         self.mode = "hovering"
-        self.moves_finished += 1
         self._add_drift()
         self._replies.append("ok")
 

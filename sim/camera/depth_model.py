@@ -17,8 +17,6 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from sim.camera.render import BACKGROUND_ID
-
 D435I_SIGMA_PER_M2 = 0.08 / (447.0 * 0.050)
 """subpixel 0.08 / (depth focal 447 px at 848x480 * 50 mm baseline), metres of RMS per metre^2."""
 
@@ -94,8 +92,3 @@ class DepthModel:
         edge[1:, :] |= np.abs(np.diff(depth_m, axis=0)) > 0.05
         edge = cv2.dilate(edge, self._edge_kernel)
         return edge.astype(bool)
-
-
-def labelled_mask(ids: np.ndarray) -> np.ndarray:
-    """Pixels that show a labelled part."""
-    return ids != BACKGROUND_ID

@@ -9,7 +9,6 @@ from pathlib import Path
 
 from sim.campaign.runner import TestResult
 
-SHORT = {"docked": "D", "inspection_orbit": "IO", "failed": "F", "unfinished": "?"}
 LONG = {"docked": "Docked", "inspection_orbit": "Inspection Orbit", "failed": "Failed", "unfinished": "Unfinished"}
 
 

@@ -130,11 +130,6 @@ class NatNetServer:
     def __exit__(self, *_exc: object) -> None:
         self.close()
 
-    @property
-    def unicast_clients(self) -> list[tuple[str, int]]:
-        with self._clients_lock:
-            return list(self._clients)
-
     # messages --------------------------------------------------------------------------------
     def server_info(self) -> ServerInfo:
         return ServerInfo(

@@ -19,7 +19,6 @@ from services.tello_gateway.sdk import MAX_DATAGRAM, TelloState
 from sim.drone import DroneRefusedError, TelloDrone
 
 ACTS_WHILE_BUSY = frozenset({"stop", "emergency"})
-MOTIONS = frozenset({"takeoff", "land", "go"})
 QUERIES = frozenset({"battery?", "speed?", "time?", "height?", "tof?", "wifi?", "sdk?", "sn?"})
 SIMPLE = frozenset({"command", "takeoff", "land", "stop", "emergency", "keepalive"})
 REFUSED_GO = "out of range"

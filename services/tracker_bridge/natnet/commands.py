@@ -70,7 +70,3 @@ def keepalive_packet() -> bytes:
 
 def request_modeldef_packet() -> bytes:
     return join(MessageId.REQUEST_MODELDEF, b"")
-
-
-def request_packet(command: str) -> bytes:
-    return join(MessageId.REQUEST, serialize_text(command))
