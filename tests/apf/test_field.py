@@ -11,7 +11,6 @@ from services.apf import field
 from services.apf.field import Gains, chaser_acceleration, field_acceleration, hill_acceleration
 
 NONE = np.zeros((0, 3))
-ONLY_REPULSIVE = Gains(c=0.0)
 QUIET = Gains(c=0.0, mu_c=0.0)
 
 
