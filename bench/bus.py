@@ -23,8 +23,8 @@ import msgspec
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from schemas import decode, encode
+from schemas.examples import EXAMPLES
 from services.common.config import RuntimeConfig
-from tests.contract.examples import EXAMPLES
 
 
 def _time_us(func: object, number: int = 20000) -> float:

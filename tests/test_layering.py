@@ -54,20 +54,6 @@ def test_a_layer_imports_nothing_above_it(layer: str, forbidden: set[str]) -> No
 BENCHMARKS = sorted((ROOT / "bench").glob("*.py"))
 
 
-@pytest.mark.parametrize(
-    "path",
-    [
-        pytest.param(
-            path,
-            marks=pytest.mark.xfail(
-                strict=True, reason="bench/bus.py takes its example messages from tests; schemas.examples has them"
-            ),
-        )
-        if path.name == "bus.py"
-        else path
-        for path in BENCHMARKS
-    ],
-    ids=[path.name for path in BENCHMARKS],
-)
+@pytest.mark.parametrize("path", BENCHMARKS, ids=[path.name for path in BENCHMARKS])
 def test_a_benchmark_imports_no_test_helper(path: Path) -> None:
     assert "tests" not in imported_packages(path)
