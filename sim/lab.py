@@ -6,9 +6,8 @@ Pacing holds simulated time to `rate` x real time; a machine that cannot keep up
 (simulated time stays consistent, nothing is skipped). It never sprints to win back lost time, and
 when the stepping falls behind it lowers its own pace (`effective_rate`, x0.8 each time) and then
 creeps back (+5 % of `rate` per quarter second on time): the services share the machine and their
-work grows with simulated time, so a lab that runs flat out starves them. On an AVX2 2-core machine
-at rate 4, catch-up bursts aged the APF's mocap fixes past whole moves (read as IMU drift) and
-starved the drones' status (read as a lost link).
+work grows with simulated time, so a lab that runs flat out starves them: catch-up bursts age the APF's
+mocap fixes past whole moves (read as IMU drift) and starve the drones' status (read as a lost link).
 `hold_checks` go further: while one says a service the lab waits for is behind (the campaign watches
 the gateway's drone status), simulated time stands still, for at most MAX_HOLD_S of real time per
 stretch, so a service that is really down is still seen to be down.

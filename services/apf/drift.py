@@ -7,8 +7,8 @@ an IMU that drifts makes it grow steadily. More than `limit_m` of growth within 
 the chaser, before the drift carries it into a panel or a neighbour.
 
 A fix counts only if it arrived after the last confirmed move: an older one shows the drone where the
-move began, and its residual is the whole move (a mocap feed that lags on a loaded machine once failed
-three healthy chasers that way).
+move began, and its residual is the whole move (a mocap feed that lags on a loaded machine would fail
+healthy chasers that way).
 """
 
 from __future__ import annotations

@@ -7,8 +7,8 @@ frame goes in as it comes from the camera (u8, NHWC, BGR) and the CPU plugin doe
 one pass: u8 -> f32, BGR -> RGB, linear resize to the letterboxed size, grey (114) padding,
 scaling to 0..1 and NHWC -> NCHW. The padding step exists only on the float tensor, which is why
 the conversion comes first. By default (`resize_in_graph=False`) the resize alone runs on the host
-in u8 with OpenCV: in-graph it would follow the f32 conversion of the full 848x480 frame, which
-measured about 3.5 ms slower per frame on this 2-core machine.
+in u8 with OpenCV: in-graph it would follow the f32 conversion of the full 848x480 frame, four times
+the bytes to resize, and slower.
 `append_nms` folds the post-processing in too (`nms_in_graph`, the default): obj x class scores, the
 best class per row, cx/cy/w/h -> corners and OpenVINO's MulticlassNms run in the plugin's own threads,
 and the host reads back only the kept boxes instead of every head row.

@@ -1,12 +1,10 @@
 """How many inferences may run at once: one per stream, and one more while inference leaves room for it.
 
 A frame that arrives while its stream is still busy with a late inference waits for it; letting it
-start beside the late one removes that wait. On the 2-core EPYC with a 45 Hz camera (inference 11-14 ms,
-about half of the 22 ms frame period) two inferences cut the p99 frame-to-publish from 32 to 21 ms in
-one set of runs (bench/vision_jobs.py; level in others, the machine was noisy). But two inferences
-sharing the cores each take about twice as long, so once that outlasts a frame period the next frame
-arrives while both still run and they never part again: every frame pays a doubled inference (the same
-machine at 60 Hz: p99 52 against 33 ms).
+start beside the late one removes that wait, which pays where inference takes well under a frame period.
+But two inferences sharing the cores each take about twice as long, so once that outlasts a frame period
+the next frame arrives while both still run and they never part again: every frame pays a doubled
+inference. The measurements behind the bar and the hold are in docs/decisions/0004.
 
 So the extra inference is admitted only while the median inference that ran alone is under `share` of
 the camera's frame period, as measured from the frames' sequence numbers and the submit clock. A
@@ -22,7 +20,8 @@ from collections import deque
 
 SECOND_NS = 1_000_000_000
 ROOM_SHARE = 0.6
-"""The default `share`: at 0.7 the 2-core EPYC flapped between room and lock-in at 60 Hz (bench/vision_jobs.py)."""
+"""The default `share`: a higher bar flaps between room and lock-in where inference sits near it
+(docs/decisions/0004)."""
 
 
 class JobsGovernor:

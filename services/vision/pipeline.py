@@ -52,9 +52,8 @@ class StageTimes:
     publish_ns: int = 0
     postprocess_cpu_ns: int = 0
     """CPU time of this thread in NMS + localisation. The wall figures above also count time the OS gave
-    other threads; comparing the two tells preemption from work. They once matched on the 2-core bench machine
-    (the tail was work, slowed by the inference threads sharing the caches); on the EPYC of 2026-12-18 the wall
-    p99 was twice the CPU p99 (1.2-1.8 against 0.59-0.85 ms): the next inference's threads preempted it."""
+    other threads; comparing the two tells preemption from work: a wall tail well above the CPU tail is the
+    next inference's threads preempting this one on a machine with few cores, a matching tail is work."""
     started_ns: int = 0
     """perf_ns when the async inference was started (0 on the synchronous path)."""
     completed_ns: int = 0
@@ -122,9 +121,8 @@ class AsyncPipeline:
     `jobs`: inferences running at once. 0: governed, NUM_STREAMS of the compiled model, and one more
     while inference leaves room for it (`JobsGovernor`). A fixed count above the streams lets a frame start
     beside a busy stream instead of waiting for it, which adds a whole inference of latency once the
-    detector is slower than the camera (bench/vision.py, AVX2 2-core machine: p99 frame-to-publish
-    ~2x). The queue holds one request more than the limit so a finished frame's post-processing never
-    holds a stream back."""
+    detector is slower than the camera (docs/decisions/0004). The queue holds one request more than the
+    limit so a finished frame's post-processing never holds a stream back."""
 
     def __init__(self, pipeline: Pipeline, sink: Sink, jobs: int = 0, on_error: Callable[[str], None] | None = None):
         if jobs < 0:

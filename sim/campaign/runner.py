@@ -259,8 +259,8 @@ class FeedWatch:
     reports before a start (a gateway alive but slow to its first status, on a loaded machine at 4x,
     would otherwise fail its chasers with "no drone status" 3 simulated seconds in, under a second of
     wall time). `behind` is the lab's hold check once the mission runs: True while any drone's status or
-    the tracker bridge's frames are older than FEED_LAG_S of simulated time (both feeds went quiet for
-    1.1 s of real time once on the AVX2 2-core machine; see sim/lab.py for why)."""
+    the tracker bridge's frames are older than FEED_LAG_S of simulated time (on a loaded machine both feeds
+    can go quiet for a second of real time; see sim/lab.py for why)."""
 
     def __init__(self, lab: SimLab, drone_ids: tuple[str, ...], lag_s: float = FEED_LAG_S) -> None:
         self._clock = lab.clock
