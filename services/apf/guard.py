@@ -6,16 +6,13 @@ panel roots a chaser passes on its way to a port; a spinning target can also swe
 chaser frozen while another docks. The guard keeps a clearance to the panels as measured (not
 inflated): a planned move that would end within the clearance slides to the nearest clear minimum
 move, and a chaser already within it (frozen or not) steps away from the nearest point, to where the
-clearance to every keep-out is largest. A docked chaser that would land (straight down) through the
-circle the spinning target's parts sweep first flies out of it (`landing_move`).
+clearance to every keep-out is largest. Where a docked chaser lands is departures.py's.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Literal
 
 import numpy as np
 
@@ -167,100 +164,6 @@ def guard_commands(
         else:
             verdict[k] = HOLD
     return verdict, instead
-
-
-LANDING_RADIUS_LIMIT_M = 2.0
-"""The widest swept circle a landing clears: the mock-up sweeps 1.2 m with the clearance, and a keep-out
-point farther out is a stray depth reading, not a reason to fly metres across the lab."""
-
-
-LANDING_BEARINGS_DEG = (0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0)
-"""Ways out of the swept circle, from straight out from the axis: the first that is clear is flown."""
-LANDING_EXTRA_M = (0.0, 0.25, 0.5)
-"""How much farther than the circle's edge a way out may go, where the spot at the edge is taken."""
-
-
-def landing_move(
-    position: np.ndarray,
-    centroid: np.ndarray,
-    keepout: np.ndarray,
-    clearance_m: np.ndarray | float,
-    others: np.ndarray | None = None,
-    separation_m: float = 0.0,
-    columns: np.ndarray | None = None,
-    yaw_rad: float = 0.0,
-) -> np.ndarray | Literal["wait"] | None:
-    """Where a docked chaser lands from. None: straight down from here; a horizontal APF displacement
-    to fly first; "wait" if no way out is clear.
-
-    A Tello lands straight down. The column it descends in must be outside the circle the target's
-    parts sweep about the vertical axis through the centroid (out to the farthest keep-out point plus
-    its clearance: whatever the spin, nothing enters it there), and at least separation_m across from
-    every chaser below it (`others` (K, 3) lower down) and every chaser landing or landed (`columns`
-    (L, 3): each holds the column below it). The way there is straight out from the axis, or up to
-    90 deg off it and up to 0.5 m past the circle, the first that comes no closer than separation_m
-    to the others (a lander above counts at this height: it comes down through it) nor than
-    clearance_m (per keep-out point, or one for all) to the keep-outs, unless it is nearer already;
-    at least the minimum move a Tello accepts, in the body axes of a drone with heading yaw_rad.
-    """
-    if len(keepout) == 0 or not np.isfinite(position).all():
-        return None
-    clearance = np.broadcast_to(np.asarray(clearance_m, dtype=np.float64), (len(keepout),))
-    radius = float((np.linalg.norm(keepout[:, :2] - centroid[:2], axis=1) + clearance).max())
-    radius = min(radius, LANDING_RADIUS_LIMIT_M)
-    flying = _finite_rows(others)
-    held = _finite_rows(columns)
-    # Below this chaser's height (APF z points down) a chaser holds the spot under it, as a lander does.
-    spots = np.vstack([held, flying[flying[:, 2] > position[2]]])[:, :2]
-    # A lander above comes down through this height; one below, or on the floor, only goes away.
-    passing = held.copy()
-    passing[:, 2] = np.maximum(passing[:, 2], position[2])
-    near = np.vstack([flying, passing])
-
-    def free_spot(end: np.ndarray) -> bool:
-        return len(spots) == 0 or float(np.linalg.norm(spots - end[:2], axis=1).min()) >= separation_m
-
-    outward = position[:2] - centroid[:2]
-    distance = float(np.linalg.norm(outward))
-    if distance >= radius and free_spot(position):
-        return None
-    # Straight over the axis any direction is outward: take +x (a port's side).
-    bearing = math.atan2(outward[1], outward[0]) if distance > 1e-6 else 0.0
-    keep_near = np.minimum(np.linalg.norm(near - position, axis=1), separation_m)
-    keep_off = np.minimum(np.linalg.norm(keepout - position, axis=1), clearance)
-    for offset_deg in LANDING_BEARINGS_DEG:
-        angle = bearing + math.radians(offset_deg)
-        direction = np.array([math.cos(angle), math.sin(angle)])
-        # Out to the circle along this way: |outward + t direction| = radius, t > 0 (0 if out already).
-        along = float(outward @ direction)
-        to_edge = max(-along + math.sqrt(max(along * along - distance * distance + radius * radius, 0.0)), 0.0)
-        for extra in LANDING_EXTRA_M:
-            step = direction * (to_edge + extra)
-            if not step.any():
-                continue
-            # The largest body axis at least the minimum move, or the drone refuses the command.
-            body = body_from_apf(yaw_rad, np.array([step[0], step[1], 0.0]))
-            step *= max(1.0, GO_MIN_MOVE_CM / 100.0 / float(np.abs(body[:2]).max()))
-            move = np.array([step[0], step[1], 0.0])
-            if not free_spot(position + move):
-                continue
-            if len(near) and (_segment_distances(position, move, near) < keep_near - 1e-9).any():
-                continue
-            if (_segment_distances(position, move, keepout) < keep_off - 1e-9).any():
-                continue
-            return move
-    return "wait"
-
-
-def _finite_rows(points: np.ndarray | None) -> np.ndarray:
-    rows = np.zeros((0, 3)) if points is None else np.array(points, dtype=np.float64).reshape(-1, 3)
-    return rows[np.isfinite(rows).all(axis=1)]
-
-
-def _segment_distances(start: np.ndarray, move: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """(K,) distance from each of `points` (K, 3) to the segment start -> start + move."""
-    t = np.clip((points - start) @ move / float(move @ move), 0.0, 1.0)
-    return np.linalg.norm(start + t[:, None] * move[None, :] - points, axis=1)
 
 
 _STEPS = np.array(

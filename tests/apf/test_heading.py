@@ -19,8 +19,9 @@ from hypothesis.extra.numpy import arrays
 
 from schemas.mission import Failed
 from schemas.tello import Go, go_refusal
+from services.apf.departures import WayOut, landing_move
 from services.apf.drift import DriftSettings
-from services.apf.guard import RETREAT, GuardSettings, guard_commands, landing_move, minimum_moves
+from services.apf.guard import RETREAT, GuardSettings, guard_commands, minimum_moves
 from services.apf.guidance import Guidance, GuidanceSettings
 from services.apf.integrate import (
     CommandSettings,
@@ -155,12 +156,13 @@ def test_the_way_out_to_land_is_at_least_the_minimum_on_the_drone_s_axes() -> No
     radius = 0.5 + 0.35
     position = np.array([radius - 0.01, 0.0, -0.5])  # 1 cm inside: the way out is the minimum move
     yaw = math.radians(45.0)
-    move = landing_move(position, centroid, keepout, 0.35, yaw_rad=yaw)
-    assert isinstance(move, np.ndarray)
+    plan = landing_move(position, centroid, keepout, 0.35, yaw_rad=yaw)
+    assert isinstance(plan, WayOut)
+    move = plan.move_m
     assert float(np.abs(body_from_apf(yaw, move)).max()) == pytest.approx(0.2)
     assert move[0] == pytest.approx(0.2 * math.sqrt(2)) and abs(move[1]) < 1e-12
     straight = landing_move(position, centroid, keepout, 0.35)
-    assert isinstance(straight, np.ndarray) and straight[0] == pytest.approx(0.2)
+    assert isinstance(straight, WayOut) and straight.move_m[0] == pytest.approx(0.2)
 
 
 @pytest.mark.parametrize("yaw_deg", [90.0, 30.0])
