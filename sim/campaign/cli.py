@@ -1,26 +1,22 @@
-"""`marvin campaign`: the paper's Table 2 (or a Monte Carlo set) in the simulated lab."""
+"""`marvin campaign`: the paper's Table 2 (or a Monte Carlo set) in the simulated lab.
+
+Its flags and the order of a run: the flags checked (options), the tests run under the live display
+(runs, live) and the summary written (summary).
+"""
 
 from __future__ import annotations
 
 import argparse
-import json
 import logging
-import os
 import signal
 import threading
-import time
 from datetime import datetime
 from pathlib import Path
 
-import numpy as np
-
-from services.common.config import ConfigError, RuntimeConfig, load_config
-from sim.campaign.chaos import Chaos, parse_kills
-from sim.campaign.labsetup import WORLDS, LabWorld, addresses, parse_target_at
-from sim.campaign.report import format_table, monte_carlo_stats, plot_time_to_dock, write_summary
-from sim.campaign.runner import CampaignOptions, TestResult, TestRun, input_age_summary, run_test
-from sim.campaign.scenarios import DRONE_IDS, TABLE_2, random_scenario, scenario_for
-from sim.lab import real_time_at
+from sim.campaign.labsetup import WORLDS, LabWorld, parse_target_at
+from sim.campaign.options import campaign_options, selected_scenarios
+from sim.campaign.runs import run_monte_carlo, run_table_2
+from sim.campaign.summary import report_monte_carlo, report_table_2
 
 
 def register(parser: argparse.ArgumentParser) -> None:
@@ -95,62 +91,6 @@ def lab_world_from(args: argparse.Namespace) -> LabWorld:
     )
 
 
-def _selected(args: argparse.Namespace) -> list:
-    """The scenarios the flags name; ValueError saying which flag is wrong."""
-    if not 0.01 <= args.rate <= 1000:
-        raise ValueError(f"Expected --rate in [0.01, 1000] simulated seconds per real second, got {args.rate:g}")
-    try:
-        addresses(args.drone_base, args.natnet_address)  # the lab's own address plan says what is wrong
-    except ValueError as exc:
-        raise ValueError(f"--drone-base, --natnet-address: {exc}") from None
-    if args.monte_carlo < 0:
-        raise ValueError(f"Expected --monte-carlo N >= 1 (0: Table 2), got {args.monte_carlo}")
-    if args.monte_carlo:
-        ignored = [
-            flag
-            for flag, set_ in (
-                ("--tests", args.tests != "all"),
-                ("--faults", args.faults != "paper"),
-                ("--chaos", bool(args.chaos)),
-                ("--flood", args.flood > 0),
-            )
-            if set_
-        ]
-        if ignored:
-            raise ValueError(f"{', '.join(ignored)}: only for Table 2 tests, not with --monte-carlo (see --mc-faults)")
-        rng = np.random.default_rng(args.seed)
-        return [random_scenario(i + 1, rng, with_faults=args.mc_faults) for i in range(args.monte_carlo)]
-    if args.tests == "all":
-        numbers = [s.test for s in TABLE_2]
-    else:
-        try:
-            numbers = [int(t) for t in args.tests.split(",") if t.strip()]
-        except ValueError:
-            raise ValueError(f"Expected --tests like 1,5,11, got {args.tests!r}") from None
-        if not numbers:
-            raise ValueError(f"Expected --tests like 1,5,11, got {args.tests!r}: no test")
-    return [scenario_for(n, faults=args.faults, seed=args.seed) for n in numbers]
-
-
-def _progress_table(runs: list[TestRun], started: float):
-    from rich.table import Table
-
-    table = Table(title=f"MARVIN-Z campaign, {time.monotonic() - started:.0f} s")
-    for column in ("Test", "Layout", "Yaw", "State", "Sim t", *DRONE_IDS):
-        table.add_column(column)
-    for run in runs:
-        s = run.scenario
-        table.add_row(
-            str(s.test),
-            s.layout,
-            f"{s.yaw_dps:g}",
-            run.state,
-            f"{run.sim_time_s:.0f} s" if run.state != "pending" else "",
-            *(run.phases[d] for d in DRONE_IDS),
-        )
-    return table
-
-
 def _interrupt(_signum: int, _frame: object) -> None:
     # SIGTERM (a supervisor, `timeout`, a cancelled CI job) stops the campaign as Ctrl-C does, so every
     # test's `finally` stops its service processes instead of leaving them to init.
@@ -158,159 +98,55 @@ def _interrupt(_signum: int, _frame: object) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    """Check the flags (a bad one: one line and exit 2, before any output folder but for the MARVIN_*
+    settings and --chaos, read once the folder has its log), then run Table 2 or the Monte Carlo and
+    write the summary; exit 1 if a Table 2 test had an error."""
     try:
-        scenarios = _selected(args)
+        scenarios = selected_scenarios(args)
         lab_world = lab_world_from(args)
     except ValueError as exc:
-        print(f"marvin campaign: {exc}")
-        return 2
+        return _usage_error(exc)
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGTERM, _interrupt)
-    out = args.out or Path("runs") / datetime.now().strftime("%Y%m%d-%H%M%S")
+    out = _output_folder(args.out)
+    try:
+        options = campaign_options(args, out, lab_world)
+    except ValueError as exc:  # a ConfigError of the MARVIN_* settings, or --chaos
+        return _usage_error(exc)
+    if args.monte_carlo:
+        results, wall_s = run_monte_carlo(
+            scenarios, lab_world, preset=args.preset, timeout_s=args.timeout, guidance=args.guidance, quiet=args.quiet
+        )
+        report_monte_carlo(
+            results, lab_world, out, guidance=args.guidance, preset=args.preset, seed=args.seed, wall_s=wall_s
+        )
+        return 0
+    results, wall_s = run_table_2(scenarios, options, quiet=args.quiet, log=out / "campaign.log")
+    report_table_2(
+        results,
+        lab_world,
+        out,
+        guidance=args.guidance,
+        rate=args.rate,
+        preset=args.preset,
+        seed=args.seed,
+        wall_s=wall_s,
+    )
+    return 0 if all(not r.error for r in results) else 1
+
+
+def _usage_error(exc: ValueError) -> int:
+    print(f"marvin campaign: {exc}")
+    return 2
+
+
+def _output_folder(out: Path | None) -> Path:
+    """The output folder (default runs/<timestamp>), made, with campaign.log taking the warnings."""
+    out = out or Path("runs") / datetime.now().strftime("%Y%m%d-%H%M%S")
     out.mkdir(parents=True, exist_ok=True)
     logging.basicConfig(
         level=logging.WARNING,
         filename=out / "campaign.log",
         format="%(asctime)s %(levelname)s %(name)s: %(message)s",
     )
-    try:
-        runtime = load_config(RuntimeConfig, [], os.environ, prog="marvin campaign")
-    except ConfigError as exc:
-        print(f"marvin campaign: {exc}")
-        return 2
-    try:
-        chaos = Chaos(kills=parse_kills(args.chaos), flood_hz=args.flood, seed=args.seed)
-    except ValueError as exc:
-        print(f"marvin campaign: {exc}")
-        return 2
-    options = CampaignOptions(
-        out_dir=out,
-        rate=args.rate,
-        preset=args.preset,
-        timeout_sim_s=args.timeout,
-        record=not args.no_record,
-        external_services=args.external_services,
-        runtime=runtime,
-        drone_base=args.drone_base,
-        natnet_address=args.natnet_address,
-        chaos=chaos if (chaos.kills or chaos.flood_hz) else None,
-        lab_world=lab_world,
-        guidance=args.guidance,
-    )
-    if args.monte_carlo:
-        return _monte_carlo(args, scenarios, out, lab_world)
-    runs = [TestRun(s) for s in scenarios]
-    results: list[TestResult] = []
-    started = time.monotonic()
-    live = None
-    if not args.quiet:
-        from rich.live import Live
-
-        live = Live(_progress_table(runs, started), refresh_per_second=2, transient=False)
-        live.start()
-    try:
-        for run_state in runs:
-            if live is not None:
-                live.update(_progress_table(runs, started))
-            done = threading.Event()
-
-            def refresh(done: threading.Event = done) -> None:
-                while not done.wait(0.5):
-                    if live is not None:
-                        live.update(_progress_table(runs, started))
-
-            refresher = threading.Thread(target=refresh, daemon=True)
-            refresher.start()
-            results.append(run_test(run_state.scenario, options, run_state))
-            done.set()
-            refresher.join()
-            if args.quiet:
-                outcomes = ", ".join(f"{d.id} {d.outcome}" for d in results[-1].drones)
-                print(f"test {run_state.scenario.test}: {outcomes}")
-            if results[-1].error:
-                print(f"test {run_state.scenario.test}: error: {results[-1].error} (see {out / 'campaign.log'})")
-    finally:
-        if live is not None:
-            live.update(_progress_table(runs, started))
-            live.stop()
-            print()
-    wall_s = time.monotonic() - started
-    # The lab slows below the asked rate where the machine cannot keep up (sim/lab.py): say so.
-    flown_s, flying_wall_s = sum(r.sim_duration_s for r in results), sum(r.wall_s for r in results)
-    pace = flown_s / flying_wall_s if flying_wall_s > 0 else float("nan")
-    holds, slowdowns = sum(r.lab_holds for r in results), sum(r.lab_slowdowns for r in results)
-    extra = {
-        "world": lab_world.kind,
-        "guidance": args.guidance,
-        "target_at_m": list(lab_world.target_at_m),
-        "camera_fps": lab_world.camera_fps,
-        "wall_s": round(wall_s, 1),
-        "rate": args.rate,
-        "pace": round(pace, 2) if flying_wall_s > 0 else None,
-        "lab_holds": holds,
-        "lab_slowdowns": slowdowns,
-        "lab_max_lag_s": round(max((r.lab_max_lag_s for r in results), default=0.0), 3),
-        "lab_lag_episodes": sum(r.lab_lag_episodes for r in results),
-        "command_input_age_s": input_age_summary(
-            [a for r in results for a in r.observation_ages_s], [a for r in results for a in r.mocap_ages_s]
-        ),
-        "preset": args.preset,
-        "seed": args.seed,
-    }
-    print(f"world {lab_world.kind}, guidance {args.guidance}, rate {args.rate:g}x")
-    print(format_table(results))
-    write_summary(out / "summary.json", results, extra)
-    if real_time_at(args.rate):
-        # A real-time lab never slows nor holds: what it can show is how far it fell behind the wall clock.
-        lag_text = (
-            f"the world fell behind the wall clock by up to {extra['lab_max_lag_s']:.2f} s, "
-            f"{extra['lab_lag_episodes']} times by more than 0.1 s"
-        )
-    else:
-        lag_text = f"the lab slowed {slowdowns} times and held time {holds} times for a late service"
-    ages = extra["command_input_age_s"]
-    print(
-        "inputs' age as each move left the gateway (p50 / p99): observation "
-        f"{ages['observation']['p50']} / {ages['observation']['p99']} s, mocap "
-        f"{ages['mocap']['p50']} / {ages['mocap']['p99']} s over {ages['observation']['moves']} moves"
-    )
-    print(
-        f"campaign wall time {wall_s:.0f} s; {flown_s:.0f} simulated s in {flying_wall_s:.0f} s of the tests' wall "
-        f"time, start-up included: {pace:.1f}x (asked {args.rate:g}x); {lag_text}; outputs in {out}"
-    )
-    return 0 if all(not r.error for r in results) else 1
-
-
-def _monte_carlo(args: argparse.Namespace, scenarios: list, out: Path, lab_world: LabWorld) -> int:
-    """In-process closed loop (real world, flight model and guidance core; measured camera and mocap)."""
-    from rich.progress import Progress
-
-    from sim.campaign.montecarlo import run_closed_loop
-    from sim.perception.model import PerceptionModel
-
-    # The lab's camera is the model calibrated on the real pipeline; the ideal world's is perfect.
-    perception = PerceptionModel() if lab_world.lab else None
-    started = time.monotonic()
-    results: list[TestResult] = []
-    with Progress(disable=args.quiet) as progress:
-        task = progress.add_task("Monte Carlo", total=len(scenarios))
-        for scenario in scenarios:
-            results.append(
-                run_closed_loop(
-                    scenario,
-                    preset=args.preset,
-                    max_s=args.timeout,
-                    perception=perception,
-                    lab_world=lab_world,
-                    guidance_mode=args.guidance,
-                )
-            )
-            progress.advance(task)
-    stats = monte_carlo_stats(results)
-    stats["wall_s"] = round(time.monotonic() - started, 1)
-    plot_time_to_dock(out / "time_to_dock.png", results)
-    extra = {"monte_carlo": stats, "seed": args.seed, "preset": args.preset}
-    write_summary(out / "summary.json", results, {"world": lab_world.kind, "guidance": args.guidance, **extra})
-    print(json.dumps(stats, indent=2))
-    print(f"outputs in {out}")
-    return 0
+    return out

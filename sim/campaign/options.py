@@ -1,0 +1,84 @@
+"""`marvin campaign`'s flags checked and turned into what the run needs: the scenarios and CampaignOptions.
+
+Every function here raises ValueError (ConfigError for the MARVIN_* environment) with a text that names
+the flag; the command prints it on one line and exits 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+from pathlib import Path
+
+import numpy as np
+
+from services.common.config import RuntimeConfig, load_config
+from sim.campaign.chaos import Chaos, parse_kills
+from sim.campaign.labsetup import LabWorld, addresses
+from sim.campaign.runner import CampaignOptions
+from sim.campaign.scenarios import TABLE_2, Scenario, random_scenario, scenario_for
+
+
+def selected_scenarios(args: argparse.Namespace) -> list[Scenario]:
+    """The scenarios the flags name; ValueError saying which flag is wrong."""
+    if not 0.01 <= args.rate <= 1000:
+        raise ValueError(f"Expected --rate in [0.01, 1000] simulated seconds per real second, got {args.rate:g}")
+    try:
+        addresses(args.drone_base, args.natnet_address)  # the lab's own address plan says what is wrong
+    except ValueError as exc:
+        raise ValueError(f"--drone-base, --natnet-address: {exc}") from None
+    if args.monte_carlo < 0:
+        raise ValueError(f"Expected --monte-carlo N >= 1 (0: Table 2), got {args.monte_carlo}")
+    if args.monte_carlo:
+        return _monte_carlo_scenarios(args)
+    return [scenario_for(n, faults=args.faults, seed=args.seed) for n in _test_numbers(args.tests)]
+
+
+def _monte_carlo_scenarios(args: argparse.Namespace) -> list[Scenario]:
+    table_2_only = (
+        ("--tests", args.tests != "all"),
+        ("--faults", args.faults != "paper"),
+        ("--chaos", bool(args.chaos)),
+        ("--flood", args.flood > 0),
+    )
+    ignored = [flag for flag, set_ in table_2_only if set_]
+    if ignored:
+        raise ValueError(f"{', '.join(ignored)}: only for Table 2 tests, not with --monte-carlo (see --mc-faults)")
+    rng = np.random.default_rng(args.seed)
+    return [random_scenario(i + 1, rng, with_faults=args.mc_faults) for i in range(args.monte_carlo)]
+
+
+def _test_numbers(tests: str) -> list[int]:
+    if tests == "all":
+        return [s.test for s in TABLE_2]
+    try:
+        numbers = [int(t) for t in tests.split(",") if t.strip()]
+    except ValueError:
+        raise ValueError(f"Expected --tests like 1,5,11, got {tests!r}") from None
+    if not numbers:
+        raise ValueError(f"Expected --tests like 1,5,11, got {tests!r}: no test")
+    return numbers
+
+
+def campaign_options(args: argparse.Namespace, out: Path, lab_world: LabWorld) -> CampaignOptions:
+    """The options every Table 2 test runs with; ConfigError for the MARVIN_* bus settings, ValueError
+    for --chaos."""
+    runtime = load_config(RuntimeConfig, [], os.environ, prog="marvin campaign")
+    chaos = Chaos(kills=parse_kills(args.chaos), flood_hz=args.flood, seed=args.seed)
+    return CampaignOptions(
+        out_dir=out,
+        rate=args.rate,
+        preset=args.preset,
+        timeout_sim_s=args.timeout,
+        record=not args.no_record,
+        external_services=args.external_services,
+        runtime=runtime,
+        drone_base=args.drone_base,
+        natnet_address=args.natnet_address,
+        chaos=chaos if (chaos.kills or chaos.flood_hz) else None,
+        lab_world=lab_world,
+        guidance=args.guidance,
+    )
+
+
+__all__ = ["campaign_options", "selected_scenarios"]
