@@ -13,8 +13,9 @@ from msgspec import Meta
 
 SCHEMA_MAJOR = 1
 """Bumped only for a wire-incompatible change; a consumer rejects any other major."""
-SCHEMA_MINOR = 1
-"""Bumped when optional fields are appended; older consumers ignore them."""
+SCHEMA_MINOR = 2
+"""Bumped when optional fields are appended (older consumers ignore them), or when one message is made
+stricter and its older form must be refused (schemas/README.md, "Evolution rules")."""
 
 # A bound this wide never limits a real value but rejects NaN and +-inf at decode time.
 _FINITE_LIMIT = 1e15

@@ -9,7 +9,9 @@ marvin/<lab>/apf/guidance                  GuidanceRecord
 marvin/<lab>/mission/control               MissionControl
 marvin/<lab>/tello/<drone>/status          DroneStatus
 marvin/<lab>/tello/<drone>/reply           CommandReply
-marvin/<lab>/estop                         EStop
+marvin/<lab>/estop                         EStop (engages only)
+marvin/<lab>/estop/release                 EStopRelease (operator only)
+marvin/<lab>/estop/ack/<gateway instance>  EStopAck
 marvin/<lab>/health/<service>/<instance>   ServiceHealth
 marvin/<lab>/clock                         ClockTick
 marvin/<lab>/alive/<service>/<instance>    liveliness tokens (no payload)
@@ -80,6 +82,13 @@ class Keys:
 
     def estop(self) -> str:
         return f"{self.prefix}/estop"
+
+    def estop_release(self) -> str:
+        return f"{self.prefix}/estop/release"
+
+    def estop_ack(self, gateway: str = "*") -> str:
+        """`gateway` is the gateway's instance: one ack key per gateway, so each one's answer is told apart."""
+        return f"{self.prefix}/estop/ack/{_chunk(gateway, 'gateway instance')}"
 
     def health(self, service: str = "*", instance: str = "*") -> str:
         return f"{self.prefix}/health/{_chunk(service, 'service')}/{_chunk(instance, 'instance')}"

@@ -9,7 +9,7 @@ import msgspec
 
 from schemas.common import SCHEMA_MAJOR, Message
 from schemas.mission import GuidanceRecord, MissionControl, MissionEvent
-from schemas.system import ClockTick, EStop, ServiceHealth
+from schemas.system import ClockTick, EStop, EStopAck, EStopRelease, ServiceHealth
 from schemas.tello import CommandReply, DroneCommand, DroneStatus
 from schemas.tracker import ChaserStates
 from schemas.vision import RgbdFrame, TargetObservation
@@ -53,6 +53,8 @@ TOPICS: tuple[Topic, ...] = (
     _topic("tello/*/status", DroneStatus),
     _topic("tello/*/reply", CommandReply),
     _topic("estop", EStop),
+    _topic("estop/release", EStopRelease),
+    _topic("estop/ack/*", EStopAck),
     _topic("health/*/*", ServiceHealth),
     _topic("clock", ClockTick),
 )

@@ -4,16 +4,66 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
+import msgspec
 from msgspec import Meta
 
-from schemas.common import Finite, Id, Message, NonNegative, Stamp, Text
+from schemas.common import Finite, Id, Message, NonNegative, Seq, SourceId, Stamp, Text
+
+
+Reason = Annotated[str, Meta(min_length=1, max_length=1024)]
+"""Why, in words a person wrote or a service chose: never empty on an e-stop or its release."""
 
 
 class EStop(Message, kw_only=True, frozen=True):
-    """Engaged: every gateway sends `emergency` to every drone at once, bypassing queues."""
+    """Engages the e-stop: every gateway sends `emergency` to every drone at once, bypassing queues, and
+    refuses commands until an `EStopRelease`. Nothing about it is defaulted: a payload engages only by
+    saying so, who pressed it and why; anything else on the key is malformed (minor 2, see the README)."""
 
-    engaged: bool = True
-    reason: Text = ""
+    engaged: bool
+    """Must be present and true: releasing is `EStopRelease`, on its own key."""
+    sender: Id
+    """Who pressed it: the operator (`user@host`) or the service that decided it."""
+    reason: Reason
+
+    def __post_init__(self) -> None:
+        if self.engaged is not True:
+            # Raised inside decoding, msgspec reports it as a ValidationError, so the bus counts it as malformed.
+            raise ValueError("Expected `engaged` true (releasing is EStopRelease, on its own key) - at `$.engaged`")
+
+
+class EStopRelease(Message, kw_only=True, frozen=True):
+    """Releases the e-stop on every gateway: commands are taken again (the drones stay where they fell)."""
+
+    sender: Id
+    reason: Reason
+
+
+class EStopFailure(msgspec.Struct, kw_only=True, frozen=True):
+    """A drone the gateway could not send `emergency` to, and why (the socket's error)."""
+
+    drone_id: Id
+    detail: Text
+
+
+class EStopAck(Message, kw_only=True, frozen=True):
+    """A gateway's answer to one EStop or EStopRelease, published once it has acted on every drone.
+
+    A repeat of the same message (same source and seq) is answered again with the same ack and acts
+    on no drone twice."""
+
+    answers_source: SourceId
+    """`header.source` of the EStop / EStopRelease answered."""
+    answers_seq: Seq
+    """`header.seq` of the EStop / EStopRelease answered."""
+    action: Literal["engaged", "released"]
+    sent_to: list[Id]
+    """Drones `emergency` was sent to (engaged), or released (released)."""
+    failed: list[EStopFailure] = []
+    """Drones it could not send `emergency` to."""
+    sent_mono_ns: Stamp
+    """When it acted, on the gateway's clock (as `header.stamp_mono_ns`)."""
+    sent_wall_ns: Stamp
+    """When it acted, on the gateway's wall clock."""
 
 
 class ServiceHealth(Message, kw_only=True, frozen=True):

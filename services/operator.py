@@ -1,17 +1,29 @@
 """Operator tools on the bus: `marvin router` (a Zenoh router for desks and test hosts without the
-eclipse/zenoh image) and `marvin mission start|abort|estop`."""
+eclipse/zenoh image) and `marvin mission start|abort|estop|release`.
+
+`marvin mission estop` knows whether it worked: it waits until a gateway subscribes to the e-stop key,
+puts the e-stop (the same message again every `_RESEND_S` against loss) until every live gateway has
+acknowledged it on `estop/ack/<gateway>`, prints who did and which drones got `emergency`, and exits 1
+when none did within `--timeout`, when a live gateway stayed silent, or when a drone could not be sent to.
+`marvin mission release` (or `estop --release`) does the same for the release.
+"""
 
 from __future__ import annotations
 
 import argparse
+import getpass
 import os
+import socket
+import sys
 import threading
 import time
+import uuid
 
 import msgspec
+import zenoh
 
 from schemas.mission import MissionControl, MissionEvent, MissionSummary
-from schemas.system import EStop
+from schemas.system import EStop, EStopAck, EStopRelease
 from services.common.config import RuntimeConfig, load_config
 from services.common.service import ServiceContext, install_signal_handlers
 
@@ -46,12 +58,25 @@ def register_mission(parser: argparse.ArgumentParser) -> None:
     start.add_argument("--no-wait", action="store_true")
     abort = actions.add_parser("abort", help="land every chaser and end the mission")
     abort.add_argument("--mission-id", default="operator")
-    estop = actions.add_parser("estop", help="emergency: every gateway cuts every drone's motors")
+    estop = actions.add_parser("estop", help="emergency: every gateway cuts every drone's motors, and says so")
     estop.add_argument("--reason", default="operator e-stop")
+    estop.add_argument("--release", action="store_true", help="release the e-stop instead (`mission release`)")
+    release = actions.add_parser("release", help="release the e-stop: the gateways take commands again")
+    release.add_argument("--reason", default="operator release")
+    for parser_ in (estop, release):
+        parser_.add_argument("--sender", default=_who(), help="who is pressing it (default: user@host)")
+        parser_.add_argument(
+            "--timeout",
+            type=float,
+            default=3.0,
+            metavar="S",
+            help="give up (exit 1) when no gateway has acknowledged within S seconds",
+        )
     # Each also takes the runtime's flags (--lab, --zenoh-mode, --zenoh-connect, ...), as a service does.
     start.set_defaults(func=_start, runtime_flags=True)
     abort.set_defaults(func=_abort, runtime_flags=True)
     estop.set_defaults(func=_estop, runtime_flags=True)
+    release.set_defaults(func=_estop, runtime_flags=True, release=True)
 
 
 def _settle(ctx: ServiceContext[RuntimeConfig]) -> None:
@@ -100,11 +125,119 @@ def _abort(args: argparse.Namespace) -> int:
     return 0
 
 
+_RESEND_S = 0.05
+"""The e-stop (or release) is put again this often until every live gateway has acknowledged it, so a lost
+put or a lost ack costs at most this long; a gateway answers a repeat without acting twice."""
+GATEWAY_SERVICE = "tello_gateway"
+"""The service whose liveliness tokens say which gateways should answer."""
+
+
+def _who() -> str:
+    try:
+        user = getpass.getuser()
+    except (KeyError, OSError):  # no passwd entry and no USER (a bare container)
+        user = "operator"
+    return f"{user}@{socket.gethostname()}"[:64] or "operator"
+
+
+class _Acks:
+    """The acks of one e-stop (or release), by gateway instance, and the gateways seen alive."""
+
+    def __init__(self, source: str, seq: int, action: str) -> None:
+        self.source, self.seq, self.action = source, seq, action
+        self.acks: dict[str, tuple[EStopAck, float]] = {}
+        self.alive: set[str] = set()
+        self.cond = threading.Condition()
+
+    def on_ack(self, ack: EStopAck, key: str) -> None:
+        if (ack.answers_source, ack.answers_seq, ack.action) != (self.source, self.seq, self.action):
+            return  # another operator's e-stop, or an earlier one
+        with self.cond:
+            self.acks.setdefault(key.rsplit("/", 1)[-1], (ack, time.monotonic()))
+            self.cond.notify_all()
+
+    def on_alive(self, key: str, alive: bool) -> None:
+        with self.cond:
+            (self.alive.add if alive else self.alive.discard)(key.rsplit("/", 1)[-1])
+            self.cond.notify_all()
+
+    def complete(self) -> bool:
+        """Every gateway known alive has answered, and at least one has (call with `cond` held)."""
+        return bool(self.acks) and self.alive <= self.acks.keys()
+
+
+def _wait_matching(publisher: zenoh.Publisher, deadline: float) -> bool:
+    matched = threading.Event()
+    listener = publisher.declare_matching_listener(lambda status: matched.set() if status.matching else None)
+    try:
+        return publisher.matching_status.matching or matched.wait(max(0.0, deadline - time.monotonic()))
+    finally:
+        listener.undeclare()
+
+
 def _estop(args: argparse.Namespace) -> int:
-    with ServiceContext.open("operator", _runtime_config(args, instance="operator")) as ctx:
-        estop = ctx.bus.publisher(ctx.keys.estop(), EStop, block=True, express=True)
-        _settle(ctx)
-        for _ in range(3):  # e-stop is idempotent; repeat it against a lost datagram
-            estop.put(EStop(header=estop.header(), engaged=True, reason=args.reason))
-            time.sleep(0.05)
-    return 0
+    release = bool(getattr(args, "release", False))
+    what, prog = ("release", "marvin mission release") if release else ("e-stop", "marvin mission estop")
+    if not args.timeout > 0 or not args.reason or not args.sender:
+        print(f"{prog}: Expected --timeout > 0 and a non-empty --reason and --sender", file=sys.stderr)
+        return 2
+    # Its own instance per run: a gateway tells a repeat from a new e-stop by the header, and acks by source.
+    config = _runtime_config(args, instance=f"operator-{uuid.uuid4().hex[:8]}")
+    with ServiceContext.open("operator", config) as ctx:
+        key = ctx.keys.estop_release() if release else ctx.keys.estop()
+        schema: type[EStop] | type[EStopRelease] = EStopRelease if release else EStop
+        publisher = ctx.bus.publisher(key, schema, block=True, express=True)
+        header = publisher.header()
+        message: EStop | EStopRelease = (
+            EStopRelease(header=header, sender=args.sender, reason=args.reason)
+            if release
+            else EStop(header=header, engaged=True, sender=args.sender, reason=args.reason)
+        )
+        acks = _Acks(header.source, header.seq, "released" if release else "engaged")
+        ctx.bus.subscribe(ctx.keys.estop_ack("*"), acks.on_ack, schema=EStopAck)
+        ctx.bus.watch_liveliness(ctx.keys.alive(GATEWAY_SERVICE, "*"), acks.on_alive)
+        deadline = time.monotonic() + args.timeout
+        if not _wait_matching(publisher.zenoh_publisher, deadline):
+            print(
+                f"{prog}: no gateway subscribes to {key} (waited {args.timeout:g} s): nothing was "
+                f"{'released' if release else 'stopped'}",
+                file=sys.stderr,
+            )
+            return 1
+        first_put = time.monotonic()
+        while True:
+            publisher.put(message)  # not under `cond`: the ack callback must never wait on a blocked put
+            left = deadline - time.monotonic()
+            with acks.cond:
+                if acks.cond.wait_for(acks.complete, timeout=max(0.0, min(_RESEND_S, left))) or left <= 0:
+                    answered, alive = dict(acks.acks), set(acks.alive)
+                    break
+    return _report(prog, what, answered, alive, first_put, args.timeout)
+
+
+def _report(
+    prog: str, what: str, answered: dict[str, tuple[EStopAck, float]], alive: set[str], first_put: float, timeout: float
+) -> int:
+    ok = bool(answered)
+    for _instance, (ack, heard) in sorted(answered.items(), key=lambda item: item[0]):
+        drones = ", ".join(ack.sent_to) or "no drone"
+        done = "emergency sent to" if ack.action == "engaged" else "released"
+        print(f"{what} acknowledged by {ack.header.source} in {(heard - first_put) * 1e3:.1f} ms: {done} {drones}")
+        for failure in ack.failed:
+            ok = False
+            print(
+                f"{prog}: {ack.header.source} could not send emergency to {failure.drone_id}: {failure.detail}",
+                file=sys.stderr,
+            )
+    for instance in sorted(alive - answered.keys()):
+        ok = False
+        print(
+            f"{prog}: gateway {GATEWAY_SERVICE}/{instance} is alive but did not acknowledge within {timeout:g} s",
+            file=sys.stderr,
+        )
+    if not answered:
+        print(
+            f"{prog}: no gateway acknowledged the {what} within {timeout:g} s: assume it did not happen",
+            file=sys.stderr,
+        )
+    return 0 if ok else 1

@@ -67,6 +67,11 @@ class TypedPublisher(Generic[M]):
             source=self._source,
         )
 
+    @property
+    def zenoh_publisher(self) -> zenoh.Publisher:
+        """The Zenoh publisher underneath, for what this wrapper does not cover (its matching status)."""
+        return self._publisher
+
     def put(self, message: M) -> None:
         if not isinstance(message, self.schema):
             raise TypeError(f"Expected {self.schema.__name__}, got {type(message).__name__}")

@@ -9,14 +9,18 @@ block, so one slow drone never holds up another.
 
 from __future__ import annotations
 
+import collections
 import logging
 import selectors
 import socket
 import threading
-from typing import Any
+from typing import Any, Literal
 
+import msgspec
+
+from schemas.common import Header
 from schemas.keys import Keys
-from schemas.system import EStop
+from schemas.system import EStop, EStopAck, EStopFailure, EStopRelease
 from schemas.tello import CommandReply, DroneCommand, DroneStatus
 from services.common.bus import Bus, TypedPublisher
 from services.common.clock import Clock
@@ -30,6 +34,9 @@ log = logging.getLogger("marvin.tello_gateway")
 
 _RECV_BYTES = 2048
 _STATE_KEY = "__state__"
+EStopAction = Literal["engaged", "released"]
+_ACKS_KEPT = 64
+"""E-stops (and releases) remembered with their ack, so a repeat of one is answered without acting twice."""
 
 
 class TelloGateway:
@@ -51,6 +58,8 @@ class TelloGateway:
         self._reply_pubs: dict[str, TypedPublisher[CommandReply]] = {}
         self._status_pubs: dict[str, TypedPublisher[DroneStatus]] = {}
         self._reported: dict[str, int] = {}
+        self._estop_acks: collections.OrderedDict[tuple[str, Header], EStopAck] = collections.OrderedDict()
+        self._ack_pub: TypedPublisher[EStopAck] | None = None
         self._closed = False
 
     # --- lifecycle ------------------------------------------------------------------------------
@@ -64,7 +73,11 @@ class TelloGateway:
             self._reply_pubs[drone_id] = self.bus.publisher(self.keys.reply(drone_id), CommandReply, block=True)
             self._status_pubs[drone_id] = self.bus.publisher(self.keys.status(drone_id), DroneStatus)
         self.bus.subscribe(self.keys.command("*"), self._on_command, schema=DroneCommand)
+        self._ack_pub = self.bus.publisher(
+            self.keys.estop_ack(self.config.instance), EStopAck, block=True, express=True
+        )
         self.bus.subscribe(self.keys.estop(), self._on_estop, schema=EStop)
+        self.bus.subscribe(self.keys.estop_release(), self._on_estop_release, schema=EStopRelease)
         self.bus.watch_liveliness(self.keys.alive(self.config.guidance_service, "*"), self._on_guidance)
         for name, target in (("gateway-rx", self._receive_loop), ("gateway-timer", self._timer_loop)):
             thread = threading.Thread(target=target, name=name, daemon=True)
@@ -115,11 +128,69 @@ class TelloGateway:
         self._publish_reports(effects)
 
     def _on_estop(self, estop: EStop, _key: str) -> None:
+        # Only a well-formed engaging EStop reaches here: anything else on the key failed to decode and was
+        # dropped and counted by the bus (`bad_messages`, `bad:<key>`).
+        self._answer_estop(estop, "engaged")
+
+    def _on_estop_release(self, release: EStopRelease, _key: str) -> None:
+        self._answer_estop(release, "released")
+
+    def _answer_estop(self, message: EStop | EStopRelease, action: EStopAction) -> None:
+        """Act on every drone, then say so on this gateway's ack key. The sender repeats the same message
+        against loss until it hears the ack: a repeat (the same header) is answered again and acts on no
+        drone twice, while a new e-stop (a new header) sends `emergency` again."""
+        answered = (action, message.header)
+        effects: list[Effect] = []
         with self._lock:
-            effects = self._decided(self.core.estop(estop.engaged, estop.reason, self.clock.now_s()))
+            ack = self._estop_acks.get(answered)
+            if ack is None:
+                ack, effects = self._act_on_estop(message, action)
+                self._estop_acks[answered] = ack
+                while len(self._estop_acks) > _ACKS_KEPT:
+                    self._estop_acks.popitem(last=False)
+            else:
+                self.health.incr("estop_repeats")
+        if self._ack_pub is not None:
+            self._ack_pub.put(msgspec.structs.replace(ack, header=self._ack_pub.header()))
         self._publish_reports(effects)
-        if estop.engaged:
-            log.warning("e-stop: emergency sent to %d drones (%s)", len(self.addresses), estop.reason)
+
+    def _act_on_estop(self, message: EStop | EStopRelease, action: EStopAction) -> tuple[EStopAck, list[Effect]]:
+        """Under the lock: the core's e-stop (or release), its datagrams sent at once, the ack that says so."""
+        engaged = action == "engaged"
+        effects = self.core.estop(engaged, message.reason, self.clock.now_s())
+        failed: dict[str, str] = {}
+        sent: list[str] = []
+        for effect in effects:
+            if isinstance(effect, Send):
+                error = self._send(effect)
+                if error is None:
+                    sent.append(effect.drone_id)
+                else:
+                    failed[effect.drone_id] = error
+        sent_mono_ns, sent_wall_ns = self.clock.now_ns(), self.clock.wall_ns()
+        if engaged:
+            log.warning(
+                "e-stop from %s (%s, %s): emergency sent to %s%s",
+                message.sender,
+                message.header.source,
+                message.reason,
+                ", ".join(sent) or "no drone",
+                "".join(f"; not to {d}: {why}" for d, why in failed.items()),
+            )
+        else:
+            sent = list(self.addresses)
+            log.warning("e-stop released by %s (%s, %s)", message.sender, message.header.source, message.reason)
+        ack = EStopAck(
+            header=message.header,  # replaced by the ack publisher's own each time it is sent
+            answers_source=message.header.source,
+            answers_seq=message.header.seq,
+            action=action,
+            sent_to=sent,
+            failed=[EStopFailure(drone_id=d, detail=why[:1024]) for d, why in failed.items()],
+            sent_mono_ns=sent_mono_ns,
+            sent_wall_ns=sent_wall_ns,
+        )
+        return ack, effects
 
     def _on_guidance(self, key: str, alive: bool) -> None:
         with self._lock:
@@ -143,13 +214,16 @@ class TelloGateway:
             if isinstance(effect, Report):
                 self._publish_reply(effect)
 
-    def _send(self, effect: Send) -> None:
+    def _send(self, effect: Send) -> str | None:
+        """None once the datagram is handed to the socket, else the socket's error (an e-stop's ack names it)."""
         try:
             self._sockets[effect.drone_id].sendto(effect.text.encode("ascii"), self.addresses[effect.drone_id])
             self.health.incr("udp_tx")
         except OSError as exc:
             self.health.incr("udp_tx_errors")
             log.warning("send to %s failed: %s", effect.drone_id, exc)
+            return str(exc)
+        return None
 
     def _publish_reply(self, report: Report) -> None:
         publisher = self._reply_pubs.get(report.drone_id)

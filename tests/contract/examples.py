@@ -32,6 +32,7 @@ from schemas import (
     TargetPoint,
 )
 from schemas.mission import ChaserOutcome, MissionSummary
+from schemas.system import EStopAck, EStopFailure, EStopRelease
 
 GOLDEN_DIR = Path(__file__).parent / "golden"
 
@@ -145,7 +146,18 @@ EXAMPLES: dict[type[Message], Message] = {
     MissionControl: MissionControl(
         header=HEADER, mission_id="test-01", command="start", chaser_ids=["d1", "d2"], preset="paper"
     ),
-    EStop: EStop(header=HEADER, engaged=True, reason="operator"),
+    EStop: EStop(header=HEADER, engaged=True, sender="alice@ground-station", reason="operator"),
+    EStopRelease: EStopRelease(header=HEADER, sender="alice@ground-station", reason="drones on the floor, area clear"),
+    EStopAck: EStopAck(
+        header=HEADER,
+        answers_source="operator/op-1",
+        answers_seq=3,
+        action="engaged",
+        sent_to=["d1", "d2"],
+        failed=[EStopFailure(drone_id="d3", detail="[Errno 101] Network is unreachable")],
+        sent_mono_ns=1_500_000_000,
+        sent_wall_ns=1_797_000_000_000_000_000,
+    ),
     ServiceHealth: ServiceHealth(
         header=HEADER,
         service="vision",

@@ -11,7 +11,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from schemas import SCHEMAS, SchemaError, SchemaVersionError, decode, decode_checked, encode
+from schemas import SCHEMAS, EStop, SchemaError, SchemaVersionError, decode, decode_checked, encode
 from schemas.__main__ import DEFAULT_DIR, export_schemas
 from schemas.keys import Keys, concrete_chunk
 from schemas.registry import TOPICS, decode_for_key
@@ -256,3 +256,75 @@ def test_a_minor_0_producer_is_still_understood_with_the_minor_1_fields_unknown(
     for field in MINOR_1_FIELDS[name]:
         assert getattr(old, field) is None and getattr(EXAMPLES[schema], field) is not None
     assert old.header.seq == EXAMPLES[schema].header.seq
+
+
+_VALID_HEADER = msgspec.to_builtins(EXAMPLES[EStop].header)
+
+
+@pytest.mark.parametrize(
+    ("payload", "field"),
+    [
+        ({"header": {"major": 1}}, "$.header"),
+        ({"header": _VALID_HEADER}, "engaged"),
+        ({"header": _VALID_HEADER, "engaged": True, "reason": "operator"}, "sender"),
+        ({"header": _VALID_HEADER, "sender": "alice", "reason": "operator"}, "engaged"),
+        ({"header": _VALID_HEADER, "engaged": True, "sender": "alice"}, "reason"),
+        ({"header": _VALID_HEADER, "engaged": True, "sender": "alice", "reason": ""}, "$.reason"),
+        ({"header": _VALID_HEADER, "engaged": True, "sender": "", "reason": "operator"}, "$.sender"),
+        ({"header": _VALID_HEADER, "engaged": False, "sender": "alice", "reason": "operator"}, "$.engaged"),
+        ({"header": _VALID_HEADER, "engaged": 1, "sender": "alice", "reason": "operator"}, "$.engaged"),
+    ],
+    ids=[
+        "header-only",
+        "valid-header-only",
+        "no-sender",
+        "no-engaged",
+        "no-reason",
+        "empty-reason",
+        "empty-sender",
+        "engaged-false",
+        "engaged-one",
+    ],
+)
+def test_only_an_explicit_engaging_estop_decodes_on_the_estop_key(payload: dict, field: str) -> None:
+    """Nothing on the e-stop key engages by default: each of these is malformed, naming what is missing."""
+    with pytest.raises(SchemaError) as err:
+        decode_for_key(Keys("lab1").estop(), msgspec.msgpack.encode(payload))
+    assert field in str(err.value)
+
+
+def test_a_minor_1_estop_is_refused_and_a_minor_2_one_still_engages_a_minor_1_gateway() -> None:
+    """Minor 2 made EStop stricter: the old form (engaged and reason defaulted, no sender) is malformed now,
+    while what a minor-2 operator sends still reads as an engaging e-stop to a gateway of minor 1."""
+    old = (golden_path(EStop).parent / "minor1" / "EStop.msgpack").read_bytes()
+    assert msgspec.msgpack.decode(old)["header"]["minor"] == 1
+    with pytest.raises(SchemaError, match="sender"):
+        decode_checked(old, EStop)
+
+    class Minor1EStop(msgspec.Struct, kw_only=True):
+        header: dict
+        engaged: bool = True
+        reason: str = ""
+
+    seen_by_old = msgspec.msgpack.decode(golden_path(EStop).read_bytes(), type=Minor1EStop)
+    assert seen_by_old.engaged is True and seen_by_old.reason == "operator"
+
+
+def test_release_and_acks_have_keys_of_their_own() -> None:
+    from schemas.system import EStopAck, EStopRelease
+
+    keys = Keys("lab1")
+    assert (keys.estop(), keys.estop_release(), keys.estop_ack("gw0")) == (
+        "marvin/lab1/estop",
+        "marvin/lab1/estop/release",
+        "marvin/lab1/estop/ack/gw0",
+    )
+    assert type(decode_for_key(keys.estop_release(), encode(EXAMPLES[EStopRelease]))) is EStopRelease
+    assert type(decode_for_key(keys.estop_ack("gw0"), encode(EXAMPLES[EStopAck]))) is EStopAck
+    # A release is not an e-stop, and an e-stop put on the release key releases nothing.
+    with pytest.raises(SchemaError):
+        decode_for_key(keys.estop(), encode(EXAMPLES[EStopRelease]))
+    with pytest.raises(SchemaError):
+        decode_for_key(keys.estop_release(), msgspec.msgpack.encode({"header": _VALID_HEADER, "engaged": False}))
+    with pytest.raises(ValueError, match="gateway instance"):
+        keys.estop_ack("gw/0")

@@ -20,9 +20,9 @@ def main(lab: str, count: int) -> None:
             time.sleep(0.05)
         pub = ctx.bus.publisher(ctx.keys.estop(), EStop, block=True)
         for index in range(count):
-            pub.put(EStop(header=pub.header(), engaged=False, reason=f"m{index}"))
+            pub.put(EStop(header=pub.header(), engaged=True, sender="test", reason=f"m{index}"))
         ctx.session.put(ctx.keys.estop(), b"\xc1 not msgpack")
-        pub.put(EStop(header=pub.header(), engaged=False, reason="last"))
+        pub.put(EStop(header=pub.header(), engaged=True, sender="test", reason="last"))
         time.sleep(0.5)
 
 

@@ -61,7 +61,7 @@ def test_a_full_queue_drops_the_oldest_and_counts_each_drop(bus: Bus, overflow: 
     publisher = bus.publisher(key, EStop)
 
     def put(reason: str) -> None:
-        publisher.put(EStop(header=publisher.header(), engaged=False, reason=reason))
+        publisher.put(EStop(header=publisher.header(), engaged=True, sender="test", reason=reason))
 
     put("held")
     assert wait_until(handler.holding.is_set)
@@ -94,11 +94,11 @@ def test_a_malformed_payload_or_a_failing_handler_costs_one_message_and_the_queu
     publisher = bus.publisher(key, EStop)
     expected = [f"m{i}" for i in range(20)]
     for index, reason in enumerate(expected):
-        publisher.put(EStop(header=publisher.header(), engaged=False, reason=reason))
+        publisher.put(EStop(header=publisher.header(), engaged=True, sender="test", reason=reason))
         if index == 5:
             bus.session.put(key, b"\xc1 not msgpack")
         if index == 12:
-            publisher.put(EStop(header=publisher.header(), engaged=False, reason="boom"))
+            publisher.put(EStop(header=publisher.header(), engaged=True, sender="test", reason="boom"))
 
     assert wait_until(lambda: len(reasons) == len(expected))
     assert reasons == expected

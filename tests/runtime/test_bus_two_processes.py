@@ -57,10 +57,10 @@ def test_a_queued_subscription_outlives_a_payload_nested_too_deep_and_refuses_wi
     with ServiceContext.open("subscriber", RuntimeConfig(lab=f"t{uuid.uuid4().hex[:8]}", instance="s")) as ctx:
         ctx.bus.subscribe(ctx.keys.estop(), lambda m, _k: received.append(m), schema=EStop, queue=4)
         publisher = ctx.bus.publisher(ctx.keys.estop(), EStop)
-        good = msgspec.msgpack.decode(encode(EStop(header=publisher.header(), engaged=False, reason="x")))
+        good = msgspec.msgpack.decode(encode(EStop(header=publisher.header(), engaged=True, sender="test", reason="x")))
         deep = msgspec.msgpack.encode({**good, "zz": None})[:-1] + b"\x91" * 2000 + b"\xc0"
         ctx.session.put(ctx.keys.estop(), deep)
-        publisher.put(EStop(header=publisher.header(), engaged=False, reason="after"))
+        publisher.put(EStop(header=publisher.header(), engaged=True, sender="test", reason="after"))
         assert wait_until(lambda: [m.reason for m in received] == ["after"])
         assert ctx.health.count("bad_messages") == 1
         with pytest.raises(ValueError, match="concrete key"):

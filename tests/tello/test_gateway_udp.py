@@ -74,7 +74,7 @@ def test_estop_reaches_every_drone_at_once(lab: Lab) -> None:
     long_move = send(lab, "d1", Go(x_cm=300, y_cm=0, z_cm=0, speed_cmps=20))
     assert wait_until(lambda: lab.sim.drones["d1"].mode == "moving")
     publisher = lab.ctx.bus.publisher(lab.ctx.keys.estop(), EStop, block=True)
-    publisher.put(EStop(header=publisher.header(), reason="test"))
+    publisher.put(EStop(header=publisher.header(), engaged=True, sender="test", reason="test"))
     assert wait_until(lambda: all(lab.sim.drones[d].mode in ("falling", "landed") for d in DRONES), 5.0)
     # The 15 s move was cut short (how soon is the gateway bench's to measure, not a test's).
     assert np.linalg.norm(lab.sim.drones["d1"].position_m - start) < 2.5
