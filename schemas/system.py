@@ -9,7 +9,6 @@ from msgspec import Meta
 
 from schemas.common import Finite, Id, Message, NonNegative, Seq, SourceId, Stamp, Text
 
-
 Reason = Annotated[str, Meta(min_length=1, max_length=1024)]
 """Why, in words a person wrote or a service chose: never empty on an e-stop or its release."""
 
