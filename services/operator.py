@@ -18,6 +18,7 @@ import sys
 import threading
 import time
 import uuid
+from dataclasses import dataclass, field
 
 import msgspec
 import zenoh
@@ -140,30 +141,73 @@ def _who() -> str:
     return f"{user}@{socket.gethostname()}"[:64] or "operator"
 
 
-class _Acks:
-    """The acks of one e-stop (or release), by gateway instance, and the gateways seen alive."""
+@dataclass
+class EStopOutcome:
+    """What one e-stop (or release) got: whether a gateway subscribed, each gateway's ack with when it was
+    heard (monotonic s), the gateways seen alive, and when the first put went out (monotonic ns)."""
 
-    def __init__(self, source: str, seq: int, action: str) -> None:
-        self.source, self.seq, self.action = source, seq, action
-        self.acks: dict[str, tuple[EStopAck, float]] = {}
-        self.alive: set[str] = set()
-        self.cond = threading.Condition()
+    matched: bool
+    acks: dict[str, tuple[EStopAck, float]] = field(default_factory=dict)
+    alive: set[str] = field(default_factory=set)
+    first_put_ns: int = 0
 
-    def on_ack(self, ack: EStopAck, key: str) -> None:
-        if (ack.answers_source, ack.answers_seq, ack.action) != (self.source, self.seq, self.action):
-            return  # another operator's e-stop, or an earlier one
-        with self.cond:
-            self.acks.setdefault(key.rsplit("/", 1)[-1], (ack, time.monotonic()))
-            self.cond.notify_all()
 
-    def on_alive(self, key: str, alive: bool) -> None:
-        with self.cond:
-            (self.alive.add if alive else self.alive.discard)(key.rsplit("/", 1)[-1])
-            self.cond.notify_all()
+class EStopSender:
+    """E-stops and releases from one open context, each waited for until acknowledged (`send`). The
+    publishers live as long as the sender, so every message has a seq of its own and an ack answers one."""
 
-    def complete(self) -> bool:
-        """Every gateway known alive has answered, and at least one has (call with `cond` held)."""
-        return bool(self.acks) and self.alive <= self.acks.keys()
+    def __init__(self, ctx: ServiceContext[RuntimeConfig]) -> None:
+        self._publishers = {
+            False: ctx.bus.publisher(ctx.keys.estop(), EStop, block=True, express=True),
+            True: ctx.bus.publisher(ctx.keys.estop_release(), EStopRelease, block=True, express=True),
+        }
+        self.keys = {False: ctx.keys.estop(), True: ctx.keys.estop_release()}
+        self._cond = threading.Condition()
+        self._acks: dict[tuple[str, int, str], dict[str, tuple[EStopAck, float]]] = {}
+        self._alive: set[str] = set()
+        ctx.bus.subscribe(ctx.keys.estop_ack("*"), self._on_ack, schema=EStopAck)
+        ctx.bus.watch_liveliness(ctx.keys.alive(GATEWAY_SERVICE, "*"), self._on_alive)
+
+    def _on_ack(self, ack: EStopAck, key: str) -> None:
+        with self._cond:
+            waiting = self._acks.get((ack.answers_source, ack.answers_seq, ack.action))
+            if waiting is not None:  # else another operator's e-stop, or one this sender stopped waiting for
+                waiting.setdefault(key.rsplit("/", 1)[-1], (ack, time.monotonic()))
+                self._cond.notify_all()
+
+    def _on_alive(self, key: str, alive: bool) -> None:
+        with self._cond:
+            (self._alive.add if alive else self._alive.discard)(key.rsplit("/", 1)[-1])
+            self._cond.notify_all()
+
+    def send(self, *, release: bool, sender: str, reason: str, timeout_s: float) -> EStopOutcome:
+        """Wait until a gateway subscribes, then put the message every `_RESEND_S` until every gateway
+        known alive (at least one) has acknowledged it, or `timeout_s` has passed."""
+        deadline = time.monotonic() + timeout_s
+        publisher = self._publishers[release]
+        header = publisher.header()
+        message: EStop | EStopRelease = (
+            EStopRelease(header=header, sender=sender, reason=reason)
+            if release
+            else EStop(header=header, engaged=True, sender=sender, reason=reason)
+        )
+        answer = (header.source, header.seq, "released" if release else "engaged")
+        with self._cond:
+            acks = self._acks.setdefault(answer, {})
+        try:
+            if not _wait_matching(publisher.zenoh_publisher, deadline):
+                return EStopOutcome(matched=False)
+            first_put_ns = time.monotonic_ns()
+            while True:
+                publisher.put(message)  # not under `_cond`: the ack callback must never wait on a blocked put
+                left = deadline - time.monotonic()
+                with self._cond:
+                    complete = lambda: bool(acks) and self._alive <= acks.keys()  # noqa: E731
+                    if self._cond.wait_for(complete, timeout=max(0.0, min(_RESEND_S, left))) or left <= 0:
+                        return EStopOutcome(True, dict(acks), set(self._alive), first_put_ns)
+        finally:
+            with self._cond:
+                self._acks.pop(answer, None)
 
 
 def _wait_matching(publisher: zenoh.Publisher, deadline: float) -> bool:
@@ -184,58 +228,38 @@ def _estop(args: argparse.Namespace) -> int:
     # Its own instance per run: a gateway tells a repeat from a new e-stop by the header, and acks by source.
     config = _runtime_config(args, instance=f"operator-{uuid.uuid4().hex[:8]}")
     with ServiceContext.open("operator", config) as ctx:
-        key = ctx.keys.estop_release() if release else ctx.keys.estop()
-        schema: type[EStop] | type[EStopRelease] = EStopRelease if release else EStop
-        publisher = ctx.bus.publisher(key, schema, block=True, express=True)
-        header = publisher.header()
-        message: EStop | EStopRelease = (
-            EStopRelease(header=header, sender=args.sender, reason=args.reason)
-            if release
-            else EStop(header=header, engaged=True, sender=args.sender, reason=args.reason)
+        sender = EStopSender(ctx)
+        outcome = sender.send(release=release, sender=args.sender, reason=args.reason, timeout_s=args.timeout)
+    if not outcome.matched:
+        print(
+            f"{prog}: no gateway subscribes to {sender.keys[release]} (waited {args.timeout:g} s): nothing was "
+            f"{'released' if release else 'stopped'}",
+            file=sys.stderr,
         )
-        acks = _Acks(header.source, header.seq, "released" if release else "engaged")
-        ctx.bus.subscribe(ctx.keys.estop_ack("*"), acks.on_ack, schema=EStopAck)
-        ctx.bus.watch_liveliness(ctx.keys.alive(GATEWAY_SERVICE, "*"), acks.on_alive)
-        deadline = time.monotonic() + args.timeout
-        if not _wait_matching(publisher.zenoh_publisher, deadline):
-            print(
-                f"{prog}: no gateway subscribes to {key} (waited {args.timeout:g} s): nothing was "
-                f"{'released' if release else 'stopped'}",
-                file=sys.stderr,
-            )
-            return 1
-        first_put = time.monotonic()
-        while True:
-            publisher.put(message)  # not under `cond`: the ack callback must never wait on a blocked put
-            left = deadline - time.monotonic()
-            with acks.cond:
-                if acks.cond.wait_for(acks.complete, timeout=max(0.0, min(_RESEND_S, left))) or left <= 0:
-                    answered, alive = dict(acks.acks), set(acks.alive)
-                    break
-    return _report(prog, what, answered, alive, first_put, args.timeout)
+        return 1
+    return _report(prog, what, outcome, args.timeout)
 
 
-def _report(
-    prog: str, what: str, answered: dict[str, tuple[EStopAck, float]], alive: set[str], first_put: float, timeout: float
-) -> int:
-    ok = bool(answered)
-    for _instance, (ack, heard) in sorted(answered.items(), key=lambda item: item[0]):
+def _report(prog: str, what: str, outcome: EStopOutcome, timeout: float) -> int:
+    ok = bool(outcome.acks)
+    for _instance, (ack, heard) in sorted(outcome.acks.items(), key=lambda item: item[0]):
         drones = ", ".join(ack.sent_to) or "no drone"
         done = "emergency sent to" if ack.action == "engaged" else "released"
-        print(f"{what} acknowledged by {ack.header.source} in {(heard - first_put) * 1e3:.1f} ms: {done} {drones}")
+        took_ms = heard * 1e3 - outcome.first_put_ns * 1e-6
+        print(f"{what} acknowledged by {ack.header.source} in {took_ms:.1f} ms: {done} {drones}")
         for failure in ack.failed:
             ok = False
             print(
                 f"{prog}: {ack.header.source} could not send emergency to {failure.drone_id}: {failure.detail}",
                 file=sys.stderr,
             )
-    for instance in sorted(alive - answered.keys()):
+    for instance in sorted(outcome.alive - outcome.acks.keys()):
         ok = False
         print(
             f"{prog}: gateway {GATEWAY_SERVICE}/{instance} is alive but did not acknowledge within {timeout:g} s",
             file=sys.stderr,
         )
-    if not answered:
+    if not outcome.acks:
         print(
             f"{prog}: no gateway acknowledged the {what} within {timeout:g} s: assume it did not happen",
             file=sys.stderr,
