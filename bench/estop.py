@@ -121,6 +121,7 @@ def run_probe(args: argparse.Namespace) -> int:
 
 def run_operator(args: argparse.Namespace) -> int:
     """`rounds` times: a ping, an e-stop, a release. Prints one JSON line per e-stop and per release."""
+    from schemas.tello import DroneStatus
     from services.common.config import RuntimeConfig
     from services.common.service import ServiceContext
     from services.operator import EStopSender
@@ -133,14 +134,26 @@ def run_operator(args: argparse.Namespace) -> int:
         zenoh_multicast_scouting=False,
     )
     with ServiceContext.open("operator", config) as ctx:
+        # The lab is up once the gateway has every drone in SDK mode: an `emergency` sent before a drone's
+        # handshake goes unanswered and is re-sent a second later, into another round's count.
+        ready: dict[str, bool] = {}
+        up = threading.Event()
+
+        def on_status(status: DroneStatus, _key: str) -> None:
+            ready[status.drone_id] = status.link_up and status.sdk_mode
+            if len(ready) == len(DRONE_IPS) and all(ready.values()):
+                up.set()
+
+        ctx.bus.subscribe(ctx.keys.status("*"), on_status, schema=DroneStatus)
+        if not up.wait(60.0):
+            print(f"bench/estop.py operator: the drones never came up: {ready}", file=sys.stderr)
+            return 1
         sender = EStopSender(ctx)
         ping = ctx.session.declare_publisher(PING_KEY.format(lab=args.lab), express=True)
         for index in range(args.rounds):
             ping.put(str(time.monotonic_ns()).encode())
             for release in (False, True):
-                # The first waits for the gateway to come up and subscribe; later ones find it there.
-                timeout_s = 30.0 if index == 0 else 5.0
-                outcome = sender.send(release=release, sender="bench", reason=f"round {index}", timeout_s=timeout_s)
+                outcome = sender.send(release=release, sender="bench", reason=f"round {index}", timeout_s=5.0)
                 line = {
                     "round": index,
                     "action": "release" if release else "estop",

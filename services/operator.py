@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import getpass
+import logging
 import os
 import socket
 import sys
@@ -27,6 +28,8 @@ from schemas.mission import MissionControl, MissionEvent, MissionSummary
 from schemas.system import EStop, EStopAck, EStopRelease
 from services.common.config import RuntimeConfig, load_config
 from services.common.service import ServiceContext, install_signal_handlers
+
+log = logging.getLogger("marvin.operator")
 
 
 def _runtime_config(args: argparse.Namespace, **overrides: object) -> RuntimeConfig:
@@ -165,8 +168,10 @@ class EStopSender:
         self._cond = threading.Condition()
         self._acks: dict[tuple[str, int, str], dict[str, tuple[EStopAck, float]]] = {}
         self._alive: set[str] = set()
+        self._session = ctx.session
+        self._alive_key = ctx.keys.alive(GATEWAY_SERVICE, "*")
         ctx.bus.subscribe(ctx.keys.estop_ack("*"), self._on_ack, schema=EStopAck)
-        ctx.bus.watch_liveliness(ctx.keys.alive(GATEWAY_SERVICE, "*"), self._on_alive)
+        ctx.bus.watch_liveliness(self._alive_key, self._on_alive)
 
     def _on_ack(self, ack: EStopAck, key: str) -> None:
         with self._cond:
@@ -180,10 +185,26 @@ class EStopSender:
             (self._alive.add if alive else self._alive.discard)(key.rsplit("/", 1)[-1])
             self._cond.notify_all()
 
+    def _list_alive(self, deadline: float, listed: threading.Event) -> None:
+        """Ask for every gateway's liveliness token and wait for the answer: the watcher alone could hear a
+        second gateway only after the first one's ack, and the e-stop would end without waiting for it."""
+        try:
+            for reply in self._session.liveliness().get(self._alive_key, timeout=max(0.1, deadline - time.monotonic())):
+                if reply.ok is not None:
+                    self._on_alive(str(reply.ok.key_expr), True)
+        except zenoh.ZError:
+            log.warning("listing the gateways' liveliness tokens failed", exc_info=True)
+        finally:
+            with self._cond:
+                listed.set()
+                self._cond.notify_all()
+
     def send(self, *, release: bool, sender: str, reason: str, timeout_s: float) -> EStopOutcome:
         """Wait until a gateway subscribes, then put the message every `_RESEND_S` until every gateway
         known alive (at least one) has acknowledged it, or `timeout_s` has passed."""
         deadline = time.monotonic() + timeout_s
+        listed = threading.Event()  # set once the gateways alive now are known (the e-stop does not wait on it)
+        threading.Thread(target=self._list_alive, args=(deadline, listed), name="estop-gateways", daemon=True).start()
         publisher = self._publishers[release]
         header = publisher.header()
         message: EStop | EStopRelease = (
@@ -202,7 +223,7 @@ class EStopSender:
                 publisher.put(message)  # not under `_cond`: the ack callback must never wait on a blocked put
                 left = deadline - time.monotonic()
                 with self._cond:
-                    complete = lambda: bool(acks) and self._alive <= acks.keys()  # noqa: E731
+                    complete = lambda: listed.is_set() and bool(acks) and self._alive <= acks.keys()  # noqa: E731
                     if self._cond.wait_for(complete, timeout=max(0.0, min(_RESEND_S, left))) or left <= 0:
                         return EStopOutcome(True, dict(acks), set(self._alive), first_put_ns)
         finally:
