@@ -1,19 +1,35 @@
 """Operator tools on the bus: `marvin router` (a Zenoh router for desks and test hosts without the
-eclipse/zenoh image) and `marvin mission start|abort|estop`."""
+eclipse/zenoh image) and `marvin mission start|abort|estop|release`.
+
+`marvin mission estop` knows whether it worked: it waits until a gateway subscribes to the e-stop key,
+puts the e-stop (the same message again every `_RESEND_S` against loss) until every live gateway has
+acknowledged it on `estop/ack/<gateway>`, prints who did and which drones got `emergency`, and exits 1
+when none did within `--timeout`, when a live gateway stayed silent, or when a drone could not be sent to.
+`marvin mission release` (or `estop --release`) does the same for the release.
+"""
 
 from __future__ import annotations
 
 import argparse
+import getpass
+import logging
 import os
+import socket
+import sys
 import threading
 import time
+import uuid
+from dataclasses import dataclass, field
 
 import msgspec
+import zenoh
 
 from schemas.mission import MissionControl, MissionEvent, MissionSummary
-from schemas.system import EStop
+from schemas.system import EStop, EStopAck, EStopRelease
 from services.common.config import RuntimeConfig, load_config
 from services.common.service import ServiceContext, install_signal_handlers
+
+log = logging.getLogger("marvin.operator")
 
 
 def _runtime_config(args: argparse.Namespace, **overrides: object) -> RuntimeConfig:
@@ -46,12 +62,25 @@ def register_mission(parser: argparse.ArgumentParser) -> None:
     start.add_argument("--no-wait", action="store_true")
     abort = actions.add_parser("abort", help="land every chaser and end the mission")
     abort.add_argument("--mission-id", default="operator")
-    estop = actions.add_parser("estop", help="emergency: every gateway cuts every drone's motors")
+    estop = actions.add_parser("estop", help="emergency: every gateway cuts every drone's motors, and says so")
     estop.add_argument("--reason", default="operator e-stop")
+    estop.add_argument("--release", action="store_true", help="release the e-stop instead (`mission release`)")
+    release = actions.add_parser("release", help="release the e-stop: the gateways take commands again")
+    release.add_argument("--reason", default="operator release")
+    for parser_ in (estop, release):
+        parser_.add_argument("--sender", default=_who(), help="who is pressing it (default: user@host)")
+        parser_.add_argument(
+            "--timeout",
+            type=float,
+            default=3.0,
+            metavar="S",
+            help="give up (exit 1) when no gateway has acknowledged within S seconds",
+        )
     # Each also takes the runtime's flags (--lab, --zenoh-mode, --zenoh-connect, ...), as a service does.
     start.set_defaults(func=_start, runtime_flags=True)
     abort.set_defaults(func=_abort, runtime_flags=True)
     estop.set_defaults(func=_estop, runtime_flags=True)
+    release.set_defaults(func=_estop, runtime_flags=True, release=True)
 
 
 def _settle(ctx: ServiceContext[RuntimeConfig]) -> None:
@@ -100,11 +129,160 @@ def _abort(args: argparse.Namespace) -> int:
     return 0
 
 
+_RESEND_S = 0.05
+"""The e-stop (or release) is put again this often until every live gateway has acknowledged it, so a lost
+put or a lost ack costs at most this long; a gateway answers a repeat without acting twice."""
+GATEWAY_SERVICE = "tello_gateway"
+"""The service whose liveliness tokens say which gateways should answer."""
+
+
+def _who() -> str:
+    try:
+        user = getpass.getuser()
+    except (KeyError, OSError):  # no passwd entry and no USER (a bare container)
+        user = "operator"
+    return f"{user}@{socket.gethostname()}"[:64] or "operator"
+
+
+@dataclass
+class EStopOutcome:
+    """What one e-stop (or release) got: whether a gateway subscribed, each gateway's ack with when it was
+    heard (monotonic s), the gateways seen alive, and when the first put went out (monotonic ns)."""
+
+    matched: bool
+    acks: dict[str, tuple[EStopAck, float]] = field(default_factory=dict)
+    alive: set[str] = field(default_factory=set)
+    first_put_ns: int = 0
+
+
+class EStopSender:
+    """E-stops and releases from one open context, each waited for until acknowledged (`send`). The
+    publishers live as long as the sender, so every message has a seq of its own and an ack answers one."""
+
+    def __init__(self, ctx: ServiceContext[RuntimeConfig]) -> None:
+        self._publishers = {
+            False: ctx.bus.publisher(ctx.keys.estop(), EStop, block=True, express=True),
+            True: ctx.bus.publisher(ctx.keys.estop_release(), EStopRelease, block=True, express=True),
+        }
+        self.keys = {False: ctx.keys.estop(), True: ctx.keys.estop_release()}
+        self._cond = threading.Condition()
+        self._acks: dict[tuple[str, int, str], dict[str, tuple[EStopAck, float]]] = {}
+        self._alive: set[str] = set()
+        self._session = ctx.session
+        self._alive_key = ctx.keys.alive(GATEWAY_SERVICE, "*")
+        ctx.bus.subscribe(ctx.keys.estop_ack("*"), self._on_ack, schema=EStopAck)
+        ctx.bus.watch_liveliness(self._alive_key, self._on_alive)
+
+    def _on_ack(self, ack: EStopAck, key: str) -> None:
+        with self._cond:
+            waiting = self._acks.get((ack.answers_source, ack.answers_seq, ack.action))
+            if waiting is not None:  # else another operator's e-stop, or one this sender stopped waiting for
+                waiting.setdefault(key.rsplit("/", 1)[-1], (ack, time.monotonic()))
+                self._cond.notify_all()
+
+    def _on_alive(self, key: str, alive: bool) -> None:
+        with self._cond:
+            (self._alive.add if alive else self._alive.discard)(key.rsplit("/", 1)[-1])
+            self._cond.notify_all()
+
+    def _list_alive(self, deadline: float, listed: threading.Event) -> None:
+        """Ask for every gateway's liveliness token and wait for the answer: the watcher alone could hear a
+        second gateway only after the first one's ack, and the e-stop would end without waiting for it."""
+        try:
+            for reply in self._session.liveliness().get(self._alive_key, timeout=max(0.1, deadline - time.monotonic())):
+                if reply.ok is not None:
+                    self._on_alive(str(reply.ok.key_expr), True)
+        except zenoh.ZError:
+            log.warning("listing the gateways' liveliness tokens failed", exc_info=True)
+        finally:
+            with self._cond:
+                listed.set()
+                self._cond.notify_all()
+
+    def send(self, *, release: bool, sender: str, reason: str, timeout_s: float) -> EStopOutcome:
+        """Wait until a gateway subscribes, then put the message every `_RESEND_S` until every gateway
+        known alive (at least one) has acknowledged it, or `timeout_s` has passed."""
+        deadline = time.monotonic() + timeout_s
+        listed = threading.Event()  # set once the gateways alive now are known (the e-stop does not wait on it)
+        threading.Thread(target=self._list_alive, args=(deadline, listed), name="estop-gateways", daemon=True).start()
+        publisher = self._publishers[release]
+        header = publisher.header()
+        message: EStop | EStopRelease = (
+            EStopRelease(header=header, sender=sender, reason=reason)
+            if release
+            else EStop(header=header, engaged=True, sender=sender, reason=reason)
+        )
+        answer = (header.source, header.seq, "released" if release else "engaged")
+        with self._cond:
+            acks = self._acks.setdefault(answer, {})
+        try:
+            if not _wait_matching(publisher.zenoh_publisher, deadline):
+                return EStopOutcome(matched=False)
+            first_put_ns = time.monotonic_ns()
+            while True:
+                publisher.put(message)  # not under `_cond`: the ack callback must never wait on a blocked put
+                left = deadline - time.monotonic()
+                with self._cond:
+                    complete = lambda: listed.is_set() and bool(acks) and self._alive <= acks.keys()  # noqa: E731
+                    if self._cond.wait_for(complete, timeout=max(0.0, min(_RESEND_S, left))) or left <= 0:
+                        return EStopOutcome(True, dict(acks), set(self._alive), first_put_ns)
+        finally:
+            with self._cond:
+                self._acks.pop(answer, None)
+
+
+def _wait_matching(publisher: zenoh.Publisher, deadline: float) -> bool:
+    matched = threading.Event()
+    listener = publisher.declare_matching_listener(lambda status: matched.set() if status.matching else None)
+    try:
+        return publisher.matching_status.matching or matched.wait(max(0.0, deadline - time.monotonic()))
+    finally:
+        listener.undeclare()
+
+
 def _estop(args: argparse.Namespace) -> int:
-    with ServiceContext.open("operator", _runtime_config(args, instance="operator")) as ctx:
-        estop = ctx.bus.publisher(ctx.keys.estop(), EStop, block=True, express=True)
-        _settle(ctx)
-        for _ in range(3):  # e-stop is idempotent; repeat it against a lost datagram
-            estop.put(EStop(header=estop.header(), engaged=True, reason=args.reason))
-            time.sleep(0.05)
-    return 0
+    release = bool(getattr(args, "release", False))
+    what, prog = ("release", "marvin mission release") if release else ("e-stop", "marvin mission estop")
+    if not args.timeout > 0 or not args.reason or not args.sender:
+        print(f"{prog}: Expected --timeout > 0 and a non-empty --reason and --sender", file=sys.stderr)
+        return 2
+    # Its own instance per run: a gateway tells a repeat from a new e-stop by the header, and acks by source.
+    config = _runtime_config(args, instance=f"operator-{uuid.uuid4().hex[:8]}")
+    with ServiceContext.open("operator", config) as ctx:
+        sender = EStopSender(ctx)
+        outcome = sender.send(release=release, sender=args.sender, reason=args.reason, timeout_s=args.timeout)
+    if not outcome.matched:
+        print(
+            f"{prog}: no gateway subscribes to {sender.keys[release]} (waited {args.timeout:g} s): nothing was "
+            f"{'released' if release else 'stopped'}",
+            file=sys.stderr,
+        )
+        return 1
+    return _report(prog, what, outcome, args.timeout)
+
+
+def _report(prog: str, what: str, outcome: EStopOutcome, timeout: float) -> int:
+    ok = bool(outcome.acks)
+    for _instance, (ack, heard) in sorted(outcome.acks.items(), key=lambda item: item[0]):
+        drones = ", ".join(ack.sent_to) or "no drone"
+        done = "emergency sent to" if ack.action == "engaged" else "released"
+        took_ms = heard * 1e3 - outcome.first_put_ns * 1e-6
+        print(f"{what} acknowledged by {ack.header.source} in {took_ms:.1f} ms: {done} {drones}")
+        for failure in ack.failed:
+            ok = False
+            print(
+                f"{prog}: {ack.header.source} could not send emergency to {failure.drone_id}: {failure.detail}",
+                file=sys.stderr,
+            )
+    for instance in sorted(outcome.alive - outcome.acks.keys()):
+        ok = False
+        print(
+            f"{prog}: gateway {GATEWAY_SERVICE}/{instance} is alive but did not acknowledge within {timeout:g} s",
+            file=sys.stderr,
+        )
+    if not outcome.acks:
+        print(
+            f"{prog}: no gateway acknowledged the {what} within {timeout:g} s: assume it did not happen",
+            file=sys.stderr,
+        )
+    return 0 if ok else 1

@@ -20,7 +20,7 @@ import pytest
 from mcap.reader import make_reader
 
 from tests.deploy.compose import ROOT, load_compose, read_env_file
-from tests.deploy.netlab import NetLab, unavailable
+from tools.netns import NetLab, unavailable
 
 pytestmark = [pytest.mark.netns, pytest.mark.slow]
 
