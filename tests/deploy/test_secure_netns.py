@@ -1,0 +1,351 @@
+"""The secure profile (deploy/zenoh) across network namespaces, as the lab would run it: `marvin certs`
+into a folder, deploy/zenoh's files with that folder in place of /etc/marvin/certs (what a board's mount
+gives), `marvin router --secure` on its own host, and peers on other hosts that open their session the way
+every service does (the zenoh_* settings through services.common.bus).
+
+What must hold: a peer without a lab certificate delivers nothing; a vision peer can neither command a
+drone, nor e-stop, nor pose as the guidance; an operator's e-stop and its release reach the gateway; the
+apf's commands and its liveliness token do. Absence is shown by order, not by waiting: each peer puts its
+forbidden messages first and then one it may put, on the same link; once the observer has that last one,
+anything the router let through before it would have arrived.
+"""
+
+from __future__ import annotations
+
+import datetime
+import json
+import os
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+pytest.importorskip("cryptography", reason="the secure profile's certificates need the `certs` extra")
+
+from services.certs import LabCA, lab_files, write_files
+from tests.deploy.compose import ROOT
+from tests.deploy.netlab import NetLab, unavailable
+
+DEPLOY = ROOT / "deploy" / "zenoh"
+MOUNT = "/etc/marvin/certs"
+
+
+def _pythonpath() -> str:
+    return os.pathsep.join([str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])])
+
+
+def make_certs(out: Path, router_hosts: list[str]) -> Path:
+    write_files(out, lab_files(datetime.datetime.now(datetime.UTC), router_hosts), force=False)
+    return out
+
+
+def rogue_certs(out: Path, lab: Path, role: str) -> Path:
+    """A certificate whose CN is `role` from a CA of its own, beside the lab's (public) ca.pem: what anyone
+    on the network can make. The router must refuse it."""
+    issued = LabCA(datetime.datetime.now(datetime.UTC)).issue(role)
+    files = {
+        Path("ca.pem"): ((lab / "ca.pem").read_bytes(), 0o644),
+        Path(f"{role}.pem"): (issued.certificate, 0o644),
+        Path(f"{role}-key.pem"): (issued.key, 0o600),
+    }
+    write_files(out, files, force=False)
+    return out
+
+
+def client_file(role: str, certs: Path, out: Path) -> Path:
+    """deploy/zenoh/ROLE.json5 with the certificates where this test keeps them."""
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / f"{role}.json5"
+    path.write_text((DEPLOY / f"{role}.json5").read_text().replace(MOUNT, str(certs)))
+    return path
+
+
+def client_env(config: Path | None, endpoint: str) -> dict[str, str]:
+    """A service's bus settings on the secure profile, as deploy/lab.env and its compose entry give them."""
+    env = {"MARVIN_ZENOH_MODE": "client", "MARVIN_ZENOH_MULTICAST_SCOUTING": "false", "MARVIN_ZENOH_CONNECT": endpoint}
+    if config is not None:
+        env["MARVIN_ZENOH_CONFIG"] = str(config)
+    return env
+
+
+# A peer: opens its session from the MARVIN_ZENOH_* settings, subscribes and watches, holds its tokens,
+# puts in order, prints each event as one JSON line, then holds everything until its stdin closes.
+PEER = r"""
+import json, os, sys, threading, time
+import zenoh
+from services.common.bus import zenoh_config
+from services.common.config import RuntimeConfig, load_config
+
+plan = json.loads(sys.argv[1])
+lock = threading.Lock()
+def say(**event):
+    with lock:
+        sys.stdout.write(json.dumps(event) + "\n")
+        sys.stdout.flush()
+config = load_config(RuntimeConfig, [], os.environ, prog="peer")
+started = time.perf_counter()
+try:
+    session = zenoh.open(zenoh_config(config))
+except zenoh.ZError as exc:
+    say(open="failed", error=str(exc))
+    sys.exit(0)
+say(open="ok", ms=(time.perf_counter() - started) * 1000)
+keep = []
+for key in plan.get("subscribe", []):
+    keep.append(session.declare_subscriber(
+        key, lambda s: say(key=str(s.key_expr), payload=s.payload.to_bytes().decode(errors="replace"))))
+for key in plan.get("watch", []):
+    keep.append(session.liveliness().declare_subscriber(
+        key, lambda s: say(alive=str(s.key_expr), put=s.kind == zenoh.SampleKind.PUT), history=True))
+keep += [session.liveliness().declare_token(key) for key in plan.get("tokens", [])]
+say(ready=True)
+for key, payload in plan.get("puts", []):
+    session.put(key, payload.encode(), congestion_control=zenoh.CongestionControl.BLOCK)
+say(done=True)
+sys.stdin.read()
+session.close()
+"""
+
+
+class Peer:
+    """One peer process; `events` fills as it prints."""
+
+    def __init__(self, argv_prefix: list[str], env: dict[str, str], plan: dict[str, Any], log: Path) -> None:
+        self.events: list[dict[str, Any]] = []
+        self._changed = threading.Condition()
+        self._log = open(log, "wb")  # noqa: SIM115 - closed in close()
+        self.process = subprocess.Popen(
+            [*argv_prefix, sys.executable, "-c", PEER, json.dumps(plan)],
+            env={**os.environ, **env, "PYTHONPATH": _pythonpath(), "PYTHONUNBUFFERED": "1"},
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            stderr=self._log,
+            cwd=ROOT,
+        )
+        self._reader = threading.Thread(target=self._read, daemon=True)
+        self._reader.start()
+
+    def _read(self) -> None:
+        assert self.process.stdout is not None
+        for line in self.process.stdout:
+            with self._changed:
+                self.events.append(json.loads(line))
+                self._changed.notify_all()
+        with self._changed:
+            self.events.append({"exited": True})
+            self._changed.notify_all()
+
+    def wait_for(self, predicate: Callable[[dict[str, Any]], bool], timeout_s: float = 30.0) -> dict[str, Any]:
+        """The first event matching `predicate`; AssertionError if the peer exits or `timeout_s` passes first."""
+        deadline = time.monotonic() + timeout_s
+        with self._changed:
+            while True:
+                for event in self.events:
+                    if predicate(event):
+                        return event
+                if any("exited" in e for e in self.events):
+                    raise AssertionError(f"the peer exited without it; events: {self.events}")
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    raise AssertionError(f"not within {timeout_s} s; events: {self.events}")
+                self._changed.wait(left)
+
+    def payloads(self, key_part: str = "") -> list[str]:
+        with self._changed:
+            return [e["payload"] for e in self.events if "payload" in e and key_part in e["key"]]
+
+    def tokens(self) -> list[str]:
+        with self._changed:
+            return [e["alive"] for e in self.events if e.get("put")]
+
+    def close(self) -> None:
+        if self.process.poll() is None:
+            assert self.process.stdin is not None
+            try:
+                self.process.stdin.close()
+                self.process.wait(timeout=10)
+            except (subprocess.TimeoutExpired, BrokenPipeError):
+                self.process.kill()
+                self.process.wait()
+        self._reader.join(timeout=5)
+        self._log.close()
+
+
+def start_router(argv_prefix: list[str], certs: Path, listen: str, log: Path) -> subprocess.Popen[bytes]:
+    """`marvin router --secure`, returned once it says it listens."""
+    with open(log, "wb") as handle:
+        router = subprocess.Popen(
+            [*argv_prefix, sys.executable, "-m", "services.cli", "router", "--secure", str(certs), "--listen", listen],
+            env={**os.environ, "PYTHONPATH": _pythonpath(), "PYTHONUNBUFFERED": "1"},
+            stdout=handle,
+            stderr=subprocess.STDOUT,
+            cwd=ROOT,
+        )
+    deadline = time.monotonic() + 30
+    while "listening on" not in log.read_text():
+        if router.poll() is not None or time.monotonic() > deadline:
+            router.kill()
+            raise AssertionError(f"the secure router did not start: {log.read_text()[-2000:]}")
+        time.sleep(0.1)
+    return router
+
+
+def stop(process: subprocess.Popen[bytes]) -> None:
+    if process.poll() is None:
+        process.terminate()
+        try:
+            process.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            process.kill()
+            process.wait()
+
+
+pytestmark = [pytest.mark.netns]
+
+NET = "10.77.43"
+HOSTS = {"router": [f"{NET}.10"], "sim": [f"{NET}.20"], "gateway": [f"{NET}.34"], "desk": [f"{NET}.40"]}
+ROUTER = f"tls/{NET}.10:7447"
+LAB = "marvin/orion"
+
+
+@dataclass
+class SecureLab:
+    net: NetLab
+    certs: Path
+    configs: Path
+    logs: Path
+    everything: Peer  # the sim role: may read every key of its lab, so it sees whatever the router lets through
+    gateway: Peer  # the gateway role, subscribed as the gateway service is
+    peers: list[Peer] = field(default_factory=list)
+
+    def peer(self, host: str, role: str | None, plan: dict[str, Any], env: dict[str, str] | None = None) -> Peer:
+        config = None if role is None else client_file(role, self.certs, self.configs)
+        name = f"{role or 'none'}-{len(self.peers)}"
+        peer = Peer(self.net.exec_prefix(host), env or client_env(config, ROUTER), plan, self.logs / f"{name}.log")
+        self.peers.append(peer)
+        return peer
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory: pytest.TempPathFactory) -> Iterator[SecureLab]:
+    reason = unavailable()
+    if reason is not None:
+        pytest.skip(reason)
+    root = tmp_path_factory.mktemp("secure")
+    certs = make_certs(root / "certs", [f"{NET}.10"])
+    with NetLab(HOSTS) as net:
+        router = start_router(net.exec_prefix("router"), certs, ROUTER, root / "router.log")
+        lab = None
+        try:
+            configs = root / "zenoh"
+            lab = SecureLab(net, certs, configs, root, None, None)  # type: ignore[arg-type]
+            lab.everything = lab.peer("sim", "sim", {"subscribe": [f"{LAB}/**"], "watch": [f"{LAB}/alive/**"]})
+            lab.gateway = lab.peer(
+                "gateway",
+                "gateway",
+                {
+                    "subscribe": [f"{LAB}/apf/cmd/*", f"{LAB}/estop", f"{LAB}/estop/release"],
+                    "watch": [f"{LAB}/alive/apf/*"],
+                },
+            )
+            for observer in (lab.everything, lab.gateway):
+                assert observer.wait_for(lambda e: "open" in e)["open"] == "ok", observer.events
+                observer.wait_for(lambda e: "ready" in e)
+            yield lab
+        finally:
+            for peer in [] if lab is None else lab.peers:
+                peer.close()
+            stop(router)
+
+
+def _marker(lab: SecureLab, payload: str) -> None:
+    lab.everything.wait_for(lambda e: e.get("payload") == payload)
+
+
+def test_a_peer_without_a_lab_certificate_delivers_nothing(lab: SecureLab, tmp_path: Path) -> None:
+    forbidden = [(f"{LAB}/estop", "intruder"), (f"{LAB}/apf/cmd/d1", "intruder")]
+    no_certificate = tmp_path / "no-certificate.json5"
+    tls = {"root_ca_certificate": str(lab.certs / "ca.pem"), "enable_mtls": True}
+    no_certificate.write_text(json.dumps({"mode": "client", "transport": {"link": {"tls": tls}}}))
+    rogue = rogue_certs(tmp_path / "rogue", lab.certs, "apf")
+    intruders = [
+        lab.peer("desk", None, {"puts": forbidden}, client_env(no_certificate, ROUTER)),
+        lab.peer("desk", None, {"puts": forbidden}, client_env(None, f"tcp/{NET}.10:7447")),
+        # CN "apf", the most trusted role, signed by a CA that is not the lab's
+        lab.peer("desk", None, {"puts": forbidden}, client_env(client_file("apf", rogue, tmp_path), ROUTER)),
+    ]
+    for intruder in intruders:
+        opened = intruder.wait_for(lambda e: "open" in e)
+        assert opened["open"] == "failed", f"a peer without a lab certificate opened a session: {intruder.events}"
+    operator = lab.peer("desk", "operator", {"puts": [(f"{LAB}/mission/control", "operator-after-intruders")]})
+    _marker(lab, "operator-after-intruders")
+    operator.close()
+    assert "intruder" not in lab.everything.payloads()
+    assert "intruder" not in lab.gateway.payloads()
+
+
+def test_a_vision_peer_cannot_command_a_drone_estop_or_pose_as_the_guidance(lab: SecureLab) -> None:
+    vision = lab.peer(
+        "desk",
+        "vision",
+        {
+            "tokens": [f"{LAB}/alive/apf/fake"],
+            "puts": [
+                (f"{LAB}/apf/cmd/d1", "vision-cmd"),
+                (f"{LAB}/estop", "vision-estop"),
+                (f"{LAB}/estop/release", "vision-release"),
+                (f"{LAB}/mission/control", "vision-control"),
+                (f"{LAB}/tello/d1/status", "vision-status"),
+                (f"{LAB}/vision/cam0/observation", "vision-observation"),
+            ],
+        },
+    )
+    assert vision.wait_for(lambda e: "open" in e)["open"] == "ok", vision.events
+    _marker(lab, "vision-observation")  # its own key arrives...
+    seen = lab.everything.payloads()
+    for dropped in ("vision-cmd", "vision-estop", "vision-release", "vision-control", "vision-status"):
+        assert dropped not in seen, f"{dropped} went through the router"
+    # ...and, while it still holds its fake guidance token, the apf's real one is seen and the fake never.
+    apf = lab.peer("desk", "apf", {"tokens": [f"{LAB}/alive/apf/0"], "puts": [(f"{LAB}/apf/events", "apf-up")]})
+    lab.gateway.wait_for(lambda e: e.get("alive") == f"{LAB}/alive/apf/0" and e["put"])
+    _marker(lab, "apf-up")
+    assert f"{LAB}/alive/apf/fake" not in lab.gateway.tokens() + lab.everything.tokens()
+    assert not {"vision-cmd", "vision-estop", "vision-release"} & set(lab.gateway.payloads())
+    apf.close()
+    vision.close()
+
+
+def test_an_operator_estop_and_its_release_reach_the_gateway(lab: SecureLab) -> None:
+    operator = lab.peer(
+        "desk", "operator", {"puts": [(f"{LAB}/estop", "operator-estop"), (f"{LAB}/estop/release", "operator-release")]}
+    )
+    assert lab.gateway.wait_for(lambda e: e.get("payload") == "operator-estop")["key"] == f"{LAB}/estop"
+    assert lab.gateway.wait_for(lambda e: e.get("payload") == "operator-release")["key"] == f"{LAB}/estop/release"
+    operator.close()
+
+
+def test_the_apf_commands_drones_but_cannot_release_an_estop_or_speak_for_a_drone(lab: SecureLab) -> None:
+    apf = lab.peer(
+        "desk",
+        "apf",
+        {
+            "puts": [
+                (f"{LAB}/estop/release", "apf-release"),
+                (f"{LAB}/tello/d1/status", "apf-status"),
+                (f"{LAB}/apf/cmd/d1", "apf-cmd"),
+                (f"{LAB}/estop", "apf-estop"),
+            ]
+        },
+    )
+    assert lab.gateway.wait_for(lambda e: e.get("payload") == "apf-cmd")["key"] == f"{LAB}/apf/cmd/d1"
+    lab.gateway.wait_for(lambda e: e.get("payload") == "apf-estop")
+    _marker(lab, "apf-estop")
+    assert not {"apf-release", "apf-status"} & set(lab.everything.payloads())
+    assert "apf-release" not in lab.gateway.payloads()
+    apf.close()
