@@ -75,7 +75,8 @@ def client_env(config: Path | None, endpoint: str) -> dict[str, str]:
 
 
 # A peer: opens its session from the MARVIN_ZENOH_* settings, subscribes and watches, holds its tokens,
-# puts in order, prints each event as one JSON line, then holds everything until its stdin closes.
+# puts in order (again every `every_s` if given), prints each event as one JSON line, then holds everything
+# until its stdin closes.
 PEER = r"""
 import json, os, sys, threading, time
 import zenoh
@@ -104,11 +105,20 @@ for key in plan.get("watch", []):
     keep.append(session.liveliness().declare_subscriber(
         key, lambda s: say(alive=str(s.key_expr), put=s.kind == zenoh.SampleKind.PUT), history=True))
 keep += [session.liveliness().declare_token(key) for key in plan.get("tokens", [])]
+publishers = {}
+for key, _ in plan.get("puts", []):  # declared, as every service's are
+    if key not in publishers:
+        publishers[key] = session.declare_publisher(key, congestion_control=zenoh.CongestionControl.BLOCK)
 say(ready=True)
-for key, payload in plan.get("puts", []):
-    session.put(key, payload.encode(), congestion_control=zenoh.CongestionControl.BLOCK)
-say(done=True)
-sys.stdin.read()
+closed = threading.Event()
+threading.Thread(target=lambda: (sys.stdin.read(), closed.set()), daemon=True).start()
+while True:
+    for key, payload in plan.get("puts", []):
+        publishers[key].put(payload.encode())
+    say(done=True)
+    if not plan.get("every_s") or closed.wait(plan["every_s"]):
+        break
+closed.wait()
 session.close()
 """
 
@@ -349,3 +359,109 @@ def test_the_apf_commands_drones_but_cannot_release_an_estop_or_speak_for_a_dron
     assert not {"apf-release", "apf-status"} & set(lab.everything.payloads())
     assert "apf-release" not in lab.gateway.payloads()
     apf.close()
+
+
+def test_a_subscriber_that_comes_later_gets_the_apf_commands(lab: SecureLab) -> None:
+    # A declared publisher sends once the router tells it a subscriber exists: that notice must pass too.
+    apf = lab.peer("desk", "apf", {"puts": [(f"{LAB}/apf/cmd/d2", "apf-stream")], "every_s": 0.2})
+    apf.wait_for(lambda e: "done" in e)
+    late = lab.peer("gateway", "gateway", {"subscribe": [f"{LAB}/apf/cmd/*"]})
+    assert late.wait_for(lambda e: e.get("payload") == "apf-stream")["key"] == f"{LAB}/apf/cmd/d2"
+    late.close()
+    apf.close()
+
+
+CAMPAIGN_NET = "10.77.44"
+CAMPAIGN_HOSTS = {
+    "router": [f"{CAMPAIGN_NET}.10"],
+    "sim": [f"{CAMPAIGN_NET}.20", f"{CAMPAIGN_NET}.21", f"{CAMPAIGN_NET}.22", f"{CAMPAIGN_NET}.23"],
+    "vision": [f"{CAMPAIGN_NET}.31"],
+    "tracker": [f"{CAMPAIGN_NET}.32"],
+    "apf": [f"{CAMPAIGN_NET}.33"],
+    "gateway": [f"{CAMPAIGN_NET}.34"],
+}
+SIM_CAMERA = "[[0,-0.371391,0.928477,-3],[1,0,0,0],[0,0.928477,0.371391,-1.2],[0,0,0,1]]"
+
+
+def _campaign_plan(runs: Path) -> dict[str, tuple[list[str], dict[str, str]]]:
+    """host -> (command, settings): each service as its board runs it, the simulated lab in place of the
+    hardware on the sim host (drones at .21-.23, Motive at .20)."""
+    net = CAMPAIGN_NET
+    return {
+        "gateway": (
+            ["marvin-tello-gateway"],
+            {"MARVIN_DRONES": f"d1={net}.21,d2={net}.22,d3={net}.23", "MARVIN_LISTEN_HOST": f"{net}.34"},
+        ),
+        "tracker": (
+            ["marvin-tracker-bridge"],
+            {
+                "MARVIN_SERVER_ADDRESS": f"{net}.20",
+                "MARVIN_LOCAL_ADDRESS": f"{net}.32",
+                "MARVIN_MULTICAST": "false",
+                "MARVIN_DECIMATION": "2",
+                "MARVIN_CONFIRM_FRAMES": "600",
+                "MARVIN_V_MAX_MPS": "1.5",
+                "MARVIN_MAX_JUMP_M": "0.3",
+            },
+        ),
+        "apf": (["marvin-apf"], {"MARVIN_CHASER_IDS": "d1,d2,d3", "MARVIN_PLOT_DIR": str(runs / "plots")}),
+        "vision": (
+            ["marvin-vision"],
+            {
+                "MARVIN_INSTANCE": "cam0",
+                "MARVIN_SOURCE": "synthetic",
+                "MARVIN_CAMERA_ID": "cam0",
+                "MARVIN_EXTRINSICS_MATRIX": SIM_CAMERA,
+            },
+        ),
+        "sim": (
+            [
+                *("marvin", "campaign", "--external-services", "--tests", "1", "--drone-base", f"{net}.21"),
+                *("--natnet-address", f"{net}.20", "--rate", "1", "--quiet", "--out", str(runs)),
+            ],
+            {"MARVIN_INSTANCE": "lab"},
+        ),
+    }
+
+
+@pytest.mark.slow
+def test_a_campaign_test_flies_end_to_end_on_the_secure_profile(tmp_path: Path) -> None:
+    reason = unavailable()
+    if reason is not None:
+        pytest.skip(reason)
+    certs = make_certs(tmp_path / "certs", [f"{CAMPAIGN_NET}.10"])
+    router_endpoint = f"tls/{CAMPAIGN_NET}.10:7447"
+    shared = {"MARVIN_LAB": "orion", "MARVIN_LOG_FORMAT": "json", "MARVIN_CLOCK": "bus", "MARVIN_INSTANCE": "0"}
+    bin_dir = Path(sys.executable).parent
+    processes: dict[str, subprocess.Popen[bytes]] = {}
+    with NetLab(CAMPAIGN_HOSTS) as net:
+        router = start_router(net.exec_prefix("router"), certs, router_endpoint, tmp_path / "router.log")
+        try:
+            for host, (command, settings) in _campaign_plan(tmp_path / "runs").items():
+                config = client_file(host, certs, tmp_path / "zenoh")
+                env = {**shared, **client_env(config, router_endpoint), **settings}
+                with open(tmp_path / f"{host}.log", "wb") as log:
+                    processes[host] = subprocess.Popen(
+                        [*net.exec_prefix(host), str(bin_dir / command[0]), *command[1:]],
+                        env={**os.environ, **env, "PYTHONPATH": _pythonpath(), "PYTHONUNBUFFERED": "1"},
+                        stdout=log,
+                        stderr=subprocess.STDOUT,
+                        cwd=ROOT,
+                    )
+            sim = processes["sim"]
+            try:
+                sim.wait(timeout=400)
+            except subprocess.TimeoutExpired:
+                pytest.fail(f"the campaign did not finish; sim log: {(tmp_path / 'sim.log').read_text()[-2000:]}")
+            for host, process in processes.items():
+                if host != "sim":
+                    assert process.poll() is None, f"{host} died: {(tmp_path / f'{host}.log').read_text()[-2000:]}"
+        finally:
+            for process in processes.values():
+                stop(process)
+            stop(router)
+    summaries = list((tmp_path / "runs").glob("summary.json"))
+    assert summaries, f"no summary; sim log: {(tmp_path / 'sim.log').read_text()[-2000:]}"
+    test = json.loads(summaries[0].read_text())["tests"][0]
+    assert all(d["outcome"] in ("docked", "inspection_orbit") for d in test["drones"]), test
+    assert test["contacts"] == []
