@@ -386,7 +386,9 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
         if close_chaos is not None:
             close_chaos()
         if feeds is not None:
-            lab.hold_checks.remove(feeds.behind)
+            # A start-up that failed before the feeds were armed never added the check.
+            if feeds.behind in lab.hold_checks:
+                lab.hold_checks.remove(feeds.behind)
             feeds.close()
         if recorder is not None:
             recorder.close()
