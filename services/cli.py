@@ -19,6 +19,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "schemas": ("schemas.__main__", "export the message contracts as JSON Schema"),
     "mission": ("services.operator", "operator: start / abort a mission, e-stop every drone"),
     "router": ("services.operator", "a Zenoh router (for hosts without the eclipse/zenoh image)"),
+    "health": ("services.health_check", "is a service up? exit 0 if it is alive and running (or degraded)"),
 }
 # Modules that serve several subcommands name their registration function per subcommand.
 REGISTER_FUNCTIONS: dict[str, str] = {"mission": "register_mission", "router": "register_router"}
