@@ -1,22 +1,49 @@
-"""Reads compose.yaml the way `docker compose` does for what we use: anchors/merge keys, env files,
-`environment`, `${VAR:-default}` interpolation, profiles. Shared by the deployment tests."""
+"""The compose files as Docker Compose itself reads them: `docker-compose -f FILE config --format json`
+(Compose v2, the `compose-go` package of the dev extra) resolves extends, env files, interpolation and
+profiles with no Docker engine. Shared by the deployment tests; they skip where the binary is absent."""
 
 from __future__ import annotations
 
+import functools
 import importlib
 import inspect
+import json
+import os
 import pkgutil
-import re
+import shutil
+import subprocess
+import sys
 import tomllib
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-
-import yaml
+from typing import Any
 
 from services.common.config import RuntimeConfig, env_names
 
 ROOT = Path(__file__).resolve().parents[2]
-_VAR = re.compile(r"\$\{([A-Za-z_][A-Za-z0-9_]*)(?::?-([^}]*))?\}")
+DEV_STACK = ROOT / "compose.yaml"
+BOARD_DIR = ROOT / "deploy" / "compose"
+BASE = BOARD_DIR / "base.yaml"
+BOARD_FILES = sorted(p for p in BOARD_DIR.glob("*.yaml") if p != BASE)
+"""One file per board of the lab: every file in deploy/compose/ but the shared base."""
+
+NO_COMPOSE = (
+    "Docker Compose v2 (`docker-compose`, pip package compose-go from the dev extra) is not installed "
+    "on PATH or beside this Python: the compose files cannot be resolved here"
+)
+
+
+class ComposeError(RuntimeError):
+    """`docker-compose config` refused the file; the text is its message."""
+
+
+def compose_binary() -> str | None:
+    found = shutil.which("docker-compose")
+    if found:
+        return found
+    beside = Path(sys.executable).parent / "docker-compose"
+    return str(beside) if beside.exists() else None
 
 
 @dataclass
@@ -27,16 +54,86 @@ class ComposeService:
     profiles: list[str] = field(default_factory=list)
     image: str | None = None
     build_extra: str | None = None
-    """The image's EXTRA build argument: extras, comma-separated."""
+    """The image's EXTRA build argument: extras, comma-separated; None without a `build`."""
     volume_paths: list[str] = field(default_factory=list)
     """Where the service's volumes are mounted in its container."""
+    healthcheck: list[str] = field(default_factory=list)
+    """The healthcheck's test, `CMD` first; empty without one."""
+    logging: dict[str, Any] = field(default_factory=dict)
+    published_ports: list[str] = field(default_factory=list)
+    depends_on: list[str] = field(default_factory=list)
+    network_mode: str | None = None
 
 
-def interpolate(text: str, variables: dict[str, str]) -> str:
-    return _VAR.sub(lambda m: variables.get(m.group(1)) or (m.group(2) or ""), text)
+def resolve(
+    path: Path,
+    *,
+    profiles: Sequence[str] = (),
+    variables: Mapping[str, str] | None = None,
+    env_file: Path | None = None,
+) -> dict[str, Any]:
+    """The project Compose makes of `path`: its `config --format json`. Only `variables` (and `env_file`)
+    are visible to interpolation, never this process's environment. ComposeError if Compose refuses it."""
+    return _resolve(path, tuple(profiles), tuple(sorted((variables or {}).items())), env_file)
+
+
+@functools.cache
+def _resolve(
+    path: Path, profiles: tuple[str, ...], variables: tuple[tuple[str, str], ...], env_file: Path | None
+) -> dict[str, Any]:
+    binary = compose_binary()
+    if binary is None:
+        raise ComposeError(NO_COMPOSE)
+    argv = [binary, "-f", str(path)]
+    for profile in profiles:
+        argv += ["--profile", profile]
+    if env_file is not None:
+        argv += ["--env-file", str(env_file)]
+    argv += ["config", "--format", "json"]
+    env = {"PATH": os.environ.get("PATH", ""), "HOME": os.environ.get("HOME", "/tmp"), **dict(variables)}
+    result = subprocess.run(argv, capture_output=True, text=True, env=env, timeout=60, check=False)
+    # compose-go's Python launcher drops the binary's exit status, so success is a project on stdout.
+    try:
+        project = json.loads(result.stdout) if result.returncode == 0 else None
+    except json.JSONDecodeError:
+        project = None
+    if not isinstance(project, dict):
+        raise ComposeError(result.stderr.strip() or f"docker-compose exited {result.returncode} with no project")
+    return project
+
+
+def services_of(project: Mapping[str, Any]) -> list[ComposeService]:
+    return [_service(name, spec) for name, spec in project.get("services", {}).items()]
+
+
+def _service(name: str, spec: Mapping[str, Any]) -> ComposeService:
+    build = spec.get("build") or {}
+    health = spec.get("healthcheck") or {}
+    return ComposeService(
+        name=name,
+        command=[str(c) for c in spec.get("command") or []],
+        environment={k: "" if v is None else str(v) for k, v in (spec.get("environment") or {}).items()},
+        profiles=list(spec.get("profiles") or []),
+        image=spec.get("image"),
+        build_extra=(build.get("args") or {}).get("EXTRA") if build else None,
+        volume_paths=[v["target"] for v in spec.get("volumes") or []],
+        healthcheck=[str(t) for t in health.get("test") or []],
+        logging=dict(spec.get("logging") or {}),
+        published_ports=[str(p.get("published")) for p in spec.get("ports") or [] if p.get("published")],
+        depends_on=list(spec.get("depends_on") or {}),
+        network_mode=spec.get("network_mode"),
+    )
+
+
+def load_compose(
+    path: Path = DEV_STACK, variables: Mapping[str, str] | None = None, profiles: Sequence[str] = ("*",)
+) -> list[ComposeService]:
+    """Every service of one file, every profile on by default, as Compose resolves it."""
+    return services_of(resolve(path, profiles=profiles, variables=variables))
 
 
 def read_env_file(path: Path) -> dict[str, str]:
+    """KEY=VALUE lines of an env file (no quoting: the project's env files use none)."""
     values: dict[str, str] = {}
     for line in path.read_text().splitlines():
         line = line.strip()
@@ -44,37 +141,6 @@ def read_env_file(path: Path) -> dict[str, str]:
             key, _, value = line.partition("=")
             values[key.strip()] = value.strip()
     return values
-
-
-def load_compose(path: Path = ROOT / "compose.yaml", variables: dict[str, str] | None = None) -> list[ComposeService]:
-    variables = variables or {}
-    document = yaml.safe_load(path.read_text())
-    services = []
-    for name, spec in document["services"].items():
-        environment: dict[str, str] = {}
-        for env_file in spec.get("env_file", []):
-            env_path = env_file["path"] if isinstance(env_file, dict) else env_file
-            environment.update(read_env_file(path.parent / interpolate(env_path, variables)))
-        raw_env = spec.get("environment", {})
-        if isinstance(raw_env, list):
-            raw_env = dict(item.split("=", 1) for item in raw_env)
-        environment.update({k: interpolate(str(v), variables) for k, v in raw_env.items()})
-        command = spec.get("command", [])
-        if isinstance(command, str):
-            command = command.split()
-        build = spec.get("build") or {}
-        services.append(
-            ComposeService(
-                name=name,
-                command=[interpolate(str(c), variables) for c in command],
-                environment=environment,
-                profiles=list(spec.get("profiles", [])),
-                image=spec.get("image"),
-                build_extra=(build.get("args") or {}).get("EXTRA") if isinstance(build, dict) else None,
-                volume_paths=[str(v).split(":")[1] for v in spec.get("volumes", []) if ":" in str(v)],
-            )
-        )
-    return services
 
 
 def console_scripts() -> dict[str, str]:

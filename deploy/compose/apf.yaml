@@ -1,0 +1,14 @@
+# The apf board: guidance, which needs nothing but the bus; its plots go to the `plots` volume.
+#
+#   docker compose -f deploy/compose/apf.yaml --env-file deploy/boards.env up -d
+name: marvin-z-apf
+
+services:
+  apf:
+    extends: {file: base.yaml, service: apf}
+    environment:
+      MARVIN_ZENOH_CONNECT: ${ROUTER_ENDPOINT:?set ROUTER_ENDPOINT to the router board, e.g. tcp/10.0.0.10:7447}
+      MARVIN_CLOCK: ${MARVIN_CLOCK:-wall}
+
+volumes:
+  plots:

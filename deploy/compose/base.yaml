@@ -1,0 +1,114 @@
+# The shape every MARVIN-Z container shares: image, command, healthcheck, log limits and the settings
+# that do not depend on where it runs. Not a stack to run (no service here knows its router): the stacks
+# extend these services and add where each one runs and whom it talks to:
+#
+#   compose.yaml (repository root)   the single-host development stack, with the simulated lab
+#   deploy/compose/<board>.yaml      one board of the lab each: router, vision, tracker, apf, gateway
+#
+# Relative paths here are relative to this file, wherever it is extended from.
+
+x-logging: &logging
+  # Docker keeps json-file logs forever by default; a board's SD card fills with a chatty service.
+  driver: json-file
+  options:
+    max-size: 10m
+    max-file: "5"
+
+x-healthcheck: &healthcheck
+  # The command asks the service itself over the bus (`marvin health`); a check opens its own Zenoh
+  # session, so keep it infrequent on a Pi.
+  interval: 30s
+  timeout: 10s
+  retries: 3
+  start_period: 30s
+
+x-service: &service
+  env_file:
+    - ../lab.env
+  restart: unless-stopped
+  logging: *logging
+
+services:
+  router:
+    image: eclipse/zenoh:1.10.2
+    command: ["--cfg", "scouting/multicast/enabled:false"]
+    ports:
+      - "7447:7447"  # Zenoh, the only port anything uses
+    restart: unless-stopped
+    logging: *logging
+
+  vision:
+    <<: *service
+    image: ghcr.io/orion-lab/marvin-z-vision:${MARVIN_VERSION:-0.1.0}
+    command: ["marvin-vision"]
+    healthcheck:
+      <<: *healthcheck
+      test: ["CMD", "marvin", "health", "vision", "--timeout", "5"]
+    environment:
+      MARVIN_INSTANCE: cam0
+      MARVIN_CAMERA_ID: cam0
+    # The RealSense camera is a USB device of the vision board.
+    privileged: true
+    devices:
+      - /dev/bus/usb:/dev/bus/usb
+
+  tracker-bridge:
+    <<: *service
+    image: ghcr.io/orion-lab/marvin-z-tracker:${MARVIN_VERSION:-0.1.0}
+    command: ["marvin-tracker-bridge"]
+    healthcheck:
+      <<: *healthcheck
+      test: ["CMD", "marvin", "health", "tracker_bridge", "--timeout", "5"]
+    environment:
+      MARVIN_INSTANCE: "0"
+      MARVIN_DECIMATION: "2"
+      MARVIN_CONFIRM_FRAMES: "600"
+      MARVIN_V_MAX_MPS: "1.5"
+      MARVIN_MAX_JUMP_M: "0.3"
+    # NatNet multicast from Motive arrives on the lab LAN. Host networking has no service names: the
+    # router is reached by address.
+    network_mode: host
+
+  apf:
+    <<: *service
+    image: ghcr.io/orion-lab/marvin-z-apf:${MARVIN_VERSION:-0.1.0}
+    command: ["marvin-apf"]
+    healthcheck:
+      <<: *healthcheck
+      test: ["CMD", "marvin", "health", "apf", "--timeout", "5"]
+    environment:
+      MARVIN_INSTANCE: "0"
+      MARVIN_CHASER_IDS: d1,d2,d3
+      MARVIN_PLOT_DIR: /var/lib/marvin/plots
+    volumes:
+      - plots:/var/lib/marvin/plots
+
+  tello-gateway:
+    <<: *service
+    image: ghcr.io/orion-lab/marvin-z-gateway:${MARVIN_VERSION:-0.1.0}
+    command: ["marvin-tello-gateway"]
+    healthcheck:
+      <<: *healthcheck
+      test: ["CMD", "marvin", "health", "tello_gateway", "--timeout", "5"]
+    environment:
+      MARVIN_INSTANCE: "0"
+    # The drones answer on UDP 8889 and push state to port 8890 of the sender's address.
+    network_mode: host
+
+  # The simulated lab (Tello drones, Motive, RealSense camera, clock) and the campaign operator, in place
+  # of the hardware: only the development stack runs it (compose.yaml gives its command), on the host's
+  # network beside the gateway and the bridge. A campaign run ends; nothing restarts it.
+  sim-lab:
+    <<: *service
+    environment:
+      MARVIN_INSTANCE: lab
+    network_mode: host
+    restart: "no"
+    volumes:
+      - runs:/var/lib/marvin/runs
+
+# Each stack that runs a service with a volume declares the volume again: Compose takes top-level
+# volumes from the file it runs, not from the one a service extends.
+volumes:
+  plots:
+  runs:

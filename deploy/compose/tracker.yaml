@@ -1,0 +1,16 @@
+# The tracker board: the bridge from OptiTrack Motive's NatNet stream, on the lab LAN.
+#
+#   docker compose -f deploy/compose/tracker.yaml --env-file deploy/boards.env up -d
+name: marvin-z-tracker
+
+services:
+  tracker-bridge:
+    extends: {file: base.yaml, service: tracker-bridge}
+    environment:
+      MARVIN_ZENOH_CONNECT: ${ROUTER_ENDPOINT:?set ROUTER_ENDPOINT to the router board, e.g. tcp/10.0.0.10:7447}
+      MARVIN_CLOCK: ${MARVIN_CLOCK:-wall}
+      MARVIN_SERVER_ADDRESS: ${MOTIVE_ADDRESS:?set MOTIVE_ADDRESS to the Motive PC's address on the lab LAN}
+      MARVIN_LOCAL_ADDRESS: ${MOTIVE_LOCAL_ADDRESS:-0.0.0.0}
+      MARVIN_MULTICAST: ${MOTIVE_MULTICAST:-true}
+      # Only Motive's own datagrams are taken; true for a Motive that streams from another address.
+      MARVIN_ACCEPT_ANY_SOURCE: ${MOTIVE_ACCEPT_ANY_SOURCE:-false}
