@@ -263,6 +263,8 @@ def test_the_example_lists_every_variable_the_board_files_read() -> None:
     used = set(re.findall(r"\$\{([A-Za-z_][A-Za-z0-9_]*)", text))
     assert used - set(example) == set(), "variables the boards read that boards.env.example does not list"
     assert set(example) - used == set(), "variables in boards.env.example that no board file reads"
+    for name in set().union(*REQUIRED.values()):
+        assert example[name] == "", f"boards.env.example gives {name} a value: a copy would run with it unedited"
     lines = EXAMPLE.read_text().splitlines()
     for name in example:
         at = next(i for i, line in enumerate(lines) if line.startswith(f"{name}="))

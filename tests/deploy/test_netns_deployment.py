@@ -1,10 +1,12 @@
-"""compose.yaml, run as the lab would run it, without a Docker engine: every service on "its own Pi"
-(a network namespace), plus one for the router and one for the simulated lab, joined by veth links
-to a switch. Each runs the exact command and environment compose.yaml gives it. One campaign test
-runs end to end across those hosts; midway the vision board's cable is pulled for a few seconds.
+"""The board files (deploy/compose/), run as the lab would run them, without a Docker engine: every
+service on "its own Pi" (a network namespace), plus one for the router and one for the simulated lab,
+joined by veth links to a switch. Each runs the exact command and environment Docker Compose resolves
+from its board's file. One campaign test runs end to end across those hosts; midway the vision board's
+cable is pulled for a few seconds.
 
 Substitutions, each what a container would see: the eclipse/zenoh router image -> `marvin router`
-(the same protocol); named volumes -> folders under tmp_path; variables -> this network's addresses.
+(the same protocol); named volumes -> folders under tmp_path; variables -> this network's addresses;
+the hardware -> the development stack's simulated lab, on its own host, dialling the router board.
 """
 
 from __future__ import annotations
@@ -19,7 +21,16 @@ from pathlib import Path
 import pytest
 from mcap.reader import make_reader
 
-from tests.deploy.compose import ROOT, load_compose, read_env_file
+from tests.deploy.compose import (
+    BOARD_FILES,
+    DEV_STACK,
+    NO_COMPOSE,
+    ROOT,
+    ComposeService,
+    compose_binary,
+    load_compose,
+    read_env_file,
+)
 from tests.deploy.netlab import NetLab, unavailable
 
 pytestmark = [pytest.mark.netns, pytest.mark.slow]
@@ -36,8 +47,7 @@ HOSTS = {
 ROUTER = f"tcp/{NET}.10:7447"
 VARIABLES = {
     "MARVIN_CLOCK": "bus",
-    "ROUTER_ENDPOINT_BRIDGED": ROUTER,
-    "ROUTER_ENDPOINT_HOST": ROUTER,
+    "ROUTER_ENDPOINT": ROUTER,
     "VISION_SOURCE": "synthetic",
     "MOTIVE_ADDRESS": f"{NET}.20",
     "MOTIVE_LOCAL_ADDRESS": f"{NET}.32",
@@ -52,6 +62,17 @@ VARIABLES = {
 CUT_HOST, CUT_AFTER_S, CUT_FOR_S = "vision", 5.0, 4.0
 
 
+def _lab() -> dict[str, ComposeService]:
+    """Every board's service from its own file, and the development stack's simulated lab."""
+    dev = {s.name: s for s in load_compose(DEV_STACK, VARIABLES)}
+    # The simulated camera's pose, as the development stack gives it, is this lab's measured one.
+    variables = {**VARIABLES, "CAMERA_EXTRINSICS": dev["vision"].environment["MARVIN_EXTRINSICS_MATRIX"]}
+    services = {s.name: s for path in BOARD_FILES for s in load_compose(path, variables)}
+    lab = dev["sim-lab"]
+    lab.environment["MARVIN_ZENOH_CONNECT"] = ROUTER  # on one host it is the loopback router; here, the board
+    return {**services, "sim-lab": lab}
+
+
 def _volume(text: str, root: Path) -> str:
     return text.replace("/var/lib/marvin", str(root))
 
@@ -62,8 +83,9 @@ def _messages(path: Path) -> list[tuple[str, dict]]:
 
 
 @pytest.mark.skipif(unavailable() is not None, reason=f"{unavailable()}")
+@pytest.mark.skipif(compose_binary() is None, reason=NO_COMPOSE)
 def test_compose_deployment_across_namespaces_survives_a_pulled_cable(tmp_path: Path) -> None:
-    services = {s.name: s for s in load_compose(variables=VARIABLES)}
+    services = _lab()
     assert set(HOSTS) == {*services} - {"sim-lab"} | {"sim"}
     bin_dir = Path(sys.executable).parent
     processes: dict[str, subprocess.Popen[bytes]] = {}
@@ -72,7 +94,7 @@ def test_compose_deployment_across_namespaces_survives_a_pulled_cable(tmp_path: 
             router_env = read_env_file(ROOT / "deploy" / "lab.env")
             plan = {"router": (["marvin", "router", "--listen", ROUTER], router_env)}
             for name, service in services.items():
-                if service.image is None:
+                if name != "router":
                     host = "sim" if name == "sim-lab" else name
                     plan[host] = ([_volume(c, tmp_path) for c in service.command], service.environment)
             for host in ["router", "tello-gateway", "tracker-bridge", "apf", "vision", "sim"]:
@@ -105,6 +127,13 @@ def test_compose_deployment_across_namespaces_survives_a_pulled_cable(tmp_path: 
             for host, process in processes.items():
                 if host != "sim":
                     assert process.poll() is None, f"{host} died; see {tmp_path / (host + '.log')}"
+            # Each board's healthcheck, run as its container would: on its host, in its environment.
+            for name, service in services.items():
+                if service.healthcheck:
+                    check = [str(bin_dir / service.healthcheck[1]), *service.healthcheck[2:]]
+                    env = {**os.environ, **service.environment}
+                    result = subprocess.run([*net.exec_prefix(name), *check], env=env, capture_output=True, timeout=60)
+                    assert result.returncode == 0, f"{name}: {result.stdout.decode()}{result.stderr.decode()}"
         finally:
             for process in processes.values():
                 if process.poll() is None:
