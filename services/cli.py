@@ -20,6 +20,8 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "mission": ("services.operator", "operator: start / abort a mission, e-stop every drone"),
     "router": ("services.operator", "a Zenoh router (for hosts without the eclipse/zenoh image)"),
     "certs": ("services.certs", "the lab's CA and one mTLS certificate per role, for the secure bus"),
+    "export": ("services.ros2.bag", "convert a recording: `export ros2bag RUN.mcap --out DIR` writes a ROS 2 bag"),
+    "ros2-bridge": ("services.ros2.bridge", "publish the bus live as ROS 2 topics in rmw_zenoh's format"),
 }
 # Modules that serve several subcommands name their registration function per subcommand.
 REGISTER_FUNCTIONS: dict[str, str] = {"mission": "register_mission", "router": "register_router"}
