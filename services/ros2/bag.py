@@ -26,7 +26,6 @@ from rosbags.rosbag2 import StoragePlugin, Writer
 
 from schemas.common import Message
 from schemas.registry import schema_for_key
-from schemas.system import ClockTick
 from services.ros2.convert import Converter, RosMessage
 from services.ros2.rihs import rihs01
 from services.ros2.typestore import typestore
@@ -49,9 +48,9 @@ class ExportSummary:
 def recorded_messages(path: Path, converter: Converter, summary: ExportSummary) -> Iterator[tuple[int, RosMessage]]:
     """(log time ns, ROS message) for every convertible message of a recording, in log-time order."""
     decoders: dict[str, msgspec.json.Decoder] = {}
-    # Colour frames carry only their monotonic stamp; the latest bus message of the same recording (in
-    # the simulated lab, the only one with frames on the bus, every publisher shares one host and clock)
-    # gives the wall-clock offset that turns it into a ROS stamp.
+    # Colour frames carry only their monotonic stamp; the latest bus message before one (in the simulated
+    # lab, the only one with frames on the bus, every publisher shares one host and one clock) gives the
+    # wall-clock offset that turns it into a ROS stamp.
     wall_offset_ns = 0
     with path.open("rb") as handle:
         for _schema, channel, record in make_reader(handle).iter_messages(log_time_order=True):
@@ -73,8 +72,7 @@ def recorded_messages(path: Path, converter: Converter, summary: ExportSummary) 
             except (KeyError, msgspec.DecodeError):
                 summary.bad[topic] += 1
                 continue
-            if isinstance(message, ClockTick) or not summary.written:
-                wall_offset_ns = message.header.stamp_wall_ns - message.header.stamp_mono_ns
+            wall_offset_ns = message.header.stamp_wall_ns - message.header.stamp_mono_ns
             converted = converter.convert(message)
             if not converted:
                 summary.skipped[topic] += 1
