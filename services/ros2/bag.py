@@ -86,7 +86,10 @@ def _recorded_image(converter: Converter, data: bytes, wall_offset_ns: int) -> R
         image = json.loads(data)
         stamp = int(image["timestamp"]["sec"]) * 1_000_000_000 + int(image["timestamp"]["nsec"])
         return converter.image(
-            str(image["frame_id"]), max(0, stamp + wall_offset_ns), str(image["format"]), base64.b64decode(image["data"])
+            str(image["frame_id"]),
+            max(0, stamp + wall_offset_ns),
+            str(image["format"]),
+            base64.b64decode(image["data"]),
         )
     except (ValueError, KeyError, TypeError):
         return None
@@ -129,9 +132,10 @@ def _run_ros2bag(args: argparse.Namespace) -> int:
     summary = export_ros2bag(args.recording, args.out)
     for topic, count in sorted(summary.written.items()):
         print(f"{count:8d}  {topic}")
-    unread = sum(summary.bad.values())
+    written, recorded = sum(summary.written.values()), sum(summary.source.values())
+    skipped, unread = sum(summary.skipped.values()), sum(summary.bad.values())
     print(
-        f"{sum(summary.written.values())} ROS messages on {len(summary.written)} topics in {args.out} from "
-        f"{sum(summary.source.values())} recorded; {sum(summary.skipped.values())} with no ROS topic, {unread} unreadable"
+        f"{written} ROS messages on {len(summary.written)} topics in {args.out} from {recorded} recorded; "
+        f"{skipped} with no ROS topic, {unread} unreadable"
     )
     return 0

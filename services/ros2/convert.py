@@ -203,9 +203,15 @@ class Converter:
         frame = message.header.frame_id or APF_FRAME
         header = self._header(wall_ns(message.header, message.capture_stamp_ns), frame)
         detections = [d for d in (self._detection(header, d) for d in message.detections) if d is not None]
-        out = [RosMessage(detections_topic(message.camera_id), DETECTIONS, t[DETECTIONS](header=header, detections=detections))]
+        out = [
+            RosMessage(
+                detections_topic(message.camera_id), DETECTIONS, t[DETECTIONS](header=header, detections=detections)
+            )
+        ]
         if message.camera_position_m is not None:
-            camera = self._transform(header, ros_name(message.camera_id), message.camera_position_m, (0.0, 0.0, 0.0, 1.0))
+            camera = self._transform(
+                header, ros_name(message.camera_id), message.camera_position_m, (0.0, 0.0, 0.0, 1.0)
+            )
             out.append(self._tf([camera]))
         return out
 
@@ -221,7 +227,9 @@ class Converter:
         size = valid.max(axis=0) - valid.min(axis=0)
         pose = self._pose(centre)
         hypothesis = t["vision_msgs/msg/ObjectHypothesisWithPose"](
-            hypothesis=t["vision_msgs/msg/ObjectHypothesis"](class_id=detection.part, score=float(detection.confidence)),
+            hypothesis=t["vision_msgs/msg/ObjectHypothesis"](
+                class_id=detection.part, score=float(detection.confidence)
+            ),
             pose=t["geometry_msgs/msg/PoseWithCovariance"](pose=pose, covariance=np.zeros(36, dtype=np.float64)),
         )
         bbox = t["vision_msgs/msg/BoundingBox3D"](center=self._pose(centre), size=self._vector(size))

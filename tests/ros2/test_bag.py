@@ -158,7 +158,7 @@ def test_detections_equal_the_source(bag: Path, recording: tuple[Path, list]) ->
 
 def test_target_model_events_and_images_equal_the_source(bag: Path, recording: tuple[Path, list]) -> None:
     topics = read_bag(bag)
-    first, second = of(recording[1], GuidanceRecord)
+    first, _second = of(recording[1], GuidanceRecord)
     markers = {m.ns: m for m in topics["/marvin/target"][0][1].markers}
     assert [xyz(p) for p in markers["attractive"].points] == first.attractive_m
     assert [xyz(p) for p in markers["repulsive"].points] == first.repulsive_m
@@ -191,7 +191,9 @@ def test_bag_decodes_with_mcap_ros2_and_keeps_the_recording_log_times(bag: Path,
     decoded: Counter[str] = Counter()
     chaser_times = []
     with files[0].open("rb") as handle:
-        for schema, channel, message, ros in make_reader(handle, decoder_factories=[DecoderFactory()]).iter_decoded_messages():
+        for schema, channel, message, ros in make_reader(
+            handle, decoder_factories=[DecoderFactory()]
+        ).iter_decoded_messages():
             assert schema.encoding == "ros2msg" and channel.message_encoding == "cdr"
             decoded[channel.topic] += 1
             if channel.topic == "/marvin/chasers":

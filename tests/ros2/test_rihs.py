@@ -39,10 +39,16 @@ def test_description_lists_each_referenced_type_once_sorted() -> None:
     assert names == sorted(set(names))
     assert "vision_msgs/msg/ObjectHypothesis" in names and "builtin_interfaces/msg/Time" in names
     results = next(
-        f for t in description["referenced_type_descriptions"] if t["type_name"] == "vision_msgs/msg/Detection3D"
-        for f in t["fields"] if f["name"] == "results"
+        f
+        for t in description["referenced_type_descriptions"]
+        if t["type_name"] == "vision_msgs/msg/Detection3D"
+        for f in t["fields"]
+        if f["name"] == "results"
     )
     # An unbounded sequence (144) of a nested type (1).
     assert results["type"] == {
-        "type_id": 145, "capacity": 0, "string_capacity": 0, "nested_type_name": "vision_msgs/msg/ObjectHypothesisWithPose"
+        "type_id": 145,
+        "capacity": 0,
+        "string_capacity": 0,
+        "nested_type_name": "vision_msgs/msg/ObjectHypothesisWithPose",
     }

@@ -1,0 +1,113 @@
+"""`marvin ros2-bridge`'s core on one local Zenoh session: bus messages in, and on the ROS side what a
+node on rmw_zenoh would get: samples on the rmw_zenoh key of each topic, decoded with rosbags' CDR
+deserialiser, their attachments, and the node's and publishers' liveliness tokens."""
+
+from __future__ import annotations
+
+import threading
+import uuid
+from collections.abc import Iterator
+
+import pytest
+import zenoh
+
+from schemas.registry import encode
+from schemas.tracker import ChaserStates
+from services.ros2.bridge import Ros2Bridge, jpeg_encoder
+from services.ros2.rihs import rihs01
+from services.ros2.rmw_zenoh import parse_attachment, topic_keyexpr
+from services.ros2.typestore import typestore
+from tests.ros2.messages import stream, wall_of
+from tests.waiting import wait_until
+
+DOMAIN = 7
+WALL_NS = 1_800_000_000_000_000_000
+
+
+@pytest.fixture
+def session() -> Iterator[zenoh.Session]:
+    conf = zenoh.Config()
+    conf.insert_json5("scouting/multicast/enabled", "false")
+    conf.insert_json5("listen/endpoints", "[]")
+    with zenoh.open(conf) as s:
+        yield s
+
+
+class Samples:
+    def __init__(self) -> None:
+        self.items: list[tuple[str, bytes, bytes | None]] = []
+        self.lock = threading.Lock()
+
+    def __call__(self, sample: zenoh.Sample) -> None:
+        with self.lock:
+            meta = sample.attachment.to_bytes() if sample.attachment is not None else None
+            self.items.append((str(sample.key_expr), sample.payload.to_bytes(), meta))
+
+
+def test_bridge_puts_cdr_on_rmw_zenoh_keys_with_attachments_and_tokens(session: zenoh.Session) -> None:
+    lab = f"t{uuid.uuid4().hex[:8]}"
+    store = typestore()
+    messages = stream(lab)
+    bridge = Ros2Bridge(session, DOMAIN, node_name="marvin_test", wall_ns=lambda: WALL_NS, encode_jpeg=jpeg_encoder())
+    arrays_key = topic_keyexpr(
+        DOMAIN, "/marvin/chasers", "geometry_msgs/msg/PoseArray", rihs01(store, "geometry_msgs/msg/PoseArray")
+    )
+    arrays, everything = Samples(), Samples()
+    tokens: list[str] = []
+    subs = [
+        session.declare_subscriber(arrays_key, arrays),  # what `ros2 topic echo /marvin/chasers` declares
+        session.declare_subscriber(f"{DOMAIN}/**", everything),
+        session.liveliness().declare_subscriber(
+            f"@ros2_lv/{DOMAIN}/**", lambda s: tokens.append(str(s.key_expr)), history=True
+        ),  # as a ROS node learns the graph: the tokens declared before it, then each new one
+        session.declare_subscriber(f"marvin/{lab}/**", bridge.on_sample),
+    ]
+    try:
+        for key, message in messages:
+            session.put(key, encode(message))
+        states = [m for _k, m in messages if isinstance(m, ChaserStates)]
+        assert wait_until(lambda: len(arrays.items) == len(states)), len(arrays.items)
+        assert wait_until(lambda: any("/%marvin%events/" in t for t in tokens))
+        for number, (state, (key, payload, meta)) in enumerate(zip(states, arrays.items, strict=True), start=1):
+            assert key == arrays_key
+            array = store.deserialize_cdr(payload, "geometry_msgs/msg/PoseArray")
+            bodies = [b for b in state.chasers if b.tracking_valid and not b.stale]
+            assert [(p.position.x, p.position.y, p.position.z) for p in array.poses] == [b.position_m for b in bodies]
+            stamp = array.header.stamp.sec * 1_000_000_000 + array.header.stamp.nanosec
+            assert stamp == wall_of(state.header, max(b.mocap_stamp_ns for b in bodies))
+            assert meta is not None
+            sequence, timestamp, gid = parse_attachment(meta)
+            assert (sequence, timestamp, len(gid)) == (number, WALL_NS, 16)
+        zid = str(session.zid())
+        assert f"@ros2_lv/{DOMAIN}/{zid}/0/0/NN/%/%/marvin_test" in tokens
+        publisher = next(t for t in tokens if "/%marvin%chasers/" in t)
+        assert publisher.startswith(f"@ros2_lv/{DOMAIN}/{zid}/0/")
+        assert publisher.endswith(
+            "/MP/%/%/marvin_test/%marvin%chasers/geometry_msgs::msg::dds_::PoseArray_/"
+            f"{rihs01(store, 'geometry_msgs/msg/PoseArray')}/::,10:,:,:,,"
+        )
+        # Every ROS key the bridge put on carries the type hash its token names, and decodes as that type.
+        assert wait_until(lambda: any("/marvin/events/" in k for k, _p, _m in everything.items))
+        with everything.lock:
+            items = list(everything.items)
+        for key, payload, _meta in items:
+            domain, *topic, dds, type_hash = key.split("/")
+            package, kind, _dds, name = dds.split("::")
+            msgtype = f"{package}/{kind}/{name.rstrip('_')}"
+            assert domain == str(DOMAIN) and type_hash == rihs01(store, msgtype)
+            store.deserialize_cdr(payload, msgtype)
+            assert any(f"/%{'%'.join(topic)}/{dds}/{type_hash}/" in t for t in tokens)
+        assert {"/".join(k.split("/")[1:-2]) for k, _p, _m in items} >= {
+            "marvin/chasers",
+            "marvin/chasers/d1",
+            "marvin/target",
+            "marvin/events",
+            "tf",
+            "marvin/cameras/cam0/detections",
+            "marvin/cameras/cam0/image/compressed",
+        }
+    finally:
+        for sub in subs:
+            sub.undeclare()
+        bridge.close()
+    assert bridge.bad_messages == 0
