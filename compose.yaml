@@ -64,9 +64,9 @@ services:
       # Only Motive's own datagrams are taken; true for a Motive that streams from another address.
       MARVIN_ACCEPT_ANY_SOURCE: ${MOTIVE_ACCEPT_ANY_SOURCE:-false}
       MARVIN_DECIMATION: "2"
-      MARVIN_CONFIRM_FRAMES: "600"
-      MARVIN_V_MAX_MPS: "1.5"
-      MARVIN_MAX_JUMP_M: "0.3"
+      MARVIN_TRACK_CONFIRM_FRAMES: "600"
+      MARVIN_TRACK_V_MAX_MPS: "1.5"
+      MARVIN_TRACK_MAX_JUMP_M: "0.3"
     # NatNet multicast from Motive arrives on the lab LAN.
     network_mode: host
 

@@ -16,9 +16,10 @@ import uuid
 
 from schemas.registry import encode as encode_message
 from schemas.tracker import ChaserStates
+from services.common.config import ZenohSettings
 from services.tracker_bridge.bridge import BridgeSession
-from services.tracker_bridge.config import TrackerConfig, motive_to_apf
-from services.tracker_bridge.core import CoreSettings, TrackerCore
+from services.tracker_bridge.config import TrackerConfig, core_settings
+from services.tracker_bridge.core import TrackerCore
 from services.tracker_bridge.natnet import MessageId, ModelDefinitions, RigidBodyDescription, encode
 from services.tracker_bridge.natnet.bodies import RigidBody
 from services.tracker_bridge.natnet.frame import FrameOfData, FrameSuffix
@@ -41,7 +42,7 @@ def frames(count: int) -> list[bytes]:
 def session() -> BridgeSession:
     names = {f"d{i + 1}": f"d{i + 1}" for i in range(BODIES)}
     config = TrackerConfig(bodies=names)
-    core = TrackerCore(CoreSettings.from_config(config, *motive_to_apf(config)))
+    core = TrackerCore(core_settings(config))
     core.set_model_definitions(ModelDefinitions(datasets=[RigidBodyDescription(name=n, id=i + 1)
                                                           for i, n in enumerate(names)]))  # fmt: skip
     s = BridgeSession(core)
@@ -94,7 +95,7 @@ def main() -> None:
     try:
         from services.common.service import ServiceContext
 
-        config = TrackerConfig(lab=f"bench{uuid.uuid4().hex[:6]}", zenoh_multicast_scouting=False)
+        config = TrackerConfig(lab=f"bench{uuid.uuid4().hex[:6]}", zenoh=ZenohSettings(multicast_scouting=False))
         with ServiceContext.open("tracker_bridge", config) as ctx:
             publisher = ctx.bus.publisher(ctx.keys.chasers(), ChaserStates)
             s3 = session()

@@ -13,7 +13,6 @@ stands in at the same size. Goals: >= 60 FPS, p99 frame-to-publish < 25 ms, NMS 
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import itertools
 import os
 import sys
@@ -284,7 +283,7 @@ def main() -> int:
         loaded = load_model(core, model_path)
         settings = OvSettings(hint=args.hint, precision=args.precision)  # type: ignore[arg-type]
         detector = CompiledDetector(core, loaded, settings)
-        host_settings = dataclasses.replace(settings, nms_in_graph=False)
+        host_settings = msgspec.structs.replace(settings, nms_in_graph=False)
         host_nms = Pipeline(CompiledDetector(core, loaded, host_settings), DepthPolicy(), Extrinsics.identity())
         raw = core.compile_model(loaded.model, "CPU", settings.properties())
         frames, frames_origin = make_frames(args.frames)

@@ -13,6 +13,12 @@ PartClass = Literal["body", "solar_panel", "antenna", "thruster"]
 PART_CLASSES: tuple[str, ...] = ("body", "solar_panel", "antenna", "thruster")
 """Detector class order (class index -> name)."""
 
+CORNER_INSET = 0.15
+"""Where P2..P5 sit in a detection's box: each is a corner of the box moved inwards by this fraction of
+the box's width and height (P1 is the box centre). Vision places them there so they land on the part,
+not on what lies behind its edges; a consumer that rebuilds the part's full face scales P2..P5 back out
+from P1 by 1 / (1 - 2 CORNER_INSET). Part of the contract: both sides import it, neither keeps a copy."""
+
 PixelBox = Annotated[tuple[Finite, Finite, Finite, Finite], Meta()]
 """(x1, y1, x2, y2) in pixels of the colour image."""
 
@@ -31,7 +37,8 @@ class Detection(msgspec.Struct, kw_only=True, frozen=True):
     confidence: Unit
     box_px: PixelBox
     points: Annotated[list[TargetPoint], Meta(min_length=5, max_length=5)]
-    """P1 centroid, then P2..P5 inset corners (top-left, top-right, bottom-right, bottom-left)."""
+    """P1 centroid, then P2..P5 the box corners moved in by CORNER_INSET (top-left, top-right, bottom-right,
+    bottom-left)."""
 
 
 class TargetObservation(Message, kw_only=True, frozen=True):

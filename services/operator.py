@@ -12,13 +12,13 @@ import msgspec
 
 from schemas.mission import MissionControl, MissionEvent, MissionSummary
 from schemas.system import EStop
-from services.common.config import RuntimeConfig, load_config
+from services.common.config import RuntimeConfig, load_config, replace_config
 from services.common.service import ServiceContext, install_signal_handlers
 
 
 def _runtime_config(args: argparse.Namespace, **overrides: object) -> RuntimeConfig:
     config = load_config(RuntimeConfig, getattr(args, "settings", []), os.environ, prog="marvin")
-    return msgspec.structs.replace(config, **overrides)
+    return replace_config(config, **overrides)
 
 
 def register_router(parser: argparse.ArgumentParser) -> None:
@@ -27,9 +27,12 @@ def register_router(parser: argparse.ArgumentParser) -> None:
 
 
 def _run_router(args: argparse.Namespace) -> int:
-    config = _runtime_config(args, zenoh_mode="router", zenoh_listen=args.listen.split(","), instance="router")
+    config = _runtime_config(args, instance="router")
+    config = replace_config(
+        config, zenoh=msgspec.structs.replace(config.zenoh, mode="router", listen=args.listen.split(","))
+    )
     with ServiceContext.open("router", config) as ctx:
-        print(f"zenoh router listening on {', '.join(config.zenoh_listen)}", flush=True)
+        print(f"zenoh router listening on {', '.join(config.zenoh.listen)}", flush=True)
         install_signal_handlers(ctx.stop)
         ctx.wait()
     return 0
@@ -48,7 +51,7 @@ def register_mission(parser: argparse.ArgumentParser) -> None:
     abort.add_argument("--mission-id", default="operator")
     estop = actions.add_parser("estop", help="emergency: every gateway cuts every drone's motors")
     estop.add_argument("--reason", default="operator e-stop")
-    # Each also takes the runtime's flags (--lab, --zenoh-mode, --zenoh-connect, ...), as a service does.
+    # Each also takes the runtime's flags (--lab, --zenoh.mode, --zenoh.connect, ...), as a service does.
     start.set_defaults(func=_start, runtime_flags=True)
     abort.set_defaults(func=_abort, runtime_flags=True)
     estop.set_defaults(func=_estop, runtime_flags=True)

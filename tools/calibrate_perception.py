@@ -69,19 +69,17 @@ def build_pipeline(pose=None):
     """The vision service's pipeline with its default settings and the campaign camera's extrinsics."""
     import openvino as ov
 
-    from services.vision.config import VisionConfig, depth_policy_of, ov_settings_of, shipped_model
+    from services.vision.config import VisionConfig, shipped_model
     from services.vision.detector import CompiledDetector, load_model
     from services.vision.localise import Extrinsics
     from services.vision.pipeline import Pipeline
-    from services.vision.postprocess import Thresholds
 
     config = VisionConfig()
     core = ov.Core()
     loaded = load_model(core, shipped_model())
-    thresholds = Thresholds(config.conf_threshold, config.iou_threshold, config.max_detections)
-    detector = CompiledDetector(core, loaded, ov_settings_of(config), thresholds)
+    detector = CompiledDetector(core, loaded, config.detector, config.thresholds)
     extrinsics = Extrinsics.from_matrix((pose or recommended_pose()).camera_to_apf_matrix())
-    return Pipeline(detector, depth_policy_of(config), extrinsics)
+    return Pipeline(detector, config.depth, extrinsics)
 
 
 def random_scene(rng: np.random.Generator) -> tuple[Target, list[np.ndarray], float]:

@@ -15,15 +15,22 @@ from __future__ import annotations
 
 from collections import deque
 from dataclasses import dataclass, field
+from typing import Annotated
 
+import msgspec
 import numpy as np
+from msgspec import Meta
 
 
-@dataclass(frozen=True)
-class DriftSettings:
+class DriftSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fields=True):
+    """The drift check: a chaser whose tracked position leaves its confirmed moves fails (an IMU failure)."""
+
     enabled: bool = True
-    limit_m: float = 0.5
-    window_s: float = 8.0
+    """Off under `guidance = "paper"` whatever it says."""
+    limit_m: Annotated[float, Meta(gt=0.0, le=100.0)] = 0.5
+    """Growth of the residual (tracked - dead-reckoned position) within window_s that fails the chaser."""
+    window_s: Annotated[float, Meta(gt=0.0, le=3600.0)] = 8.0
+    """The time over which the residual's growth is measured."""
 
     def __post_init__(self) -> None:
         for name in ("limit_m", "window_s"):

@@ -23,10 +23,11 @@ COINCIDENT_M (rho = 0, no direction) contributes nothing.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import NamedTuple
+from typing import Annotated, NamedTuple
 
+import msgspec
 import numpy as np
+from msgspec import Meta
 
 COINCIDENT_M = 1e-6
 """Closer than this, rho_hat is undefined and the term is skipped."""
@@ -43,16 +44,24 @@ DENSE_PAIR_LIMIT = 48
 _MAX_GRID_CELLS = 1 << 60
 
 
-@dataclass(frozen=True)
-class Gains:
-    """Table 1 of the paper; r_cc (collision-avoidance radius) is not in it, 1.0 m is the SPEC default."""
+Gain = Annotated[float, Meta(ge=-1e6, le=1e6)]
 
-    mu_a: float = 0.1
-    mu_r: float = -0.015
-    r_d: float = 2.0
-    c: float = 0.08
-    mu_c: float = -2.5
-    r_cc: float = 1.0
+
+class Gains(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fields=True):
+    """The field's gains: Table 1 of the paper; r_cc is not in it, 1.0 m is the SPEC default."""
+
+    mu_a: Gain = 0.1
+    """Attractive gain towards the target's attractive nodes and ports (Eq. 1)."""
+    mu_r: Gain = -0.015
+    """Repulsive gain of the target's repulsive nodes (negative: pushes away)."""
+    r_d: Annotated[float, Meta(ge=0.0, le=1e4)] = 2.0
+    """Distance (m) within which the repulsive nodes act."""
+    c: Gain = 0.08
+    """Damping on the chaser's velocity."""
+    mu_c: Gain = -2.5
+    """Chaser-chaser collision-avoidance gain (negative: pushes apart)."""
+    r_cc: Annotated[float, Meta(ge=0.0, le=1e4)] = 1.0
+    """Collision-avoidance radius (m) between chasers."""
 
     def __post_init__(self) -> None:
         for name in ("mu_a", "mu_r", "r_d", "c", "mu_c", "r_cc"):

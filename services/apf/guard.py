@@ -14,38 +14,40 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
-from typing import Literal
+from typing import Annotated, Literal
 
+import msgspec
 import numpy as np
+from msgspec import Meta
 
 from schemas.tello import GO_MIN_MOVE_CM
-from schemas.vision import TargetObservation
+from schemas.vision import CORNER_INSET, TargetObservation
 from services.apf.integrate import apf_from_body, body_from_apf
 
 GRID = 5
 """Keep-out points per panel edge (GRID x GRID over the reconstructed face)."""
 
 
-@dataclass(frozen=True)
-class GuardSettings:
+Clearance = Annotated[float, Meta(ge=0.0, le=5.0)]
+
+
+class GuardSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fields=True):
+    """The panel guard, a safety filter over the paper's field (off under `guidance = "paper"`)."""
+
     enabled: bool = True
-    clearance_m: float = 0.35
+    """Keep clearance_m to the measured panels and body_clearance_m to the body."""
+    clearance_m: Clearance = 0.35
     """To panels and fragile parts: the drone's half-diagonal (0.07 m) plus margin for a spinning
-    panel that sweeps on while the drone finishes a move it cannot abort. Monte Carlo (200 runs, paper
-    preset): 0.25 m left 7 panel contacts, 0.30 m and 0.35 m none, and 0.35 m docked most; the port
-    stays 0.38 m from the nearest panel corner, so it remains reachable."""
-    body_clearance_m: float = 0.25
+    panel that sweeps on while the drone finishes a move it cannot abort; the port stays 0.38 m from
+    the nearest panel corner, so it remains reachable."""
+    body_clearance_m: Clearance = 0.25
     """To the body box: the attractive sum pulls towards the body's centre, so without it a chaser
     flies into the body, or into an antenna on top the detector may miss. A chaser held 0.25 m off a
     face is still within 0.1 m of that face's inflated port (1.75 x the half extent), so it docks."""
-    point_inset: float = 0.15
-    """The inset vision uses for P2..P5, to rebuild each face's full corners."""
     clear_before_landing: bool = True
     """A docked chaser over the target's swept circle flies out of it before it lands: a Tello lands
-    straight down, and a chaser docked above the target would descend through a panel (Monte Carlo,
-    landings counted: 12 panel contacts in 1000 runs, all during the descent)."""
-    landing_separation_m: float = 0.5
+    straight down, and a chaser docked above the target would descend through a panel."""
+    landing_separation_m: Clearance = 0.5
     """The way out keeps this far from the other flying chasers (twice the campaign's contact
     distance); with none clear the chaser waits, docked, for them to move."""
 
@@ -54,8 +56,6 @@ class GuardSettings:
             value = getattr(self, name)
             if not (np.isfinite(value) and value >= 0):
                 raise ValueError(f"Expected {name} >= 0, got {value} - at GuardSettings.{name}")
-        if not 0.0 <= self.point_inset < 0.5:
-            raise ValueError(f"Expected point_inset in [0, 0.5), got {self.point_inset} - at GuardSettings")
 
 
 def body_box_points(face_grid: np.ndarray, opposite_grid: np.ndarray) -> np.ndarray:
@@ -73,8 +73,11 @@ def box_lattice(center: np.ndarray, half_extents_m: np.ndarray) -> np.ndarray:
     return np.asarray(center, dtype=np.float64) + grid * np.asarray(half_extents_m, dtype=np.float64)
 
 
-def keepout_points(observations: Sequence[TargetObservation], parts: tuple[str, ...], inset: float) -> np.ndarray:
-    """(K, 3) points covering every detected part face in `parts` (APF frame, as measured)."""
+def keepout_points(
+    observations: Sequence[TargetObservation], parts: tuple[str, ...], inset: float = CORNER_INSET
+) -> np.ndarray:
+    """(K, 3) points covering every detected part face in `parts` (APF frame, as measured), each face
+    rebuilt from P1 and the corners vision moved in by `inset` (the contract's CORNER_INSET)."""
     rows: list[np.ndarray] = []
     s = np.linspace(-1.0, 1.0, GRID)
     for observation in observations:

@@ -7,9 +7,10 @@ every cycle_s; tests and the closed-loop simulation drive it the same way with p
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Literal
 
+import msgspec
 import numpy as np
 
 from schemas.mission import ChaserGuidance, Event, Frozen, Hold, MissionSummary
@@ -67,21 +68,20 @@ _UNKNOWN_HEIGHT_M = 1e3
 GuidanceMode = Literal["full", "paper"]
 
 
-@dataclass(frozen=True)
-class GuidanceSettings:
-    gains: Gains = field(default_factory=Gains)
-    model: ModelSettings = field(default_factory=ModelSettings)
-    command: CommandSettings = field(default_factory=CommandSettings)
-    mission: MissionSettings = field(default_factory=MissionSettings)
+class GuidanceSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fields=True):
+    """Everything one mission's guidance core reads; the APF service assembles it from its config sections."""
+
+    gains: Gains = Gains()
+    model: ModelSettings = ModelSettings()
+    command: CommandSettings = CommandSettings()
+    mission: MissionSettings = MissionSettings()
     w: float = 0.0
-    """Orbital rate for the Hill term (0 in the lab)."""
+    """Orbital rate for the Hill term (0 in the lab, which is not in orbit)."""
     w_dot: float = 0.0
-    centroid_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    """Target centroid in the APF frame for centroid.source fixed (and tracker while the tracker does not
-    report the target); vision's prior for a camera of unknown position."""
-    centroid: CentroidSettings = field(default_factory=CentroidSettings)
-    guard: GuardSettings = field(default_factory=GuardSettings)
-    drift: DriftSettings = field(default_factory=DriftSettings)
+    """Its rate of change."""
+    centroid: CentroidSettings = CentroidSettings()
+    guard: GuardSettings = GuardSettings()
+    drift: DriftSettings = DriftSettings()
     guidance: GuidanceMode = "full"
     """`full`: MARVIN-Z. `paper`: the paper's algorithm alone, as a baseline: Eq. 1-3, the target model,
     the docking checker with its freeze, landing and the inspection orbit; the panel guard, the chaser
@@ -92,11 +92,17 @@ class GuidanceSettings:
     def __post_init__(self) -> None:
         if self.guidance == "paper":
             # The one place `paper` overrides MARVIN-Z's additions; everything downstream reads the result.
-            object.__setattr__(self, "guard", replace(self.guard, enabled=False, clear_before_landing=False))
-            object.__setattr__(self, "model", replace(self.model, chaser_exclusion_m=0.0))
-            object.__setattr__(self, "drift", replace(self.drift, enabled=False))
+            replace, force = msgspec.structs.replace, msgspec.structs.force_setattr
+            force(self, "guard", replace(self.guard, enabled=False, clear_before_landing=False))
+            force(self, "model", replace(self.model, chaser_exclusion_m=0.0))
+            force(self, "drift", replace(self.drift, enabled=False))
         elif self.guidance != "full":
             raise ValueError(f"Expected guidance 'full' or 'paper', got {self.guidance!r} - at GuidanceSettings")
+
+    @property
+    def centroid_m(self) -> tuple[float, float, float]:
+        """The configured centroid (`centroid.position_m`)."""
+        return self.centroid.position_m
 
     def features(self) -> dict[str, bool]:
         """The effective switches of what MARVIN-Z adds to the paper (after `guidance`), for logs and health."""

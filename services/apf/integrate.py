@@ -14,10 +14,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
-from typing import Literal
+from typing import Annotated, Literal
 
+import msgspec
 import numpy as np
+from msgspec import Meta
 
 from schemas.tello import GO_AXIS_LIMIT_CM, GO_MIN_MOVE_CM, GO_SPEED_MAX_CMPS, GO_SPEED_MIN_CMPS
 
@@ -98,23 +99,24 @@ def go_axes_cm(yaw_apf_rad: float, displacement_apf_m: np.ndarray) -> tuple[int,
     return axes[0], axes[1], axes[2]
 
 
-@dataclass(frozen=True)
-class CommandSettings:
+PAPER_SPEED_CMPS = GO_SPEED_MAX_CMPS
+"""Speed of every `go` in paper mode: the Tello's fastest, as the paper flew."""
+MAX_SPEED_CMPS = GO_SPEED_MAX_CMPS
+"""Ceiling of a proportional `go`'s speed: the Tello's own limit, nothing a lab chooses."""
+
+
+class CommandSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fields=True):
+    """How a planned displacement becomes a Tello `go`."""
+
     mode: CommandMode = "paper"
-    deadband_m: float = 0.002
+    """paper: every moving axis is the minimum move at full speed; proportional: the displacement itself,
+    clamped to the Tello's limits, at the speed that covers it in one cycle."""
+    deadband_m: Annotated[float, Meta(ge=0.0, le=1.0)] = 0.002
     """Per-axis displacement below which the axis is 0 (and a chaser with three such axes is stuck)."""
-    paper_speed_cmps: int = GO_SPEED_MAX_CMPS
-    max_speed_cmps: int = GO_SPEED_MAX_CMPS
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.deadband_m) and self.deadband_m >= 0):
             raise ValueError(f"Expected deadband_m >= 0, got {self.deadband_m} - at CommandSettings.deadband_m")
-        for name in ("paper_speed_cmps", "max_speed_cmps"):
-            value = getattr(self, name)
-            if not GO_SPEED_MIN_CMPS <= value <= GO_SPEED_MAX_CMPS:
-                raise ValueError(
-                    f"Expected {name} in [{GO_SPEED_MIN_CMPS}, {GO_SPEED_MAX_CMPS}], got {value} - at CommandSettings"
-                )
 
 
 def displacement(velocities: np.ndarray, accelerations: np.ndarray, dt_s: np.ndarray) -> np.ndarray:
@@ -153,13 +155,13 @@ def go_commands(
     out = np.empty((len(d), 4), dtype=np.int64)
     if settings.mode == "paper":
         out[:, :3] = sign * GO_MIN_MOVE_CM
-        out[:, 3] = settings.paper_speed_cmps
+        out[:, 3] = PAPER_SPEED_CMPS
     else:
         size_cm = np.clip(np.minimum(np.abs(d), GO_AXIS_LIMIT_CM / 100.0) * 100.0, GO_MIN_MOVE_CM, GO_AXIS_LIMIT_CM)
         out[:, :3] = np.rint(sign * size_cm)
         # A denormal dt would overflow to inf; any dt this short asks for the top speed anyway.
         speed = np.linalg.norm(out[:, :3], axis=1) / np.maximum(dt, 1e-9)
-        out[:, 3] = np.clip(np.rint(speed), GO_SPEED_MIN_CMPS, settings.max_speed_cmps)
+        out[:, 3] = np.clip(np.rint(speed), GO_SPEED_MIN_CMPS, MAX_SPEED_CMPS)
     has_command = sign.any(axis=1)
     if not has_command.all():
         out[~has_command] = 0

@@ -10,9 +10,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Annotated, Literal
 
+import msgspec
 import numpy as np
+from msgspec import Meta
 
 from schemas.mission import (
     ChaserOutcome,
@@ -32,43 +34,59 @@ DOCKING_PRESETS: dict[str, tuple[float, int]] = {"paper": (0.5, 2), "newer": (0.
 """preset -> (r_dock_m, n_dock cycles): the paper's values and those of its newer version."""
 
 
-@dataclass(frozen=True)
-class MissionSettings:
-    cycle_s: float = 0.25
+STUCK_RESET_M = 0.4
+"""Movement away from where a chaser got stuck that ends its inspection orbit (dt back to cycle_s): more
+than one diagonal minimum move (0.35 m), so a chaser rocking between two points stays in orbit. Tied to
+the Tello's minimum move, not to a lab."""
+MAX_DT_DOUBLINGS = 3
+"""How often a stuck chaser's dt doubles (the paper's boost out of a weak field): 8 x cycle_s at most, a
+longer step than the tracker's gate would believe. Part of the algorithm, not of a lab."""
+REVERSAL_IS_STUCK = True
+"""A command that exactly undoes the previous one (the chaser rocks between two points, the discrete
+field's version of the paper's mock Lagrange point) counts as a stuck cycle."""
+
+Seconds = Annotated[float, Meta(gt=0.0, le=1e5)]
+
+
+class MissionSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fields=True):
+    """The mission: cycle, docking checker, inspection orbit and the rules that fail a chaser."""
+
+    cycle_s: Annotated[float, Meta(ge=0.01, le=10.0)] = 0.25
+    """Guidance cycle: one command per chaser at most this often (the paper's 4 Hz)."""
     preset: Preset = "paper"
+    """Docking checker: paper 0.5 m / 2 cycles, newer 0.3 m / 10 cycles (a MissionControl may name another)."""
     mode: MissionMode = "lab"
-    stuck_cycles: int = 8
+    """lab: a docked chaser lands and frees its port; orbit: it stays and occupies the port."""
+    stuck_cycles: Annotated[int, Meta(ge=1, le=10000)] = 8
     """All-zero commands in a row before a chaser is marked inspection_orbit (and its dt doubles)."""
-    stuck_timeout_s: float = 15.0
+    stuck_timeout_s: Seconds = 15.0
     """Continuous time in inspection orbit after which the chaser ends there."""
-    stuck_reset_m: float = 0.4
-    """Movement away from where it got stuck that ends an inspection orbit (dt back to cycle_s); more than
-    one diagonal minimum move (0.35 m), so a chaser rocking between two points stays in orbit."""
-    reversal_is_stuck: bool = True
-    """A command that exactly undoes the previous one (the chaser rocks between two points, the discrete
-    field's version of the paper's mock Lagrange point) counts as a stuck cycle."""
-    max_dt_doublings: int = 3
-    t_stale_s: float = 1.0
-    t_fail_s: float = 3.0
+    t_stale_s: Seconds = 1.0
+    """A chaser state older than this is not moved on."""
+    t_fail_s: Seconds = 3.0
     """Lost tracking, link down or no drone status for longer than this fails the chaser."""
-    takeoff_timeout_s: float = 20.0
-    battery_min_pct: int = 10
-    max_command_errors: int = 2
+    takeoff_timeout_s: Seconds = 20.0
+    """A chaser not airborne this long after its takeoff was sent fails."""
+    battery_min_pct: Annotated[int, Meta(ge=0, le=100)] = 10
+    """A chaser whose battery reads below this is landed and fails."""
+    max_command_errors: Annotated[int, Meta(ge=1, le=1000)] = 2
     """Consecutive `error` / `timeout` replies that fail a chaser."""
-    pending_timeout_s: float = 10.0
+    pending_timeout_s: Seconds = 10.0
     """A command with no reply for this long no longer blocks the next one."""
-    mission_timeout_s: float = 420.0
+    mission_timeout_s: Seconds = 420.0
+    """The mission ends (every chaser still flying lands) after this long."""
     land_at_end: bool = True
+    """Land every chaser still flying when the mission ends."""
 
     def __post_init__(self) -> None:
         for name in ("cycle_s", "stuck_timeout_s", "t_stale_s", "t_fail_s", "takeoff_timeout_s", "mission_timeout_s"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):
                 raise ValueError(f"Expected {name} > 0, got {value} - at MissionSettings.{name}")
-        if self.stuck_cycles < 1 or self.max_command_errors < 1 or self.max_dt_doublings < 0:
+        if self.stuck_cycles < 1 or self.max_command_errors < 1:
             raise ValueError(
-                "Expected stuck_cycles >= 1, max_command_errors >= 1, max_dt_doublings >= 0, got "
-                f"{self.stuck_cycles}, {self.max_command_errors}, {self.max_dt_doublings} - at MissionSettings"
+                "Expected stuck_cycles >= 1, max_command_errors >= 1, got "
+                f"{self.stuck_cycles}, {self.max_command_errors} - at MissionSettings"
             )
 
     @property
@@ -78,6 +96,10 @@ class MissionSettings:
     @property
     def n_dock(self) -> int:
         return DOCKING_PRESETS[self.preset][1]
+
+    @property
+    def reversal_is_stuck(self) -> bool:
+        return REVERSAL_IS_STUCK
 
 
 TERMINAL: frozenset[str] = frozenset({"docked", "failed"})
@@ -164,7 +186,7 @@ def note_stuck(progress: ChaserProgress, position: np.ndarray, now_s: float, set
     if progress.phase == "approaching":
         progress.stuck_anchor = position.copy()
         events += progress.enter("inspection_orbit", now_s, f"stuck for {progress.stuck_cycles} cycles")
-    if progress.phase == "inspection_orbit" and progress.dt_doublings < settings.max_dt_doublings:
+    if progress.phase == "inspection_orbit" and progress.dt_doublings < MAX_DT_DOUBLINGS:
         # Boost the position change: the field is too weak here for a minimum move (the paper's fix).
         progress.dt_doublings += 1
         progress.dt_s = settings.cycle_s * 2.0**progress.dt_doublings
@@ -186,7 +208,7 @@ def check_orbit_exit(
     if progress.phase != "inspection_orbit" or progress.settled:
         return []
     anchor = progress.stuck_anchor
-    if anchor is not None and float(np.linalg.norm(position - anchor)) > settings.stuck_reset_m:
+    if anchor is not None and float(np.linalg.norm(position - anchor)) > STUCK_RESET_M:
         progress.dt_s, progress.dt_doublings, progress.stuck_cycles = settings.cycle_s, 0, 0
         progress.stuck_anchor = None
         return progress.enter("approaching", now_s, "moved out of the inspection orbit")

@@ -23,13 +23,15 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Annotated, Literal
 
 import msgspec
 import numpy as np
+from msgspec import Meta
 
 from schemas.common import LAB_LIMIT_M
-from schemas.vision import TargetObservation
+from schemas.keys import CHUNK_PATTERN
+from schemas.vision import CORNER_INSET, TargetObservation
 from services.apf.guard import body_box_points, box_lattice, keepout_points
 
 MirrorRule = Literal["single_view", "always", "never"]
@@ -40,25 +42,35 @@ class TargetModelError(ValueError):
     """The observations cannot make a target model (e.g. no valid body point); the text says why."""
 
 
-@dataclass(frozen=True)
-class ModelSettings:
-    inflation: float = 1.75
+MIN_CONFIDENCE = 0.0
+"""Detections the model ignores for low confidence: none. Vision's `thresholds.conf` is the one
+confidence filter; a second one here would only hide what vision was told to send."""
+
+
+class ModelSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fields=True):
+    """The target model rebuilt from the detections every cycle (SPEC section 3)."""
+
+    inflation: Annotated[float, Meta(gt=0.0, le=100.0)] = 1.75
+    """Every target node is moved out from the centroid by this factor (the paper's safety scale)."""
     mirror: MirrorRule = "single_view"
+    """single_view: one camera's nodes are mirrored 180 deg about the target's vertical axis; always: every
+    camera's; never: none."""
     adjacent_nodes: bool = True
     """Add the two attractive nodes on the unseen adjacent faces when mirroring."""
     fragile_repulsive: bool = True
     """Antenna and thruster points are repulsive; False ignores them."""
     arm_root_ports: bool = False
     """Two more docking ports at the solar-array arm roots (body faces on +-y)."""
-    min_confidence: float = 0.0
-    point_inset: float = 0.15
-    """Vision's inset of P2..P5; the guard rebuilds each part's full face from it."""
-    chaser_exclusion_m: float = 0.2
+    chaser_exclusion_m: Annotated[float, Meta(ge=0.0, le=5.0)] = 0.2
     """A non-body point this close to a chaser (where it was at capture) is that chaser; 0 keeps all.
     Half the paper's 18 cm drone, plus the depth error at 3 m and the box centre's offset from the
-    drone's: the campaign's chaser detections lie within 0.15 m of the chaser, the target's parts
-    beyond 0.3 m of any chaser the guard keeps clear. Body points are kept: a chaser the mocap pins to
-    the body (a foil ghost) must not delete the body the ghost check compares it with."""
+    drone's: chaser detections lie within 0.15 m of the chaser, the target's parts beyond 0.3 m of any
+    chaser the guard keeps clear. Body points are kept: a chaser the mocap pins to the body (a foil
+    ghost) must not delete the body the ghost check compares it with. Off under `guidance = "paper"`."""
+
+    @property
+    def min_confidence(self) -> float:
+        return MIN_CONFIDENCE
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.inflation) and self.inflation > 0):
@@ -237,8 +249,8 @@ def build_target_model(
     nodes += center
     split = len(nodes) - len(repulsive) * (2 if mirrored else 1)
     repulsive_parts = _REPULSIVE_PARTS + (_FRAGILE_PARTS if settings.fragile_repulsive else ())
-    keepout = keepout_points(observations, repulsive_parts, settings.point_inset)
-    body_face = keepout_points(observations, ("body",), settings.point_inset)
+    keepout = keepout_points(observations, repulsive_parts, CORNER_INSET)
+    body_face = keepout_points(observations, ("body",), CORNER_INSET)
     if mirrored and len(keepout):
         keepout = np.concatenate([keepout, mirror_about_vertical(keepout, center)])
     body_keepout = body_box_points(body_face, mirror_about_vertical(body_face, center)) if mirrored else body_face
@@ -272,33 +284,55 @@ _PLAUSIBLE_SIZE = (0.5, 2.0)
 """A measured half extent outside these multiples of the nominal one is a misread face: nominal is kept."""
 
 
-@dataclass(frozen=True)
-class CentroidSettings:
+CENTROID_TAU_S = 4.0
+"""Smoothing time constant of the vision centroid: 8 of the paper's 2 FPS frames. The centroid does not move
+(the target spins in place on its platform), so a slow filter only removes depth noise: under the paper's
+RealSense fault (test 5) one frame's estimate scatters by about 0.17 m along the view ray. A property of the
+D435i's depth noise, not of a lab."""
+CENTROID_GATE_M = 0.35
+"""A frame whose centroid lies further than this from the smoothed one is ignored: twice the per-frame
+scatter under the RealSense fault, so good frames are rarely lost, while a box on the wrong thing (a panel,
+a drone: 0.5 m and more from the body) is. Follows from the target's geometry and the camera's noise."""
+CENTROID_MAX_REJECTS = 5
+"""After this many frames in a row beyond the gate the target has moved (or the first frame was bad): the
+filter restarts at their median."""
+
+Metres = Annotated[float, Meta(ge=-1e4, le=1e4)]
+Metres3 = tuple[Metres, Metres, Metres]
+CameraId = Annotated[str, Meta(pattern=CHUNK_PATTERN, min_length=1, max_length=64)]
+Size = Annotated[float, Meta(gt=0.0, le=100.0)]
+
+
+class CentroidSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fields=True):
     """Where the target's centroid comes from, and how the vision estimate is smoothed."""
 
     source: CentroidSource = "vision"
     """vision: estimated from the body detections (SPEC 9); tracker: the tracked target rigid body while it
-    is fresh, else `GuidanceSettings.centroid_m`; fixed: always `centroid_m` (unit tests, debugging)."""
-    body_size_m: tuple[float, float, float] = NOMINAL_BODY_SIZE_M
+    is fresh, else `position_m`; fixed: always `position_m` (unit tests, debugging)."""
+    position_m: Metres3 = (0.0, 0.0, 0.0)
+    """Target centroid in the APF frame for source fixed (and tracker while the tracker does not report the
+    target); vision's prior for a camera of unknown position."""
+    body_size_m: tuple[Size, Size, Size] = NOMINAL_BODY_SIZE_M
     """Nominal body box (extent along APF x, y, z): used along every axis whose two opposite faces are not
     both seen (one camera sees one face of each axis at most)."""
-    camera_positions_m: Mapping[str, tuple[float, float, float]] = field(default_factory=dict)
-    """Each camera's optical centre in the APF frame (the translation of vision's camera->APF extrinsics):
-    the rays along which vision measured the body points' depth. An observation's own
-    `camera_position_m` comes first. A camera known neither way is assumed to look at
-    the prior centroid from far beyond the points it sees, which holds only while the target lies within
-    half its extent of that prior."""
-    tau_s: float = 4.0
-    """Smoothing time constant: 8 of the paper's 2 FPS frames. The centroid does not move (the target spins
-    in place on its platform), so a slow filter only removes depth noise: under the paper's RealSense fault
-    (test 5) one frame's estimate scatters by about 0.17 m along the view ray."""
-    gate_m: float = 0.35
-    """A frame whose estimate lies further than this from the smoothed one is ignored: twice the per-frame
-    scatter under the RealSense fault, so good frames are rarely lost, while a box on the wrong thing (a
-    panel, a drone: 0.5 m and more from the body) is."""
-    max_rejects: int = 5
-    """After this many frames in a row beyond the gate the target has moved (or the first frame was bad):
-    the filter restarts at their median (1 s at the campaign camera's 5 FPS)."""
+    camera_positions_m: dict[CameraId, Metres3] = {}
+    """Each camera's optical centre in the APF frame (the translation of vision's camera->APF extrinsics),
+    e.g. `{"cam0": [-3, 0, -1.2]}`: the rays along which vision measured the body points' depth. An
+    observation's own `camera_position_m` comes first. A camera known neither way is assumed to look at
+    position_m from far beyond the points it sees, which holds only while the target lies within half its
+    extent of that prior."""
+
+    @property
+    def tau_s(self) -> float:
+        return CENTROID_TAU_S
+
+    @property
+    def gate_m(self) -> float:
+        return CENTROID_GATE_M
+
+    @property
+    def max_rejects(self) -> int:
+        return CENTROID_MAX_REJECTS
 
     def __post_init__(self) -> None:
         size = np.asarray(self.body_size_m, dtype=np.float64)
@@ -311,12 +345,6 @@ class CentroidSettings:
                 raise ValueError(
                     f"Expected 3 finite metres, got {where} - at CentroidSettings.camera_positions_m[{camera!r}]"
                 )
-        if not (math.isfinite(self.tau_s) and self.tau_s > 0):
-            raise ValueError(f"Expected tau_s > 0, got {self.tau_s} - at CentroidSettings.tau_s")
-        if not (math.isfinite(self.gate_m) and self.gate_m > 0):
-            raise ValueError(f"Expected gate_m > 0, got {self.gate_m} - at CentroidSettings.gate_m")
-        if self.max_rejects < 1:
-            raise ValueError(f"Expected max_rejects >= 1, got {self.max_rejects} - at CentroidSettings.max_rejects")
 
 
 @dataclass(frozen=True)

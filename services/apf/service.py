@@ -242,7 +242,7 @@ class ApfService:
             self.start(f"auto-{clock.wall_ns() // 1_000_000}", list(config.chaser_ids))
         # The grid is in integer nanoseconds: in float seconds, a wake-up exactly k cycles late could
         # floor to k - 1 and put the next slot 1e-14 s ahead, which a clock runs at once.
-        cycle_ns = round(config.cycle_s * 1e9)
+        cycle_ns = round(config.mission.cycle_s * 1e9)
         next_ns = clock.now_ns()
         while not stop.is_set():
             next_ns += cycle_ns

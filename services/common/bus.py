@@ -18,7 +18,7 @@ import zenoh
 from schemas.common import Header, Message
 from schemas.registry import SchemaError, decode_checked, encode, schema_for_key
 from services.common.clock import Clock
-from services.common.config import RuntimeConfig
+from services.common.config import RuntimeConfig, ZenohSettings, explicit_settings
 from services.common.health import Health
 from services.common.logs import RateLimitedLog
 
@@ -29,17 +29,33 @@ log = logging.getLogger("marvin.bus")
 
 
 def zenoh_config(config: RuntimeConfig) -> zenoh.Config:
-    """The session's Zenoh config: an optional file first, the zenoh_* settings on top."""
-    conf = zenoh.Config.from_file(config.zenoh_config) if config.zenoh_config else zenoh.Config()
-    conf.insert_json5("mode", json.dumps(config.zenoh_mode))
-    if config.zenoh_connect:
-        conf.insert_json5("connect/endpoints", json.dumps(config.zenoh_connect))
-    if config.zenoh_listen:
-        conf.insert_json5("listen/endpoints", json.dumps(config.zenoh_listen))
-    conf.insert_json5("scouting/multicast/enabled", json.dumps(config.zenoh_multicast_scouting))
-    conf.insert_json5("transport/link/tx/lease", str(config.zenoh_lease_ms))
-    # Keep-alive a few times per lease so a frozen peer is noticed within one lease.
-    conf.insert_json5("transport/link/tx/keep_alive", "4")
+    """The session's Zenoh config. Without a file: the zenoh settings. With `zenoh.config`: the file, and on
+    top of it only the settings given explicitly (TOML, env, flag) or changed in code, so a TLS client file
+    saying `mode: "client"` stays a client whatever the defaults say."""
+    settings = config.zenoh
+    if not settings.config:
+        conf = zenoh.Config()
+        chosen = {"mode", "connect", "listen", "multicast_scouting", "lease_ms"}
+    else:
+        conf = zenoh.Config.from_file(settings.config)
+        explicit, default = explicit_settings(config), ZenohSettings()
+        chosen = {
+            name
+            for name in ("mode", "connect", "listen", "multicast_scouting", "lease_ms")
+            if f"zenoh.{name}" in explicit or getattr(settings, name) != getattr(default, name)
+        }
+    if "mode" in chosen:
+        conf.insert_json5("mode", json.dumps(settings.mode))
+    if "connect" in chosen and settings.connect:
+        conf.insert_json5("connect/endpoints", json.dumps(settings.connect))
+    if "listen" in chosen and settings.listen:
+        conf.insert_json5("listen/endpoints", json.dumps(settings.listen))
+    if "multicast_scouting" in chosen:
+        conf.insert_json5("scouting/multicast/enabled", json.dumps(settings.multicast_scouting))
+    if "lease_ms" in chosen:
+        conf.insert_json5("transport/link/tx/lease", str(settings.lease_ms))
+        # Keep-alive a few times per lease so a frozen peer is noticed within one lease.
+        conf.insert_json5("transport/link/tx/keep_alive", "4")
     return conf
 
 

@@ -71,7 +71,7 @@ class ServiceContext(Generic[C]):
         try:
             self._session = zenoh.open(zenoh_config(self.config))
         except zenoh.ZError as exc:
-            raise ConfigError(f"setting `zenoh_*`: Zenoh cannot open a session with it: {exc}") from None
+            raise ConfigError(f"setting `zenoh.*`: Zenoh cannot open a session with it: {exc}") from None
         try:
             self._bus = Bus(self._session, self.source, self.clock, self.health)
             if isinstance(self.clock, BusClock):
@@ -170,7 +170,7 @@ def run_service(name: str, config_cls: type[C], body: Body[C], argv: Sequence[st
     except ConfigError as exc:
         print(f"{prog}: {exc}", file=sys.stderr)
         return EXIT_BAD_CONFIG
-    setup_logging(config.log_level, config.log_format)
+    setup_logging(config.log.level, config.log.format)
     context = ServiceContext(name, config)
     install_signal_handlers(context.stop)
     try:

@@ -1,4 +1,5 @@
-"""Settings of `marvin-tello-gateway` (each also as env `MARVIN_<NAME>` and flag `--name`)."""
+"""Settings of `marvin-tello-gateway`: a few leaves and the sections `[link]` (each drone's SDK link) and
+`[safety]` (what the gateway does alone), e.g. env `MARVIN_LINK_MAX_RETRIES`, flag `--link.max-retries`."""
 
 from __future__ import annotations
 
@@ -12,9 +13,12 @@ from services.common.config import ConfigError, RuntimeConfig
 from services.tello_gateway.core import SafetySettings
 from services.tello_gateway.link import LinkSettings
 
-Seconds = Annotated[float, Meta(gt=0.0, le=3600.0)]
-OptionalSeconds = Annotated[float, Meta(ge=0.0, le=3600.0)]
 Port = Annotated[int, Meta(ge=0, le=65535)]
+
+
+TICK_S = 0.01
+"""The gateway's timer loop runs this often (timeouts, keep-alives, the watchdog): far finer than any
+timeout it checks, so nothing a lab would tune."""
 
 
 class GatewayConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
@@ -23,52 +27,17 @@ class GatewayConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     drones: dict[str, str] = {}
     """Drone id -> "ip" or "ip:port" (port defaults to `command_port`), e.g. `d1=127.0.0.2,d2=127.0.0.3`."""
     command_port: Port = 8889
+    """The drones' SDK command port."""
     state_port: Port = 8890
     """Local port the drones' state strings arrive on (one socket for all, demultiplexed by source IP)."""
     listen_host: str = "0.0.0.0"
     """Local address of the command sockets and the state socket."""
-    command_timeout_s: Seconds = 1.0
-    takeoff_timeout_s: Seconds = 20.0
-    land_timeout_s: Seconds = 15.0
-    go_timeout_margin_s: Seconds = 5.0
-    max_retries: Annotated[int, Meta(ge=0, le=10)] = 2
-    """Re-sends of a command that is safe to repeat (never a `go` or `takeoff`)."""
-    handshake_retry_s: Seconds = 1.0
-    keepalive_s: OptionalSeconds = 5.0
-    """Idle drones get `battery?` this often so they never land themselves (the Tello does after 15 s); 0: off."""
-    link_timeout_s: Seconds = 3.0
-    quarantine_s: Seconds = 2.0
-    """After a motion command timed out, wait at least this long (and for the drone to be at rest)."""
-    stray_wait_s: OptionalSeconds = 0.5
-    """After a re-sent or interrupted command, wait this long for the replies it may still get before the next
-    command goes out, so none is taken for that one's reply."""
-    watchdog_s: OptionalSeconds = 2.0
-    """No command from guidance for this long with nothing to do -> `stop` (hover); 0: off."""
-    orphan_land_s: OptionalSeconds = 10.0
-    """Flying, no guidance liveliness token and no command for this long -> land; 0: off (hover for ever)."""
-    battery_land_pct: Annotated[int, Meta(ge=0, le=100)] = 15
     status_rate_hz: Annotated[float, Meta(ge=5.0, le=100.0)] = 10.0
-    tick_s: Annotated[float, Meta(gt=0.0, le=1.0)] = 0.01
+    """DroneStatus messages per second per drone."""
     guidance_service: Annotated[str, Meta(pattern=CHUNK_PATTERN, max_length=64)] = "apf"
     """Its liveliness tokens `marvin/<lab>/alive/<guidance_service>/*`: seen, then all gone -> land."""
-
-    def link_settings(self) -> LinkSettings:
-        return LinkSettings(
-            command_timeout_s=self.command_timeout_s,
-            takeoff_timeout_s=self.takeoff_timeout_s,
-            land_timeout_s=self.land_timeout_s,
-            go_timeout_margin_s=self.go_timeout_margin_s,
-            max_retries=self.max_retries,
-            handshake_retry_s=self.handshake_retry_s,
-            keepalive_s=self.keepalive_s,
-            link_timeout_s=self.link_timeout_s,
-            quarantine_s=self.quarantine_s,
-            battery_land_pct=self.battery_land_pct,
-            stray_wait_s=self.stray_wait_s,
-        )
-
-    def safety_settings(self) -> SafetySettings:
-        return SafetySettings(watchdog_s=self.watchdog_s, orphan_land_s=self.orphan_land_s)
+    link: LinkSettings = LinkSettings()
+    safety: SafetySettings = SafetySettings()
 
     def drone_addresses(self) -> dict[str, tuple[str, int]]:
         """Parsed `drones`; ConfigError naming the entry when one is not `ip[:port]`."""

@@ -16,20 +16,21 @@ Datagrams from addresses that are not a configured drone are counted (`unknown_s
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import msgspec
 
 from schemas.tello import DroneCommand
-from services.tello_gateway.link import DroneLink, Effect, LinkSettings, Report
+from services.tello_gateway.link import DroneLink, Effect, LinkSettings, OptionalSeconds, Report
 
 _TEXT_MAX = 1024
 
 
-@dataclass(frozen=True)
-class SafetySettings:
-    watchdog_s: float = 2.0
-    """0 disables the watchdog."""
-    orphan_land_s: float = 10.0
-    """0: a flying drone with no guidance is kept hovering for ever."""
+class SafetySettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fields=True):
+    """What the gateway does on its own when guidance goes quiet or away."""
+
+    watchdog_s: OptionalSeconds = 2.0
+    """No command from guidance for this long with nothing to do -> `stop` (hover); 0: off."""
+    orphan_land_s: OptionalSeconds = 10.0
+    """Flying, no guidance liveliness token and no command for this long -> land; 0: off (hover for ever)."""
 
 
 class GatewayCore:

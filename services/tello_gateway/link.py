@@ -26,6 +26,10 @@ Rules (the Tello's own behaviour dictates them):
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Annotated
+
+import msgspec
+from msgspec import Meta
 
 from schemas.common import Header
 from schemas.tello import Action, CommandReply, DroneCommand, Emergency, Go, Stop, Takeoff, go_refusal
@@ -36,23 +40,40 @@ PREEMPTING_VERBS = frozenset({"stop", "emergency"})
 MOTION_VERBS = frozenset({"takeoff", "go"})
 
 
-@dataclass(frozen=True)
-class LinkSettings:
-    command_timeout_s: float = 1.0
-    takeoff_timeout_s: float = 20.0
-    land_timeout_s: float = 15.0
-    go_timeout_margin_s: float = 5.0
+Seconds = Annotated[float, Meta(gt=0.0, le=3600.0)]
+OptionalSeconds = Annotated[float, Meta(ge=0.0, le=3600.0)]
+
+AT_REST_S = 0.5
+"""The state stream must show a drone still (fresh and without a gap) this long before it counts as at rest:
+five of the Tello's 10 Hz state packets, a property of the drone, not of a lab."""
+
+
+class LinkSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fields=True):
+    """One drone's SDK link: timeouts, re-sends, keep-alive and quarantine."""
+
+    command_timeout_s: Seconds = 1.0
+    """A command other than takeoff, land or go with no reply for this long has timed out."""
+    takeoff_timeout_s: Seconds = 20.0
+    """How long a takeoff may take before it has timed out."""
+    land_timeout_s: Seconds = 15.0
+    """How long a land may take before it has timed out."""
+    go_timeout_margin_s: Seconds = 5.0
     """A `go` may take distance / speed plus this long before it times out."""
-    max_retries: int = 2
-    handshake_retry_s: float = 1.0
-    keepalive_s: float = 5.0
-    link_timeout_s: float = 3.0
-    quarantine_s: float = 2.0
-    at_rest_s: float = 0.5
-    battery_land_pct: int = 15
+    max_retries: Annotated[int, Meta(ge=0, le=10)] = 2
+    """Re-sends of a command that is safe to repeat (never a `go` or `takeoff`)."""
+    handshake_retry_s: Seconds = 1.0
+    """The SDK handshake (`command`) is sent again this often until the drone answers."""
+    keepalive_s: OptionalSeconds = 5.0
+    """Idle drones get `battery?` this often so they never land themselves (the Tello does after 15 s); 0: off."""
+    link_timeout_s: Seconds = 3.0
+    """No datagram from a drone for this long: its link is down."""
+    quarantine_s: Seconds = 2.0
+    """After a motion command timed out, wait at least this long (and for the drone to be at rest)."""
+    battery_land_pct: Annotated[int, Meta(ge=0, le=100)] = 15
     """Below this the drone is landed and takeoff / go are refused."""
-    stray_wait_s: float = 0.5
-    """How long the replies still owed by a re-sent or interrupted command are waited for."""
+    stray_wait_s: OptionalSeconds = 0.5
+    """After a re-sent or interrupted command, wait this long for the replies it may still get before the next
+    command goes out, so none is taken for that one's reply."""
 
 
 ON_FLOOR_CM = 30
@@ -344,7 +365,7 @@ class DroneLink:
     def _at_rest(self, now_s: float) -> bool:
         """The state stream, fresh and without a gap, has shown the drone still for `at_rest_s`."""
         fresh = self.last_state_s is not None and now_s - self.last_state_s <= STATE_GAP_S
-        still = self.still_since_s is not None and now_s - self.still_since_s >= self.settings.at_rest_s
+        still = self.still_since_s is not None and now_s - self.still_since_s >= AT_REST_S
         return fresh and still
 
     def _finished_unheard(self, flight: InFlight, now_s: float) -> bool:

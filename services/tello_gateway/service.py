@@ -22,7 +22,7 @@ from services.common.bus import Bus, TypedPublisher
 from services.common.clock import Clock
 from services.common.config import ConfigError
 from services.common.health import Health
-from services.tello_gateway.config import GatewayConfig
+from services.tello_gateway.config import TICK_S, GatewayConfig
 from services.tello_gateway.core import GatewayCore
 from services.tello_gateway.link import Effect, Report, Send
 
@@ -41,7 +41,7 @@ class TelloGateway:
         self.health = health
         self.addresses = config.drone_addresses()
         ips = {drone_id: host for drone_id, (host, _port) in self.addresses.items()}
-        self.core = GatewayCore(ips, config.link_settings(), config.safety_settings())
+        self.core = GatewayCore(ips, config.link, config.safety)
         self._lock = threading.Lock()
         self._stop = threading.Event()
         self._sockets: dict[str, socket.socket] = {}
@@ -197,7 +197,7 @@ class TelloGateway:
     def _timer_loop(self) -> None:
         period = 1.0 / self.config.status_rate_hz
         next_status = self.clock.now_s()
-        while self.clock.sleep(self.config.tick_s, self._stop):
+        while self.clock.sleep(TICK_S, self._stop):
             try:
                 now = self.clock.now_s()
                 with self._lock:

@@ -1,4 +1,5 @@
-"""marvin-tracker-bridge settings (TOML, env MARVIN_<FIELD>, or --field-name flags)."""
+"""marvin-tracker-bridge settings: the NatNet client's leaves and the `[track]` section (env
+`MARVIN_TRACK_V_MAX_MPS`, flag `--track.v-max-mps`)."""
 
 from __future__ import annotations
 
@@ -9,14 +10,19 @@ import numpy as np
 from msgspec import Meta
 
 from services.common.config import ConfigError, RuntimeConfig
+from services.tracker_bridge.core import CoreSettings, TrackSettings
 from sim.world import WORLD_TO_APF, WORLD_TO_MOTIVE
 
 # Default: Motive's Y-up frame of the simulated lab (world -> Motive is WORLD_TO_MOTIVE), so the
 # simulator works out of the box. A real lab measures its own and sets it.
 DEFAULT_MOTIVE_TO_APF = [float(v) for v in (WORLD_TO_APF @ WORLD_TO_MOTIVE.T).reshape(9)]
 
+MODEL_REQUEST_INTERVAL_S = 1.0
+"""Least time between model-definition requests triggered by unknown rigid body ids: one a second keeps a
+renamed body from flooding Motive and is found within a second; NatNet pacing, not a lab's choice. (The
+client's CONNECT retry and unicast keep-alive, once a second each, are its defaults for the same reason.)"""
+
 Port = Annotated[int, Meta(ge=0, le=65535)]
-Positive = Annotated[float, Meta(gt=0.0, le=1e6)]
 
 
 class TrackerConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
@@ -27,20 +33,19 @@ class TrackerConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     local_address: str = "0.0.0.0"
     """Interface for the command socket and the multicast membership (set it on a multi-NIC board)."""
     command_port: Port = 1510
+    """Motive's NatNet command port."""
     data_port: Port = 1511
+    """The NatNet data (frame) port."""
     multicast: bool = True
     """False: unicast (frames arrive on the command socket; keep-alives are sent)."""
     multicast_group: str = "239.255.42.99"
+    """Motive's multicast address (its default)."""
     accept_any_source: bool = False
     """Take NatNet datagrams from any address; by default only server_address's are (another host on
     the multicast group, or a forged datagram, must not move a chaser). For a Motive that streams from
     another address than it answers commands on."""
     natnet_version: str = ""
     """Force a NatNet version (e.g. '3.0'); empty = the server's from NAT_SERVERINFO (4.1 if a capture has none)."""
-    connect_retry_s: Positive = 1.0
-    keepalive_period_s: Positive = 1.0
-    model_request_interval_s: Positive = 1.0
-    """Least time between model-definition requests triggered by unknown rigid body ids."""
     bodies: dict[str, str] = msgspec.field(default_factory=lambda: {"d1": "d1", "d2": "d2", "d3": "d3"})
     """Motive rigid body name -> chaser id."""
     target_body: str = ""
@@ -52,27 +57,26 @@ class TrackerConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     motive_to_apf_translation_m: Annotated[list[float], Meta(min_length=3, max_length=3)] = msgspec.field(
         default_factory=lambda: [0.0, 0.0, 0.0]
     )
-    v_max_mps: Positive = 3.0
-    """Jump gate: a sample farther than v_max * dt + jump_margin_m from the last good one is rejected."""
-    jump_margin_m: Annotated[float, Meta(ge=0.0, le=10.0)] = 0.05
-    max_jump_m: Annotated[float, Meta(gt=0.0, le=100.0)] = 0.5
-    """However long the gap, a live track never moves further than this in one sample (a dropout
-    must not open the gate for a ghost at the target's foil)."""
-    t_stale_s: Positive = 0.5
-    confirm_frames: Annotated[int, Meta(ge=1, le=10000)] = 12
-    """A body that reappears beyond the gate is accepted after this many mutually consistent frames."""
-    acquire_frames: Annotated[int, Meta(ge=1, le=10000)] = 3
-    """A body's first fix needs this many mutually consistent frames (confirm_frames is for reappearing)."""
-    velocity_tau_s: Annotated[float, Meta(ge=0.0, le=10.0)] = 0.04
-    """Time constant of the exponential filter on finite-difference velocity; 0 = raw difference."""
-    max_gap_s: Positive = 0.25
-    """A gap in good samples longer than this restarts the velocity estimate."""
+    """The translation t of p_apf = R @ p_motive + t."""
     decimation: Annotated[int, Meta(ge=1, le=1000)] = 1
     """Publish every Nth mocap frame."""
     replay: str = ""
     """pcap/pcapng capture of NatNet traffic to replay instead of a live stream."""
     replay_max_speed: bool = False
     """Replay as fast as possible instead of at the recorded pace."""
+    track: TrackSettings = TrackSettings()
+
+
+def core_settings(config: TrackerConfig) -> CoreSettings:
+    """The core's settings: the bodies, the checked Motive -> APF transform and the track section as it is."""
+    rotation, translation = motive_to_apf(config)
+    return CoreSettings(
+        bodies=dict(config.bodies),
+        target_body=config.target_body,
+        rotation=tuple(float(v) for v in rotation.reshape(9)),
+        translation=(float(translation[0]), float(translation[1]), float(translation[2])),
+        track=config.track,
+    )
 
 
 def motive_to_apf(config: TrackerConfig) -> tuple[np.ndarray, np.ndarray]:

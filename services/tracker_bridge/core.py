@@ -24,8 +24,10 @@ from __future__ import annotations
 import math
 from collections import Counter
 from dataclasses import dataclass, field
+from typing import Annotated
 
-import numpy as np
+import msgspec
+from msgspec import Meta
 
 from schemas.common import LAB_LIMIT_M
 from schemas.tracker import RigidBodyState
@@ -36,41 +38,41 @@ Vec = tuple[float, float, float]
 TARGET_ID = "target"
 
 
-@dataclass(frozen=True)
-class CoreSettings:
+Positive = Annotated[float, Meta(gt=0.0, le=1e6)]
+Frames = Annotated[int, Meta(ge=1, le=10000)]
+
+
+class TrackSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fields=True):
+    """How raw rigid-body samples become tracks: the jump gate, (re)acquisition, velocity, staleness."""
+
+    v_max_mps: Positive = 3.0
+    """Jump gate: a sample farther than v_max * dt + jump_margin_m from the last good one is rejected."""
+    jump_margin_m: Annotated[float, Meta(ge=0.0, le=10.0)] = 0.05
+    """The gate's allowance for mocap noise on top of v_max * dt."""
+    max_jump_m: Annotated[float, Meta(gt=0.0, le=100.0)] = 0.5
+    """However long the gap, a live track never moves further than this in one sample (a dropout
+    must not open the gate for a ghost at the target's foil)."""
+    t_stale_s: Positive = 0.5
+    """A body without a good sample for this long is published as stale."""
+    confirm_frames: Frames = 12
+    """A body that reappears beyond the gate is accepted after this many mutually consistent frames."""
+    acquire_frames: Frames = 3
+    """A body's first fix needs this many mutually consistent frames (confirm_frames is for reappearing)."""
+    velocity_tau_s: Annotated[float, Meta(ge=0.0, le=10.0)] = 0.04
+    """Time constant of the exponential filter on finite-difference velocity; 0 = raw difference."""
+    max_gap_s: Positive = 0.25
+    """A gap in good samples longer than this restarts the velocity estimate."""
+
+
+class CoreSettings(msgspec.Struct, frozen=True, kw_only=True):
+    """Everything the core reads: which bodies, the Motive -> APF transform, and the track rules."""
+
     bodies: dict[str, str]
+    """Motive rigid body name -> chaser id."""
     target_body: str = ""
     rotation: tuple[float, ...] = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
     translation: Vec = (0.0, 0.0, 0.0)
-    v_max_mps: float = 3.0
-    jump_margin_m: float = 0.05
-    max_jump_m: float = 0.5
-    t_stale_s: float = 0.5
-    confirm_frames: int = 12
-    acquire_frames: int = 3
-    velocity_tau_s: float = 0.04
-    max_gap_s: float = 0.25
-
-    @classmethod
-    def from_config(cls, config: object, rotation: np.ndarray, translation: np.ndarray) -> CoreSettings:
-        names = (
-            "bodies",
-            "target_body",
-            "v_max_mps",
-            "jump_margin_m",
-            "max_jump_m",
-            "t_stale_s",
-            "confirm_frames",
-            "acquire_frames",
-            "velocity_tau_s",
-            "max_gap_s",
-        )
-        values = {n: getattr(config, n) for n in names}
-        return cls(
-            rotation=tuple(float(v) for v in rotation.reshape(9)),
-            translation=(float(translation[0]), float(translation[1]), float(translation[2])),
-            **values,
-        )
+    track: TrackSettings = TrackSettings()
 
 
 @dataclass
@@ -188,7 +190,7 @@ class TrackerCore:
         return FrameResult(chasers=chasers, target=target, unknown_ids=unknown)
 
     def _update(self, track: _Track, sample: tuple[Vec, tuple[float, float, float, float], float], t_s: float) -> bool:
-        s = self.settings
+        s = self.settings.track
         position, orientation, error = sample
         dt = t_s - track.t_s
         if track.has_fix and dt < -s.t_stale_s:
@@ -238,7 +240,7 @@ class TrackerCore:
     def _accept(
         self, track: _Track, p: Vec, q: tuple[float, float, float, float], error: float, t_s: float, dt: float
     ) -> None:
-        s = self.settings
+        s = self.settings.track
         if dt > s.max_gap_s or track.samples == 0:
             velocity: Vec = (0.0, 0.0, 0.0)
             track.samples = 1
@@ -255,7 +257,7 @@ class TrackerCore:
     def _state(
         self, track: _Track, out_id: str, accepted: bool, t_s: float, stamp_ns: int, frame_number: int
     ) -> RigidBodyState:
-        stale = (t_s - track.t_s) > self.settings.t_stale_s
+        stale = (t_s - track.t_s) > self.settings.track.t_stale_s
         return RigidBodyState(
             id=out_id,
             position_m=track.position,

@@ -20,8 +20,8 @@ from services.common.service import ServiceContext
 from services.tracker_bridge import pcap
 from services.tracker_bridge.bridge import BridgeSession, Published
 from services.tracker_bridge.client import NatNetClient
-from services.tracker_bridge.config import TrackerConfig, motive_to_apf
-from services.tracker_bridge.core import CoreSettings, TrackerCore
+from services.tracker_bridge.config import MODEL_REQUEST_INTERVAL_S, TrackerConfig, core_settings
+from services.tracker_bridge.core import TrackerCore
 from services.tracker_bridge.natnet.wire import Version
 
 NAME = "tracker_bridge"
@@ -32,16 +32,15 @@ class TrackerBridge:
 
     def __init__(self, ctx: ServiceContext[TrackerConfig]) -> None:
         config = ctx.config
-        rotation, translation = motive_to_apf(config)
         self.ctx = ctx
-        self.core = TrackerCore(CoreSettings.from_config(config, rotation, translation))
+        self.core = TrackerCore(core_settings(config))
         forced = Version.parse(config.natnet_version) if config.natnet_version else None
         self.session = BridgeSession(
             self.core,
             forced_version=forced,
             request_model_definitions=self._request_model_definitions,
-            model_request_interval_ns=round(config.model_request_interval_s * 1e9),
-            restart_gap_ns=round(config.t_stale_s * 1e9),
+            model_request_interval_ns=round(MODEL_REQUEST_INTERVAL_S * 1e9),
+            restart_gap_ns=round(config.track.t_stale_s * 1e9),
         )
         self.client: NatNetClient | None = None
         self._publisher = ctx.bus.publisher(ctx.keys.chasers(), ChaserStates)
@@ -123,7 +122,7 @@ class TrackerBridge:
 
     def watchdog(self) -> None:
         """Republish the last states as stale while no frame arrives (Motive gone, cable out)."""
-        period = self.ctx.config.t_stale_s
+        period = self.ctx.config.track.t_stale_s
         while self.ctx.clock.sleep(period, self.ctx.stop):
             with self._lock:
                 self._report_foreign()
@@ -186,8 +185,6 @@ def body(ctx: ServiceContext[TrackerConfig]) -> None:
             local_address=config.local_address,
             clock=ctx.clock,
             on_packet=bridge.feed,
-            connect_retry_s=config.connect_retry_s,
-            keepalive_period_s=config.keepalive_period_s,
             accept_any_source=config.accept_any_source,
         )
         # Attached before it starts: Motive's first reply can be handled before start() returns.

@@ -15,34 +15,38 @@ Everything is vectorised over all points of a frame.
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass
+from typing import Annotated
 
+import msgspec
 import numpy as np
+from msgspec import Meta
 
 from schemas.common import LAB_LIMIT_M
-from schemas.vision import PART_CLASSES, CameraIntrinsics, Detection, TargetPoint
+from schemas.vision import CORNER_INSET, PART_CLASSES, CameraIntrinsics, Detection, TargetPoint
 from services.vision.deproject import deproject
 from services.vision.postprocess import Boxes
 
+SPREAD_FACTOR = 1.0
+"""A point whose depth differs from its part's reference by more than this many times the box's larger side
+(in metres at that depth) lies off the part: a part is about as deep as it is wide. Geometry, not a lab's
+choice."""
+MIN_SPREAD_M = 0.15
+"""The least such allowance: a small or far box still spans the depth noise of the D435i at range."""
 
-@dataclass(frozen=True)
-class DepthPolicy:
-    inset: float = 0.15
-    window_px: int = 5
+
+class DepthPolicy(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fields=True):
+    """How each of the five points of a box reads its depth."""
+
+    window_px: Annotated[int, Meta(ge=1, le=31)] = 5
     """Side of the square median window (odd)."""
-    min_valid_px: int = 3
-    min_depth_m: float = 0.3
-    max_depth_m: float = 6.0
-    spread_factor: float = 1.0
-    min_spread_m: float = 0.15
+    min_valid_px: Annotated[int, Meta(ge=1)] = 3
+    """A point needs at least this many valid depth pixels in its window."""
+    min_depth_m: Annotated[float, Meta(gt=0.0)] = 0.3
+    """Closer depth pixels are holes (the D435i's minimum range)."""
+    max_depth_m: Annotated[float, Meta(gt=0.0)] = 6.0
+    """Further depth pixels are holes (beyond the lab)."""
 
     def __post_init__(self) -> None:
-        if not (self.spread_factor > 0 and self.min_spread_m >= 0):
-            raise ValueError(
-                f"Expected spread_factor > 0 and min_spread_m >= 0, got {self.spread_factor}, {self.min_spread_m}"
-            )
-        if not 0.0 <= self.inset < 0.5:
-            raise ValueError(f"Expected inset in [0, 0.5), got {self.inset}")
         if self.window_px < 1 or self.window_px % 2 == 0:
             raise ValueError(f"Expected an odd window_px >= 1, got {self.window_px}")
         if not 1 <= self.min_valid_px <= self.window_px**2:
@@ -105,6 +109,24 @@ class Extrinsics:
         return points_camera @ self.rotation.T + self.translation_m
 
 
+class CameraPose(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fields=True):
+    """The camera -> APF transform as configured: a 4x4 matrix, or a translation and a quaternion."""
+
+    matrix: list[list[float]] = []
+    """Camera -> APF, 4x4 row-major (p_apf = T @ p_camera, camera axes x right, y down, z forward).
+    Takes precedence over the translation + quaternion pair when given."""
+    translation_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    """Camera origin in the APF frame."""
+    quaternion_xyzw: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
+    """Rotation camera -> APF."""
+
+    def extrinsics(self) -> Extrinsics:
+        """ValueError naming what is wrong with the transform."""
+        if self.matrix:
+            return Extrinsics.from_matrix(self.matrix)
+        return Extrinsics.from_translation_quaternion(self.translation_m, self.quaternion_xyzw)
+
+
 @functools.lru_cache(maxsize=8)
 def _point_weights(inset: float) -> np.ndarray:
     """(4, 10) weights: xyxy (N, 4) @ W = (N, 10) rows u1, v1, ..., u5, v5 of P1..P5 (one call per frame).
@@ -121,7 +143,7 @@ def _point_weights(inset: float) -> np.ndarray:
     return weights
 
 
-def image_points(xyxy: np.ndarray, inset: float) -> np.ndarray:
+def image_points(xyxy: np.ndarray, inset: float = CORNER_INSET) -> np.ndarray:
     """Boxes (N, 4) -> (N, 5, 2) pixel coordinates of P1..P5 (continuous, pixel edges at integers)."""
     return (np.asarray(xyxy, dtype=np.float64) @ _point_weights(inset)).reshape(-1, 5, 2)
 
@@ -162,7 +184,7 @@ def reject_background(z: np.ndarray, xyxy: np.ndarray, intrinsics: CameraIntrins
         reference = np.where(finite[:, 0], reference, np.where(count > 0, median, np.nan))
     # The box's larger side, in metres at the part's depth (pinhole: pixels / focal length x depth).
     side = np.maximum((xyxy[:, 2] - xyxy[:, 0]) / intrinsics.fx, (xyxy[:, 3] - xyxy[:, 1]) / intrinsics.fy)
-    allowed = np.maximum(policy.min_spread_m, policy.spread_factor * side * reference)
+    allowed = np.maximum(MIN_SPREAD_M, SPREAD_FACTOR * side * reference)
     # NaN compares False without a warning: a point with no depth, or no reference, is never "off".
     off = np.abs(z - reference[:, None]) > allowed[:, None]
     return np.where(off, np.nan, z)
@@ -181,7 +203,7 @@ def localise(
     if n == 0:
         return []
     # Box coordinates put pixel edges on integers; librealsense puts pixel centres there.
-    uv = image_points(boxes.xyxy, policy.inset).reshape(-1, 2) - 0.5
+    uv = image_points(boxes.xyxy, CORNER_INSET).reshape(-1, 2) - 0.5
     z = np.full(n * 5, np.nan) if depth is None else window_depth_m(depth, depth_scale_m, uv, policy)
     z = reject_background(z.reshape(n, 5), boxes.xyxy, intrinsics, policy).reshape(-1)
     # Invalid points deproject to NaN and are never read: cheaper than selecting the valid ones first.

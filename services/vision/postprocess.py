@@ -8,9 +8,12 @@ in the letterboxed model input's pixels.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Annotated
 
 import cv2
+import msgspec
 import numpy as np
+from msgspec import Meta
 
 from schemas.vision import PART_CLASSES
 
@@ -20,11 +23,18 @@ NUM_CLASSES = len(PART_CLASSES)
 ROW_WIDTH = 5 + NUM_CLASSES
 
 
-@dataclass(frozen=True)
-class Thresholds:
-    conf: float = 0.25
-    iou: float = 0.45
-    max_detections: int = 100
+Fraction = Annotated[float, Meta(ge=0.0, le=1.0)]
+
+
+class Thresholds(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+    """Which of the detector's boxes are kept."""
+
+    conf: Fraction = 0.25
+    """Least confidence of a detection."""
+    iou: Fraction = 0.45
+    """Non-maximum suppression: of two boxes of one class overlapping more than this, the weaker goes."""
+    max_detections: Annotated[int, Meta(ge=1, le=300)] = 100
+    """At most this many detections per frame."""
 
 
 def _aspect_keeping_ratio(source_wh: tuple[int, int], model_wh: tuple[int, int]) -> float:

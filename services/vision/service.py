@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import threading
 
+import msgspec
 import openvino as ov
 
 from schemas.vision import TargetObservation
@@ -19,15 +20,12 @@ from services.common.health import Health
 from services.common.service import ServiceContext
 from services.vision.config import (
     VisionConfig,
-    depth_policy_of,
     extrinsics_of,
-    ov_settings_of,
     resolve_model_path,
 )
 from services.vision.detector import CompiledDetector, ModelError, load_model
 from services.vision.frames import FrameSource, SourceEndedError, SourceError
 from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline
-from services.vision.postprocess import Thresholds
 
 SERVICE_NAME = "vision"
 
@@ -39,9 +37,8 @@ def build_pipeline(config: VisionConfig) -> Pipeline:
         loaded = load_model(core, resolve_model_path(config), config.input_size)
     except ModelError as exc:
         raise ConfigError(f"setting `model_path`: {exc}") from None
-    thresholds = Thresholds(config.conf_threshold, config.iou_threshold, config.max_detections)
-    detector = CompiledDetector(core, loaded, ov_settings_of(config), thresholds)
-    return Pipeline(detector, depth_policy_of(config), extrinsics_of(config))
+    detector = CompiledDetector(core, loaded, config.detector, config.thresholds)
+    return Pipeline(detector, config.depth, extrinsics_of(config))
 
 
 class ObservationSink:
@@ -104,23 +101,17 @@ def make_source(ctx: ServiceContext[VisionConfig]) -> FrameSource:
         # A stall is timed in real time: on the bus clock, the lab that sends the frames also sends the
         # ticks, so a lab that died would stop the very clock that should notice it.
         return BusFrameSource(ctx.bus, key, WallClock(), stall_s=config.stall_s, on_stall=on_stall, on_drop=on_drop)
-    if config.source == "playback" and not config.playback_path:
-        raise ConfigError("setting `playback_path`: Expected a .bag or .db3 file for source=playback, got none")
+    if config.source == "playback" and not config.realsense.playback_path:
+        raise ConfigError(
+            "setting `realsense.playback_path`: Expected a .bag or .db3 file for source=playback, got none"
+        )
     try:
-        from services.vision.sources.realsense import RealSenseSettings, RealSenseSource
+        from services.vision.sources.realsense import RealSenseSource
     except ImportError as exc:
         raise ConfigError(f"setting `source`: {config.source} needs pyrealsense2: {exc}") from None
-    settings = RealSenseSettings(
-        width=config.realsense_width,
-        height=config.realsense_height,
-        fps=config.realsense_fps,
-        serial=config.realsense_serial,
-        playback_path=config.playback_path if config.source == "playback" else "",
-        record_path=config.record_path,
-        spatial_filter=config.spatial_filter,
-        temporal_filter=config.temporal_filter,
-        hole_filling=config.hole_filling,
-    )
+    settings = config.realsense
+    if config.source != "playback":
+        settings = msgspec.structs.replace(settings, playback_path="")
     return RealSenseSource(settings, config.camera_id, ctx.clock)
 
 
@@ -166,7 +157,7 @@ def body(ctx: ServiceContext[VisionConfig]) -> None:
     def on_error(detail: str) -> None:
         ctx.health.incr("postprocess_errors")
 
-    overlapped = AsyncPipeline(pipeline, sink, jobs=ctx.config.ov_jobs, on_error=on_error)
+    overlapped = AsyncPipeline(pipeline, sink, jobs=ctx.config.jobs, on_error=on_error)
     source = make_source(ctx)
     ctx.log.info(
         "model %s input %s, source %s",

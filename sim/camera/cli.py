@@ -21,7 +21,7 @@ import msgspec
 
 from schemas.system import ClockTick
 from services.common.clock import ManualClock
-from services.common.config import RuntimeConfig
+from services.common.config import RuntimeConfig, ZenohSettings
 from services.common.service import ServiceContext
 from sim.camera.frame_io import write_frame_png
 from sim.camera.frontend import SyntheticCamera
@@ -70,7 +70,7 @@ def register(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     try:
         pose = CameraPose.look_at(args.position_m, args.look_at)
-        config = RuntimeConfig(lab=args.lab, zenoh_connect=list(args.zenoh_connect))
+        config = RuntimeConfig(lab=args.lab, zenoh=ZenohSettings(connect=list(args.zenoh_connect)))
         msgspec.convert(msgspec.to_builtins(config), RuntimeConfig)  # validates the lab name
         if not (args.rate > 0 and args.dt > 0):
             raise ValueError(f"Expected --rate > 0 and --dt > 0, got {args.rate} and {args.dt}")

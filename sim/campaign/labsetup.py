@@ -10,6 +10,7 @@ from typing import Literal
 import numpy as np
 
 from services.common.config import RuntimeConfig
+from services.tracker_bridge.core import TrackSettings
 from sim.camera.frontend import SyntheticCamera
 from sim.camera.geometry import D435I_COLOR_848X480, CameraPose, calibrated_pose, recommended_pose, scaled_intrinsics
 from sim.camera.optics import lab_camera_realism
@@ -29,16 +30,26 @@ machine. The paper's camera ran at 2 FPS (`LabWorld.camera_fps`)."""
 CAMERA_INTRINSICS = scaled_intrinsics(D435I_COLOR_848X480, 424, 240)
 NATNET_RATE_HZ = 60.0
 
-TRACKER_SETTINGS: dict[str, float | int] = {
+TRACKER_TRACK = TrackSettings(
     # A body reappearing far away must hold still for 10 s before it is believed: a foil ghost (the
     # paper's test 11) is then rejected and the chaser goes stale instead.
-    "confirm_frames": 600,
+    confirm_frames=600,
     # A Tello flies at most 1 m/s: a tighter gate than the 3 m/s default for bigger drones.
-    "v_max_mps": 1.5,
-    "max_jump_m": 0.3,
-    "decimation": 2,
+    v_max_mps=1.5,
+    max_jump_m=0.3,
+)
+"""The lab's tracker track section over its defaults (the campaign's service and the Monte Carlo's core)."""
+TRACKER_DECIMATION = 2
+"""The lab's tracker publishes every second mocap frame."""
+TRACKER_SETTINGS: dict[str, object] = {
+    "decimation": TRACKER_DECIMATION,
+    "track": {
+        name: getattr(TRACKER_TRACK, name)
+        for name in TRACKER_TRACK.__struct_fields__
+        if getattr(TRACKER_TRACK, name) != getattr(TrackSettings(), name)
+    },
 }
-"""The lab's tracker bridge settings over its defaults (the campaign's service and the Monte Carlo's core)."""
+"""The same as settings (TOML shape), for the campaign's tracker service: `env_for(TrackerConfig, ...)`."""
 
 IMU_DRIFT_MPS = 0.05
 # The paper's "RealSense error" (test 5): depth noise 8x the D435i's, 30 % extra holes, a 10 cm bias.

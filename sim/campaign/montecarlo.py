@@ -10,6 +10,7 @@ from __future__ import annotations
 import dataclasses
 import itertools
 
+import msgspec
 import numpy as np
 
 from schemas.common import Header
@@ -33,7 +34,8 @@ from sim.campaign.labsetup import (
     IMU_DRIFT_MPS,
     LINK_LOSS_START_S,
     NATNET_RATE_HZ,
-    TRACKER_SETTINGS,
+    TRACKER_DECIMATION,
+    TRACKER_TRACK,
     LabWorld,
     build_world,
 )
@@ -186,16 +188,14 @@ class LabMocap:
     def __init__(self, seed: int, ghost_drone: str, rate_hz: float) -> None:
         self.faults = NatNetFaults(ghost_drone=ghost_drone)
         self.builder = FrameBuilder(self.faults, seed, realism=lab_mocap_realism(seed), rate_hz=rate_hz)
-        per_frame = rate_hz / (NATNET_RATE_HZ / float(TRACKER_SETTINGS["decimation"]))
+        per_frame = rate_hz / (NATNET_RATE_HZ / float(TRACKER_DECIMATION))
+        track = msgspec.structs.replace(
+            TRACKER_TRACK,
+            confirm_frames=max(1, round(TRACKER_TRACK.confirm_frames * per_frame)),
+            acquire_frames=max(1, round(TRACKER_TRACK.acquire_frames * per_frame)),
+        )
         self.core = TrackerCore(
-            CoreSettings(
-                bodies={d: d for d in DRONE_IDS},
-                rotation=tuple(DEFAULT_MOTIVE_TO_APF),
-                v_max_mps=float(TRACKER_SETTINGS["v_max_mps"]),
-                max_jump_m=float(TRACKER_SETTINGS["max_jump_m"]),
-                confirm_frames=max(1, round(int(TRACKER_SETTINGS["confirm_frames"]) * per_frame)),
-                acquire_frames=max(1, round(CoreSettings.acquire_frames * per_frame)),
-            )
+            CoreSettings(bodies={d: d for d in DRONE_IDS}, rotation=tuple(DEFAULT_MOTIVE_TO_APF), track=track)
         )
         self._frame = 0
 

@@ -45,7 +45,7 @@ class Radio:
 
     def __post_init__(self) -> None:
         self.ips = {drone_id: f"10.0.0.{k + 2}" for k, drone_id in enumerate(self.drones)}
-        self.core = GatewayCore(self.ips, self.config.link_settings(), self.config.safety_settings())
+        self.core = GatewayCore(self.ips, self.config.link, self.config.safety)
         self.core.guidance_liveliness(GUIDANCE_TOKEN, True, 0.0)
         self._in_air: list[tuple[float, int, str, bytes]] = []
         self._order = itertools.count()

@@ -23,7 +23,8 @@ import msgspec
 from schemas.mission import Docked, Failed, MissionControl, MissionEvent, MissionSummary, PhaseChanged
 from schemas.tello import CommandReply, DroneStatus
 from schemas.tracker import ChaserStates
-from services.common.config import RuntimeConfig
+from services.common.config import RuntimeConfig, env_for
+from services.tracker_bridge.config import TrackerConfig
 from sim.campaign.labsetup import CAMERA_ID, TRACKER_SETTINGS, LabWorld, addresses, build_lab
 from sim.campaign.processes import ServiceProcess, ServiceSet
 from sim.campaign.recorder import McapRecorder
@@ -168,7 +169,7 @@ def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions) -
             "MARVIN_COMMAND_PORT": str(where.natnet_command_port),
             "MARVIN_LOCAL_ADDRESS": "127.0.0.1",
             "MARVIN_MULTICAST": "false",
-            **{f"MARVIN_{name.upper()}": str(value) for name, value in TRACKER_SETTINGS.items()},
+            **env_for(TrackerConfig, TRACKER_SETTINGS),
         },
         "vision": {
             "MARVIN_SOURCE": "synthetic",
@@ -178,7 +179,7 @@ def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions) -
             ),
         },
         "apf": {
-            "MARVIN_PRESET": options.preset,
+            "MARVIN_MISSION_PRESET": options.preset,
             "MARVIN_GUIDANCE": options.guidance,
             "MARVIN_PLOT_DIR": str(test_dir),
             "MARVIN_CHASER_IDS": ",".join(DRONE_IDS),

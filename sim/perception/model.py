@@ -28,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from schemas.vision import PART_CLASSES, CameraIntrinsics, Detection, TargetPoint
+from schemas.vision import CORNER_INSET, PART_CLASSES, CameraIntrinsics, Detection, TargetPoint
 from services.vision.localise import DepthPolicy, Extrinsics, image_points, reject_background
 from sim.camera.geometry import CameraPose, recommended_pose
 from sim.camera.render import drone_box
@@ -188,7 +188,7 @@ class PerceptionModel:
         if n == 0:
             return np.zeros((0, 5, 3))
         safe = np.nan_to_num(box_px)
-        uv = image_points(safe, self.policy.inset).reshape(-1, 2) - 0.5
+        uv = image_points(safe, CORNER_INSET).reshape(-1, 2) - 0.5
         depth, _ = surface_depth(boxes, self.pose, self.intrinsics, uv)
         depth = np.where((depth >= self.policy.min_depth_m) & (depth <= self.policy.max_depth_m), depth, np.nan)
         depth = reject_background(depth.reshape(n, 5), safe, self.intrinsics, self.policy).reshape(-1)

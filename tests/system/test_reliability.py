@@ -58,7 +58,7 @@ def test_kill_each_service_in_turn(tmp_path: Path) -> None:
         timeout_sim_s=60.0,
         chaos=chaos,
         preset="newer",
-        service_env={"apf": {"MARVIN_T_FAIL_S": "12", "MARVIN_CYCLE_S": "0.5"}},
+        service_env={"apf": {"MARVIN_MISSION_T_FAIL_S": "12", "MARVIN_MISSION_CYCLE_S": "0.5"}},
     )
     result = run_test(scenario_for(5, faults="none"), options)
     assert result.service_restarts == {"vision": 1, "tracker_bridge": 1, "tello_gateway": 1, "apf": 1}

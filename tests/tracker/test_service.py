@@ -12,8 +12,10 @@ import numpy as np
 
 from schemas.tracker import ChaserStates
 from services.cli import main as marvin
+from services.common.config import ZenohSettings
 from services.common.service import ServiceContext
 from services.tracker_bridge.config import TrackerConfig
+from services.tracker_bridge.core import TrackSettings
 from services.tracker_bridge.natnet import Version
 from services.tracker_bridge.service import NAME, body
 from sim.natnet import NatNetServer
@@ -30,7 +32,7 @@ def test_service_publishes_chaser_states_with_latency_gauge() -> None:
     with NatNetServer(world, lab.lock, lab.clock, command_address=(loopback_address(), 0),
                       data_port=free_udp_port(), multicast=False) as server:  # fmt: skip
         config = TrackerConfig(
-            lab=f"t{uuid.uuid4().hex[:8]}", zenoh_multicast_scouting=False, server_address=server.command_address[0],
+            lab=f"t{uuid.uuid4().hex[:8]}", zenoh=ZenohSettings(multicast_scouting=False), server_address=server.command_address[0],
             command_port=server.command_address[1], multicast=False, local_address="127.0.0.1",
             confirm_frames=2, decimation=2,
         )  # fmt: skip
@@ -72,7 +74,11 @@ def test_health_says_when_motive_never_answered_and_when_its_frames_come_back() 
     from services.tracker_bridge.service import TrackerBridge
 
     clock = ManualClock()
-    config = TrackerConfig(lab=f"t{uuid.uuid4().hex[:8]}", zenoh_multicast_scouting=False, t_stale_s=0.5)
+    config = TrackerConfig(
+        lab=f"t{uuid.uuid4().hex[:8]}",
+        zenoh=ZenohSettings(multicast_scouting=False),
+        track=TrackSettings(t_stale_s=0.5),
+    )
     with ServiceContext.open(NAME, config, clock=clock) as ctx:
         bridge = TrackerBridge(ctx)
         watchdog = threading.Thread(target=bridge.watchdog)
@@ -99,7 +105,10 @@ def test_health_names_the_address_whose_datagrams_were_dropped_when_no_frame_cam
 
     clock, server_ip, motive_elsewhere = ManualClock(), loopback_address(), loopback_address()
     config = TrackerConfig(
-        lab=f"t{uuid.uuid4().hex[:8]}", zenoh_multicast_scouting=False, t_stale_s=0.5, server_address=server_ip
+        lab=f"t{uuid.uuid4().hex[:8]}",
+        zenoh=ZenohSettings(multicast_scouting=False),
+        track=TrackSettings(t_stale_s=0.5),
+        server_address=server_ip,
     )
     with ServiceContext.open(NAME, config, clock=clock) as ctx:
         bridge = TrackerBridge(ctx)

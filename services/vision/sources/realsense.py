@@ -22,7 +22,6 @@ import logging
 import threading
 import time
 from collections.abc import Iterator
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -32,6 +31,7 @@ import numpy as np
 from schemas.vision import CameraIntrinsics
 from services.common.clock import Clock
 from services.vision.frames import Frame, SourceEndedError, SourceError
+from services.vision.sources.settings import RealSenseSettings
 
 try:
     import pyrealsense2 as rs
@@ -58,23 +58,6 @@ _TO_BGR = {
 _HOST_TIME_DOMAINS = (rs.timestamp_domain.global_time, rs.timestamp_domain.system_time)
 _MAX_FRAME_AGE_MS = 1000.0
 """An age past this is a clock the host does not share, not a frame that waited."""
-
-
-@dataclass(frozen=True)
-class RealSenseSettings:
-    width: int = 848
-    height: int = 480
-    fps: int = 60
-    serial: str = ""
-    """Empty: the first camera found."""
-    playback_path: str = ""
-    """A `.bag` or `.db3` file: play it instead of opening a camera."""
-    record_path: str = ""
-    """Live only: also record the raw streams here (`.db3`)."""
-    spatial_filter: bool = False
-    temporal_filter: bool = False
-    hole_filling: bool = False
-    timeout_ms: int = 1000
 
 
 def intrinsics_from_rs(intr: Any) -> CameraIntrinsics:
