@@ -19,6 +19,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "schemas": ("schemas.__main__", "export the message contracts as JSON Schema"),
     "mission": ("services.operator", "operator: start / abort a mission, e-stop every drone"),
     "router": ("services.operator", "a Zenoh router (for hosts without the eclipse/zenoh image)"),
+    "settings": ("services.settings", "list a service's settings (default, env name), or count them"),
 }
 # Modules that serve several subcommands name their registration function per subcommand.
 REGISTER_FUNCTIONS: dict[str, str] = {"mission": "register_mission", "router": "register_router"}
@@ -45,7 +46,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     sub = argparse.ArgumentParser(prog=f"marvin {name}", description=summary)
     getattr(module, REGISTER_FUNCTIONS.get(name, "register"))(sub)
-    # Operator tools take the runtime's own flags (--lab, --zenoh-connect, ...) after their own.
+    # Operator tools take the runtime's own flags (--lab, --zenoh.connect, ...) after their own.
     parsed, extra = sub.parse_known_args(args[1:])
     if extra and not getattr(parsed, "runtime_flags", False):
         sub.error(f"unrecognized arguments: {' '.join(extra)}")

@@ -38,8 +38,6 @@ class VisionConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     they never part and every frame pays twice the inference."""
     stall_s: Annotated[float, Meta(gt=0.0)] = 2.0
     """No frame for this long: reported as a stalled camera (health degraded)."""
-    reconnect_s: Annotated[float, Meta(gt=0.0)] = 1.0
-    """A source that failed is opened again after this long."""
     thresholds: Thresholds = Thresholds()
     detector: OvSettings = OvSettings()
     depth: DepthPolicy = DepthPolicy()

@@ -2,7 +2,7 @@
 
 A bad model or setting stops the start with one line naming it (exit 2). A lost camera, a stalled
 synthetic stream or the end of a recording is reported (health `degraded`, a log line) while the
-bus stays up; a live camera is reopened every `reconnect_s`.
+bus stays up; a live camera is reopened every RECONNECT_S.
 """
 
 from __future__ import annotations
@@ -28,6 +28,9 @@ from services.vision.frames import FrameSource, SourceEndedError, SourceError
 from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline
 
 SERVICE_NAME = "vision"
+RECONNECT_S = 1.0
+"""A live camera that failed is opened again this often: a USB device re-enumerates within about a second,
+and trying more often only fills the log."""
 
 
 def build_pipeline(config: VisionConfig) -> Pipeline:
@@ -136,13 +139,13 @@ def run_frames(ctx: ServiceContext[VisionConfig], source: FrameSource, pipeline:
             ctx.health.incr("source_ended")
             ctx.wait()
         except SourceError as exc:
-            ctx.log.warning("source trouble: %s; retrying in %.1f s", exc, ctx.config.reconnect_s)
+            ctx.log.warning("source trouble: %s; retrying in %.1f s", exc, RECONNECT_S)
             ctx.health.set_state("degraded", str(exc))
             ctx.health.incr("source_errors")
             source.close()
             if not source.live:
                 ctx.wait()
-            wall.sleep(ctx.config.reconnect_s, stop)
+            wall.sleep(RECONNECT_S, stop)
         finally:
             if stop.is_set():
                 source.close()

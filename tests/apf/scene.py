@@ -16,14 +16,14 @@ import numpy as np
 from schemas.common import Header
 from schemas.tello import CommandReply, DroneStatus, Go, Land, Takeoff
 from schemas.tracker import ChaserStates, RigidBodyState
-from schemas.vision import Detection, TargetObservation, TargetPoint
+from schemas.vision import CORNER_INSET, Detection, TargetObservation, TargetPoint
 from services.apf.guidance import Guidance, GuidanceSettings
 from services.tracker_bridge.config import DEFAULT_MOTIVE_TO_APF
 from services.tracker_bridge.core import CoreSettings, TrackerCore
 from sim.natnet.frames import to_motive_quaternion
 from sim.world import WORLD_TO_APF, MockupGeometry, quaternion_xyzw, rotation_zyx
 
-INSET = 0.15
+INSET = CORNER_INSET
 FLOOR_APF_Z = 1.0
 """The lab floor, 1 m below the centroid (APF z points down)."""
 

@@ -253,7 +253,7 @@ def test_source_tracker_uses_the_tracked_body_and_vision_ignores_it() -> None:
 def test_source_fixed_is_the_model_of_the_configured_centroid() -> None:
     camera = Camera("cam0", RECOMMENDED_CAMERA_POSITION_M, seed=0)
     observation = camera.observe(moved_target())
-    settings = GuidanceSettings(centroid_m=(0.1, 0.0, 0.0), centroid=CentroidSettings(source="fixed"))
+    settings = GuidanceSettings(centroid=CentroidSettings(source="fixed", position_m=(0.1, 0.0, 0.0)))
     g = guidance(settings)
     g.on_chasers(tracker_states((0.4, -0.3, 0.0)), 0.25)
     model = step(g, [observation], 0.25).model
@@ -287,14 +287,14 @@ def test_two_cameras_on_opposite_sides_measure_the_body_depth_and_the_ports_foll
 def test_config_reaches_the_centroid_settings() -> None:
     config = config_from_mapping(
         ApfConfig,
-        {"centroid_source": "tracker", "camera_positions_m": {"cam0": [-3, 0, -1.2]}, "centroid_tau_s": 2.0},
+        {"centroid": {"source": "tracker", "camera_positions_m": {"cam0": [-3, 0, -1.2]}}},
     )
     centroid = guidance_settings(config).centroid
-    assert centroid.source == "tracker" and centroid.tau_s == 2.0
+    assert centroid.source == "tracker" and centroid is config.centroid, "the section itself, not a copy"
     assert centroid.camera_positions_m == {"cam0": (-3.0, 0.0, -1.2)}
     assert guidance_settings(config_from_mapping(ApfConfig, {})).centroid == CentroidSettings()
-    with pytest.raises(ValueError, match="tau_s"):
-        CentroidSettings(tau_s=0.0)
+    with pytest.raises(ValueError, match="body_size_m"):
+        CentroidSettings(body_size_m=(0.5, 0.0, 0.4))
 
 
 def test_the_camera_position_an_observation_carries_serves_where_no_setting_names_it() -> None:

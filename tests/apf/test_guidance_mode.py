@@ -36,7 +36,7 @@ def test_the_setting_is_read_from_env_and_flags_and_paper_turns_the_additions_of
     assert paper.guidance == "paper"
     assert paper.features() == {**dict.fromkeys(FEATURES, False), "heading_compensation": True}
     # The additions' own settings say on; `paper` wins over them.
-    flag = guidance_settings(load_config(ApfConfig, ["--guidance", "paper", "--panel-guard", "true"]))
+    flag = guidance_settings(load_config(ApfConfig, ["--guidance", "paper", "--guard.enabled", "true"]))
     assert not flag.guard.enabled and flag.model.chaser_exclusion_m == 0.0 and not flag.drift.enabled
     assert flag.mission == full.mission and flag.gains == full.gains, "the algorithm itself is untouched"
     assert "MARVIN_GUIDANCE" in build_parser(ApfConfig).format_help()

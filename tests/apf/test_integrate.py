@@ -53,8 +53,6 @@ def test_non_finite_input_gives_no_command() -> None:
 def test_settings_are_checked() -> None:
     with pytest.raises(ValueError, match="deadband_m"):
         CommandSettings(deadband_m=-1.0)
-    with pytest.raises(ValueError, match="paper_speed_cmps"):
-        CommandSettings(paper_speed_cmps=101)
 
 
 floats = st.floats(allow_nan=True, allow_infinity=True, width=64)

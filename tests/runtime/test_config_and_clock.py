@@ -30,20 +30,20 @@ def test_precedence_file_then_env_then_flags(tmp_path: Path) -> None:
 
 def test_container_settings_from_text() -> None:
     env = {"MARVIN_DRONES": "d1=10.0.0.11, d2=10.0.0.12", "MARVIN_ZENOH_CONNECT": "tcp/router:7447"}
-    config = load_config(DemoConfig, ["--gains", "[0.1, -0.015]", "--zenoh-multicast-scouting", "false"], env)
+    config = load_config(DemoConfig, ["--gains", "[0.1, -0.015]", "--zenoh.multicast-scouting", "false"], env)
     assert config.drones == {"d1": "10.0.0.11", "d2": "10.0.0.12"}
-    assert config.zenoh_connect == ["tcp/router:7447"]
+    assert config.zenoh.connect == ["tcp/router:7447"]
     assert config.gains == [0.1, -0.015]
-    assert config.zenoh_multicast_scouting is False
+    assert config.zenoh.multicast_scouting is False
 
 
 @pytest.mark.parametrize(
     ("argv", "env", "needle"),
     [
         (["--cycle-s", "-1"], {}, "$.cycle_s"),
-        ([], {"MARVIN_ZENOH_MODE": "bogus"}, "$.zenoh_mode"),
+        ([], {"MARVIN_ZENOH_MODE": "bogus"}, "$.zenoh.mode"),
         ([], {"MARVIN_DRONES": "d1"}, "`drones`"),
-        (["--zenoh-lease-ms", "ten"], {}, "$.zenoh_lease_ms"),
+        (["--zenoh.lease-ms", "ten"], {}, "$.zenoh.lease_ms"),
         (["--lab", "lab\n"], {}, "$.lab"),  # `$` alone would let the newline into every key
         (["--instance", "x" * 65], {}, "$.instance"),  # longer than header.source may carry
         ([], {"MARVIN_GAINS": "[" * 100_000}, "`gains`"),
@@ -99,7 +99,7 @@ def test_a_zenoh_setting_zenoh_refuses_is_one_line_and_exit_2() -> None:
             sys.executable,
             "-c",
             "import sys; from tests.runtime.test_config_and_clock import run; "
-            "sys.exit(run('--zenoh-connect', 'not-an-endpoint'))",
+            "sys.exit(run('--zenoh.connect', 'not-an-endpoint'))",
         ],
         capture_output=True,
         text=True,

@@ -40,6 +40,6 @@ def test_estop_and_abort_reach_the_bus_with_the_runtime_flags() -> None:
 
 def test_unknown_and_bad_flags_are_refused() -> None:
     assert marvin("mission", "estop", "--bogus", "1").returncode == 2
-    bad = marvin("mission", "estop", "--zenoh-lease-ms", "5")
-    assert bad.returncode == 2 and "$.zenoh_lease_ms" in (bad.stdout + bad.stderr)
+    bad = marvin("mission", "estop", "--zenoh.lease-ms", "5")
+    assert bad.returncode == 2 and "$.zenoh.lease_ms" in (bad.stdout + bad.stderr)
     assert marvin("schemas", "export", "--bogus").returncode == 2

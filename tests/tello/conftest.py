@@ -13,6 +13,7 @@ from schemas.tello import CommandReply, DroneStatus
 from services.common.clock import ManualClock
 from services.common.service import ServiceContext
 from services.tello_gateway.config import GatewayConfig
+from services.tello_gateway.core import SafetySettings
 from services.tello_gateway.service import TelloGateway
 from sim.lab import run_world
 from sim.tello.simulator import TelloSimulator
@@ -60,7 +61,7 @@ def lab(request: pytest.FixtureRequest) -> Iterator[Lab]:
         drones=drones,
         state_port=0,
         listen_host="127.0.0.1",
-        **{"watchdog_s": 0.0, **overrides},
+        safety=SafetySettings(**{"watchdog_s": 0.0, **overrides}),
     )
     try:
         with ServiceContext.open("tello_gateway", config, clock=clock) as ctx:

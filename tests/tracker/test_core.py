@@ -6,8 +6,9 @@ import msgspec
 import numpy as np
 
 from schemas.tracker import RigidBodyState
-from services.tracker_bridge.config import TrackerConfig, motive_to_apf
-from services.tracker_bridge.core import CoreSettings, TrackerCore
+from services.common.config import config_from_mapping
+from services.tracker_bridge.config import TrackerConfig, core_settings, motive_to_apf
+from services.tracker_bridge.core import TrackerCore
 from services.tracker_bridge.natnet.bodies import RigidBody
 from services.tracker_bridge.natnet.frame import FrameOfData
 from services.tracker_bridge.natnet.model_def import ModelDefinitions, RigidBodyDescription
@@ -15,8 +16,7 @@ from sim.world import WORLD_TO_APF, WORLD_TO_MOTIVE
 
 
 def _core(**overrides: object) -> TrackerCore:
-    config = TrackerConfig(**overrides)  # type: ignore[arg-type]
-    core = TrackerCore(CoreSettings.from_config(config, *motive_to_apf(config)))
+    core = TrackerCore(core_settings(config_from_mapping(TrackerConfig, {"track": overrides})))
     core.set_model_definitions(ModelDefinitions(datasets=[RigidBodyDescription(name="d1", id=1)]))
     return core
 

@@ -32,9 +32,9 @@ def test_service_publishes_chaser_states_with_latency_gauge() -> None:
     with NatNetServer(world, lab.lock, lab.clock, command_address=(loopback_address(), 0),
                       data_port=free_udp_port(), multicast=False) as server:  # fmt: skip
         config = TrackerConfig(
-            lab=f"t{uuid.uuid4().hex[:8]}", zenoh=ZenohSettings(multicast_scouting=False), server_address=server.command_address[0],
-            command_port=server.command_address[1], multicast=False, local_address="127.0.0.1",
-            confirm_frames=2, decimation=2,
+            lab=f"t{uuid.uuid4().hex[:8]}", zenoh=ZenohSettings(multicast_scouting=False),
+            server_address=server.command_address[0], command_port=server.command_address[1], multicast=False,
+            local_address="127.0.0.1", track=TrackSettings(confirm_frames=2), decimation=2,
         )  # fmt: skip
         received: list[ChaserStates] = []
         with ServiceContext.open(NAME, config, clock=lab.clock) as ctx:

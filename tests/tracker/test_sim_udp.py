@@ -12,8 +12,8 @@ import pytest
 from services.tracker_bridge import pcap
 from services.tracker_bridge.bridge import BridgeSession, Published
 from services.tracker_bridge.client import NatNetClient
-from services.tracker_bridge.config import TrackerConfig, motive_to_apf
-from services.tracker_bridge.core import CoreSettings, TrackerCore
+from services.tracker_bridge.config import TrackerConfig, core_settings
+from services.tracker_bridge.core import TrackerCore, TrackSettings
 from sim.natnet import NatNetServer
 from sim.world import WORLD_TO_APF, World
 from tests.tracker.helpers import KinematicBody, SteppedLab, free_udp_port, loopback_address
@@ -31,9 +31,8 @@ def _lab() -> SteppedLab:
 class _Recorder:
     """Runs a BridgeSession on the client's packets and keeps what it published."""
 
-    def __init__(self, lab: SteppedLab, server: NatNetServer, multicast: bool, **config: object) -> None:
-        settings = TrackerConfig(confirm_frames=3, t_stale_s=0.2, **config)  # type: ignore[arg-type]
-        self.core = TrackerCore(CoreSettings.from_config(settings, *motive_to_apf(settings)))
+    def __init__(self, lab: SteppedLab, server: NatNetServer, multicast: bool) -> None:
+        self.core = TrackerCore(core_settings(TrackerConfig(track=TrackSettings(confirm_frames=3, t_stale_s=0.2))))
         self.session = BridgeSession(
             self.core, request_model_definitions=lambda: self.client.request_model_definitions()
         )
@@ -145,7 +144,7 @@ def test_replay_of_a_capture_gives_the_same_states(tmp_path) -> None:
     pcap.write(path, captured)
     datagrams = list(pcap.read(path))
     assert [d.payload for d in datagrams] == [d.payload for d in captured]
-    settings = TrackerConfig(confirm_frames=3, t_stale_s=0.2)
-    replay = BridgeSession(TrackerCore(CoreSettings.from_config(settings, *motive_to_apf(settings))))
+    settings = TrackerConfig(track=TrackSettings(confirm_frames=3, t_stale_s=0.2))
+    replay = BridgeSession(TrackerCore(core_settings(settings)))
     results = [r for d in datagrams if (r := replay.handle(d.payload, d.time_ns)) is not None]
     assert results[-1].result.chasers == recorder.published[-1].result.chasers
