@@ -29,6 +29,7 @@ from schemas.tello import CommandReply, DroneCommand, Stop  # noqa: E402
 from services.common.clock import WallClock  # noqa: E402
 from services.common.service import ServiceContext  # noqa: E402
 from services.tello_gateway.config import GatewayConfig  # noqa: E402
+from services.tello_gateway.core import SafetySettings  # noqa: E402
 from services.tello_gateway.service import TelloGateway  # noqa: E402
 from sim.tello import netns  # noqa: E402
 from sim.tello.simulator import TelloSimulator  # noqa: E402
@@ -59,7 +60,11 @@ def bench_gateway(n_drones: int, n_commands: int) -> tuple[list[int], list[int]]
     sim.start()
     drones = {d: "{}:{}".format(*sim.bound_address(d)) for d in ids}
     config = GatewayConfig(
-        lab=f"b{uuid.uuid4().hex[:8]}", drones=drones, state_port=0, listen_host="127.0.0.1", watchdog_s=0.0
+        lab=f"b{uuid.uuid4().hex[:8]}",
+        drones=drones,
+        state_port=0,
+        listen_host="127.0.0.1",
+        safety=SafetySettings(watchdog_s=0.0),
     )
     replies: dict[int, int] = {}
     to_datagram: list[int] = []

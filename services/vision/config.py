@@ -48,7 +48,7 @@ class VisionConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
 SHIPPED_MODELS = ("marvin_det.xml", "marvin_det.onnx")
 """The default detector, IR before ONNX. `marvin_det_256x448.xml` and `marvin_det_256x448_int8.xml` beside
 it are the same weights for slower CPUs (MODEL_CARD.md, "Input size on a slower CPU");
-`marvin_det_480x864.xml` is run 8, trained at the D435i's own 848x480, more accurate and 1.8x slower.
+`marvin_det_480x864.xml` is trained at the D435i's own 848x480, more accurate and slower.
 Each is chosen only through `model_path`."""
 
 

@@ -18,7 +18,9 @@ from services.common.config import ConfigError, RuntimeConfig
 from services.common.health import Health
 from services.common.service import ServiceContext
 from services.vision.config import MODELS_DIR, VisionConfig, resolve_model_path
+from services.vision.detector import OvSettings
 from services.vision.frames import Frame
+from services.vision.localise import CameraPose
 from services.vision.pipeline import FrameResult, StageTimes
 from services.vision.postprocess import Boxes
 from services.vision.service import ObservationSink, body, build_pipeline
@@ -53,7 +55,9 @@ def rgbd(seq: int, depth_m: float | None, ctx: ServiceContext[RuntimeConfig]) ->
 @contextmanager
 def running_service(model: Path) -> Iterator[tuple[ServiceContext[RuntimeConfig], list[TargetObservation]]]:
     lab = f"t{uuid.uuid4().hex[:8]}"
-    config = VisionConfig(lab=lab, model_path=str(model), extrinsics_matrix=CAMERA_TO_APF, ov_threads=1)
+    config = VisionConfig(
+        lab=lab, model_path=str(model), extrinsics=CameraPose(matrix=CAMERA_TO_APF), detector=OvSettings(threads=1)
+    )
     received: list[TargetObservation] = []
     arrived = threading.Condition()
 
@@ -123,8 +127,8 @@ def test_model_with_wrong_output_is_refused_at_start(tmp_path: Path) -> None:
 
 def test_bad_extrinsics_are_refused_at_start(tmp_path: Path) -> None:
     model = write_grid_model(tmp_path / "grid.onnx", size_hw=(160, 160))
-    with pytest.raises(ConfigError, match="extrinsics_matrix"):
-        build_pipeline(VisionConfig(model_path=str(model), extrinsics_matrix=[[1.0, 0.0], [0.0, 1.0]]))
+    with pytest.raises(ConfigError, match=r"extrinsics\.matrix"):
+        build_pipeline(VisionConfig(model_path=str(model), extrinsics=CameraPose(matrix=[[1.0, 0.0], [0.0, 1.0]])))
 
 
 def test_main_exits_2_with_one_line_for_a_bad_model(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
