@@ -122,16 +122,14 @@ def run_probe(args: argparse.Namespace) -> int:
 def run_operator(args: argparse.Namespace) -> int:
     """`rounds` times: a ping, an e-stop, a release. Prints one JSON line per e-stop and per release."""
     from schemas.tello import DroneStatus
-    from services.common.config import RuntimeConfig
+    from services.common.config import RuntimeConfig, ZenohSettings
     from services.common.service import ServiceContext
     from services.operator import EStopSender
 
     config = RuntimeConfig(
         lab=args.lab,
         instance=f"bench-{uuid.uuid4().hex[:6]}",
-        zenoh_mode="client",
-        zenoh_connect=[ROUTER],
-        zenoh_multicast_scouting=False,
+        zenoh=ZenohSettings(mode="client", connect=[ROUTER], multicast_scouting=False),
     )
     with ServiceContext.open("operator", config) as ctx:
         # The lab is up once the gateway has every drone in SDK mode: an `emergency` sent before a drone's
@@ -257,8 +255,8 @@ def measure(rounds: int, logs: Path) -> Result:
         **env,
         "MARVIN_DRONES": ",".join(f"{d}={ip}" for d, ip in DRONE_IPS.items()),
         "MARVIN_LISTEN_HOST": HOSTS["gateway"][0],
-        "MARVIN_WATCHDOG_S": "0",
-        "MARVIN_ORPHAN_LAND_S": "0",
+        "MARVIN_SAFETY_WATCHDOG_S": "0",
+        "MARVIN_SAFETY_ORPHAN_LAND_S": "0",
     }
     me = str(Path(__file__).resolve())
     with NetLab(HOSTS) as net:

@@ -23,6 +23,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "health": ("services.health_check", "is a service up? exit 0 if it is alive and running (or degraded)"),
     "export": ("services.ros2.bag", "convert a recording: `export ros2bag RUN.mcap --out DIR` writes a ROS 2 bag"),
     "ros2-bridge": ("services.ros2.bridge", "publish the bus live as ROS 2 topics in rmw_zenoh's format"),
+    "settings": ("services.settings", "list a service's settings (default, env name), or count them"),
 }
 # Modules that serve several subcommands name their registration function per subcommand.
 REGISTER_FUNCTIONS: dict[str, str] = {"mission": "register_mission", "router": "register_router"}
@@ -49,7 +50,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     sub = argparse.ArgumentParser(prog=f"marvin {name}", description=summary)
     getattr(module, REGISTER_FUNCTIONS.get(name, "register"))(sub)
-    # Operator tools take the runtime's own flags (--lab, --zenoh-connect, ...) after their own.
+    # Operator tools take the runtime's own flags (--lab, --zenoh.connect, ...) after their own.
     parsed, extra = sub.parse_known_args(args[1:])
     if extra and not getattr(parsed, "runtime_flags", False):
         sub.error(f"unrecognized arguments: {' '.join(extra)}")

@@ -29,7 +29,7 @@ import zenoh
 
 from schemas.mission import MissionControl, MissionEvent, MissionSummary
 from schemas.system import EStop, EStopAck, EStopRelease
-from services.common.config import ConfigError, RuntimeConfig, load_config
+from services.common.config import ConfigError, RuntimeConfig, load_config, replace_config
 from services.common.service import ServiceContext, install_signal_handlers
 
 log = logging.getLogger("marvin.operator")
@@ -37,7 +37,7 @@ log = logging.getLogger("marvin.operator")
 
 def _runtime_config(args: argparse.Namespace, **overrides: object) -> RuntimeConfig:
     config = load_config(RuntimeConfig, getattr(args, "settings", []), os.environ, prog="marvin")
-    return msgspec.structs.replace(config, **overrides)
+    return replace_config(config, **overrides)
 
 
 SECURE_CONFIG = Path(__file__).resolve().parents[1] / "deploy" / "zenoh" / "router.json5"
@@ -95,10 +95,11 @@ def secure_router_config(certs: Path, config: Path, listen: list[str]) -> zenoh.
 def _run_router(args: argparse.Namespace) -> int:
     listen = args.listen.split(",") if args.listen else []
     if args.secure is None:
-        config = _runtime_config(
-            args, zenoh_mode="router", zenoh_listen=listen or ["tcp/0.0.0.0:7447"], instance="router"
+        config = _runtime_config(args, instance="router")
+        config = replace_config(
+            config, zenoh=msgspec.structs.replace(config.zenoh, mode="router", listen=listen or ["tcp/0.0.0.0:7447"])
         )
-        return _serve_router(config, ", ".join(config.zenoh_listen))
+        return _serve_router(config, ", ".join(config.zenoh.listen))
     conf = secure_router_config(args.secure, args.config or SECURE_CONFIG, listen)
     endpoints = json.loads(conf.get_json("listen/endpoints"))
     # The session reads its config from a file: the resolved one lives as long as the router, readable by it only.
@@ -106,15 +107,11 @@ def _run_router(args: argparse.Namespace) -> int:
     try:
         with os.fdopen(fd, "w") as handle:
             handle.write(str(conf))
-        config = _runtime_config(
-            args,
-            zenoh_mode="router",
-            zenoh_config=path,
-            zenoh_listen=[],
-            zenoh_connect=[],
-            zenoh_multicast_scouting=False,
-            instance="router",
+        config = _runtime_config(args, instance="router")
+        zenoh_settings = msgspec.structs.replace(
+            config.zenoh, mode="router", config=path, listen=[], connect=[], multicast_scouting=False
         )
+        config = replace_config(config, zenoh=zenoh_settings)
         return _serve_router(config, f"{', '.join(endpoints)} (mutual TLS, access control)")
     finally:
         os.unlink(path)
@@ -153,7 +150,7 @@ def register_mission(parser: argparse.ArgumentParser) -> None:
             metavar="S",
             help="give up (exit 1) when no gateway has acknowledged within S seconds",
         )
-    # Each also takes the runtime's flags (--lab, --zenoh-mode, --zenoh-connect, ...), as a service does.
+    # Each also takes the runtime's flags (--lab, --zenoh.mode, --zenoh.connect, ...), as a service does.
     start.set_defaults(func=_start, runtime_flags=True)
     abort.set_defaults(func=_abort, runtime_flags=True)
     estop.set_defaults(func=_estop, runtime_flags=True)

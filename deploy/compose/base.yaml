@@ -62,9 +62,9 @@ services:
     environment:
       MARVIN_INSTANCE: "0"
       MARVIN_DECIMATION: "2"
-      MARVIN_CONFIRM_FRAMES: "600"
-      MARVIN_V_MAX_MPS: "1.5"
-      MARVIN_MAX_JUMP_M: "0.3"
+      MARVIN_TRACK_CONFIRM_FRAMES: "600"
+      MARVIN_TRACK_V_MAX_MPS: "1.5"
+      MARVIN_TRACK_MAX_JUMP_M: "0.3"
     # NatNet multicast from Motive arrives on the lab LAN. Host networking has no service names: the
     # router is reached by address.
     network_mode: host

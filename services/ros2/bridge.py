@@ -196,7 +196,7 @@ def _ros_config(endpoints: list[str]) -> zenoh.Config:
 
 def _run(args: argparse.Namespace) -> int:
     config = load_config(RuntimeConfig, getattr(args, "settings", []), os.environ, prog="marvin ros2-bridge")
-    logging.basicConfig(level=config.log_level, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+    logging.basicConfig(level=config.log.level, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
     domain_id = _domain_id(args)
     stop = threading.Event()
     install_signal_handlers(stop)

@@ -12,6 +12,7 @@ import numpy as np
 
 from schemas.frames import WORLD_TO_APF
 from schemas.tello import CommandReply, Go, Land, Takeoff
+from schemas.vision import CORNER_INSET
 from services.apf.guidance import Guidance, GuidanceSettings
 from services.tracker_bridge.config import DEFAULT_MOTIVE_TO_APF
 from services.tracker_bridge.core import CoreSettings, TrackerCore
@@ -19,6 +20,7 @@ from sim.natnet.frames import to_motive_quaternion
 from sim.scene import Quaternion, chaser_states, header, mockup_observation, status
 from sim.world import MockupGeometry, quaternion_xyzw, rotation_zyx
 
+INSET = CORNER_INSET
 FLOOR_APF_Z = 1.0
 """The lab floor, 1 m below the centroid (APF z points down)."""
 

@@ -128,8 +128,8 @@ def test_abort_reaches_the_bus_with_the_runtime_flags() -> None:
 
 def test_unknown_and_bad_flags_are_refused() -> None:
     assert marvin("mission", "estop", "--bogus", "1").returncode == 2
-    bad = marvin("mission", "estop", "--zenoh-lease-ms", "5")
-    assert bad.returncode == 2 and "$.zenoh_lease_ms" in (bad.stdout + bad.stderr)
+    bad = marvin("mission", "estop", "--zenoh.lease-ms", "5")
+    assert bad.returncode == 2 and "$.zenoh.lease_ms" in (bad.stdout + bad.stderr)
     assert marvin("mission", "estop", "--timeout", "0").returncode == 2
     assert marvin("mission", "release", "--reason", "").returncode == 2
     assert marvin("schemas", "export", "--bogus").returncode == 2
