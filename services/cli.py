@@ -20,6 +20,9 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "mission": ("services.operator", "operator: start / abort a mission, e-stop every drone"),
     "router": ("services.operator", "a Zenoh router (for hosts without the eclipse/zenoh image)"),
     "certs": ("services.certs", "the lab's CA and one mTLS certificate per role, for the secure bus"),
+    "record": ("services.record", "record every bus message (and the Foxglove 3-D scene) to MCAP"),
+    "replay": ("services.replay", "put an MCAP recording back onto a bus, on the bus clock"),
+    "view": ("services.view", "serve the lab's Foxglove 3-D scene live over Foxglove's WebSocket protocol"),
 }
 # Modules that serve several subcommands name their registration function per subcommand.
 REGISTER_FUNCTIONS: dict[str, str] = {"mission": "register_mission", "router": "register_router"}
