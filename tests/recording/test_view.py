@@ -89,3 +89,15 @@ def test_live_view_serves_the_scene_over_the_foxglove_websocket_protocol() -> No
     assert entity.id == "chaser/d1" and entity.frame_id == "apf"
     assert math.isclose(entity.cubes[0].pose.position.x, 1.25)
     assert [round(p.x, 6) for p in entity.lines[0].points] == [1.0, 1.25]  # the trail so far
+
+
+def test_shipped_layout_is_the_generated_one() -> None:
+    from pathlib import Path
+
+    from services.view import LAYOUT_PATH, layout
+
+    shipped = json.loads((Path(__file__).resolve().parents[2] / LAYOUT_PATH).read_text())
+    assert shipped == json.loads(layout())
+    panels = json.dumps(shipped)
+    for topic in (SCENE_TOPIC, "/marvin/log", "/marvin/distance.to_port_m.d1", "/marvin/camera/cam0/detections"):
+        assert topic in panels
