@@ -159,9 +159,12 @@ def test_guidance_rerun_on_a_recorded_campaign_test_takes_the_same_decisions(tmp
     from sim.campaign.runner import CampaignOptions, run_test
     from sim.campaign.scenarios import scenario_for
 
-    # Addresses of its own: the default ones are the end-to-end campaign test's.
+    # Real time: the arrival jitter between the APF's subscription and the recorder's is wall time, so at
+    # 4x a millisecond of it is 4 simulated ones and the re-run flips whole decisions (which chaser moves
+    # in a cycle, a landing a cycle early), not just a quantised axis. Addresses of its own: the default
+    # ones are the end-to-end campaign test's.
     options = CampaignOptions(
-        out_dir=tmp_path, rate=4.0, timeout_sim_s=240, drone_base="127.0.92.2", natnet_address="127.0.92.1"
+        out_dir=tmp_path, rate=1.0, timeout_sim_s=240, drone_base="127.0.92.2", natnet_address="127.0.92.1"
     )
     result = run_test(scenario_for(1, faults="none"), options)
     assert not result.error, result.error

@@ -1,6 +1,6 @@
 """The live view: foxglove-sdk's server, fed by LiveScene, read by a client of Foxglove's WebSocket protocol
-(foxglove.sdk.v1, the successor of foxglove.websocket.v1): it advertises the scene channel with its protobuf schema, and a
-subscribed client receives a binary message frame that the advertised schema decodes."""
+(foxglove.sdk.v1, the successor of foxglove.websocket.v1): it advertises the scene channel with its protobuf
+schema, and a subscribed client receives a binary message frame that the advertised schema decodes."""
 
 from __future__ import annotations
 
