@@ -116,10 +116,12 @@ def _action(action: object) -> tuple[str, tuple[int, ...]]:
 def rerun_guidance(records: list[Recorded], config: ApfConfig) -> tuple[list[tuple], list[tuple]]:
     """Feeds the replayed inputs to a fresh Guidance core in recorded order, on the bus clock they were
     received at (the last ClockTick before each), and runs a cycle where the recording has one (at its
-    GuidanceRecord's stamp). Returns (recorded, replayed) commands as (drone, command id, action)."""
+    GuidanceRecord's stamp; the cycle number says where one was lost). Returns (recorded, replayed)
+    commands as (drone, command id, action)."""
     first_id = next(r.message.command_id for r in records if isinstance(r.message, DroneCommand))
     guidance = Guidance(guidance_settings(config), itertools.count(first_id))
     now_ns = 0
+    last_cycle = 0
     recorded: list[tuple] = []
     replayed: list[tuple] = []
     for record in records:
@@ -137,13 +139,22 @@ def rerun_guidance(records: list[Recorded], config: ApfConfig) -> tuple[list[tup
         elif isinstance(message, MissionControl) and message.command == "start":
             guidance.settings = guidance_settings(config, message.preset, dict(message.extra))
             out = guidance.start(message.mission_id, list(message.chaser_ids), now_s)
+            last_cycle = 0
             replayed += [(c.drone_id, c.command_id, _action(c.action)) for c in out.commands]
         elif isinstance(message, DroneCommand):
             recorded.append((message.drone_id, message.command_id, _action(message.action)))
         elif isinstance(message, GuidanceRecord):
-            out = guidance.cycle(message.header.stamp_mono_ns / 1e9)
+            # A record lost on the way to the recorder (its publisher drops under congestion) is still a
+            # cycle the APF ran: run it too, one cycle_s before the next.
+            cycle_s = guidance.settings.mission.cycle_s
+            while True:
+                missing = message.cycle - last_cycle - 1
+                out = guidance.cycle(message.header.stamp_mono_ns / 1e9 - max(0, missing) * cycle_s)
+                last_cycle = out.cycle
+                replayed += [(c.drone_id, c.command_id, _action(c.action)) for c in out.commands]
+                if out.cycle >= message.cycle or not guidance.running:
+                    break
             assert out.cycle == message.cycle
-            replayed += [(c.drone_id, c.command_id, _action(c.action)) for c in out.commands]
     return recorded, replayed
 
 
