@@ -15,6 +15,7 @@ from schemas.mission import (
     MissionEvent,
     MissionSummary,
     PhaseChanged,
+    TargetMotion,
 )
 from schemas.registry import (
     SCHEMAS,
@@ -71,6 +72,7 @@ __all__ = [
     "ServiceHealth",
     "Stop",
     "Takeoff",
+    "TargetMotion",
     "TargetObservation",
     "TargetPoint",
     "decode",

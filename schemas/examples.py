@@ -26,6 +26,7 @@ from schemas import (
     RgbdFrame,
     RigidBodyState,
     ServiceHealth,
+    TargetMotion,
     TargetObservation,
     TargetPoint,
 )
@@ -119,6 +120,18 @@ EXAMPLES: dict[type[Message], Message] = {
             duration_s=62.5,
             chasers=[ChaserOutcome(chaser_id="d1", outcome="docked", time_to_dock_s=41.0, min_separation_m=0.9)],
         ),
+    ),
+    TargetMotion: TargetMotion(
+        header=HEADER,
+        valid=True,
+        capture_stamp_ns=1_490_000_000,
+        centroid_m=(0.02, -0.01, 0.0),
+        velocity_mps=(0.0, 0.0, 0.0),
+        attitude_xyzw=(0.0, 0.0, 0.0871557, 0.9961947),
+        angular_velocity_radps=(0.0, 0.0, 0.0523599),
+        attitude_sigma_rad=0.02,
+        angular_velocity_sigma_radps=0.004,
+        cameras=["cam0", "cam1"],
     ),
     GuidanceRecord: GuidanceRecord(
         header=HEADER,

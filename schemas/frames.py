@@ -11,6 +11,12 @@
 - `drone`: a Tello's `go` axes, x forward (the nose), y left, z up. A drone yawed along APF +x moves in
   exactly the world's axes, (x, -y, -z) of the APF vector; any other heading turns them about z
   (`body_from_apf`). The heading comes from the drone's mocap orientation (`yaw_from_quaternion`).
+- `target`: the mock-up's body frame, origin at its centroid, x through the two primary docking faces
+  (the body's 0.5 m extent), y along the solar panels' span, z through the antenna (up at rest: the
+  thruster is on -z). At rest (no yaw, pitch or roll) it is the world's axes, so its attitude in the APF
+  frame is then `WORLD_TO_APF`; `TargetMotion.attitude_xyzw` is the rotation target -> APF. The box is
+  symmetric under a half turn about z apart from the antenna and thruster, so an estimate that cannot
+  tell the two x faces apart picks the one nearer its previous attitude.
 """
 
 from __future__ import annotations

@@ -6,6 +6,7 @@ marvin/<lab>/tracker/chasers               ChaserStates
 marvin/<lab>/apf/cmd/<drone>               DroneCommand
 marvin/<lab>/apf/events                    MissionEvent
 marvin/<lab>/apf/guidance                  GuidanceRecord
+marvin/<lab>/apf/target_motion             TargetMotion
 marvin/<lab>/mission/control               MissionControl
 marvin/<lab>/tello/<drone>/status          DroneStatus
 marvin/<lab>/tello/<drone>/reply           CommandReply
@@ -70,6 +71,9 @@ class Keys:
 
     def guidance(self) -> str:
         return f"{self.prefix}/apf/guidance"
+
+    def target_motion(self) -> str:
+        return f"{self.prefix}/apf/target_motion"
 
     def mission_control(self) -> str:
         return f"{self.prefix}/mission/control"

@@ -7,7 +7,7 @@ from typing import Annotated, Literal
 import msgspec
 from msgspec import Meta
 
-from schemas.common import Finite, Id, Message, NonNegative, Text, Vec3
+from schemas.common import Finite, Id, Message, NonNegative, Quat, Stamp, Text, Vec3
 
 Phase = Literal["waiting", "approaching", "docking", "docked", "inspection_orbit", "failed", "frozen"]
 Outcome = Literal["docked", "inspection_orbit", "failed", "unfinished"]
@@ -126,3 +126,26 @@ __all__ = [
     "Phase",
     "PhaseChanged",
 ]
+
+
+class TargetMotion(Message, kw_only=True, frozen=True):
+    """The APF's estimate of the target's motion from the fused detections of every camera: its centroid,
+    attitude and rates in the APF frame, as of `capture_stamp_ns` (the newest frame that went into it).
+    Consumers that act later propagate it with the rates (the APF does, to when its command will land)."""
+
+    valid: bool
+    """False while the estimator has too few frames (or lost the target): the fields then hold its last
+    estimate, or the nominal pose before the first."""
+    capture_stamp_ns: Stamp
+    """Capture time of the newest frame in the estimate, on the cameras' clock (TargetObservation)."""
+    centroid_m: Vec3
+    velocity_mps: Vec3
+    attitude_xyzw: Quat
+    """Rotation target body -> APF (schemas.frames, `target`)."""
+    angular_velocity_radps: Vec3
+    """The body's angular velocity, APF frame."""
+    attitude_sigma_rad: NonNegative = 0.0
+    """One-sigma attitude uncertainty (the estimator's own)."""
+    angular_velocity_sigma_radps: NonNegative = 0.0
+    cameras: list[Id] = []
+    """The cameras whose frames went into this estimate."""

@@ -8,7 +8,7 @@ from typing import Any, TypeVar
 import msgspec
 
 from schemas.common import SCHEMA_MAJOR, Message
-from schemas.mission import GuidanceRecord, MissionControl, MissionEvent
+from schemas.mission import GuidanceRecord, MissionControl, MissionEvent, TargetMotion
 from schemas.system import ClockTick, EStop, EStopAck, EStopRelease, ServiceHealth
 from schemas.tello import CommandReply, DroneCommand, DroneStatus
 from schemas.tracker import ChaserStates
@@ -49,6 +49,7 @@ TOPICS: tuple[Topic, ...] = (
     _topic("apf/cmd/*", DroneCommand),
     _topic("apf/events", MissionEvent),
     _topic("apf/guidance", GuidanceRecord),
+    _topic("apf/target_motion", TargetMotion),
     _topic("mission/control", MissionControl),
     _topic("tello/*/status", DroneStatus),
     _topic("tello/*/reply", CommandReply),

@@ -56,6 +56,11 @@ def recorded_messages(path: Path, converter: Converter, summary: ExportSummary) 
         for _schema, channel, record in make_reader(handle).iter_messages(log_time_order=True):
             topic = channel.topic
             summary.source[topic] += 1
+            if channel.message_encoding != "json" or not topic.startswith("marvin/"):
+                # The recorder's own Foxglove scene channels (`/marvin/...`, protobuf) are derived, not bus
+                # messages: the export builds its markers from the bus messages themselves.
+                summary.skipped[topic] += 1
+                continue
             if topic.endswith(COLOR_SUFFIX):
                 ros = _recorded_image(converter, record.data, wall_offset_ns)
                 if ros is None:

@@ -27,7 +27,8 @@ from services.cli import main
 from services.common.bus import Bus
 from services.common.clock import WallClock
 from services.common.health import Health
-from sim.campaign.recorder import McapRecorder
+from services.record import McapRecorder
+from services.ros2.bag import export_ros2bag
 from tests.ros2.messages import stream, wall_of
 from tests.waiting import wait_until
 
@@ -43,7 +44,7 @@ def recording(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[tupl
     conf.insert_json5("listen/endpoints", "[]")
     with zenoh.open(conf) as session:
         bus = Bus(session, "test/rec", WallClock(), Health())
-        recorder = McapRecorder(path, bus, Keys(lab).everything())
+        recorder = McapRecorder(path, bus, Keys(lab).everything(), scene=False)
         for key, message in messages:
             session.put(key, encode(message))
         assert wait_until(lambda: recorder.messages == len(messages)), recorder.messages
@@ -201,3 +202,30 @@ def test_bag_decodes_with_mcap_ros2_and_keeps_the_recording_log_times(bag: Path,
                 assert len(ros.poses) >= 1
     assert sum(decoded.values()) == sum(len(v) for v in read_bag(bag).values())
     assert chaser_times == source_times
+
+
+def test_a_recording_with_the_foxglove_scene_exports_only_the_bus_messages(tmp_path: Path) -> None:
+    """The recorder's scene channels (protobuf, `/marvin/...`) are derived from the bus: the export skips
+    them instead of counting them unreadable, and writes the same ROS messages as without them."""
+    lab = f"t{uuid.uuid4().hex[:8]}"
+    messages = stream(lab)
+    path = tmp_path / "bus.mcap"
+    conf = zenoh.Config()
+    conf.insert_json5("scouting/multicast/enabled", "false")
+    conf.insert_json5("listen/endpoints", "[]")
+    with zenoh.open(conf) as session:
+        bus = Bus(session, "test/rec", WallClock(), Health())
+        recorder = McapRecorder(path, bus, Keys(lab).everything(), scene=True)
+        for key, message in messages:
+            session.put(key, encode(message))
+        # The bus channels are named by their keys (a frame's by `<key>/color`); the scene's start with `/`.
+        assert wait_until(
+            lambda: sum(n for t, n in recorder.summary.messages.items() if t.startswith("marvin/")) >= len(messages)
+        )
+        summary = recorder.close()
+        bus.close()
+    assert any(topic.startswith("/marvin/") for topic in summary.messages), "the scene was not recorded"
+    exported = export_ros2bag(path, tmp_path / "bag")
+    assert sum(exported.bad.values()) == 0, exported.bad
+    assert not any(topic.startswith("/marvin/") for topic in exported.source if topic in exported.bad)
+    assert sum(exported.written.values()) > 0
