@@ -6,6 +6,7 @@ import tomllib
 
 import pytest
 
+from tests.conftest import pyrealsense2_or_skip
 from tests.deploy.compose import ROOT, ComposeService, console_scripts, load_compose, variables_read
 
 SERVICES = {s.name: s for s in load_compose()}
@@ -27,6 +28,8 @@ def test_command_is_a_real_entry_point(service: ComposeService) -> None:
 
 @pytest.mark.parametrize("service", PROJECT, ids=[s.name for s in PROJECT])
 def test_every_variable_set_is_one_the_service_reads(service: ComposeService) -> None:
+    if "realsense" in (service.build_extra or "").split(","):
+        pyrealsense2_or_skip()  # reading the package's settings imports its RealSense source
     entry = console_scripts()[service.command[0]]
     read = variables_read(entry)
     unread = {name for name in service.environment if name.startswith("MARVIN_")} - read

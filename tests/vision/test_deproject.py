@@ -7,6 +7,7 @@ import pytest
 
 from schemas.vision import CameraIntrinsics
 from services.vision.deproject import deproject, project
+from tests.conftest import pyrealsense2_or_skip
 
 MODELS = ("none", "brown_conrady", "inverse_brown_conrady", "modified_brown_conrady")
 COEFFS = (0.12, -0.08, 0.0015, -0.001, 0.02)
@@ -65,9 +66,7 @@ def test_distortion_moves_off_axis_rays(model: str) -> None:
 
 
 def test_matches_librealsense() -> None:
-    rs = pytest.importorskip(
-        "pyrealsense2", reason="pyrealsense2 (and libusb-1.0) not importable here", exc_type=ImportError
-    )
+    rs = pyrealsense2_or_skip()
     rs_models = {
         "none": rs.distortion.none,
         "brown_conrady": rs.distortion.brown_conrady,

@@ -14,12 +14,10 @@ from schemas.vision import CameraIntrinsics
 from services.common.clock import ManualClock
 from services.vision.deproject import deproject, project
 from services.vision.frames import Frame, SourceEndedError, SourceError
+from tests.conftest import pyrealsense2_or_skip
 
-rs_source = pytest.importorskip(
-    "services.vision.sources.realsense",
-    reason="pyrealsense2 not importable (no wheel, or libusb-1.0 missing)",
-    exc_type=ImportError,  # a missing libusb is an ImportError, not ModuleNotFoundError
-)
+pyrealsense2_or_skip()
+from services.vision.sources import realsense as rs_source  # noqa: E402
 
 W, H = 160, 120
 COLOR_K = CameraIntrinsics(
