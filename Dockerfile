@@ -1,7 +1,11 @@
-# One image per service: `docker buildx build --platform linux/amd64,linux/arm64 --build-arg EXTRA=apf .`
-# installs only that service's extras, comma-separated (apf, tracker and gateway stay free of OpenVINO,
-# OpenCV and torch; the vision image is `EXTRA=vision,realsense`).
-FROM python:3.11-slim
+# One image per service, for linux/amd64 and linux/arm64: `docker buildx bake` (docker-bake.hcl names
+# them) passes EXTRA, that service's extras, comma-separated (apf, tracker and gateway stay free of
+# OpenVINO, OpenCV and torch; the vision image is `EXTRA=vision,realsense`).
+# Python 3.12, not the 3.11 the project also supports: pyrealsense2 publishes linux aarch64 wheels for
+# cp310 and cp312 only, so on 3.11 a Pi's vision image would have no camera. Debian bookworm (glibc 2.36),
+# the release `make check-arm64` emulates. tests/deploy/test_wheels.py checks that every image resolves to
+# binary wheels on both architectures for this base; only those are installed (no compiler in the image).
+FROM python:3.12-slim-bookworm
 
 ARG EXTRA=apf
 ENV PYTHONDONTWRITEBYTECODE=1 PYTHONUNBUFFERED=1 PIP_NO_CACHE_DIR=1
@@ -16,7 +20,7 @@ COPY pyproject.toml README.md ./
 COPY schemas ./schemas
 COPY services ./services
 COPY sim ./sim
-RUN pip install ".[${EXTRA}]"
+RUN pip install --only-binary=:all: ".[${EXTRA}]"
 
 RUN useradd --create-home --uid 1000 marvin
 # compose mounts its named volumes here; made and owned now, or Docker creates them root-owned and the
