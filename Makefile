@@ -27,3 +27,9 @@ bench: $(STAMP)
 
 clean:
 	rm -rf $(VENV) .pytest_cache .ruff_cache
+
+# The apf, tracker and gateway services and their pure-core tests on arm64 under qemu-user emulation, in a
+# Debian bookworm root kept under build/arm64 (needs root; the first run builds that root).
+.PHONY: check-arm64
+check-arm64:
+	tools/check_arm64.sh
