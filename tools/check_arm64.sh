@@ -108,6 +108,8 @@ fi
 }
 
 cp /etc/resolv.conf "$ROOT/etc/resolv.conf"
+# pip in the root trusts what the host's pip trusts (a network whose proxy re-signs TLS has its own CA).
+cp "${PIP_CERT:-/etc/ssl/certs/ca-certificates.crt}" "$ROOT/etc/ssl/certs/marvin-host-ca.crt"
 mount_here "$ROOT/proc" -t proc proc
 mount_here "$ROOT/dev" --rbind /dev
 mount --make-rslave "$ROOT/dev"
@@ -125,6 +127,7 @@ in_root() { # in_root VENV COMMAND...: run in the arm64 root with that venv firs
     shift
     timeout "$STEP_TIMEOUT" chroot "$ROOT" /usr/bin/env -i HOME=/root LANG=C.UTF-8 \
         PATH="$venv/bin:/usr/sbin:/usr/bin:/sbin:/bin" PIP_DISABLE_PIP_VERSION_CHECK=1 PIP_ROOT_USER_ACTION=ignore \
+        PIP_CERT=/etc/ssl/certs/marvin-host-ca.crt \
         "$@"
 }
 
