@@ -32,7 +32,8 @@ MOUNTS=()
 BINFMT_MOUNTED=""
 
 cleanup() {
-    local i
+    local status=$? i
+    set +e # every undo is tried, and a sweep that finds nothing is no failure
     for ((i = ${#MOUNTS[@]} - 1; i >= 0; i--)); do
         umount -R "${MOUNTS[i]}" 2>/dev/null || umount -R -l "${MOUNTS[i]}" 2>/dev/null || true
     done
@@ -41,6 +42,7 @@ cleanup() {
         umount -R -l "$target" 2>/dev/null || true
     done
     if [ -n "$BINFMT_MOUNTED" ]; then umount /proc/sys/fs/binfmt_misc 2>/dev/null || true; fi
+    exit "$status"
 }
 trap cleanup EXIT INT TERM
 
