@@ -54,7 +54,7 @@ services:
 
   tracker-bridge:
     <<: *service
-    image: ghcr.io/orion-lab/marvin-z-tracker:${MARVIN_VERSION:-0.1.0}
+    image: ghcr.io/orion-lab/marvin-z-tracker-bridge:${MARVIN_VERSION:-0.1.0}
     command: ["marvin-tracker-bridge"]
     healthcheck:
       <<: *healthcheck
@@ -85,7 +85,7 @@ services:
 
   tello-gateway:
     <<: *service
-    image: ghcr.io/orion-lab/marvin-z-gateway:${MARVIN_VERSION:-0.1.0}
+    image: ghcr.io/orion-lab/marvin-z-tello-gateway:${MARVIN_VERSION:-0.1.0}
     command: ["marvin-tello-gateway"]
     healthcheck:
       <<: *healthcheck
@@ -100,6 +100,7 @@ services:
   # network beside the gateway and the bridge. A campaign run ends; nothing restarts it.
   sim-lab:
     <<: *service
+    image: ghcr.io/orion-lab/marvin-z-sim-lab:${MARVIN_VERSION:-0.1.0}
     environment:
       MARVIN_INSTANCE: lab
     network_mode: host

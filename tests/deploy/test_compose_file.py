@@ -14,6 +14,7 @@ import pytest
 
 from services.cli import SUBCOMMANDS
 from sim.camera.geometry import recommended_pose
+from tests.conftest import pyrealsense2_or_skip
 from tests.deploy.compose import (
     BASE,
     BOARD_DIR,
@@ -30,6 +31,7 @@ from tests.deploy.compose import (
     services_of,
     variables_read,
 )
+from tests.deploy.test_wheels import bake_images
 
 if compose_binary() is None:
     pytest.skip(NO_COMPOSE, allow_module_level=True)
@@ -49,8 +51,9 @@ REQUIRED = {
     "gateway": {"ROUTER_ENDPOINT", "TELLO_DRONES"},
 }
 """Per board file: the variables it must refuse to run without."""
-IMAGE_NAMES = {"vision": "vision", "tracker-bridge": "tracker", "apf": "apf", "tello-gateway": "gateway"}
-"""Compose service -> image `ghcr.io/orion-lab/marvin-z-<name>` (docker-bake.hcl builds the same names)."""
+IMAGE_NAMES = bake_images()
+"""docker-bake.hcl's targets -> their EXTRA: each compose service runs the image `marvin-z-<service>` that
+the bake target of the same name builds, with the same extras."""
 EXAMPLE = ROOT / "deploy" / "boards.env.example"
 VERSION = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"]
 
@@ -183,6 +186,8 @@ def test_command_is_a_real_entry_point(stack: Stack, service: ComposeService) ->
 
 @pytest.mark.parametrize(("stack", "service"), PROJECT, ids=PROJECT_IDS)
 def test_every_variable_set_is_one_the_service_reads(stack: Stack, service: ComposeService) -> None:
+    if service.name == "vision" or "realsense" in (service.build_extra or "").split(","):
+        pyrealsense2_or_skip()  # reading the package's settings imports its RealSense source
     entry = console_scripts()[service.command[0]]
     read = variables_read(entry)
     unread = {name for name in service.environment if name.startswith("MARVIN_")} - read
@@ -220,13 +225,15 @@ def test_the_vision_image_can_open_the_camera_its_default_source_names() -> None
 def test_images_are_named_and_tagged_with_the_project_version() -> None:
     for stack in BOARDS:
         for service in _project(stack):
-            assert service.image == f"ghcr.io/orion-lab/marvin-z-{IMAGE_NAMES[service.name]}:{VERSION}"
+            assert service.image == f"ghcr.io/orion-lab/marvin-z-{service.name}:{VERSION}"
+            assert service.name in IMAGE_NAMES, f"no bake target builds {service.name}'s image"
             assert not service.build_extra, f"{stack.name} builds {service.name}: a board pulls its image"
     tagged = _board("apf", **BOARD_VARIABLES, MARVIN_VERSION="7.8.9")
     assert tagged.image == "ghcr.io/orion-lab/marvin-z-apf:7.8.9"
     for service in _project(STACKS[1]):
         if service.name in IMAGE_NAMES:
-            assert service.image == f"ghcr.io/orion-lab/marvin-z-{IMAGE_NAMES[service.name]}:{VERSION}"
+            assert service.image == f"ghcr.io/orion-lab/marvin-z-{service.name}:{VERSION}"
+            assert service.build_extra == IMAGE_NAMES[service.name], f"{service.name}: dev build's extras differ"
 
 
 @pytest.mark.parametrize(
