@@ -1,5 +1,7 @@
 """Reliability checks during a campaign run: kill -9 a service and restart it, flood every topic
-with malformed payloads. Scheduled on simulated time; driven by the runner's hook, every 0.2 s of real time.
+with malformed payloads. Scheduled on simulated time. Kills are driven by the runner's hook, every 0.2 s
+of real time; the flood is sent by the lab's stepper after each step, `flood_hz` per simulated second, so
+its size follows simulated time however loaded the machine is (a thread of its own starved on a busy one).
 
     kill:<service>@<t>[+<down>]   kill -9 at simulated second t, restart `down` s later (default 3)
 """
@@ -7,8 +9,9 @@ with malformed payloads. Scheduled on simulated time; driven by the runner's hoo
 from __future__ import annotations
 
 import logging
-import threading
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -46,8 +49,8 @@ class Chaos:
     flood_hz: float = 0.0
     seed: int = 0
     flood_sent: int = 0
-    _flood_thread: threading.Thread | None = None
-    _stop: threading.Event = field(default_factory=threading.Event)
+    _flood_lab: Any = None
+    _flood_step: Callable[[], None] | None = None
 
     def __call__(self, run) -> None:
         now = run.lab.time_s if run.lab is not None else 0.0
@@ -63,11 +66,10 @@ class Chaos:
                 service.restart()
                 kill.restarted_at_s = now
                 log.warning("chaos: restarted %s at t=%.1f s", kill.service, now)
-        if self.flood_hz > 0 and self._flood_thread is None and run.lab is not None:
-            self._flood_thread = threading.Thread(target=self._flood, args=(run.lab,), daemon=True)
-            self._flood_thread.start()
+        if self.flood_hz > 0 and self._flood_step is None and run.lab is not None:
+            self._start_flood(run.lab)
 
-    def _flood(self, lab) -> None:
+    def _start_flood(self, lab) -> None:
         from schemas.registry import TOPICS
 
         rng = np.random.default_rng(self.seed)
@@ -79,25 +81,41 @@ class Chaos:
             for t in TOPICS
         ]
         publishers = [session.declare_publisher(k) for k in keys]
-        period = 1.0 / self.flood_hz
-        while not self._stop.wait(period):
-            payload = rng.bytes(int(rng.integers(0, 300)))
-            if rng.random() < 0.3:  # valid msgpack of the wrong shape, not only noise
-                payload = b"\x82\xa6header\xc0\xa3seq\xa3bad"
-            try:
-                publishers[int(rng.integers(len(publishers)))].put(payload)
+        period_ns = round(1e9 / self.flood_hz)
+        due_ns = lab.clock.now_ns() + period_ns
+
+        def flood_step() -> None:  # on the stepper, after each step: every payload due by the step's end
+            nonlocal due_ns
+            end_ns = lab.clock.now_ns() + round(lab.step_s * 1e9)
+            while due_ns <= end_ns:
+                payload = rng.bytes(int(rng.integers(0, 300)))
+                if rng.random() < 0.3:  # valid msgpack of the wrong shape, not only noise
+                    payload = b"\x82\xa6header\xc0\xa3seq\xa3bad"
+                try:
+                    publishers[int(rng.integers(len(publishers)))].put(payload)
+                except Exception:
+                    log.warning("chaos: the flood could not publish; it stops", exc_info=True)
+                    due_ns = 2**63  # never due again (removing the hook here would skip the next one)
+                    return
                 self.flood_sent += 1
-            except Exception:
-                return
+                due_ns += period_ns
+
+        with lab.lock:
+            lab.step_hooks.append(flood_step)
+        self._flood_lab, self._flood_step = lab, flood_step
 
     def reset(self) -> None:
         """Arm every drill again for the next test (the runner calls it as each test starts)."""
         self.close()
         for kill in self.kills:
             kill.killed_at_s = kill.restarted_at_s = None
-        self._flood_thread, self._stop = None, threading.Event()
+        self._flood_step = None
 
     def close(self) -> None:
-        self._stop.set()
-        if self._flood_thread is not None:
-            self._flood_thread.join(timeout=2)
+        """Stop the flood (its hook leaves the lab's steps)."""
+        lab, step = self._flood_lab, self._flood_step
+        if lab is not None and step is not None:
+            with lab.lock:
+                if step in lab.step_hooks:
+                    lab.step_hooks.remove(step)
+        self._flood_lab = None

@@ -98,12 +98,32 @@ def test_kill_each_service_in_turn(tmp_path: Path) -> None:
     assert status_after and not any(m["flying"] for _t, m in status_after), "a drone was still flying"
 
 
+class TimedChaos(Chaos):
+    """Chaos that notes the simulated time its flood started and stopped."""
+
+    flood_span_s: tuple[float, float] = (0.0, 0.0)
+
+    def _start_flood(self, lab) -> None:
+        self.flood_span_s = (lab.time_s, lab.time_s)
+        super()._start_flood(lab)
+
+    def close(self) -> None:
+        if self._flood_lab is not None:
+            with self._flood_lab.lock:
+                self.flood_span_s = (self.flood_span_s[0], self._flood_lab.time_s)
+                super().close()
+
+
 def test_a_flood_of_malformed_messages_changes_no_outcome(tmp_path: Path) -> None:
-    chaos = Chaos(flood_hz=400.0, seed=3)
+    hz = 400.0
+    chaos = TimedChaos(flood_hz=hz, seed=3)
     result = run_test(
         scenario_for(1, faults="none"), CampaignOptions(out_dir=tmp_path, rate=3.0, timeout_sim_s=240, chaos=chaos)
     )
-    assert chaos.flood_sent > 100  # a starved flood thread (slow CI) still sends a few hundred
+    # The lab's stepper sends the flood: hz payloads each simulated second the mission ran, to a step.
+    start_s, end_s = chaos.flood_span_s
+    assert end_s - start_s > 20.0
+    assert abs(chaos.flood_sent - hz * (end_s - start_s)) <= hz * 0.01 + 1, (chaos.flood_sent, chaos.flood_span_s)
     assert {d.outcome for d in result.drones} <= {"docked", "inspection_orbit"}, result.to_json()
     assert result.contacts == []
     recorded = messages(tmp_path / "test-01" / "bus.mcap")
