@@ -22,16 +22,18 @@ def topics_in(path: Path) -> set[str]:
 
 
 def test_table2_test1_docks_every_chaser_without_contact(tmp_path: Path) -> None:
-    result = run_test(scenario_for(1, faults="none"), CampaignOptions(out_dir=tmp_path, rate=4.0, timeout_sim_s=240))
+    """The README's first result, for one test: in the lab world with faults off every chaser docks and
+    none touches a part or another. Faster than real time: outcomes are judged, not timing."""
+    options = CampaignOptions(out_dir=tmp_path, rate=4.0, timeout_sim_s=240)
+    assert options.lab_world.kind == "lab"
+    result = run_test(scenario_for(1, faults="none"), options)
     assert not result.error, result.error
     outcomes = {d.id: d.outcome for d in result.drones}
-    assert set(outcomes.values()) <= {"docked", "inspection_orbit"}, result.to_json()
-    assert "docked" in outcomes.values()
+    assert outcomes == {"d1": "docked", "d2": "docked", "d3": "docked"}, result.to_json()
     assert result.contacts == []
     for drone in result.drones:
-        assert drone.min_sep_m is None or drone.min_sep_m >= 0.25
-        if drone.outcome == "docked":
-            assert drone.time_to_dock_s is not None and drone.time_to_dock_s > 0
+        assert drone.min_sep_m is not None and drone.min_sep_m >= 0.25
+        assert drone.time_to_dock_s is not None and drone.time_to_dock_s > 0
     test_dir = tmp_path / "test-01"
     assert (test_dir / "test-01.png").stat().st_size > 10_000
     topics = topics_in(test_dir / "bus.mcap")

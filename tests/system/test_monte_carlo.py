@@ -13,13 +13,16 @@ from sim.campaign.scenarios import scenario_for
 
 
 def test_monte_carlo_reports_rates_separations_and_the_time_to_dock_plot(tmp_path: Path) -> None:
+    """The README's "the test's run": seeded and deterministic, so the figure is exact. Every chaser of
+    the 6 runs docks, with no contact (the 1000-run figure is 99.57 %: a loss here is a regression)."""
     assert main(["campaign", "--monte-carlo", "6", "--seed", "4", "--out", str(tmp_path), "--quiet"]) == 0
     summary = json.loads((tmp_path / "summary.json").read_text())
     stats = summary["monte_carlo"]
     assert stats["runs"] == 6 and stats["chasers"] == 18
-    rates = stats["docking_rate"] + stats["inspection_orbit_rate"] + stats["failure_rate"]
-    assert abs(rates - 1.0) < 1e-6
-    assert stats["docking_rate"] > 0.5
+    docked = [d["outcome"] for t in summary["tests"] for d in t["drones"]].count("docked")
+    assert (docked, stats["docking_rate"]) == (18, 1.0), stats
+    assert stats["inspection_orbit_rate"] == stats["failure_rate"] == 0.0 and stats["failure_reasons"] == {}
+    assert stats["contacts"] == 0 and all(t["contacts"] == [] for t in summary["tests"])
     assert stats["min_chaser_separation_m"] > 0.25
     assert stats["time_to_dock_s"]["median"] > 0
     assert (tmp_path / "time_to_dock.png").stat().st_size > 5_000
