@@ -12,55 +12,36 @@ threads (numpy + OpenCV, uint8) and turned to float on the training device.
 
 from __future__ import annotations
 
-import argparse
 import math
 import os
 import time
-from collections import deque
-from concurrent.futures import Future, ThreadPoolExecutor
+from collections.abc import Callable
 from copy import deepcopy
 from pathlib import Path
 
-import cv2
 import numpy as np
 import torch
 from torch import nn
 
 from schemas.vision import PART_CLASSES
-from tools.augment import crop_around_part, hflip, zoom
-from tools.detect_utils import stride_hw
-from tools.yolo_model import (
+from tools.train_data import (
     DEFAULT_WIDTHS,
-    STRIDES,
-    TinyYolo,
-    initialise_biases,
-    load_checkpoint,
-    parse_widths,
-    save_checkpoint,
+    GAIN_BOX,
+    GAIN_CLS,
+    GAIN_OBJ,
+    Batch,
+    Batches,
+    BatchPrefetcher,
+    arguments,
+    kmeans_anchors,
+    training_precision,
 )
+from tools.yolo_model import STRIDES, TinyYolo, initialise_biases, load_checkpoint, save_checkpoint
 
 BALANCE = (4.0, 1.0, 0.4)
 """Objectness loss weight per level (stride 8, 16, 32), as in YOLOv5."""
-GAIN_BOX, GAIN_OBJ, GAIN_CLS = 0.05, 0.7, 0.3
 ANCHOR_RATIO = 4.0
 CHECKPOINT_EVERY_S = 60.0
-SMALL_PARTS = (PART_CLASSES.index("antenna"), PART_CLASSES.index("thruster"))
-"""What `--crop` batches centre on: the parts whose AP lags (see the model card)."""
-
-
-def kmeans_anchors(wh: np.ndarray, k: int = 9, seed: int = 0, iters: int = 60) -> list[list[tuple[float, float]]]:
-    """k-means on box shapes with 1 - IoU as the distance; 3 anchors per level, smallest first."""
-    rng = np.random.default_rng(seed)
-    centres = wh[rng.choice(len(wh), k, replace=False)]
-    for _ in range(iters):
-        inter = np.minimum(wh[:, None, :], centres[None]).prod(axis=2)
-        iou = inter / (wh.prod(axis=1)[:, None] + centres.prod(axis=1)[None] - inter)
-        assign = iou.argmax(axis=1)
-        centres = np.array(
-            [np.median(wh[assign == j], axis=0) if np.any(assign == j) else centres[j] for j in range(k)]
-        )
-    centres = centres[np.argsort(centres.prod(axis=1))]
-    return [[tuple(float(v) for v in c) for c in centres[i : i + 3]] for i in (0, 3, 6)]
 
 
 def bbox_ciou(pred: torch.Tensor, target: torch.Tensor, eps: float = 1e-7) -> torch.Tensor:
@@ -196,103 +177,14 @@ class Ema:
                     value.mul_(d).add_(src[name].detach(), alpha=1 - d)
 
 
-class Batches:
-    """Random batches from the memory-mapped dataset: scale/shift jitter, horizontal flips, colour-channel gain.
+def tensors(pin_memory: bool) -> Callable[[Batch], tuple[torch.Tensor, ...]]:
+    """A batch's arrays as tensors (sharing their memory), pinned for a copy to a GPU."""
 
-    The zoom (0.6-1.6x about a random centre, pad 114 like the letterbox) shows the network parts at
-    sizes the fixed renders do not have; it is meant to carry it to the held-out set's larger geometry (no
-    ablation was run: the model card gives only the figures with it).
-    """
+    def convert(arrays: Batch) -> tuple[torch.Tensor, ...]:
+        out = tuple(torch.from_numpy(a) for a in arrays)
+        return tuple(t.pin_memory() for t in out) if pin_memory else out
 
-    def __init__(self, data_dir: Path, split: str, zoom: tuple[float, float] = (0.6, 1.6)) -> None:
-        self.images = np.load(data_dir / f"{split}_images.npy", mmap_mode="r")
-        labels = np.load(data_dir / f"{split}_labels.npy")
-        order = np.argsort(labels[:, 0], kind="stable")
-        labels = labels[order]
-        bounds = np.searchsorted(labels[:, 0], np.arange(len(self.images) + 1))
-        self.by_image = [labels[bounds[i] : bounds[i + 1], 1:] for i in range(len(self.images))]
-        self.with_small_parts = np.flatnonzero([np.isin(lab[:, 0], SMALL_PARTS).any() for lab in self.by_image])
-        self.zoom = zoom
-
-    def sample(
-        self, rng: np.random.Generator, batch: int, crop_hw: tuple[int, int] | None = None
-    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """A batch of whole frames, or with crop_hw of native-scale crops centred near small parts (drawn
-        from the images that have one): (B, H, W, 3) uint8 BGR, (B, 3) RGB channel gains, (M, 6) targets.
-
-        The images stay uint8 until `network_input` (on the training device): a quarter of the bytes to
-        move, and the float work is done where the network runs."""
-        pool = self.with_small_parts if crop_hw is not None else np.arange(len(self.images))
-        idx = np.sort(rng.choice(pool, batch, replace=False))
-        raw = self.images[idx]
-        height, width = crop_hw or raw.shape[1:3]
-        imgs = np.empty((batch, height, width, 3), np.uint8)
-        gains = rng.uniform(0.85, 1.15, (batch, 3)).astype(np.float32)
-        rows = []
-        for b, i in enumerate(idx):
-            image, lab = raw[b], self.by_image[i].copy()
-            if self.zoom[1] > self.zoom[0] and rng.random() < 0.6:
-                image, lab = zoom(image, lab, rng, self.zoom)
-            if crop_hw is not None:
-                image, lab = crop_around_part(image, lab, rng, crop_hw, SMALL_PARTS)
-            if rng.random() < 0.5:
-                image, lab = hflip(image, lab)
-            imgs[b] = image
-            cxcy = (lab[:, 1:3] + lab[:, 3:5]) / 2
-            wh = lab[:, 3:5] - lab[:, 1:3]
-            rows.append(np.column_stack([np.full(len(lab), b), lab[:, 0], cxcy, wh]))
-        targets = torch.from_numpy(np.concatenate(rows).astype(np.float32))
-        return torch.from_numpy(imgs), torch.from_numpy(gains), targets
-
-
-class BatchPrefetcher:
-    """Training batches prepared ahead on `workers` threads (OpenCV and numpy release the GIL for the
-    per-image work; threads need no shared memory, which a GPU machine's container may lack). Batch k
-    is drawn with its own generator (seed, k), so the sequence depends on the seed alone, not on the
-    number of workers; with crop_hw, odd k are crop batches. workers 0: each batch is made when asked."""
-
-    def __init__(
-        self,
-        data: Batches,
-        seed: int,
-        batch: int,
-        crop_hw: tuple[int, int] | None = None,
-        crop_batch: int = 64,
-        workers: int = 1,
-        pin_memory: bool = False,
-    ) -> None:
-        self.data, self.seed, self.batch, self.crop_hw, self.crop_batch = data, seed, batch, crop_hw, crop_batch
-        self.pin_memory = pin_memory
-        if workers > 1:
-            cv2.setNumThreads(1)  # the parallelism is across images: OpenCV's own pool would oversubscribe
-        self.pool = ThreadPoolExecutor(workers, thread_name_prefix="batches") if workers else None
-        self.pending: deque[Future] = deque()
-        self.next_index = 0
-        for _ in range(2 * workers):
-            self._submit()
-
-    def make(self, index: int) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        rng = np.random.default_rng([self.seed, index])
-        if self.crop_hw is not None and index % 2:
-            out = self.data.sample(rng, self.crop_batch, self.crop_hw)
-        else:
-            out = self.data.sample(rng, self.batch)
-        return tuple(t.pin_memory() for t in out) if self.pin_memory else out
-
-    def __next__(self) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        if self.pool is None:
-            self.next_index += 1
-            return self.make(self.next_index - 1)
-        self._submit()
-        return self.pending.popleft().result()
-
-    def _submit(self) -> None:
-        self.pending.append(self.pool.submit(self.make, self.next_index))
-        self.next_index += 1
-
-    def close(self) -> None:
-        if self.pool is not None:
-            self.pool.shutdown(cancel_futures=True)
+    return convert
 
 
 def network_input(images_bgr: torch.Tensor, gains: torch.Tensor, device: torch.device) -> torch.Tensor:
@@ -307,22 +199,6 @@ def cpu_has_bf16_units() -> bool:
     """AMX or AVX-512 BF16. Without them bf16 autocast is emulated: 4.4x slower than f32 (AVX2 EPYC)."""
     probes = ("_is_amx_tile_supported", "_is_avx512_bf16_supported")
     return any(bool(getattr(torch.cpu, probe, lambda: False)()) for probe in probes)
-
-
-def training_precision(requested: str, device: torch.device, has_bf16_units: bool) -> str:
-    """auto: bf16 on a GPU, and on a CPU only where it has bf16 units."""
-    if requested == "auto":
-        return "bf16" if device.type == "cuda" or has_bf16_units else "f32"
-    return requested
-
-
-def training_device(requested: str) -> torch.device:
-    """auto: the GPU where torch sees one, else the CPU."""
-    if requested == "auto":
-        requested = "cuda" if torch.cuda.is_available() else "cpu"
-    if requested == "cuda" and not torch.cuda.is_available():
-        raise ValueError(f"Expected a CUDA device for --device cuda, but torch {torch.__version__} sees none")
-    return torch.device(requested)
 
 
 def train(
@@ -388,7 +264,7 @@ def train(
         + (f"; every 2nd step {crop_batch} crops of {crop_hw[0]}x{crop_hw[1]}" if crop_hw else ""),
         flush=True,
     )
-    batches = BatchPrefetcher(data, seed, batch, crop_hw, crop_batch, workers, pin_memory=device.type == "cuda")
+    batches = BatchPrefetcher(data, seed, batch, crop_hw, crop_batch, workers, convert=tensors(device.type == "cuda"))
     budget_s, start, step, saved_at, images_seen = minutes * 60.0, time.perf_counter(), 0, 0.0, 0
     while (elapsed := time.perf_counter() - start) < budget_s and (max_steps is None or step < max_steps):
         frac = elapsed / budget_s
@@ -431,91 +307,9 @@ def _save(
     save_checkpoint(out, model, meta)
 
 
-def comma_floats(text: str) -> tuple[float, ...]:
-    """An argparse type: "1,1,3,2" -> (1.0, 1.0, 3.0, 2.0)."""
-    return tuple(float(v) for v in text.split(","))
-
-
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--data", type=Path, default=Path("/tmp/marvin_ds"))
-    parser.add_argument("--out", type=Path, default=Path("/tmp/marvin_ds/detector.pt"))
-    parser.add_argument("--minutes", type=float, default=22.0)
-    parser.add_argument("--batch", type=int, default=32)
-    parser.add_argument("--lr", type=float, default=3e-3)
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--init", type=Path, help="start from this checkpoint instead of from scratch")
-    parser.add_argument(
-        "--class-weights",
-        type=comma_floats,
-        help="per-class weight of the box and class loss, in PART_CLASSES order, e.g. 1,1,3,3",
-    )
-    parser.add_argument(
-        "--obj-iou-ratio", type=float, default=1.0, help="objectness target (1 - r) + r * IoU (YOLOv5 gr)"
-    )
-    parser.add_argument(
-        "--precision",
-        choices=("auto", "bf16", "f32"),
-        default="auto",
-        help="bf16: autocast the network to bf16 (weights and loss stay f32); auto: bf16 only where the CPU "
-        "has bf16 units (AMX or AVX-512 BF16), else f32",
-    )
-    parser.add_argument(
-        "--zoom",
-        type=comma_floats,
-        default=(0.6, 1.6),
-        help="scale jitter range, e.g. 0.6,1.6; 1,1 turns it off",
-    )
-    parser.add_argument(
-        "--gains",
-        type=comma_floats,
-        default=(GAIN_BOX, GAIN_OBJ, GAIN_CLS),
-        help=f"loss gains box,obj,cls (default {GAIN_BOX},{GAIN_OBJ},{GAIN_CLS})",
-    )
-    parser.add_argument(
-        "--crop",
-        type=stride_hw,
-        help="every 2nd step trains on native-scale crops of height,width (multiples of 32) centred near "
-        "antennas and thrusters, e.g. 256,320",
-    )
-    parser.add_argument("--crop-batch", type=int, default=64, help="images in a --crop batch")
-    parser.add_argument(
-        "--device", choices=("auto", "cpu", "cuda"), default="auto", help="auto: cuda where torch sees one"
-    )
-    parser.add_argument(
-        "--workers",
-        type=int,
-        help="batch-preparing threads (default: 1 on the CPU, all cores but 2 up to 12 with a GPU; 0: between steps)",
-    )
-    parser.add_argument(
-        "--widths",
-        default=",".join(map(str, DEFAULT_WIDTHS)),
-        help="network widths for a run from scratch, e.g. 32,64,96,192,256 (default "
-        + ",".join(map(str, DEFAULT_WIDTHS))
-        + "; --init keeps the checkpoint's)",
-    )
-    parser.add_argument("--max-steps", type=int, help="also stop after this many steps")
-    parser.add_argument(
-        "--compile",
-        action="store_true",
-        help="run the network through torch.compile (1.2x faster steps on a 2-core CPU, after 2 min of compiling)",
-    )
-    args = parser.parse_args(argv)
-    try:
-        widths = parse_widths(args.widths)
-    except ValueError as exc:
-        parser.error(f"{exc} - at --widths")
-    try:
-        device = training_device(args.device)
-    except ValueError as exc:
-        parser.error(str(exc))
-    workers = args.workers
-    if workers is None:
-        workers = 1 if device.type == "cpu" else max(1, min(12, (os.cpu_count() or 4) - 2))
-    if len(args.gains) != 3:
-        parser.error(f"Expected 3 gains (box,obj,cls), got {len(args.gains)} - at --gains")
-    if args.class_weights is not None and len(args.class_weights) != len(PART_CLASSES):
-        parser.error(f"Expected {len(PART_CLASSES)} class weights, got {len(args.class_weights)} - at --class-weights")
+    args = arguments(argv, __doc__, torch.cuda.is_available(), torch.__version__, os.cpu_count())
+    device = torch.device(args.device_type)
     train(
         args.data,
         args.out,
@@ -526,14 +320,14 @@ def main(argv: list[str] | None = None) -> int:
         args.init,
         args.class_weights,
         args.obj_iou_ratio,
-        training_precision(args.precision, device, cpu_has_bf16_units()),
+        training_precision(args.precision, device.type, cpu_has_bf16_units()),
         args.zoom,
         args.gains,
         args.crop,
         args.crop_batch,
         device,
-        workers,
-        widths,
+        args.workers,
+        args.widths,
         args.max_steps,
         args.compile,
     )

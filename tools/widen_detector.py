@@ -23,7 +23,8 @@ import torch
 from torch import nn
 
 from schemas.vision import PART_CLASSES
-from tools.yolo_model import TinyYolo, load_checkpoint, parse_widths, save_checkpoint
+from tools.train_data import parse_widths
+from tools.yolo_model import TinyYolo, load_checkpoint, save_checkpoint
 
 
 def input_segments(name: str, conv: nn.Conv2d, widths: tuple[int, ...]) -> list[int]:

@@ -12,6 +12,8 @@ from pathlib import Path
 import torch
 from torch import nn
 
+from tools.train_data import DEFAULT_WIDTHS
+
 STRIDES = (8, 16, 32)
 # The checkpoint the shipped IR was exported from; the model card names the run.
 SHIPPED_CHECKPOINT = Path(__file__).parent / "checkpoints" / "marvin_det_run5.pt"
@@ -68,10 +70,6 @@ class SPPF(nn.Module):
         y1 = self.pool(x)
         y2 = self.pool(y1)
         return self.cv2(torch.cat([x, y1, y2, self.pool(y2)], dim=1))
-
-
-DEFAULT_WIDTHS = (16, 32, 48, 96, 128)
-"""Channels after the stem's two strides and at strides 8, 16 and 32: the shipped model (0.43 M parameters)."""
 
 
 class TinyYolo(nn.Module):
@@ -143,14 +141,6 @@ def initialise_biases(model: TinyYolo, image_area_px: float) -> None:
         bias[:, 4] += math.log(8 / (image_area_px / stride**2))
         bias[:, 5:] += math.log(0.6 / (model.nc - 0.99))
         head.bias = nn.Parameter(bias.view(-1), requires_grad=True)
-
-
-def parse_widths(text: str) -> tuple[int, int, int, int, int]:
-    """A --widths argument, "16,32,48,96,128" -> (16, 32, 48, 96, 128); ValueError unless five numbers."""
-    widths = tuple(int(v) for v in text.split(","))
-    if len(widths) != 5:
-        raise ValueError(f"Expected 5 widths, got {len(widths)}")
-    return widths  # type: ignore[return-value]
 
 
 def save_checkpoint(path: str | Path, model: TinyYolo, meta: dict) -> None:

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-torch = pytest.importorskip("torch")
+torch = pytest.importorskip("torch", reason="torch is not installed (the `train` extra pins the CPU wheel)")
 ov = pytest.importorskip("openvino")
 onnx = pytest.importorskip("onnx")
 

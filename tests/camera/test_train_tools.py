@@ -1,6 +1,6 @@
-"""The training tools (torch): batches as the network sees them, the worker stream, a short run, and the
-committed checkpoint of the shipped run against the shipped IR. Skipped where torch is not installed
-(the `train` extra)."""
+"""The training tools' torch half: batches as the network sees them, a short run, and the committed
+checkpoint of the shipped run against the shipped IR. The torch-free half (batches, anchors, the command
+line) is tests/camera/test_train_data.py, which runs everywhere."""
 
 from __future__ import annotations
 
@@ -9,35 +9,18 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-torch = pytest.importorskip("torch")
+torch = pytest.importorskip("torch", reason="torch is not installed (the `train` extra pins the CPU wheel)")
 
 from schemas.vision import PART_CLASSES  # noqa: E402
 from sim.camera.geometry import D435I_COLOR_848X480, CameraPose  # noqa: E402
 from sim.camera.rig import LabCameraRig  # noqa: E402
 from sim.world import Target  # noqa: E402
+from tests.camera.tiny_dataset import H, W, write_tiny_dataset  # noqa: E402
 from tools.detect_utils import letterbox, to_input_tensor  # noqa: E402
-from tools.train_detector import Batches, BatchPrefetcher, main, network_input  # noqa: E402
+from tools.train_detector import main, network_input, tensors  # noqa: E402
 from tools.yolo_model import DEFAULT_WIDTHS, SHIPPED_CHECKPOINT, TinyYolo, load_checkpoint  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
-H, W = 128, 192
-
-
-@pytest.fixture
-def tiny_dataset(tmp_path: Path) -> Path:
-    """12 grey frames, each with a body and an antenna (the class `--crop` centres on)."""
-    rng = np.random.default_rng(3)
-    images = np.full((12, H, W, 3), 114, np.uint8)
-    rows = []
-    for i in range(12):
-        x, y = rng.uniform(10, W - 80), rng.uniform(10, H - 60)
-        images[i, int(y) : int(y) + 40, int(x) : int(x) + 60] = (30, 160, 220)
-        images[i, int(y) - 8 : int(y), int(x) + 20 : int(x) + 24] = (250, 250, 250)
-        rows.append((i, 0, x, y, x + 60, y + 40))
-        rows.append((i, PART_CLASSES.index("antenna"), x + 20, y - 8, x + 24, y))
-    np.save(tmp_path / "train_images.npy", images)
-    np.save(tmp_path / "train_labels.npy", np.array(rows, np.float32))
-    return tmp_path
 
 
 def test_network_input_is_rgb_scaled_clipped_and_channels_last() -> None:
@@ -51,31 +34,16 @@ def test_network_input_is_rgb_scaled_clipped_and_channels_last() -> None:
     np.testing.assert_allclose(x[1, :, 0, 0].numpy(), [1.0, 128 * 0.9 / 255, 0.0], rtol=1e-6)
 
 
-def test_batches_alternate_frames_and_crops(tiny_dataset: Path) -> None:
-    batches = BatchPrefetcher(Batches(tiny_dataset, "train"), 0, batch=4, crop_hw=(64, 96), crop_batch=6, workers=2)
-    shapes = [tuple(next(batches)[0].shape) for _ in range(6)]
-    batches.close()
-    whole, crop = (4, H, W, 3), (6, 64, 96, 3)
-    assert shapes == [whole, crop, whole, crop, whole, crop]
+def test_batches_reach_the_network_as_tensors_sharing_their_memory() -> None:
+    arrays = (np.zeros((2, 4, 6, 3), np.uint8), np.ones((2, 3), np.float32), np.zeros((1, 6), np.float32))
+    images, gains, targets = tensors(pin_memory=False)(arrays)
+    assert images.dtype == torch.uint8 and gains.dtype == targets.dtype == torch.float32
+    images[0, 0, 0, 0] = 7
+    assert arrays[0][0, 0, 0, 0] == 7
 
 
-def test_batches_depend_on_the_seed_not_on_the_worker_count(tiny_dataset: Path) -> None:
-    data = Batches(tiny_dataset, "train")
-
-    def first(seed: int, workers: int, n: int = 4) -> list:
-        batches = BatchPrefetcher(data, seed, batch=4, crop_hw=(64, 96), crop_batch=4, workers=workers)
-        out = [next(batches) for _ in range(n)]
-        batches.close()
-        return out
-
-    inline, threaded, other_seed = first(0, 0), first(0, 3), first(1, 0)
-    for a, b in zip(inline, threaded, strict=True):
-        assert all(torch.equal(x, y) for x, y in zip(a, b, strict=True))
-    assert not torch.equal(inline[0][0], inline[2][0])  # batch k has its own draw
-    assert not torch.equal(inline[0][0], other_seed[0][0])
-
-
-def test_short_run_from_scratch_saves_a_loadable_checkpoint_with_its_widths(tiny_dataset: Path) -> None:
+def test_short_run_from_scratch_saves_a_loadable_checkpoint_with_its_widths(tmp_path: Path) -> None:
+    tiny_dataset = write_tiny_dataset(tmp_path)
     out = tiny_dataset / "run.pt"
     widths = (8, 16, 16, 32, 32)
     argv = ["--data", str(tiny_dataset), "--out", str(out), "--device", "cpu", "--workers", "0"]

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-torch = pytest.importorskip("torch")
+torch = pytest.importorskip("torch", reason="torch is not installed (the `train` extra pins the CPU wheel)")
 
 from schemas.vision import PART_CLASSES  # noqa: E402
 from tools.widen_detector import main, widen  # noqa: E402
