@@ -1,10 +1,11 @@
-# Two commands on a fresh machine: `make demo` (the simulated campaign) and `make test`.
+# Two commands on a fresh machine: `make demo` (the simulated campaign) and `make test` (the whole suite).
+# `make check` is the fast loop while developing: lint and the tests not marked `integration`.
 PYTHON ?= python3
 VENV ?= .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test lint bench clean
+.PHONY: demo test check lint bench clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -17,6 +18,9 @@ demo: $(STAMP)
 
 test: $(STAMP)
 	$(PY) -m pytest -q $(ARGS)
+
+check: lint
+	$(PY) -m pytest -q -m "not integration and not slow" --hypothesis-profile=check $(ARGS)
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .

@@ -25,6 +25,8 @@ from tests.apf.scene import flown_apf_m, status
 from tests.apf.test_guard import _moving, _seen_with_phantom, frozen_next_to_a_panel
 from tests.apf.test_mission import PORT, Script, goes
 
+pytestmark = pytest.mark.integration
+
 FEATURES = ("panel_guard", "clear_before_landing", "chaser_filter", "drift_check")
 
 

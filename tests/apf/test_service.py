@@ -28,6 +28,8 @@ from services.common.service import ServiceContext
 from tests.apf.scene import chaser_states, mockup_observation, status
 from tests.waiting import wait_until
 
+pytestmark = pytest.mark.integration
+
 WAIT_S = 20.0
 
 

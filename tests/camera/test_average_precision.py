@@ -8,6 +8,8 @@ import pytest
 
 from tools.detect_utils import average_precision, average_precision_of, bootstrap_means, match_class
 
+pytestmark = pytest.mark.integration
+
 BOX_A, BOX_B = (10.0, 10.0, 50.0, 50.0), (100.0, 100.0, 140.0, 160.0)
 
 

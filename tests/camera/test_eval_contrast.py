@@ -16,6 +16,8 @@ from tools.eval_detector import (
     truth_best_ious,
 )
 
+pytestmark = pytest.mark.integration
+
 
 @pytest.mark.parametrize(("part", "around", "expected"), [(100, 100, 0.0), (60, 100, 40.0), (200, 20, 180.0)])
 def test_contrast_is_the_grey_gap_between_a_part_and_its_ring(part: int, around: int, expected: float) -> None:

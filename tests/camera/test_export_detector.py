@@ -20,6 +20,8 @@ from tools.export_detector import load_model as load_for_export  # noqa: E402
 from tools.export_detector import main  # noqa: E402
 from tools.yolo_model import TinyYolo, initialise_biases, save_checkpoint  # noqa: E402
 
+pytestmark = pytest.mark.integration
+
 ANCHORS = [[(7.0, 6.0), (12.6, 14.0), (25.2, 18.0)], [(29.3, 33.6), (61.3, 24.5), (49.7, 48.6)]]
 ANCHORS.append([(83.2, 64.5), (122.5, 105.1), (202.9, 172.2)])
 WIDTHS = (8, 16, 16, 32, 32)

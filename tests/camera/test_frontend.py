@@ -6,6 +6,7 @@ import threading
 import uuid
 
 import numpy as np
+import pytest
 
 from schemas.system import ClockTick
 from schemas.vision import RgbdFrame
@@ -16,6 +17,8 @@ from sim.camera.frame_io import frame_arrays, read_depth_png, write_frame_png
 from sim.camera.frontend import SyntheticCamera
 from sim.camera.geometry import D435I_COLOR_848X480
 from sim.world import World
+
+pytestmark = pytest.mark.integration
 
 RATE_HZ = 15.0
 

@@ -13,6 +13,8 @@ from sim.camera.rig import LabCameraRig
 from sim.world import Target
 from tools.detect_utils import box_iou, decode, letterbox, to_input_tensor
 
+pytestmark = pytest.mark.integration
+
 ov = pytest.importorskip("openvino", reason="openvino is not installed (pip install marvin-z[vision])")
 MODELS = Path(__file__).resolve().parents[2] / "services" / "vision" / "models"
 

@@ -20,6 +20,8 @@ from tools.detect_utils import letterbox, to_input_tensor  # noqa: E402
 from tools.train_detector import main, network_input, tensors  # noqa: E402
 from tools.yolo_model import DEFAULT_WIDTHS, SHIPPED_CHECKPOINT, TinyYolo, load_checkpoint  # noqa: E402
 
+pytestmark = pytest.mark.integration
+
 ROOT = Path(__file__).resolve().parents[2]
 
 

@@ -12,6 +12,8 @@ from schemas.vision import PART_CLASSES  # noqa: E402
 from tools.widen_detector import main, widen  # noqa: E402
 from tools.yolo_model import TinyYolo, load_checkpoint  # noqa: E402
 
+pytestmark = pytest.mark.integration
+
 ANCHORS = [[(6.0, 5.0), (12.0, 10.0), (20.0, 16.0)], [(24, 30), (40, 24), (48, 48)], [(80, 60), (120, 100), (200, 160)]]
 NARROW = (8, 16, 16, 32, 32)
 WIDE = (10, 20, 24, 40, 48)  # every width grows, so every concatenation's channel map is exercised

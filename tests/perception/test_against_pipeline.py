@@ -23,6 +23,8 @@ from schemas.vision import PART_CLASSES
 from sim.perception.model import Calibration, PerceptionModel, _bin
 from tools.calibrate_perception import PRIOR_WEIGHT, measure
 
+pytestmark = pytest.mark.integration
+
 RENDERS = 120
 SEED = 9001
 

@@ -17,6 +17,8 @@ from services.common.config import RuntimeConfig
 from services.common.service import ServiceContext
 from tests.waiting import wait_until
 
+pytestmark = pytest.mark.integration
+
 ROOT = Path(__file__).resolve().parents[2]
 
 

@@ -21,6 +21,8 @@ from services.common.config import RuntimeConfig
 from sim.lab import MAX_HOLD_S, PACE_DOWN, PACE_UP_FRACTION, PACE_UP_PERIOD_S, SimLab
 from sim.world import World
 
+pytestmark = pytest.mark.integration
+
 STEP_S = 0.01
 
 

@@ -8,10 +8,14 @@ import threading
 import uuid
 from pathlib import Path
 
+import pytest
+
 from schemas import EStop, MissionControl
 from services.common.config import RuntimeConfig
 from services.common.service import ServiceContext
 from tests.waiting import wait_until
+
+pytestmark = pytest.mark.integration
 
 ROOT = Path(__file__).resolve().parents[2]
 

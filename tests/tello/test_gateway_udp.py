@@ -12,6 +12,8 @@ from schemas.tello import DroneCommand, Go, Land, Takeoff
 from tests.tello.conftest import DRONES, Lab
 from tests.waiting import wait_until
 
+pytestmark = pytest.mark.integration
+
 _ids = itertools.count(1)
 
 

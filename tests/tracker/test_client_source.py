@@ -12,6 +12,8 @@ from services.common.clock import WallClock
 from services.tracker_bridge.client import NatNetClient
 from tests.tracker.helpers import free_udp_port, loopback_address
 
+pytestmark = pytest.mark.integration
+
 
 def _client(server_ip: str, *, accept_any_source: bool) -> tuple[NatNetClient, list[bytes], threading.Event]:
     received: list[bytes] = []

@@ -74,6 +74,7 @@ def test_visible_cameras_counts_lines_of_sight_and_field_of_view() -> None:
     assert visible_cameras(cameras, np.array([[0.0, 0.0, 0.0]]), []).sum() == len(cameras)
 
 
+@pytest.mark.slow  # thousands of frames at 120 Hz: the suite, not the fast loop
 def test_noise_grows_as_cameras_are_lost() -> None:
     realism = dataclasses.replace(lab_mocap_realism(0), ghost_rate_occluded_hz=0.0, ghost_rate_near_foil_hz=0.0)
     near_face = np.array([0.3, 0.0, -0.1])  # at the +x port: the target hides it from half the ring
@@ -113,6 +114,7 @@ def test_ghost_episodes_of_an_occluded_drone_come_at_the_set_rate_and_end() -> N
     assert not any(calm.step(realism, k, dt, True, False) for k in range(10_000))
 
 
+@pytest.mark.slow  # thousands of frames at 120 Hz: the suite, not the fast loop
 def test_an_occluded_drone_flickers_between_unsolved_and_the_foil_seeded() -> None:
     realism = lab_mocap_realism(0)
     builder, at_foil, frames = _ghost_run(realism, UNDER_PANEL, 40.0)
@@ -125,6 +127,7 @@ def test_an_occluded_drone_flickers_between_unsolved_and_the_foil_seeded() -> No
     assert again.ghosts["d1"].history == state.history != other.ghosts["d1"].history
 
 
+@pytest.mark.slow  # thousands of frames at 120 Hz: the suite, not the fast loop
 def test_no_ghost_in_the_open_far_from_the_foil_nor_in_the_ideal_world() -> None:
     realism = lab_mocap_realism(0)
     _, at_foil, frames = _ghost_run(realism, OPEN, 60.0)
@@ -133,6 +136,7 @@ def test_no_ghost_in_the_open_far_from_the_foil_nor_in_the_ideal_world() -> None
     assert not ideal.any()
 
 
+@pytest.mark.slow  # thousands of frames at 120 Hz: the suite, not the fast loop
 def test_a_drone_near_the_foil_ghosts_even_when_solved() -> None:
     realism = MocapRealism(ghost_rate_near_foil_hz=0.2, ghost_near_foil_m=0.5)
     _, at_foil, frames = _ghost_run(realism, np.array([0.6, 0.0, 0.0]), 100.0)

@@ -9,6 +9,7 @@ import time
 import uuid
 
 import numpy as np
+import pytest
 
 from schemas.tracker import ChaserStates
 from services.cli import main as marvin
@@ -21,6 +22,8 @@ from sim.world import WORLD_TO_APF, World
 from tests.tracker.helpers import KinematicBody, SteppedLab, free_udp_port, loopback_address
 from tests.tracker.test_codec import hand_built_frame
 from tests.waiting import wait_until
+
+pytestmark = pytest.mark.integration
 
 
 def test_service_publishes_chaser_states_with_latency_gauge() -> None:

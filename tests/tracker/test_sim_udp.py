@@ -18,6 +18,8 @@ from sim.natnet import NatNetServer
 from sim.world import WORLD_TO_APF, World
 from tests.tracker.helpers import KinematicBody, SteppedLab, free_udp_port, loopback_address
 
+pytestmark = pytest.mark.integration
+
 V_D1 = np.array([0.4, -0.2, 0.1])
 
 

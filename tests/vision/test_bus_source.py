@@ -6,12 +6,16 @@ import threading
 import time
 import uuid
 
+import pytest
+
 from schemas.vision import RgbdFrame
 from services.common.config import RuntimeConfig
 from services.common.service import ServiceContext
 from services.vision.sources.synthetic import BusFrameSource
 from tests.vision.test_service import rgbd
 from tests.waiting import wait_until
+
+pytestmark = pytest.mark.integration
 
 
 def test_a_detector_that_was_busy_gets_the_newest_frame_not_the_oldest() -> None:

@@ -15,7 +15,10 @@ from sim.camera.geometry import D435I_COLOR_848X480, CameraPose
 from sim.camera.rig import LabCameraRig
 from sim.world import Target
 
-pytestmark = pytest.mark.skipif(not (MODELS_DIR / "marvin_det.xml").exists(), reason="no shipped model")
+pytestmark = [
+    pytest.mark.integration,
+    pytest.mark.skipif(not (MODELS_DIR / "marvin_det.xml").exists(), reason="no shipped model"),
+]
 
 
 @pytest.fixture(scope="module")

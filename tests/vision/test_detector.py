@@ -21,6 +21,8 @@ from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline, Stage
 from services.vision.postprocess import Letterbox, Thresholds, decode, from_selected, nms_reference
 from tests.vision.grid_model import write_grid_model
 
+pytestmark = pytest.mark.integration
+
 K = CameraIntrinsics(width=848, height=480, fx=615.0, fy=615.0, ppx=424.0, ppy=240.0)
 RED, BLUE = (0, 0, 255), (255, 0, 0)
 

@@ -18,6 +18,8 @@ from sim.camera.geometry import D435I_COLOR_848X480, CameraPose
 from sim.camera.rig import LabCameraRig
 from sim.world import WORLD_TO_APF, MockupGeometry, Target
 
+pytestmark = pytest.mark.integration
+
 ov = pytest.importorskip("openvino", reason="openvino is not installed (pip install marvin-z[vision])")
 MODEL = Path(__file__).resolve().parents[2] / "services" / "vision" / "models" / "marvin_det.xml"
 ERROR_M = 0.1

@@ -15,6 +15,8 @@ from services.vision.localise import DepthPolicy, Extrinsics
 from services.vision.pipeline import RETIRE_S, AsyncPipeline, Pipeline
 from tests.vision.test_detector import _frame
 
+pytestmark = pytest.mark.integration
+
 ROOT = Path(__file__).resolve().parents[2]
 
 

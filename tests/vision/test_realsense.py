@@ -15,6 +15,8 @@ from services.common.clock import ManualClock
 from services.vision.deproject import deproject, project
 from services.vision.frames import Frame, SourceEndedError, SourceError
 
+pytestmark = pytest.mark.integration
+
 rs_source = pytest.importorskip(
     "services.vision.sources.realsense",
     reason="pyrealsense2 not importable (no wheel, or libusb-1.0 missing)",

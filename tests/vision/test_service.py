@@ -24,6 +24,8 @@ from services.vision.postprocess import Boxes
 from services.vision.service import ObservationSink, body, build_pipeline
 from tests.vision.grid_model import write_grid_model
 
+pytestmark = pytest.mark.integration
+
 K = CameraIntrinsics(width=848, height=480, fx=615.0, fy=615.0, ppx=424.0, ppy=240.0)
 # Camera 3 m in front of the target on APF -x, looking along APF +x (cam x -> APF y, y -> z, z -> x).
 CAMERA_TO_APF = [[0.0, 0.0, 1.0, -3.0], [1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
