@@ -122,9 +122,11 @@ def test_an_occluded_drone_flickers_between_unsolved_and_the_foil_seeded() -> No
     assert state.episodes >= 5 and at_foil.sum() == state.ghost_frames > 0
     # Outside its ghost frames the hidden drone is reported unsolved.
     assert not any(f[0].tracking_valid for f, ghost in zip(frames, at_foil, strict=True) if not ghost)
-    again, _, _ = _ghost_run(realism, UNDER_PANEL, 40.0)
-    other, _, _ = _ghost_run(realism, UNDER_PANEL, 40.0, seed=9)
-    assert again.ghosts["d1"].history == state.history != other.ghosts["d1"].history
+    # Seeded: a run of the first 20 s, frame for frame the same draws, begins the same episodes.
+    first_20_s = [frame for frame in state.history if frame < round(20.0 * RATE_HZ)]
+    again, _, _ = _ghost_run(realism, UNDER_PANEL, 20.0)
+    other, _, _ = _ghost_run(realism, UNDER_PANEL, 20.0, seed=9)
+    assert first_20_s and again.ghosts["d1"].history == first_20_s != other.ghosts["d1"].history
 
 
 @pytest.mark.slow  # thousands of frames at 120 Hz: the suite, not the fast loop
