@@ -18,8 +18,6 @@ ROOT = Path(__file__).resolve().parents[2]
 CLIENT = r"""
 import json, logging, sys
 from djitellopy import Tello, TelloException
-
-pytestmark = pytest.mark.integration
 Tello.LOGGER.setLevel(logging.WARNING)
 tello = Tello(host=sys.argv[1])
 out = {}
