@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-torch = pytest.importorskip("torch")
+torch = pytest.importorskip("torch", reason="torch is not installed (the `train` extra pins the CPU wheel)")
 ov = pytest.importorskip("openvino")
 onnx = pytest.importorskip("onnx")
 
@@ -19,6 +19,8 @@ from services.vision.detector import load_model  # noqa: E402
 from tools.export_detector import load_model as load_for_export  # noqa: E402
 from tools.export_detector import main  # noqa: E402
 from tools.yolo_model import TinyYolo, initialise_biases, save_checkpoint  # noqa: E402
+
+pytestmark = pytest.mark.integration
 
 ANCHORS = [[(7.0, 6.0), (12.6, 14.0), (25.2, 18.0)], [(29.3, 33.6), (61.3, 24.5), (49.7, 48.6)]]
 ANCHORS.append([(83.2, 64.5), (122.5, 105.1), (202.9, 172.2)])

@@ -12,11 +12,15 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
+import pytest
+
 from schemas import EStop, MissionControl
 from schemas.system import EStopAck, EStopRelease
 from services.common.config import RuntimeConfig
 from services.common.service import ServiceContext
 from tests.waiting import wait_until
+
+pytestmark = pytest.mark.integration
 
 ROOT = Path(__file__).resolve().parents[2]
 

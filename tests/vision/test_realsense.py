@@ -16,6 +16,8 @@ from services.vision.deproject import deproject, project
 from services.vision.frames import Frame, SourceEndedError, SourceError
 from tests.conftest import pyrealsense2_or_skip
 
+pytestmark = pytest.mark.integration
+
 pyrealsense2_or_skip()
 from services.vision.sources import realsense as rs_source  # noqa: E402
 from tests.support.realsense_recording import write_recording  # noqa: E402  (needs pyrealsense2: after the skip)
