@@ -31,6 +31,8 @@ x-service: &service
 services:
   router:
     image: eclipse/zenoh:1.10.2
+    # Plain TCP, for a closed lab network; secure-router.yaml is the same router with mutual TLS and
+    # access control.
     command: ["--cfg", "scouting/multicast/enabled:false"]
     ports:
       - "7447:7447"  # Zenoh, the only port anything uses
@@ -45,12 +47,18 @@ services:
       <<: *healthcheck
       test: ["CMD", "marvin", "health", "vision", "--timeout", "5"]
     environment:
+      MARVIN_ZENOH_CONFIG: ${ZENOH_CONFIG:-}
       MARVIN_INSTANCE: cam0
       MARVIN_CAMERA_ID: cam0
     # The RealSense camera is a USB device of the vision board.
     privileged: true
     devices:
       - /dev/bus/usb:/dev/bus/usb
+    volumes:
+      # The secure profile (docs/lab.md): every role's Zenoh file, and this board's certificates (the
+      # role's ROLE.pem, ROLE-key.pem and ca.pem from `marvin certs`); read only with ZENOH_CONFIG set.
+      - ../zenoh:/etc/marvin/zenoh:ro
+      - ${MARVIN_CERTS_DIR:-/etc/marvin/certs}:/etc/marvin/certs:ro
 
   tracker-bridge:
     <<: *service
@@ -60,6 +68,7 @@ services:
       <<: *healthcheck
       test: ["CMD", "marvin", "health", "tracker_bridge", "--timeout", "5"]
     environment:
+      MARVIN_ZENOH_CONFIG: ${ZENOH_CONFIG:-}
       MARVIN_INSTANCE: "0"
       MARVIN_DECIMATION: "2"
       MARVIN_TRACK_CONFIRM_FRAMES: "600"
@@ -68,6 +77,11 @@ services:
     # NatNet multicast from Motive arrives on the lab LAN. Host networking has no service names: the
     # router is reached by address.
     network_mode: host
+    volumes:
+      # The secure profile (docs/lab.md): every role's Zenoh file, and this board's certificates (the
+      # role's ROLE.pem, ROLE-key.pem and ca.pem from `marvin certs`); read only with ZENOH_CONFIG set.
+      - ../zenoh:/etc/marvin/zenoh:ro
+      - ${MARVIN_CERTS_DIR:-/etc/marvin/certs}:/etc/marvin/certs:ro
 
   apf:
     <<: *service
@@ -77,10 +91,15 @@ services:
       <<: *healthcheck
       test: ["CMD", "marvin", "health", "apf", "--timeout", "5"]
     environment:
+      MARVIN_ZENOH_CONFIG: ${ZENOH_CONFIG:-}
       MARVIN_INSTANCE: "0"
       MARVIN_CHASER_IDS: d1,d2,d3
       MARVIN_PLOT_DIR: /var/lib/marvin/plots
     volumes:
+      # The secure profile (docs/lab.md): every role's Zenoh file, and this board's certificates (the
+      # role's ROLE.pem, ROLE-key.pem and ca.pem from `marvin certs`); read only with ZENOH_CONFIG set.
+      - ../zenoh:/etc/marvin/zenoh:ro
+      - ${MARVIN_CERTS_DIR:-/etc/marvin/certs}:/etc/marvin/certs:ro
       - plots:/var/lib/marvin/plots
 
   tello-gateway:
@@ -91,6 +110,7 @@ services:
       <<: *healthcheck
       test: ["CMD", "marvin", "health", "tello_gateway", "--timeout", "5"]
     environment:
+      MARVIN_ZENOH_CONFIG: ${ZENOH_CONFIG:-}
       MARVIN_INSTANCE: "0"
     # The drones answer on UDP 8889 and push state to port 8890 of the sender's address.
     network_mode: host
@@ -98,6 +118,12 @@ services:
   # The simulated lab (Tello drones, Motive, RealSense camera, clock) and the campaign operator, in place
   # of the hardware: only the development stack runs it (compose.yaml gives its command), on the host's
   # network beside the gateway and the bridge. A campaign run ends; nothing restarts it.
+    volumes:
+      # The secure profile (docs/lab.md): every role's Zenoh file, and this board's certificates (the
+      # role's ROLE.pem, ROLE-key.pem and ca.pem from `marvin certs`); read only with ZENOH_CONFIG set.
+      - ../zenoh:/etc/marvin/zenoh:ro
+      - ${MARVIN_CERTS_DIR:-/etc/marvin/certs}:/etc/marvin/certs:ro
+
   sim-lab:
     <<: *service
     image: ghcr.io/orion-lab/marvin-z-sim-lab:${MARVIN_VERSION:-0.1.0}
@@ -107,6 +133,17 @@ services:
     restart: "no"
     volumes:
       - runs:/var/lib/marvin/runs
+
+  secure-router:
+    image: eclipse/zenoh:1.10.2
+    command: ["-c", "/etc/marvin/zenoh/router.json5"]
+    ports:
+      - "7447:7447"  # Zenoh over TLS only (deploy/zenoh/router.json5 listens on tls/ alone)
+    volumes:
+      - ../zenoh:/etc/marvin/zenoh:ro
+      - ${MARVIN_CERTS_DIR:-/etc/marvin/certs}:/etc/marvin/certs:ro
+    restart: unless-stopped
+    logging: *logging
 
 # Each stack that runs a service with a volume declares the volume again: Compose takes top-level
 # volumes from the file it runs, not from the one a service extends.

@@ -56,7 +56,7 @@ class ComposeService:
     build_extra: str | None = None
     """The image's EXTRA build argument: extras, comma-separated; None without a `build`."""
     volume_paths: list[str] = field(default_factory=list)
-    """Where the service's volumes are mounted in its container."""
+    """Where the service's writable volumes are mounted in its container (read-only mounts need no owner)."""
     healthcheck: list[str] = field(default_factory=list)
     """The healthcheck's test, `CMD` first; empty without one."""
     logging: dict[str, Any] = field(default_factory=dict)
@@ -116,7 +116,7 @@ def _service(name: str, spec: Mapping[str, Any]) -> ComposeService:
         profiles=list(spec.get("profiles") or []),
         image=spec.get("image"),
         build_extra=(build.get("args") or {}).get("EXTRA") if build else None,
-        volume_paths=[v["target"] for v in spec.get("volumes") or []],
+        volume_paths=[v["target"] for v in spec.get("volumes") or [] if not v.get("read_only")],
         healthcheck=[str(t) for t in health.get("test") or []],
         logging=dict(spec.get("logging") or {}),
         published_ports=[str(p.get("published")) for p in spec.get("ports") or [] if p.get("published")],

@@ -45,6 +45,7 @@ BOARD_VARIABLES = {
 }
 REQUIRED = {
     "router": set(),
+    "secure-router": set(),
     "vision": {"ROUTER_ENDPOINT", "CAMERA_EXTRINSICS"},
     "tracker": {"ROUTER_ENDPOINT", "MOTIVE_ADDRESS"},
     "apf": {"ROUTER_ENDPOINT"},
@@ -127,10 +128,13 @@ def test_router_and_the_four_services_are_there() -> None:
     assert four <= {s.command[0] for s in dev.values() if s.command}
     assert sorted(s.command[0] for stack in BOARDS for s in _project(stack)) == sorted(four)
     routers = [s.name for stack in BOARDS for s in stack.services() if s not in _project(stack)]
-    assert routers == ["router"]
+    assert sorted(routers) == ["router", "secure-router"]
 
 
-@pytest.mark.parametrize("stack", [s for s in BOARDS if s.path.stem != "router"], ids=lambda s: s.name)
+ROUTER_BOARDS = ("router", "secure-router")
+
+
+@pytest.mark.parametrize("stack", [s for s in BOARDS if s.path.stem not in ROUTER_BOARDS], ids=lambda s: s.name)
 def test_a_board_starts_no_router_of_its_own(stack: Stack) -> None:
     (service,) = stack.services()
     assert not service.depends_on, f"{service.name} depends on {service.depends_on}, which is another board"
@@ -261,7 +265,7 @@ def test_every_service_limits_its_logs(stack: Stack, service: ComposeService) ->
 @pytest.mark.parametrize("stack", STACKS, ids=[s.name for s in STACKS])
 def test_only_the_router_publishes_a_port_and_only_zenohs(stack: Stack) -> None:
     published = {s.name: s.published_ports for s in stack.services() if s.published_ports}
-    assert published in ({}, {"router": ["7447"]}), f"{stack.name} publishes {published}"
+    assert published in ({}, {"router": ["7447"]}, {"secure-router": ["7447"]}), f"{stack.name} publishes {published}"
 
 
 def test_the_example_lists_every_variable_the_board_files_read() -> None:
@@ -292,3 +296,20 @@ def test_the_image_makes_every_volume_path_and_gives_it_to_its_user_before_switc
     for _stack, service in PROJECT:
         for path in service.volume_paths:
             assert path in made.split(), f"{service.name}: {path} would be a root-owned volume"
+
+
+def test_the_secure_router_runs_the_shipped_config_and_each_board_can_name_its_role_file() -> None:
+    """The secure profile in compose: the router board serves deploy/zenoh/router.json5 (mutual TLS, access
+    control) with the certificates mounted where that file names them; every other board passes its role's
+    client file through `zenoh.config` when ZENOH_CONFIG is set, and none when it is not."""
+    (router,) = Stack("secure-router", BOARD_DIR / "secure-router.yaml").services()
+    assert router.command == ["-c", "/etc/marvin/zenoh/router.json5"]
+    shipped = (ROOT / "deploy" / "zenoh" / "router.json5").read_text()
+    assert "/etc/marvin/certs/router.pem" in shipped and "enable_mtls" in shipped
+    for stem, role in (("vision", "vision"), ("tracker", "tracker"), ("apf", "apf"), ("gateway", "gateway")):
+        plain = _board(stem, **BOARD_VARIABLES)
+        assert plain.environment.get("MARVIN_ZENOH_CONFIG", "") == ""
+        role_file = f"/etc/marvin/zenoh/{role}.json5"
+        secure = _board(stem, **BOARD_VARIABLES, ZENOH_CONFIG=role_file)
+        assert secure.environment["MARVIN_ZENOH_CONFIG"] == role_file
+        assert (ROOT / "deploy" / "zenoh" / f"{role}.json5").is_file()
