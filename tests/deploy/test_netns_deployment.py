@@ -67,7 +67,9 @@ def _lab() -> dict[str, ComposeService]:
     dev = {s.name: s for s in load_compose(DEV_STACK, VARIABLES)}
     # The simulated camera's pose, as the development stack gives it, is this lab's measured one.
     variables = {**VARIABLES, "CAMERA_EXTRINSICS": dev["vision"].environment["MARVIN_EXTRINSICS_MATRIX"]}
-    services = {s.name: s for path in BOARD_FILES for s in load_compose(path, variables)}
+    # The plain-TCP lab: the secure profile's router board has a test of its own (test_secure_netns.py).
+    boards = [path for path in BOARD_FILES if path.stem != "secure-router"]
+    services = {s.name: s for path in boards for s in load_compose(path, variables)}
     lab = dev["sim-lab"]
     lab.environment["MARVIN_ZENOH_CONNECT"] = ROUTER  # on one host it is the loopback router; here, the board
     return {**services, "sim-lab": lab}
@@ -79,7 +81,11 @@ def _volume(text: str, root: Path) -> str:
 
 def _messages(path: Path) -> list[tuple[str, dict]]:
     with open(path, "rb") as handle:
-        return [(c.topic, json.loads(m.data)) for _s, c, m in make_reader(handle).iter_messages()]
+        return [
+            (c.topic, json.loads(m.data))
+            for _s, c, m in make_reader(handle).iter_messages()
+            if c.message_encoding == "json" and c.topic.startswith("marvin/")
+        ]
 
 
 @pytest.mark.skipif(unavailable() is not None, reason=f"{unavailable()}")

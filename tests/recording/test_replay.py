@@ -180,7 +180,7 @@ def test_guidance_rerun_on_a_recorded_campaign_test_takes_the_same_decisions(tmp
     result = run_test(scenario_for(1, faults="none"), options)
     assert not result.error, result.error
     records = list(read_recording(tmp_path / "test-01" / "bus.mcap"))
-    config = ApfConfig(preset="paper", guidance="full", chaser_ids=["d1", "d2", "d3"])
+    config = ApfConfig(guidance="full", chaser_ids=["d1", "d2", "d3"])
     recorded, replayed = rerun_guidance(records, config)
     assert len(recorded) >= 10 and any(kind == "Go" for _d, _i, (kind, _v) in recorded)
     assert [(d, i, kind) for d, i, (kind, _v) in replayed] == [(d, i, kind) for d, i, (kind, _v) in recorded]

@@ -18,8 +18,13 @@ pytestmark = pytest.mark.slow
 
 
 def messages(path: Path) -> list[tuple[str, dict]]:
+    """The recorded bus messages (JSON channels named by their keys), not the Foxglove scene beside them."""
     with open(path, "rb") as handle:
-        return [(c.topic.split("/", 2)[2], json.loads(m.data)) for _s, c, m in make_reader(handle).iter_messages()]
+        return [
+            (c.topic.split("/", 2)[2], json.loads(m.data))
+            for _s, c, m in make_reader(handle).iter_messages()
+            if c.message_encoding == "json" and c.topic.startswith("marvin/")
+        ]
 
 
 def goes_between(recorded: list[tuple[str, dict]], start_s: float, end_s: float) -> list[dict]:
