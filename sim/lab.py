@@ -274,7 +274,8 @@ def serve(
 def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--lab", default="lab", help="key-expression prefix (MARVIN_LAB of the services)")
     parser.add_argument("--rate", type=float, default=1.0, help="simulated seconds per real second")
-    parser.add_argument("--test", type=int, default=1, help="Table 2 test whose layout and spin to set up")
+    parser.add_argument("--test", type=int, default=1, help="the suite's test whose layout and spin to set up")
+    parser.add_argument("--suite", choices=("table2", "tumble"), default="table2", help="see marvin campaign --suite")
     parser.add_argument("--bind-base", default="127.0.0.2", help="first drone's address (one per drone)")
     parser.add_argument("--natnet-address", default="127.0.0.1", help="NatNet server address (ports 1510/1511)")
     parser.add_argument("--faults", default="none", help="paper | none | comma list (see marvin campaign)")
@@ -291,7 +292,7 @@ def _run_cli(args: argparse.Namespace) -> int:
     from sim.campaign.scenarios import scenario_for
 
     try:
-        scenario = scenario_for(args.test, faults=args.faults, seed=args.seed)
+        scenario = scenario_for(args.test, faults=args.faults, seed=args.seed, suite=args.suite)
         config = msgspec.convert({"lab": args.lab, "instance": "lab"}, RuntimeConfig)
         lab = build_lab(
             scenario,
@@ -313,7 +314,8 @@ def _run_cli(args: argparse.Namespace) -> int:
     try:
         lab.resume()
         print(
-            f"simulated lab running test {args.test} ({scenario.layout}, yaw {scenario.yaw_dps} deg/s); Ctrl-C stops",
+            f"simulated lab running {args.suite} test {args.test} ({scenario.layout}, yaw/pitch/roll "
+            f"{scenario.rates_label()} deg/s); Ctrl-C stops",
             flush=True,
         )
         while True:

@@ -90,7 +90,14 @@ class MockupGeometry:
 
 @dataclass
 class Target:
-    """The mock-up on its motion platform, which turns it about its centroid at `position_m`."""
+    """The mock-up on its motion platform, which turns it about its centroid at `position_m`.
+
+    The platform is three gimbals, yaw outermost (about the world's z), pitch (about the yawed y) and roll
+    innermost (about the body's x), each turning at its own constant rate: the attitude is
+    `rotation_zyx(yaw, pitch, roll)` with every angle linear in time, as a lab's pan-tilt-roll stage
+    drives it. With more than one gimbal turning, the body's angular velocity (`angular_velocity_world`)
+    is therefore not constant: its direction turns with the outer gimbals.
+    """
 
     geometry: MockupGeometry = field(default_factory=MockupGeometry)
     position_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
@@ -110,6 +117,17 @@ class Target:
     @property
     def rotation(self) -> np.ndarray:
         return rotation_zyx(self.yaw_rad, self.pitch_rad, self.roll_rad)
+
+    def angular_velocity_world(self) -> np.ndarray:
+        """The body's angular velocity (3,), rad/s, world frame: each gimbal's rate about its own axis as
+        the outer gimbals have turned it (z; Rz(yaw) y; Rz(yaw) Ry(pitch) x)."""
+        outer = rotation_zyx(self.yaw_rad, 0.0, 0.0)
+        middle = rotation_zyx(self.yaw_rad, self.pitch_rad, 0.0)
+        return (
+            np.radians(self.yaw_rate_dps) * np.array([0.0, 0.0, 1.0])
+            + np.radians(self.pitch_rate_dps) * outer[:, 1]
+            + np.radians(self.roll_rate_dps) * middle[:, 0]
+        )
 
     def parts_world(self) -> list[tuple[Part, np.ndarray, np.ndarray]]:
         """Each part with its centre (3,) and rotation (3, 3) in the world frame."""

@@ -60,11 +60,17 @@ class SyntheticCamera:
         lighting: LightingDrift | None = None,
         seed: int = 0,
         realism: CameraRealism | None = None,
+        phase_s: float = 0.0,
     ) -> None:
         """`pose` is the true pose the frames are rendered from (the vision service gets a calibrated one,
-        sim.camera.geometry.calibrated_pose); `realism` the lab's optics (sim.camera.optics), None: ideal."""
+        sim.camera.geometry.calibrated_pose); `realism` the lab's optics (sim.camera.optics), None: ideal.
+        `phase_s`: simulated seconds from `start` to the first frame (free-running cameras of one lab are
+        not in step; spreading their renders also spreads the load)."""
         if not 0.1 <= rate_hz <= 90.0:
             raise ValueError(f"Expected rate_hz in 0.1..90 (D435i streams up to 90 Hz), got {rate_hz}")
+        if not 0.0 <= phase_s < 1.0 / rate_hz:
+            raise ValueError(f"Expected phase_s in [0, one frame period {1.0 / rate_hz:g} s), got {phase_s}")
+        self.phase_s = phase_s
         self.world, self.lock, self.clock = world, lock, clock
         self.camera_id = camera_id
         self.pose = pose or recommended_pose()
@@ -117,7 +123,7 @@ class SyntheticCamera:
 
     def _run(self) -> None:
         period_ns = round(1e9 / self.rate_hz)
-        due_ns = self.clock.now_ns()
+        due_ns = self.clock.now_ns() + round(self.phase_s * 1e9)
         while not self._stop.is_set():
             now_ns = self.clock.now_ns()
             if now_ns < due_ns:

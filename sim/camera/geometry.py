@@ -79,6 +79,33 @@ def recommended_pose() -> CameraPose:
     return CameraPose.look_at(RECOMMENDED_CAMERA_POSITION_M, (0.0, 0.0, 0.0))
 
 
+CAMERA_RING: tuple[tuple[float, float], ...] = ((3.0, 1.2), (2.8, 0.4), (2.6, 2.0))
+"""The lab's cameras around the target: (metres out, metres above the centroid) of cam0, cam1, cam2, each
+looking at the lab centre from a bearing of 180 deg - k x 360 deg / N (`ring_poses`; three cameras: 180,
+60 and 300 deg). cam0 is the one campaign camera (RECOMMENDED_CAMERA_POSITION_M), on the -x side.
+The others stand 120 deg on either side of it, so no face of the turning body is out of every view, and at
+other heights (0.4 m, nearly level, sees the faces a pitch turns under the body; 2.0 m, 37 deg down, sees
+the top a roll tips towards the R-bar column) so that pitch and roll move points across every view and
+not only along one camera's rays. 2.8-3.3 m from the centroid: the D435i's depth error grows with range
+squared (2.8 cm at 2.8 m, 3.9 cm at 3.3 m), and nearer than about 2.3 m its 42 deg vertical field no
+longer holds the panels' 1.7 m span rolled upright; the Table 2 layouts start at most 2.3 m out, so no
+camera stands in a start."""
+
+
+def ring_poses(count: int) -> list[CameraPose]:
+    """`count` cameras around the lab centre: CAMERA_RING's distances and heights, bearings evenly spread
+    from cam0's 180 deg (3: CAMERA_RING exactly; 1: the recommended pose)."""
+    if not 1 <= count <= len(CAMERA_RING) + 1:
+        raise ValueError(f"Expected 1..{len(CAMERA_RING) + 1} cameras, got {count}")
+    poses = [recommended_pose()]
+    for k in range(1, count):
+        out_m, height_m = CAMERA_RING[k % len(CAMERA_RING)]
+        bearing = np.radians(180.0 - 360.0 * k / count)
+        eye = (out_m * float(np.cos(bearing)), out_m * float(np.sin(bearing)), height_m)
+        poses.append(CameraPose.look_at(eye, (0.0, 0.0, 0.0)))
+    return poses
+
+
 CALIBRATION_POSITION_ERROR_M = 0.03
 """How far a lab's camera-to-mocap calibration puts the camera from where it is: issue 23's "a few cm" (a
 tape-measured or checkerboard-to-markers extrinsic; err large)."""

@@ -1,4 +1,4 @@
-"""`marvin campaign`: the paper's Table 2 (or a Monte Carlo set) in the simulated lab.
+"""`marvin campaign`: the paper's Table 2 (or the tumble suite, or a Monte Carlo set) in the simulated lab.
 
 Its flags and the order of a run: the flags checked (options), the tests run under the live display
 (runs, live) and the summary written (summary).
@@ -13,14 +13,23 @@ import threading
 from datetime import datetime
 from pathlib import Path
 
-from sim.campaign.labsetup import WORLDS, LabWorld, parse_target_at
+from sim.campaign.labsetup import MAX_CAMERAS, WORLDS, LabWorld, parse_target_at
 from sim.campaign.options import campaign_options, selected_scenarios
 from sim.campaign.runs import run_monte_carlo, run_table_2
+from sim.campaign.scenarios import SUITES
 from sim.campaign.summary import report_monte_carlo, report_table_2
 
 
 def register(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--tests", default="all", help="comma list of Table 2 tests, e.g. 1,5,11 (default all 13)")
+    parser.add_argument(
+        "--suite",
+        choices=tuple(SUITES),
+        default="table2",
+        help="table2: the paper's Table 2 (13 tests, yaw only); tumble: 8 tests in its layouts with the target "
+        "pitching and rolling as well (sim/campaign/scenarios.py TUMBLE); with --monte-carlo, tumble draws "
+        "pitch and roll rates too",
+    )
+    parser.add_argument("--tests", default="all", help="comma list of the suite's tests, e.g. 1,5,11 (default all)")
     parser.add_argument(
         "--faults", default="paper", help="paper (Table 2's failures) | none | list: imu:d3,depth,ghost:d3,link:d2"
     )
@@ -79,6 +88,14 @@ def add_world_arguments(parser: argparse.ArgumentParser) -> None:
         help="where the target's centroid stands, world metres (guidance finds it by vision)",
     )
     parser.add_argument("--camera-fps", type=float, default=LabWorld.camera_fps, help="synthetic camera frame rate")
+    parser.add_argument(
+        "--cameras",
+        type=int,
+        default=LabWorld.cameras,
+        metavar="N",
+        help=f"synthetic D435i cameras around the target, each with its own vision service (1..{MAX_CAMERAS}; "
+        "3: 120 deg apart at three heights, sim/camera/geometry.py CAMERA_RING)",
+    )
 
 
 def lab_world_from(args: argparse.Namespace) -> LabWorld:
@@ -88,6 +105,7 @@ def lab_world_from(args: argparse.Namespace) -> LabWorld:
         target_at_m=parse_target_at(args.target_at),
         camera_fps=args.camera_fps,
         calibration_seed=args.seed,
+        cameras=args.cameras,
     )
 
 

@@ -12,7 +12,14 @@ import numpy as np
 from services.common.config import RuntimeConfig
 from services.tracker_bridge.core import TrackSettings
 from sim.camera.frontend import SyntheticCamera
-from sim.camera.geometry import D435I_COLOR_848X480, CameraPose, calibrated_pose, recommended_pose, scaled_intrinsics
+from sim.camera.geometry import (
+    CAMERA_RING,
+    D435I_COLOR_848X480,
+    CameraPose,
+    calibrated_pose,
+    ring_poses,
+    scaled_intrinsics,
+)
 from sim.camera.optics import lab_camera_realism
 from sim.campaign.scenarios import DRONE_IDS, FLOOR_DEPTH_M, Scenario
 from sim.drone import Downwash, DroneParams, TelloDrone, lab_drone_params
@@ -24,6 +31,8 @@ from sim.world import MockupGeometry, Target, World
 
 TELLO_PORT = 8889
 CAMERA_ID = "cam0"
+MAX_CAMERAS = len(CAMERA_RING) + 1
+"""`--cameras` at most: the ring's three placements, and a fourth bearing between them."""
 CAMERA_RATE_HZ = 5.0
 """Simulated frames per second by default: above the 4 Hz guidance cycle, cheap enough for a 2-core
 machine. The paper's camera ran at 2 FPS (`LabWorld.camera_fps`)."""
@@ -79,6 +88,9 @@ class LabWorld:
     calibration_seed: int = 0
     """Draws the lab's calibration errors (the camera's extrinsics): one calibration for a whole campaign,
     as a lab calibrates once, not before every test."""
+    cameras: int = 1
+    """Synthetic D435i cameras around the target (sim.camera.geometry.ring_poses), each with its own
+    vision service; 1: the campaign's one camera."""
 
     @property
     def lab(self) -> bool:
@@ -94,15 +106,33 @@ class LabWorld:
         return MockupGeometry(body_size_m=(float(built[0]), float(built[1]), float(built[2])))
 
     def camera_pose_for_vision(self) -> CameraPose:
-        """The camera's pose as the vision service is told it: the true one in the ideal world, the
-        calibrated one (a few cm and a degree off, sim.camera.geometry.calibrated_pose) in the lab."""
+        """cam0's pose as its vision service is told it: the true one in the ideal world, the calibrated
+        one (a few cm and a degree off, sim.camera.geometry.calibrated_pose) in the lab."""
+        return self.camera_poses_for_vision()[0]
+
+    def camera_ids(self) -> list[str]:
+        return [f"cam{k}" for k in range(self.cameras)]
+
+    def camera_poses(self) -> list[CameraPose]:
+        """The cameras' true poses, cam0 first."""
+        return ring_poses(self.cameras)
+
+    def camera_poses_for_vision(self) -> list[CameraPose]:
+        """Each camera's pose as its vision service is told it: each calibrated on its own (its own draw of
+        the campaign seed, cam0's the one-camera lab's), the true ones in the ideal world."""
+        poses = self.camera_poses()
         if not self.lab:
-            return recommended_pose()
-        return calibrated_pose(recommended_pose(), np.random.default_rng([self.calibration_seed, 0xCA1B]))
+            return poses
+        return [
+            calibrated_pose(pose, np.random.default_rng([self.calibration_seed, 0xCA1B, *([k] if k else [])]))
+            for k, pose in enumerate(poses)
+        ]
 
     def __post_init__(self) -> None:
         if self.kind not in WORLDS:
             raise ValueError(f"Expected a world in {', '.join(WORLDS)}, got {self.kind!r}")
+        if not 1 <= self.cameras <= MAX_CAMERAS:
+            raise ValueError(f"Expected 1..{MAX_CAMERAS} cameras, got {self.cameras}")
         if not 0.5 <= self.camera_fps <= 30.0:
             raise ValueError(f"Expected a camera frame rate in 0.5..30 FPS, got {self.camera_fps:g}")
         if len(self.target_at_m) != 3 or max(abs(v) for v in self.target_at_m) > TARGET_REACH_M:
@@ -155,7 +185,12 @@ def addresses(drone_base: str = "127.0.0.2", natnet_host: str = "127.0.0.1") -> 
 
 def build_world(scenario: Scenario, lab_world: LabWorld | None = None) -> World:
     lab_world = lab_world or LabWorld(kind="ideal")
-    target = Target(yaw_rate_dps=scenario.yaw_dps, position_m=lab_world.target_at_m)
+    target = Target(
+        yaw_rate_dps=scenario.yaw_dps,
+        pitch_rate_dps=scenario.pitch_dps,
+        roll_rate_dps=scenario.roll_dps,
+        position_m=lab_world.target_at_m,
+    )
     if lab_world.lab:
         target.geometry = lab_world.mockup()
     world = World(target=target, floor_depth_m=FLOOR_DEPTH_M)
@@ -212,26 +247,44 @@ def build_lab(
             realism=lab_mocap_realism(lab_world.calibration_seed) if lab_world.lab else None,
         )
     )
-    camera = lab.add(
-        SyntheticCamera(
-            world,
-            lab.lock,
-            lab.clock,
-            lab.context,
-            CAMERA_ID,
-            recommended_pose(),
-            CAMERA_INTRINSICS,
-            lab_world.camera_fps,
-            seed=scenario.seed,
-            realism=lab_camera_realism() if lab_world.lab else None,
+    cameras = [
+        lab.add(
+            SyntheticCamera(
+                world,
+                lab.lock,
+                lab.clock,
+                lab.context,
+                camera_id,
+                pose,
+                CAMERA_INTRINSICS,
+                lab_world.camera_fps,
+                seed=camera_seed(scenario.seed, k),
+                realism=lab_camera_realism() if lab_world.lab else None,
+                phase_s=k / (lab_world.cameras * lab_world.camera_fps),
+            )
         )
-    )
-    lab.step_hooks.append(FaultSchedule(scenario, world, tello, natnet, camera).apply)
+        for k, (camera_id, pose) in enumerate(zip(lab_world.camera_ids(), lab_world.camera_poses(), strict=True))
+    ]
+    lab.step_hooks.append(FaultSchedule(scenario, world, tello, natnet, cameras[0]).apply)
     return lab
 
 
+def lab_cameras(lab: SimLab) -> list[SyntheticCamera]:
+    """The lab's synthetic cameras, cam0 first."""
+    return [f for f in lab.frontends if isinstance(f, SyntheticCamera)]
+
+
+def camera_seed(scenario_seed: int, index: int) -> int:
+    """Camera `index`'s noise and glint seed: cam0 the scenario's own (the one-camera lab's), the others
+    drawn from it."""
+    if index == 0:
+        return scenario_seed
+    return int(np.random.default_rng([scenario_seed, 0xCA3E, index]).integers(2**31))
+
+
 class FaultSchedule:
-    """Turns the scenario's faults on (and, for the intermittent ones, off) on simulated time."""
+    """Turns the scenario's faults on (and, for the intermittent ones, off) on simulated time. The
+    RealSense error is cam0's, as it was the one camera's: one faulty device among several."""
 
     def __init__(
         self, scenario: Scenario, world: World, tello: TelloSimulator, natnet: NatNetServer, camera: SyntheticCamera

@@ -23,14 +23,15 @@ def progress_table(runs: list[TestRun], started: float) -> Table:
     from rich.table import Table
 
     table = Table(title=f"MARVIN-Z campaign, {time.monotonic() - started:.0f} s")
-    for column in ("Test", "Layout", "Yaw", "State", "Sim t", *DRONE_IDS):
+    tumbling = any(run.scenario.tumbling for run in runs)
+    for column in ("Test", "Layout", "Yaw/pitch/roll" if tumbling else "Yaw", "State", "Sim t", *DRONE_IDS):
         table.add_column(column)
     for run in runs:
         s = run.scenario
         table.add_row(
             str(s.test),
             s.layout,
-            f"{s.yaw_dps:g}",
+            s.rates_label() if tumbling else f"{s.yaw_dps:g}",
             run.state,
             f"{run.sim_time_s:.0f} s" if run.state != "pending" else "",
             *(run.phases[d] for d in DRONE_IDS),

@@ -69,18 +69,21 @@ def observe(
     vision_pose: CameraPose | None = None,
     depth_bias_m: float = 0.0,
     frame_period_s: float = 1.0 / CAMERA_RATE_HZ,
+    camera_id: str = "cam0",
+    camera_position_m: np.ndarray | None = None,
 ) -> TargetObservation:
-    """What the vision service reports to guidance at `now_s`.
+    """What camera `camera_id`'s vision service reports to guidance at `now_s`.
 
-    perception None (the ideal world): a perfect camera, every part every cycle, P1..P5 of the face that fills
-    most of its view, range noise only. A PerceptionModel (the lab): the calibrated pipeline, looking at the
-    world as it was at the frame's capture, one latency and up to a frame period before `now_s`, its points
-    deprojected with the pose vision was told (`vision_pose`, the lab's calibration; None: the true one)."""
+    perception None (the ideal world): a perfect camera at `camera_position_m` (None: the campaign camera's),
+    every part every cycle, P1..P5 of the face that fills most of its view, range noise only. A
+    PerceptionModel (the lab): the calibrated pipeline from its pose, looking at the world as it was at the
+    frame's capture, one latency and up to a frame period before `now_s`, its points deprojected with the
+    pose vision was told (`vision_pose`, the lab's calibration; None: the true one)."""
     if perception is not None:
         return _observe_calibrated(
-            world, rng, now_s, depth_scale, perception, vision_pose, depth_bias_m, frame_period_s
+            world, rng, now_s, depth_scale, perception, vision_pose, depth_bias_m, frame_period_s, camera_id
         )
-    camera = np.asarray(RECOMMENDED_CAMERA_POSITION_M)
+    camera = np.asarray(RECOMMENDED_CAMERA_POSITION_M if camera_position_m is None else camera_position_m)
     detections = []
     for part, center, rotation in world.target.parts_world():
         half = np.asarray(part.half_extents_m)
@@ -106,7 +109,7 @@ def observe(
     where = WORLD_TO_APF @ camera
     return TargetObservation(
         header=_header(now_s),
-        camera_id="cam0",
+        camera_id=camera_id,
         frame_seq=0,
         capture_stamp_ns=int(now_s * 1e9),
         detections=detections,
@@ -123,6 +126,7 @@ def _observe_calibrated(
     vision_pose: CameraPose | None = None,
     depth_bias_m: float = 0.0,
     frame_period_s: float = 1.0 / CAMERA_RATE_HZ,
+    camera_id: str = "cam0",
 ) -> TargetObservation:
     latency_s = perception.latency_s(rng)
     # Guidance reads the newest published frame: captured one latency and up to a frame period before.
@@ -144,7 +148,7 @@ def _observe_calibrated(
     where = (vision_pose or perception.pose).camera_to_apf_matrix()[:3, 3]
     return TargetObservation(
         header=_header(now_s),
-        camera_id="cam0",
+        camera_id=camera_id,
         frame_seq=0,
         capture_stamp_ns=max(0, capture_ns),
         latency_ns=int(latency_s * 1e9),
@@ -245,8 +249,9 @@ def run_closed_loop(
     guidance_mode: str = "full",
 ) -> TestResult:
     """One scenario in closed loop. `perception`: the camera model (None: the ideal world's perfect camera;
-    the lab passes `PerceptionModel()`, calibrated on the real pipeline). `lab_world`: the lab's drones
-    and mocap (kind lab) or exact ones (ideal, the default). `guidance_mode`: full or paper."""
+    the lab passes `PerceptionModel()`, calibrated on the real pipeline), run from each of the lab world's
+    cameras' poses (`LabWorld.cameras`; each camera's frame is drawn in turn, cam0 first). `lab_world`: the
+    lab's drones and mocap (kind lab) or exact ones (ideal, the default). `guidance_mode`: full or paper."""
     rng = np.random.default_rng(scenario.seed)
     lab_world = lab_world or LabWorld(kind="ideal")
     world = build_world(scenario, lab_world)
@@ -263,7 +268,9 @@ def run_closed_loop(
     depth_scale = DEPTH_ERROR_SCALE if "depth" in faults else 1.0
     depth_bias_m = DEPTH_BIAS_M if "depth" in faults else 0.0
     # The lab's vision deprojects with the calibrated pose, a few cm and a degree off the true one.
-    vision_pose = lab_world.camera_pose_for_vision() if lab_world.lab else None
+    camera_ids, true_poses = lab_world.camera_ids(), lab_world.camera_poses()
+    vision_poses = lab_world.camera_poses_for_vision() if lab_world.lab else [None] * len(camera_ids)
+    perceptions = [perception] + [None if perception is None else perception.at(pose) for pose in true_poses[1:]]
     mocap = (
         LabMocap(scenario.seed, faults.get("ghost", ""), 1.0 / (STEP_S * MOCAP_EVERY_STEPS)) if lab_world.lab else None
     )
@@ -314,10 +321,21 @@ def run_closed_loop(
         if now >= next_frame_s:
             # A new frame only at the camera's rate: at the paper's 2 FPS, every other cycle has none.
             next_frame_s = max(next_frame_s + frame_period_s, now - cycle_s)
-            observation = observe(
-                world, rng, now, depth_scale, perception, vision_pose, depth_bias_m, frame_period_s=frame_period_s
-            )
-            guidance.on_observation(observation, now)
+            for k, camera_id in enumerate(camera_ids):
+                # The RealSense error is cam0's, as in the lab (labsetup.FaultSchedule).
+                observation = observe(
+                    world,
+                    rng,
+                    now,
+                    depth_scale if k == 0 else 1.0,
+                    perceptions[k],
+                    vision_poses[k],
+                    depth_bias_m if k == 0 else 0.0,
+                    frame_period_s=frame_period_s,
+                    camera_id=camera_id,
+                    camera_position_m=true_poses[k].position_m,
+                )
+                guidance.on_observation(observation, now)
         if mocap is None:
             guidance.on_chasers(track(world, rng, now, ghost), now)
         out = guidance.cycle(now)

@@ -16,7 +16,7 @@ from services.common.config import RuntimeConfig, load_config
 from sim.campaign.chaos import Chaos, parse_kills
 from sim.campaign.labsetup import LabWorld, addresses
 from sim.campaign.runner import CampaignOptions
-from sim.campaign.scenarios import TABLE_2, Scenario, random_scenario, scenario_for
+from sim.campaign.scenarios import SUITES, Scenario, random_scenario, scenario_for
 
 
 def selected_scenarios(args: argparse.Namespace) -> list[Scenario]:
@@ -31,7 +31,9 @@ def selected_scenarios(args: argparse.Namespace) -> list[Scenario]:
         raise ValueError(f"Expected --monte-carlo N >= 1 (0: Table 2), got {args.monte_carlo}")
     if args.monte_carlo:
         return _monte_carlo_scenarios(args)
-    return [scenario_for(n, faults=args.faults, seed=args.seed) for n in _test_numbers(args.tests)]
+    suite = args.suite
+    numbers = _test_numbers(args.tests, suite)
+    return [scenario_for(n, faults=args.faults, seed=args.seed, suite=suite) for n in numbers]
 
 
 def _monte_carlo_scenarios(args: argparse.Namespace) -> list[Scenario]:
@@ -45,12 +47,13 @@ def _monte_carlo_scenarios(args: argparse.Namespace) -> list[Scenario]:
     if ignored:
         raise ValueError(f"{', '.join(ignored)}: only for Table 2 tests, not with --monte-carlo (see --mc-faults)")
     rng = np.random.default_rng(args.seed)
-    return [random_scenario(i + 1, rng, with_faults=args.mc_faults) for i in range(args.monte_carlo)]
+    tumble = args.suite == "tumble"
+    return [random_scenario(i + 1, rng, with_faults=args.mc_faults, tumble=tumble) for i in range(args.monte_carlo)]
 
 
-def _test_numbers(tests: str) -> list[int]:
+def _test_numbers(tests: str, suite: str = "table2") -> list[int]:
     if tests == "all":
-        return [s.test for s in TABLE_2]
+        return [s.test for s in SUITES[suite]]
     try:
         numbers = [int(t) for t in tests.split(",") if t.strip()]
     except ValueError:

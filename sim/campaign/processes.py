@@ -21,8 +21,11 @@ SERVICE_MODULES: dict[str, str] = {
 @dataclass
 class ServiceProcess:
     name: str
+    """The process's name in the campaign (drills, logs, restarts): the service's, or `vision-cam1`."""
     env: dict[str, str]
     log_path: Path
+    module_of: str = ""
+    """The service it runs (a SERVICE_MODULES key); empty: `name`'s."""
     process: subprocess.Popen[bytes] | None = None
     restarts: int = 0
     exit_codes: list[int] = field(default_factory=list)
@@ -33,7 +36,7 @@ class ServiceProcess:
         log = open(self.log_path, "ab")  # noqa: SIM115 - owned by the child from here on
         try:
             self.process = subprocess.Popen(
-                [sys.executable, "-m", SERVICE_MODULES[self.name]],
+                [sys.executable, "-m", SERVICE_MODULES[self.module_of or self.name]],
                 env=env,
                 stdout=log,
                 stderr=subprocess.STDOUT,

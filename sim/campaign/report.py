@@ -7,7 +7,9 @@ import statistics
 from collections.abc import Sequence
 from pathlib import Path
 
+from sim.campaign.motion import NO_ESTIMATE
 from sim.campaign.runner import TestResult
+from sim.campaign.scenarios import rates_label
 
 LONG = {"docked": "Docked", "inspection_orbit": "Inspection Orbit", "failed": "Failed", "unfinished": "Unfinished"}
 
@@ -73,23 +75,56 @@ def outcome_cell(outcome: str, reason: str) -> str:
     return f"{text} ({reason})" if outcome == "failed" and reason else text
 
 
-def table_rows(results: Sequence[TestResult]) -> list[list[str]]:
+def with_motion_columns(results: Sequence[TestResult]) -> bool:
+    """The estimate's columns show once a TargetMotion arrived, and in every tumbling run (saying "no
+    estimate" until one does): a yaw-only Table 2 without an estimator prints the paper's table."""
+    received = any(r.target_motion and r.target_motion.get("messages") for r in results)
+    return received or any(r.tumbling for r in results)
+
+
+def motion_cells(motion: dict | None) -> list[str]:
+    """Rate error RMS, attitude error RMS / max, valid TargetMotion messages (of all received)."""
+    if not motion:
+        return ["-", "-", "-"]
+    counts = f"{motion['valid']}/{motion['messages']}"
+    if "estimate" in motion:
+        return [str(motion["estimate"]), NO_ESTIMATE, counts]
+    attitude = f"{motion['attitude_error_deg_rms']:.1f} / {motion['attitude_error_deg_max']:.1f}"
+    return [f"{motion['rate_error_dps_rms']:.2f}", attitude, counts]
+
+
+def table_rows(results: Sequence[TestResult], *, motion: bool = False) -> list[list[str]]:
+    tumbling = any(r.tumbling for r in results)
     rows = []
     for r in results:
-        row = [str(r.test), r.layout, f"{r.yaw_dps:g}"]
+        spin = rates_label(r.yaw_dps, r.pitch_dps, r.roll_dps) if tumbling else f"{r.yaw_dps:g}"
+        row = [str(r.test), r.layout, spin]
         row += [outcome_cell(d.outcome, d.reason) for d in r.drones]
         row += [" ".join(r.paper_outcome) if r.paper_outcome else "", ",".join(r.faults) or "-"]
         row.append(str(len(r.contacts)))
+        if motion:
+            row += motion_cells(r.target_motion)
         rows.append(row)
     return rows
 
 
 HEADERS = ["Test", "Layout", "Yaw deg/s", "Drone 1", "Drone 2", "Drone 3", "Paper", "Faults", "Contacts"]
+MOTION_HEADERS = ["Rate err deg/s RMS", "Att err deg RMS / max", "TargetMotion valid"]
+"""The estimate's columns (after sim.campaign.motion.SETTLE_S of each test)."""
+
+
+def headers(results: Sequence[TestResult], *, motion: bool) -> list[str]:
+    out = list(HEADERS)
+    if any(r.tumbling for r in results):
+        out[2] = "Yaw/pitch/roll deg/s"
+    return out + (MOTION_HEADERS if motion else [])
 
 
 def format_table(results: Sequence[TestResult]) -> str:
-    rows = [HEADERS, *table_rows(results)]
-    widths = [max(len(row[i]) for row in rows) for i in range(len(HEADERS))]
+    motion = with_motion_columns(results)
+    names = headers(results, motion=motion)
+    rows = [names, *table_rows(results, motion=motion)]
+    widths = [max(len(row[i]) for row in rows) for i in range(len(names))]
     lines = [" | ".join(cell.ljust(w) for cell, w in zip(row, widths, strict=True)) for row in rows]
     lines.insert(1, "-+-".join("-" * w for w in widths))
     c = comparison(results)

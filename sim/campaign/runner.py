@@ -20,12 +20,15 @@ from pathlib import Path
 
 import msgspec
 
-from schemas.mission import Docked, Failed, MissionControl, MissionEvent, MissionSummary, PhaseChanged
+from schemas.mission import Docked, Failed, MissionControl, MissionEvent, MissionSummary, PhaseChanged, TargetMotion
 from schemas.tello import CommandReply, DroneStatus
 from schemas.tracker import ChaserStates
+from schemas.vision import TargetObservation
 from services.common.config import RuntimeConfig, env_for
 from services.tracker_bridge.config import TrackerConfig
-from sim.campaign.labsetup import CAMERA_ID, TRACKER_SETTINGS, LabWorld, addresses, build_lab
+from sim.camera.frontend import SyntheticCamera
+from sim.campaign.labsetup import TRACKER_SETTINGS, LabWorld, addresses, build_lab, lab_cameras
+from sim.campaign.motion import MotionRecorder, TargetTruth
 from sim.campaign.processes import ServiceProcess, ServiceSet
 from sim.campaign.recorder import McapRecorder
 from sim.campaign.scenarios import DRONE_IDS, Scenario
@@ -96,6 +99,13 @@ class TestResult:
     mocap_ages_s: list[float] = field(default_factory=list)
     """Likewise for the moved drone's mocap fix."""
     error: str = ""
+    pitch_dps: float = 0.0
+    roll_dps: float = 0.0
+    cameras: dict[str, dict] | None = None
+    """Per camera, over the mission: frames rendered per simulated second, the skipped ones, and its vision
+    service's observations per simulated second (the campaign only; the Monte Carlo has no frames)."""
+    target_motion: dict | None = None
+    """The estimate against the truth (sim.campaign.motion.MotionRecorder.summary; the campaign only)."""
 
     def to_json(self) -> dict:
         return {
@@ -116,7 +126,15 @@ class TestResult:
             "lab_lag_episodes": self.lab_lag_episodes,
             "command_input_age_s": input_age_summary(self.observation_ages_s, self.mocap_ages_s),
             "error": self.error,
+            "pitch_dps": self.pitch_dps,
+            "roll_dps": self.roll_dps,
+            **({"cameras": self.cameras} if self.cameras is not None else {}),
+            **({"target_motion": self.target_motion} if self.target_motion is not None else {}),
         }
+
+    @property
+    def tumbling(self) -> bool:
+        return self.pitch_dps != 0.0 or self.roll_dps != 0.0
 
 
 def input_age_summary(observation_ages_s: list[float], mocap_ages_s: list[float]) -> dict:
@@ -151,14 +169,90 @@ class InputAges:
         self._subscription.undeclare()
 
 
-def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions) -> dict[str, str]:
+class CameraRates:
+    """Each camera's frames (the lab's renders) and its vision service's observations over the mission."""
+
+    def __init__(self, lab: SimLab) -> None:
+        self._lab = lab
+        self._cameras: list[SyntheticCamera] = lab_cameras(lab)
+        self._observations: dict[str, int] = {}
+        self._since: tuple[float, dict[str, int], dict[str, int], dict[str, int]] | None = None
+        bus, keys = lab.context.bus, lab.context.keys
+        self._subscription = bus.subscribe(keys.observation("*"), self._on_observation, schema=TargetObservation)
+
+    def _on_observation(self, message: TargetObservation, _key: str) -> None:
+        self._observations[message.camera_id] = self._observations.get(message.camera_id, 0) + 1
+
+    def _counts(self) -> tuple[dict[str, int], dict[str, int], dict[str, int]]:
+        frames = {c.camera_id: c.stats["published"] for c in self._cameras}
+        skipped = {c.camera_id: c.stats["skipped"] for c in self._cameras}
+        return frames, skipped, dict(self._observations)
+
+    def start(self) -> None:
+        """Count from now (the mission's start)."""
+        self._since = (self._lab.time_s, *self._counts())
+
+    def rates(self) -> dict[str, dict]:
+        """Per camera: rendered frames and observations per simulated second since `start`, frames skipped."""
+        if self._since is None:
+            return {}
+        t0, frames0, skipped0, seen0 = self._since
+        span_s = max(self._lab.time_s - t0, 1e-9)
+        frames, skipped, seen = self._counts()
+        return {
+            cid: {
+                "frames_per_s": round((frames[cid] - frames0[cid]) / span_s, 2),
+                "frames_skipped": skipped[cid] - skipped0[cid],
+                "observations_per_s": round((seen.get(cid, 0) - seen0.get(cid, 0)) / span_s, 2),
+            }
+            for cid in frames
+        }
+
+    def close(self) -> None:
+        self._subscription.undeclare()
+
+
+VISION = "vision"
+
+
+def vision_name(index: int) -> str:
+    """Camera `index`'s vision process: cam0's is `vision` (the one-camera lab's name, so its drills and
+    logs stay), the others' `vision-cam<k>`."""
+    return VISION if index == 0 else f"{VISION}-cam{index}"
+
+
+def service_plan(lab: str, test_dir: Path, options: CampaignOptions) -> list[ServiceProcess]:
+    """The processes one test starts: the gateway, the tracker bridge, one vision per camera, the APF."""
+    plan = []
+    for name in SERVICES:
+        if name != VISION:
+            plan.append(ServiceProcess(name, service_env(name, lab, test_dir, options), test_dir / f"{name}.log"))
+            continue
+        for index in range(options.lab_world.cameras):
+            process = vision_name(index)
+            env = service_env(VISION, lab, test_dir, options, camera=index)
+            plan.append(ServiceProcess(process, env, test_dir / f"{process}.log", module_of=VISION))
+    return plan
+
+
+def expected_tokens(options: CampaignOptions) -> set[tuple[str, str]]:
+    """The (service, instance) liveliness tokens of a test's services: one vision per camera."""
+    tokens = {(name, "0") for name in SERVICES if name != VISION}
+    return tokens | {(VISION, str(index)) for index in range(options.lab_world.cameras)}
+
+
+def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions, *, camera: int = 0) -> dict[str, str]:
+    """A service's MARVIN_* settings; `camera` picks the vision service's camera (its own board: its own
+    instance, camera id and calibrated extrinsics)."""
     where = addresses(options.drone_base, options.natnet_address)
     common = {
         "MARVIN_LAB": lab,
-        "MARVIN_INSTANCE": "0",
+        "MARVIN_INSTANCE": str(camera) if name == VISION else "0",
         "MARVIN_CLOCK": "bus",
         "MARVIN_LOG_LEVEL": "INFO",
     }
+    if name == VISION and not 0 <= camera < options.lab_world.cameras:
+        raise ValueError(f"Expected a camera in 0..{options.lab_world.cameras - 1}, got {camera}")
     specific: dict[str, dict[str, str]] = {
         "tello_gateway": {
             "MARVIN_DRONES": ",".join(f"{k}={h}:{p}" for k, (h, p) in where.drones.items()),
@@ -173,9 +267,9 @@ def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions) -
         },
         "vision": {
             "MARVIN_SOURCE": "synthetic",
-            "MARVIN_CAMERA_ID": CAMERA_ID,
+            "MARVIN_CAMERA_ID": options.lab_world.camera_ids()[camera],
             "MARVIN_EXTRINSICS_MATRIX": json.dumps(
-                options.lab_world.camera_pose_for_vision().camera_to_apf_matrix().round(6).tolist()
+                options.lab_world.camera_poses_for_vision()[camera].camera_to_apf_matrix().round(6).tolist()
             ),
         },
         "apf": {
@@ -185,7 +279,11 @@ def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions) -
             "MARVIN_CHASER_IDS": ",".join(DRONE_IDS),
         },
     }
-    return {**common, **specific[name], **options.service_env.get(name, {})}
+    # Extra settings: the service's own, then those of its process (`vision-cam1`) over them.
+    extra = {**options.service_env.get(name, {})}
+    if name == VISION and camera:
+        extra.update(options.service_env.get(vision_name(camera), {}))
+    return {**common, **specific[name], **extra}
 
 
 class TestRun:
@@ -218,21 +316,26 @@ class TestRun:
             self.done.set()
 
 
-def _wait_for_services(lab: SimLab, names: tuple[str, ...], timeout_s: float, services: ServiceSet) -> None:
-    alive: set[str] = set()
+def _wait_for_services(lab: SimLab, tokens: set[tuple[str, str]], timeout_s: float, services: ServiceSet) -> None:
+    """Until every (service, instance) in `tokens` has its liveliness token."""
+    alive: set[tuple[str, str]] = set()
     seen = threading.Event()
 
     def on_change(key: str, is_alive: bool) -> None:
-        service = key.split("/")[3]
+        token = tuple(key.split("/")[3:5])
         if is_alive:
-            alive.add(service)
+            alive.add(token)  # type: ignore[arg-type]
         else:
-            alive.discard(service)
-        if alive >= set(names):
+            alive.discard(token)  # type: ignore[arg-type]
+        if alive >= tokens:
             seen.set()
 
+    def missing() -> str:
+        names = sorted(f"{service}/{instance}" for service, instance in tokens - alive)
+        return f"services not up: missing {names}"
+
     lab.context.bus.watch_liveliness(lab.context.keys.alive("*", "*"), on_change)
-    _wait_during_start_up(seen, timeout_s, services, lambda: f"services not up: missing {sorted(set(names) - alive)}")
+    _wait_during_start_up(seen, timeout_s, services, missing)
 
 
 def _wait_during_start_up(
@@ -328,15 +431,13 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
     run.lab = lab
     truth = TruthRecorder(lab.world)
     lab.step_hooks.append(truth.sample)
-    services = ServiceSet(
-        []
-        if options.external_services
-        else [ServiceProcess(n, service_env(n, lab_name, test_dir, options), test_dir / f"{n}.log") for n in SERVICES]
-    )
+    motion = MotionRecorder(TargetTruth(lab.world.target, lab.world.time_s))
+    services = ServiceSet([] if options.external_services else service_plan(lab_name, test_dir, options))
     run.services = services
     recorder: McapRecorder | None = None
     feeds: FeedWatch | None = None
     ages: InputAges | None = None
+    rates: CameraRates | None = None
     error = ""
     try:
         lab.start()
@@ -344,10 +445,12 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
         if options.record:
             recorder = McapRecorder(test_dir / "bus.mcap", bus, keys.everything())
         bus.subscribe(keys.events(), run.on_event, schema=MissionEvent)
+        bus.subscribe(keys.target_motion(), motion.on_motion, schema=TargetMotion)
         ages = InputAges(lab)
+        rates = CameraRates(lab)
         control = bus.publisher(keys.mission_control(), MissionControl, block=True)
         services.start()
-        _wait_for_services(lab, SERVICES, options.startup_timeout_s, services)
+        _wait_for_services(lab, expected_tokens(options), options.startup_timeout_s, services)
         lab.resume()
         lab.clock.sleep(1.0)  # let links, streams and the first frames settle in simulated time
         feeds = FeedWatch(lab, DRONE_IDS)
@@ -357,6 +460,8 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
         feeds.arm()
         lab.hold_checks.append(feeds.behind)
         mission_id = f"test-{scenario.test:02d}"
+        motion.start_s = lab.time_s
+        rates.start()
         control.put(
             MissionControl(
                 header=control.header(),
@@ -395,9 +500,23 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
             recorder.close()
         if ages is not None:
             ages.close()
+        camera_rates = rates.rates() if rates is not None else {}
+        if rates is not None:
+            rates.close()
         services.stop()
         lab.close()
     result = _result(scenario, run, truth, error, time.monotonic() - started)
+    result.cameras = camera_rates
+    result.target_motion = motion.summary()
+    if motion.start_s is not None:
+        try:
+            motion.plot(
+                test_dir / "target_motion.png",
+                run.sim_time_s - motion.start_s,
+                title=f"test {scenario.test}: {scenario.layout}, yaw/pitch/roll {scenario.rates_label()} deg/s",
+            )
+        except Exception:  # a figure must not lose the test's result
+            log.exception("test %d: target motion figure failed", scenario.test)
     result.messages_recorded = recorder.messages if recorder else 0
     result.service_restarts = {n: s.restarts for n, s in services.services.items() if s.restarts}
     result.lab_holds, result.lab_slowdowns, result.lab_max_lag_s = lab.holds, lab.slowdowns, lab.max_lag_s
@@ -471,6 +590,8 @@ def build_result(
         wall_s=wall_s,
         paper_outcome=list(scenario.paper_outcome),
         error=error,
+        pitch_dps=scenario.pitch_dps,
+        roll_dps=scenario.roll_dps,
     )
 
 

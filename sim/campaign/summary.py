@@ -17,6 +17,25 @@ def _pace(results: list[TestResult]) -> tuple[float, float, float]:
     return flown_s, flying_wall_s, flown_s / flying_wall_s if flying_wall_s > 0 else float("nan")
 
 
+def camera_rates(results: list[TestResult]) -> dict[str, dict]:
+    """Per camera, over the tests' missions: the lowest and the mean of its rendered frames and of its
+    vision service's observations per simulated second."""
+    out: dict[str, dict] = {}
+    ids = sorted({cid for r in results for cid in (r.cameras or {})})
+    for cid in ids:
+        per_test = [r.cameras[cid] for r in results if r.cameras and cid in r.cameras]
+        frames = [c["frames_per_s"] for c in per_test]
+        seen = [c["observations_per_s"] for c in per_test]
+        out[cid] = {
+            "frames_per_s_mean": round(sum(frames) / len(frames), 2),
+            "frames_per_s_min": min(frames),
+            "observations_per_s_mean": round(sum(seen) / len(seen), 2),
+            "observations_per_s_min": min(seen),
+            "frames_skipped": sum(c["frames_skipped"] for c in per_test),
+        }
+    return out
+
+
 def table_2_extra(
     results: list[TestResult], lab_world: LabWorld, *, guidance: str, rate: float, preset: str, seed: int, wall_s: float
 ) -> dict:
@@ -27,6 +46,8 @@ def table_2_extra(
         "guidance": guidance,
         "target_at_m": list(lab_world.target_at_m),
         "camera_fps": lab_world.camera_fps,
+        "cameras": lab_world.cameras,
+        "camera_rates": camera_rates(results),
         "wall_s": round(wall_s, 1),
         "rate": rate,
         "pace": round(pace, 2) if flying_wall_s > 0 else None,
@@ -76,6 +97,14 @@ def report_table_2(
         f"{ages['observation']['p50']} / {ages['observation']['p99']} s, mocap "
         f"{ages['mocap']['p50']} / {ages['mocap']['p99']} s over {ages['observation']['moves']} moves"
     )
+    rates = extra["camera_rates"]
+    if rates:
+        cells = ", ".join(
+            f"{cid} {r['frames_per_s_mean']:.2f} frames/s ({r['frames_skipped']} skipped), "
+            f"vision {r['observations_per_s_mean']:.2f} observations/s"
+            for cid, r in rates.items()
+        )
+        print(f"cameras at {lab_world.camera_fps:g} FPS asked, per simulated second over the missions: {cells}")
     print(
         f"campaign wall time {wall_s:.0f} s; {flown_s:.0f} simulated s in {flying_wall_s:.0f} s of the tests' wall "
         f"time, start-up included: {pace:.1f}x (asked {rate:g}x); {lag_text}; outputs in {out}"

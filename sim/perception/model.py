@@ -165,6 +165,13 @@ class PerceptionModel:
         self.policy = policy or DepthPolicy()
         self.extrinsics = Extrinsics.from_matrix(self.pose.camera_to_apf_matrix())
 
+    def at(self, pose: CameraPose) -> PerceptionModel:
+        """The same calibrated pipeline on a camera at `pose` (another of the lab's cameras). The tables are
+        binned by what a camera sees (range, view angle, visible fraction, spin), not by where it stands, so
+        they carry over to a camera the calibration renders did not use; its lamps' glints do not (they were
+        measured from the campaign camera's place under the ceiling)."""
+        return PerceptionModel(self.calibration, pose, self.intrinsics, self.floor_z_m, self.policy)
+
     def latency_s(self, rng: np.random.Generator) -> float:
         """One capture-to-publish latency, seconds."""
         cal = self.calibration
