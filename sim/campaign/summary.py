@@ -118,7 +118,7 @@ def report_monte_carlo(
     stats = monte_carlo_stats(results)
     stats["wall_s"] = round(wall_s, 1)
     plot_time_to_dock(out / "time_to_dock.png", results)
-    extra = {"monte_carlo": stats, "seed": seed, "preset": preset}
+    extra = {"monte_carlo": stats, "seed": seed, "preset": preset, "cameras": lab_world.cameras}
     write_summary(out / "summary.json", results, {"world": lab_world.kind, "guidance": guidance, **extra})
     print(json.dumps(stats, indent=2))
     print(f"outputs in {out}")
