@@ -12,6 +12,7 @@ import pytest
 from schemas.common import Header
 from schemas.frames import WORLD_TO_APF
 from schemas.mission import TargetMotion
+from sim.campaign import runner
 from sim.campaign.motion import (
     HALF_TURN_Z,
     NO_ESTIMATE,
@@ -21,7 +22,6 @@ from sim.campaign.motion import (
     rotation_from_xyzw,
 )
 from sim.campaign.report import MOTION_HEADERS, format_table
-from sim.campaign import runner
 from sim.world import Target, quaternion_xyzw, rotation_zyx
 
 
@@ -58,9 +58,8 @@ def test_a_gimbal_platforms_angular_velocity_is_the_derivative_of_its_attitude()
     skew = (target.rotation @ before.T - np.eye(3)) / dt
     np.testing.assert_allclose([skew[2, 1], skew[0, 2], skew[1, 0]], omega, atol=1e-6)
     # Hand-computed: yawed 90 deg, the pitch gimbal turns about the world's -x.
-    np.testing.assert_allclose(
-        Target(yaw_rad=math.pi / 2, pitch_rate_dps=2.0).angular_velocity_world(), [-math.radians(2.0), 0.0, 0.0], atol=1e-12
-    )
+    yawed = Target(yaw_rad=math.pi / 2, pitch_rate_dps=2.0)
+    np.testing.assert_allclose(yawed.angular_velocity_world(), [-math.radians(2.0), 0.0, 0.0], atol=1e-12)
 
 
 def test_truth_is_the_target_frames_convention_in_apf() -> None:
@@ -99,7 +98,7 @@ def _hand_computed_recorder() -> MotionRecorder:
             6.0,
             _axis_angle((1, 0, 0), 3.0) @ attitude_at(6.0),
             true_w + np.radians([0.3, 0, 0]),
-            centroid + [0.0, 0.04, 0.0],
+            centroid + np.array([0.0, 0.04, 0.0]),
         )
     )
     # 7 s after: the other docking face (a half turn about the body's z), 4 deg about it; 0.4 deg/s off on y.
