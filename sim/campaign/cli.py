@@ -67,6 +67,12 @@ def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--flood", type=float, default=0.0, metavar="HZ", help="malformed payloads per second")
     parser.add_argument("--drone-base", default="127.0.0.2", help="first simulated drone's address (one each)")
     parser.add_argument("--natnet-address", default="127.0.0.1", help="simulated Motive's address")
+    parser.add_argument(
+        "--gateway-address",
+        default="127.0.0.1",
+        help="the gateway's own address (its Tello state port 8890 and command sockets); another loopback "
+        "address lets two campaigns run side by side",
+    )
     parser.set_defaults(func=run)
 
 

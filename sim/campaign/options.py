@@ -7,6 +7,7 @@ the flag; the command prints it on one line and exits 2.
 from __future__ import annotations
 
 import argparse
+import ipaddress
 import os
 from pathlib import Path
 
@@ -25,8 +26,9 @@ def selected_scenarios(args: argparse.Namespace) -> list[Scenario]:
         raise ValueError(f"Expected --rate in [0.01, 1000] simulated seconds per real second, got {args.rate:g}")
     try:
         addresses(args.drone_base, args.natnet_address)  # the lab's own address plan says what is wrong
+        ipaddress.IPv4Address(args.gateway_address)
     except ValueError as exc:
-        raise ValueError(f"--drone-base, --natnet-address: {exc}") from None
+        raise ValueError(f"--drone-base, --natnet-address, --gateway-address: {exc}") from None
     if args.monte_carlo < 0:
         raise ValueError(f"Expected --monte-carlo N >= 1 (0: Table 2), got {args.monte_carlo}")
     if args.monte_carlo:
@@ -78,6 +80,7 @@ def campaign_options(args: argparse.Namespace, out: Path, lab_world: LabWorld) -
         runtime=runtime,
         drone_base=args.drone_base,
         natnet_address=args.natnet_address,
+        gateway_address=args.gateway_address,
         chaos=chaos if (chaos.kills or chaos.flood_hz) else None,
         lab_world=lab_world,
         guidance=args.guidance,

@@ -50,6 +50,8 @@ class CampaignOptions:
     record: bool = True
     drone_base: str = "127.0.0.2"
     natnet_address: str = "127.0.0.1"
+    gateway_address: str = "127.0.0.1"
+    """Where the gateway binds its Tello state port (8890) and command sockets."""
     chaos: Callable[[TestRun], None] | None = None
     """Called every 0.2 s (real time) while the mission runs: the reliability checks' hook."""
     external_services: bool = False
@@ -256,7 +258,7 @@ def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions, *
     specific: dict[str, dict[str, str]] = {
         "tello_gateway": {
             "MARVIN_DRONES": ",".join(f"{k}={h}:{p}" for k, (h, p) in where.drones.items()),
-            "MARVIN_LISTEN_HOST": "127.0.0.1",
+            "MARVIN_LISTEN_HOST": options.gateway_address,
         },
         "tracker_bridge": {
             "MARVIN_SERVER_ADDRESS": where.natnet_host,

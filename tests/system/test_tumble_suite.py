@@ -43,10 +43,9 @@ def test_the_tumble_suite_asks_what_the_issue_asks() -> None:
 
 
 def test_the_docstring_table_is_the_suite() -> None:
-    doc = scenarios.__doc__ or ""
     source = Path(scenarios.__file__).read_text()
     rows = re.findall(r"^\| (\d+)\s+\| ([^|]+?)\s+\| (\S+)\s+\| (\S+)\s+\| (\S+)\s+\| (\S+)\s+\|", source, re.M)
-    assert doc is not None and len(rows) == len(TUMBLE)
+    assert len(rows) == len(TUMBLE)
     for (test, layout, yaw, pitch, roll, faults), s in zip(rows, TUMBLE, strict=True):
         assert (int(test), layout, float(yaw), float(pitch), float(roll)) == (
             s.test,
@@ -77,6 +76,7 @@ def test_suite_flags_select_the_tumble_tests_and_table2_stays_the_default() -> N
         (["--suite", "tumble", "--tests", "9"], "tumble suite test in 1..8"),
         (["--cameras", "0"], "cameras"),
         (["--cameras", "5"], "cameras"),
+        (["--gateway-address", "notanip"], "--gateway-address"),
     ],
 )
 def test_a_bad_suite_or_camera_flag_is_one_line_and_exit_2(
@@ -135,6 +135,8 @@ def test_a_three_camera_test_starts_one_vision_board_per_camera(tmp_path: Path) 
         "apf",
     ]
     assert service_env("vision", "labx", tmp_path, single) == visions[0].env
+    moved = CampaignOptions(out_dir=tmp_path, gateway_address="127.0.95.1")
+    assert service_env("tello_gateway", "labx", tmp_path, moved)["MARVIN_LISTEN_HOST"] == "127.0.95.1"
 
 
 def test_the_monte_carlo_observes_from_every_camera_and_repeats_itself(monkeypatch: pytest.MonkeyPatch) -> None:
