@@ -125,7 +125,7 @@ def test_marvin_sim_lab_runs_a_table_2_layout_until_ctrl_c() -> None:
     )
     try:
         assert lab.stdout is not None
-        assert "simulated lab running test 5" in lab.stdout.readline()
+        assert "simulated lab running table2 test 5" in lab.stdout.readline()
         time.sleep(0.5)
         lab.send_signal(signal.SIGINT)
         assert lab.wait(timeout=30) == 0
