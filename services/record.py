@@ -409,12 +409,7 @@ def _run(args: argparse.Namespace) -> int:
         what = ", ".join(args.topics) if args.topics else "**"
         print(f"recording {keys.prefix}/{what} to {args.out}", flush=True)
         try:
-            deadline = time.monotonic() + args.duration if args.duration else None
-            while not ctx.stop.is_set():
-                left = None if deadline is None else deadline - time.monotonic()
-                if left is not None and left <= 0:
-                    break
-                ctx.stop.wait(0.5 if left is None else min(0.5, left))
+            ctx.wait(args.duration)
         finally:
             summary = recorder.close()
     print(summary.line(), flush=True)

@@ -33,7 +33,7 @@ import numpy as np
 from foxglove import messages as fg
 
 from schemas.common import Message
-from schemas.frames import WORLD_TO_APF, apf_from_body, yaw_from_quaternion
+from schemas.frames import WORLD_TO_APF, apf_from_body, quaternion_xyzw, yaw_from_quaternion
 from schemas.mission import (
     Docked,
     Failed,
@@ -157,25 +157,6 @@ def _yaw_quaternion(yaw_rad: float) -> tuple[float, float, float, float]:
     return (0.0, 0.0, math.sin(yaw_rad / 2.0), math.cos(yaw_rad / 2.0))
 
 
-def quaternion_from_matrix(r: np.ndarray) -> tuple[float, float, float, float]:
-    """(x, y, z, w) of a proper rotation matrix (Shepperd's method, stable for every rotation)."""
-    m = np.asarray(r, dtype=np.float64)
-    trace = m[0, 0] + m[1, 1] + m[2, 2]
-    if trace > 0:
-        s = 2.0 * math.sqrt(trace + 1.0)
-        q = ((m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s, 0.25 * s)
-    elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
-        s = 2.0 * math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
-        q = (0.25 * s, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s, (m[2, 1] - m[1, 2]) / s)
-    elif m[1, 1] > m[2, 2]:
-        s = 2.0 * math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
-        q = ((m[0, 1] + m[1, 0]) / s, 0.25 * s, (m[1, 2] + m[2, 1]) / s, (m[0, 2] - m[2, 0]) / s)
-    else:
-        s = 2.0 * math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
-        q = ((m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s, (m[1, 0] - m[0, 1]) / s)
-    return (float(q[0]), float(q[1]), float(q[2]), float(q[3]))
-
-
 def look_at(camera_m: Sequence[float], target_m: Sequence[float]) -> tuple[float, float, float, float]:
     """The rotation (APF) of an optical frame (z forward, x right, y down in the image) at `camera_m` that
     looks at `target_m` with its image's up as close to the APF's up (-z) as the view allows."""
@@ -190,7 +171,7 @@ def look_at(camera_m: Sequence[float], target_m: Sequence[float]) -> tuple[float
         x = np.cross(np.array([1.0, 0.0, 0.0]), z)
     x /= np.linalg.norm(x)
     y = np.cross(z, x)
-    return quaternion_from_matrix(np.column_stack([x, y, z]))
+    return quaternion_xyzw(np.column_stack([x, y, z]))
 
 
 def face_corners(points: Sequence[Any], inset: float = 0.15) -> np.ndarray | None:
@@ -254,7 +235,7 @@ class SceneBuilder:
                     child_frame_id=APF_FRAME,
                     translation=_vec((0.0, 0.0, 0.0)),
                     # The APF frame is the world turned 180 deg about x, both origins shared (schemas/frames.py).
-                    rotation=_quat(quaternion_from_matrix(WORLD_TO_APF.T)),
+                    rotation=_quat(quaternion_xyzw(WORLD_TO_APF.T)),
                 )
             ]
         )
@@ -263,7 +244,7 @@ class SceneBuilder:
         pose = self.settings.camera_poses.get(observation.camera_id)
         if pose is not None:
             matrix = np.asarray(pose, dtype=np.float64)
-            translation, rotation = matrix[:3, 3], quaternion_from_matrix(matrix[:3, :3])
+            translation, rotation = matrix[:3, 3], quaternion_xyzw(matrix[:3, :3])
         elif observation.camera_position_m is not None:
             translation = np.asarray(observation.camera_position_m)
             aim = self._centroid if self._centroid is not None else np.zeros(3)
@@ -583,5 +564,4 @@ __all__ = [
     "detections_topic",
     "face_corners",
     "look_at",
-    "quaternion_from_matrix",
 ]

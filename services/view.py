@@ -121,12 +121,7 @@ def _run(args: argparse.Namespace) -> int:
         subscriber = ctx.session.declare_subscriber(ctx.keys.everything(), on_sample)
         print(f"serving {ctx.keys.prefix}/** on ws://{args.host}:{server.port} (Foxglove WebSocket)", flush=True)
         try:
-            deadline = time.monotonic() + args.duration if args.duration else None
-            while not ctx.stop.is_set():
-                left = None if deadline is None else deadline - time.monotonic()
-                if left is not None and left <= 0:
-                    break
-                ctx.stop.wait(0.5 if left is None else min(0.5, left))
+            ctx.wait(args.duration)
         finally:
             subscriber.undeclare()
             server.stop()

@@ -10,6 +10,7 @@ import logging
 import signal
 import sys
 import threading
+import time
 from collections.abc import Callable, Sequence
 from types import FrameType, TracebackType
 from typing import Generic, TypeVar
@@ -141,10 +142,15 @@ class ServiceContext(Generic[C]):
             except Exception:
                 self.log.exception("health publish failed")
 
-    def wait(self) -> None:
-        """Block until shutdown is requested (signal, or ctx.stop set by the body)."""
-        while not self.stop.wait(0.5):
-            pass
+    def wait(self, timeout_s: float | None = None) -> None:
+        """Block until shutdown is requested (signal, or ctx.stop set by the body), or for at most
+        `timeout_s` seconds when given (a command's `--duration`; 0 or None: no limit)."""
+        deadline = time.monotonic() + timeout_s if timeout_s else None
+        while not self.stop.is_set():
+            left = None if deadline is None else deadline - time.monotonic()
+            if left is not None and left <= 0:
+                return
+            self.stop.wait(0.5 if left is None else min(0.5, left))
 
 
 Body = Callable[[ServiceContext[C]], None]

@@ -25,7 +25,6 @@ detection none of whose points deprojected is left out of its array.
 
 from __future__ import annotations
 
-import math
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -36,7 +35,7 @@ import numpy as np
 from rosbags.typesys.store import Typestore
 
 from schemas.common import Header, Message
-from schemas.frames import WORLD_TO_APF
+from schemas.frames import WORLD_TO_APF, quaternion_xyzw
 from schemas.mission import GuidanceRecord, MissionEvent
 from schemas.tracker import ChaserStates, RigidBodyState
 from schemas.vision import Detection, RgbdFrame, TargetObservation
@@ -100,26 +99,7 @@ def wall_ns(header: Header, mono_ns: int) -> int:
     return max(0, header.stamp_wall_ns + (mono_ns - header.stamp_mono_ns))
 
 
-def quaternion_from_matrix(matrix: np.ndarray) -> tuple[float, float, float, float]:
-    """(x, y, z, w) of a proper rotation matrix (Shepperd's method: stable for every angle)."""
-    m = np.asarray(matrix, dtype=np.float64)
-    trace = m[0, 0] + m[1, 1] + m[2, 2]
-    if trace > 0.0:
-        s = 2.0 * math.sqrt(1.0 + trace)
-        q = ((m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s, 0.25 * s)
-    elif m[0, 0] >= m[1, 1] and m[0, 0] >= m[2, 2]:
-        s = 2.0 * math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
-        q = (0.25 * s, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s, (m[2, 1] - m[1, 2]) / s)
-    elif m[1, 1] >= m[2, 2]:
-        s = 2.0 * math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
-        q = ((m[0, 1] + m[1, 0]) / s, 0.25 * s, (m[1, 2] + m[2, 1]) / s, (m[0, 2] - m[2, 0]) / s)
-    else:
-        s = 2.0 * math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
-        q = ((m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s, (m[1, 0] - m[0, 1]) / s)
-    return tuple(float(v) for v in q)  # type: ignore[return-value]
-
-
-APF_IN_WORLD_XYZW = quaternion_from_matrix(WORLD_TO_APF.T)
+APF_IN_WORLD_XYZW = quaternion_xyzw(WORLD_TO_APF.T)
 """The apf frame's orientation in the world (p_world = WORLD_TO_APF.T @ p_apf): 180 deg about x."""
 
 

@@ -53,7 +53,7 @@ def snapshot(world: World, include_target: bool) -> list[BodySnapshot]:
         for name, d in sorted(world.drones.items())
     ]
     if include_target:
-        from sim.world import quaternion_xyzw
+        from schemas.frames import quaternion_xyzw
 
         centroid = np.asarray(world.target.position_m, dtype=float)
         bodies.append(BodySnapshot(TARGET_NAME, centroid, quaternion_xyzw(world.target.rotation)))

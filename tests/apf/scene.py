@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from schemas.frames import WORLD_TO_APF
+from schemas.frames import WORLD_TO_APF, quaternion_xyzw
 from schemas.tello import CommandReply, Go, Land, Takeoff
 from schemas.vision import CORNER_INSET
 from services.apf.guidance import Guidance, GuidanceSettings
@@ -18,7 +18,7 @@ from services.tracker_bridge.config import DEFAULT_MOTIVE_TO_APF
 from services.tracker_bridge.core import CoreSettings, TrackerCore
 from sim.natnet.frames import to_motive_quaternion
 from sim.scene import Quaternion, chaser_states, header, mockup_observation, status
-from sim.world import MockupGeometry, quaternion_xyzw, rotation_zyx
+from sim.world import MockupGeometry, rotation_zyx
 
 INSET = CORNER_INSET
 FLOOR_APF_Z = 1.0

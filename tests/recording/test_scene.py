@@ -11,7 +11,7 @@ from foxglove import messages as fg
 
 from schemas import ChaserStates, Detection, DroneCommand, Go, GuidanceRecord, Header, RigidBodyState, TargetPoint
 from schemas.examples import EXAMPLES
-from schemas.frames import WORLD_TO_APF, apf_from_body
+from schemas.frames import WORLD_TO_APF, apf_from_body, quaternion_xyzw
 from schemas.mission import Failed, MissionEvent
 from schemas.vision import RgbdFrame, TargetObservation
 from services.scene import (
@@ -23,7 +23,6 @@ from services.scene import (
     SceneSettings,
     detections_topic,
     look_at,
-    quaternion_from_matrix,
 )
 
 LAB = "marvin/lab"
@@ -170,7 +169,7 @@ def test_world_to_apf_events_and_helpers() -> None:
     # world -> apf is sent again only after world_every_s of log time.
     assert not any(o.topic == TF_TOPIC for o in builder.on_message(f"{LAB}/apf/events", event, 8))
     for matrix in (np.eye(3), WORLD_TO_APF, np.array([[0, -1, 0], [1, 0, 0], [0, 0, 1.0]])):
-        q = quaternion_from_matrix(matrix)
+        q = quaternion_xyzw(matrix)
         assert np.allclose(_rotate(q, np.array([0.1, 0.2, 0.3])), matrix @ [0.1, 0.2, 0.3])
     q = look_at((0.0, 0.0, 0.0), (0.0, 2.0, 0.0))
     assert np.allclose(_rotate(q, np.array([0, 0, 1.0])), [0, 1, 0])

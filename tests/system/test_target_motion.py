@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from schemas.common import Header
-from schemas.frames import WORLD_TO_APF
+from schemas.frames import WORLD_TO_APF, quaternion_xyzw
 from schemas.mission import TargetMotion
 from sim.campaign import runner
 from sim.campaign.motion import (
@@ -22,7 +22,7 @@ from sim.campaign.motion import (
     rotation_from_xyzw,
 )
 from sim.campaign.report import MOTION_HEADERS, format_table
-from sim.world import Target, quaternion_xyzw, rotation_zyx
+from sim.world import Target, rotation_zyx
 
 
 def _axis_angle(axis: tuple[float, float, float], deg: float) -> np.ndarray:

@@ -9,7 +9,7 @@ import threading
 
 import numpy as np
 
-from schemas.frames import WORLD_TO_APF, WORLD_TO_MOTIVE
+from schemas.frames import WORLD_TO_APF, WORLD_TO_MOTIVE, quaternion_xyzw
 from services.common.clock import ManualClock
 from sim.camera.frontend import SyntheticCamera
 from sim.camera.geometry import D435I_COLOR_848X480, recommended_pose, scaled_intrinsics
@@ -21,7 +21,7 @@ from sim.drone import TelloDrone
 from sim.natnet.frames import TARGET_ID, FrameBuilder, NatNetFaults, snapshot
 from sim.natnet.realism import lab_mocap_realism
 from sim.perception.model import PerceptionModel, scene_of
-from sim.world import Target, World, quaternion_xyzw, rotation_zyx
+from sim.world import Target, World, rotation_zyx
 
 SMALL = scaled_intrinsics(D435I_COLOR_848X480, 212, 120)
 
