@@ -1,5 +1,6 @@
 """marvin-apf settings: a few service leaves and one section per guidance concern, each the very settings
-object its core reads (`[mission]`, `[gains]`, `[model]`, `[command]`, `[centroid]`, `[guard]`, `[drift]`;
+object its core reads (`[mission]`, `[gains]`, `[model]`, `[command]`, `[centroid]`, `[guard]`, `[drift]`,
+`[fusion]`, `[motion]`, `[ports]`;
 env `MARVIN_MISSION_T_FAIL_S`, flag `--mission.t-fail-s`)."""
 
 from __future__ import annotations
@@ -12,11 +13,14 @@ from msgspec import Meta
 from schemas.keys import CHUNK_PATTERN
 from services.apf.drift import DriftSettings
 from services.apf.field import Gains
+from services.apf.fusion import FusionSettings
 from services.apf.guard import GuardSettings
 from services.apf.guidance import GuidanceMode, GuidanceSettings
 from services.apf.integrate import CommandSettings
 from services.apf.mission import MissionSettings
 from services.apf.model import CentroidSettings, ModelSettings
+from services.apf.motion import MotionSettings
+from services.apf.ports import PortSettings
 from services.common.config import ConfigError, RuntimeConfig
 
 ChaserId = Annotated[str, Meta(pattern=CHUNK_PATTERN, min_length=1, max_length=64)]
@@ -28,7 +32,8 @@ class ApfConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     guidance: GuidanceMode = "full"
     """`paper`: the paper's algorithm alone as a baseline (Eq. 1-3, the target model, the docking checker
     with its freeze, landing, the inspection orbit); guard.enabled, guard.clear_before_landing,
-    drift.enabled and the chaser filter (model.chaser_exclusion_m) are then off whatever they say. `full`:
+    drift.enabled, the chaser filter (model.chaser_exclusion_m), ports.moving and the fusion of several
+    cameras beyond concatenation are then off whatever they say. `full`:
     MARVIN-Z. Both turn every Go into the drone's body frame by its mocap heading (the Tello's interface,
     not the algorithm)."""
     chaser_ids: list[ChaserId] = msgspec.field(default_factory=lambda: ["d1", "d2", "d3"])
@@ -46,6 +51,9 @@ class ApfConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     centroid: CentroidSettings = CentroidSettings()
     guard: GuardSettings = GuardSettings()
     drift: DriftSettings = DriftSettings()
+    fusion: FusionSettings = FusionSettings()
+    motion: MotionSettings = MotionSettings()
+    ports: PortSettings = PortSettings()
 
 
 EXTRA_OVERRIDES = frozenset(
@@ -79,6 +87,9 @@ def guidance_settings(
         centroid=config.centroid,
         guard=config.guard,
         drift=config.drift,
+        fusion=config.fusion,
+        motion=config.motion,
+        ports=config.ports,
         guidance=config.guidance,
     )
 

@@ -1,4 +1,7 @@
-"""The docking step: the paper's docking checker over every airborne chaser, port occupancy and the freeze."""
+"""The docking step: the paper's docking checker over every airborne chaser, port occupancy and the freeze.
+
+The check measures each chaser against `TargetModel.dock_ports`: the ports where they are at the check
+(moving ports: predicted to now, not to when the next command lands); the paper's fixed ports otherwise."""
 
 from __future__ import annotations
 
@@ -23,9 +26,13 @@ def free_ports(
     if settings.mode == "lab":
         for port, occupant in list(mission.occupied.items()):
             where = positions.get(occupant)
-            if where is None or not flying(occupant) or np.linalg.norm(where - model.ports[port]) > settings.r_dock_m:
+            if (
+                where is None
+                or not flying(occupant)
+                or np.linalg.norm(where - model.dock_ports[port]) > settings.r_dock_m
+            ):
                 del mission.occupied[port]
-    return [port not in mission.occupied for port in range(len(model.ports))]
+    return [port not in mission.occupied for port in range(len(model.dock_ports))]
 
 
 def dock(
@@ -48,7 +55,7 @@ def dock(
         for k, cid in enumerate(ids)
         if usable[k] and not chasers[cid].finished and chasers[cid].phase in AIRBORNE
     }
-    claims = assign_ports(candidates, model.ports, free, settings.r_dock_m)
+    claims = assign_ports(candidates, model.dock_ports, free, settings.r_dock_m)
     for cid in candidates:
         progress = chasers[cid]
         events += dock_progress(progress, claims.get(cid), now_s, mission.started_s, settings)

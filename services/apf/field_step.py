@@ -27,10 +27,26 @@ def compute_commands(
     dt_s: np.ndarray,
     settings: GuidanceSettings,
     yaw_rad: np.ndarray | None = None,
+    nodes: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Eq. 1-3 and integration for every chaser: (acceleration (N, 3), commands (N, 4) in each drone's
-    body axes by its heading yaw_rad (N,) (None: all along APF +x), has_command (N,))."""
+    body axes by its heading yaw_rad (N,) (None: all along APF +x), has_command (N,)).
+
+    nodes (N, 3): a chaser with a finite row is attracted by that node alone (its moving port's approach
+    node, ports.PortPlanner) with the pull of all the shared attractive nodes together (their count
+    times mu_a), so its speed stays the paper's; the repulsive nodes and the other chasers act as ever."""
     accel = field_acceleration(positions, velocities, model.repulsive, model.attractive, settings.gains, active)
+    if nodes is not None:
+        own = np.isfinite(nodes).all(axis=1) & np.asarray(active, dtype=bool)
+        if own.any():
+            gains = settings.gains
+            alone = field_acceleration(positions, velocities, model.repulsive, np.zeros((0, 3)), gains, active)
+            weight = float(max(len(model.attractive), 1))
+            for k in np.flatnonzero(own):
+                pull = field_acceleration(
+                    positions[k : k + 1], velocities[k : k + 1], np.zeros((0, 3)), nodes[k : k + 1], gains
+                )
+                accel[k] = alone[k] + weight * pull[0]
     if settings.w or settings.w_dot:
         accel += hill_acceleration(np.nan_to_num(positions), np.nan_to_num(velocities), settings.w, settings.w_dot)
         accel[~active] = 0.0
@@ -59,10 +75,11 @@ def plan_field(
     yaw_rad: np.ndarray,
     commandable: np.ndarray,
     settings: GuidanceSettings,
+    nodes: np.ndarray | None = None,
 ) -> FieldPlan:
     positions, velocities = snapshot.positions, snapshot.velocities
     accel, commands, has_command = compute_commands(
-        model, positions, velocities, snapshot.obstacle, dt_s, settings, yaw_rad
+        model, positions, velocities, snapshot.obstacle, dt_s, settings, yaw_rad, nodes
     )
     planned = np.where((commandable & has_command)[:, None], apf_move_m(yaw_rad, commands[:, :3]), 0.0)
     return FieldPlan(accel, commands, has_command, planned)

@@ -35,12 +35,15 @@ from services.apf.docking import dock
 from services.apf.drift import DriftSettings
 from services.apf.field import Gains
 from services.apf.field_step import compute_commands, field_move, plan_field
+from services.apf.fusion import FusionSettings
 from services.apf.guard import HOLD, NONE, RETREAT, SLIDE, GuardSettings
 from services.apf.guard_step import guard_move, keepout_of, plan_guard
 from services.apf.health import check_health
 from services.apf.integrate import CommandSettings, apf_move_m
 from services.apf.mission import AIRBORNE, ChaserProgress, MissionSettings, check_orbit_exit
 from services.apf.model import CentroidFilter, CentroidSettings, ModelSettings, TargetModel
+from services.apf.motion import MotionEstimate, MotionSettings
+from services.apf.ports import PortPlanner, PortSettings
 from services.apf.state import Inputs, Mission, Snapshot, Track
 from services.apf.target_input import TargetInput
 
@@ -61,12 +64,17 @@ class GuidanceSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown
     centroid: CentroidSettings = CentroidSettings()
     guard: GuardSettings = GuardSettings()
     drift: DriftSettings = DriftSettings()
+    fusion: FusionSettings = FusionSettings()
+    motion: MotionSettings = MotionSettings()
+    ports: PortSettings = PortSettings()
     guidance: GuidanceMode = "full"
     """`full`: MARVIN-Z. `paper`: the paper's algorithm alone, as a baseline: Eq. 1-3, the target model,
     the docking checker with its freeze, landing and the inspection orbit; the panel guard, the chaser
-    filter, the drift monitor and the way out before landing are off whatever `guard`, `model` and
-    `drift` say (applied here, once). Both turn each Go into the drone's body frame by its mocap
-    heading: that is the Tello's command interface, not part of the algorithm."""
+    filter, the drift monitor, the way out before landing, the fusion of several cameras beyond
+    concatenation and the moving ports are off whatever `guard`, `model`, `drift` and `ports` say
+    (applied here, once; the motion estimate still runs and is published, for the figures). Both turn
+    each Go into the drone's body frame by its mocap heading: that is the Tello's command interface, not
+    part of the algorithm."""
 
     def __post_init__(self) -> None:
         if self.guidance == "paper":
@@ -75,6 +83,7 @@ class GuidanceSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown
             force(self, "guard", replace(self.guard, enabled=False, clear_before_landing=False))
             force(self, "model", replace(self.model, chaser_exclusion_m=0.0))
             force(self, "drift", replace(self.drift, enabled=False))
+            force(self, "ports", replace(self.ports, moving=False))
         elif self.guidance != "full":
             raise ValueError(f"Expected guidance 'full' or 'paper', got {self.guidance!r} - at GuidanceSettings")
 
@@ -90,6 +99,8 @@ class GuidanceSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown
             "clear_before_landing": self.guard.enabled and self.guard.clear_before_landing,
             "chaser_filter": self.model.chaser_exclusion_m > 0,
             "drift_check": self.drift.enabled,
+            "camera_fusion": self.guidance == "full",
+            "moving_ports": self.ports.moving and self.motion.enabled,
             "heading_compensation": True,
         }
 
@@ -119,7 +130,8 @@ class Guidance:
         self.settings = settings
         self._next_id = next_command_id if callable(next_command_id) else next_command_id.__next__
         self._inputs = Inputs()
-        self._target = TargetInput(settings.centroid)
+        self._target = TargetInput(settings.centroid, settings.motion, settings.fusion)
+        self._ports = PortPlanner()
         self._mission = Mission()
         self._guard_interventions = {SLIDE: 0, RETREAT: 0, HOLD: 0}
         self._last_issued_id = -1
@@ -175,6 +187,19 @@ class Guidance:
         return self._target.last_model
 
     @property
+    def motion(self) -> MotionEstimate | None:
+        """The target's motion estimate (valid or not), None before the first."""
+        return self._target.motion.estimate
+
+    def motion_capture_time(self, now_s: float) -> float | None:
+        """The cameras' clock at `now_s`, as the motion estimate maps it."""
+        return self._target.motion.capture_time_at(now_s)
+
+    @property
+    def port_planner(self) -> PortPlanner:
+        return self._ports
+
+    @property
     def centroid_filter(self) -> CentroidFilter:
         """The vision estimate of the target's body (centroid.source vision), smoothed over frames."""
         return self._target.centroid_filter
@@ -198,6 +223,7 @@ class Guidance:
 
     def on_observation(self, observation: TargetObservation, now_s: float) -> None:
         self._inputs.observe(observation, now_s, self.settings.mission.t_stale_s)
+        self._target.observe(observation, now_s, self._inputs)
 
     def on_chasers(self, states: ChaserStates, now_s: float) -> None:
         self._inputs.track(states, now_s)
@@ -234,6 +260,7 @@ class Guidance:
         s = self.settings
         self._mission = Mission.begin(mission_id, chaser_ids, now_s, s.mission.cycle_s, s.drift)
         self._target.reset()
+        self._ports.reset()
         out = CycleOutput(commands=[self._send(p, Takeoff(), now_s) for p in self._mission.chasers.values()])
         if not self._mission.chasers:
             out.events.append(self._mission.finish(now_s, "no chasers"))
@@ -322,7 +349,8 @@ class Guidance:
         commandable = np.array(
             [bool(usable[k]) and self._commandable(mission.chasers[c], now_s) for k, c in enumerate(ids)]
         )
-        plan = plan_field(model, snapshot, dt, yaw, commandable, self.settings)
+        nodes = self._port_nodes(model, snapshot)
+        plan = plan_field(model, snapshot, dt, yaw, commandable, self.settings, nodes)
         verdict, instead = plan_guard(model, positions, plan.planned, yaw, self.settings.guard)
         for k, cid in enumerate(ids):
             progress = mission.chasers[cid]
@@ -338,6 +366,23 @@ class Guidance:
             out.events += events
             if np.isfinite(positions[k]).all():
                 out.chasers.append(self._record(progress, positions[k], plan.accel[k], go))
+
+    def _port_nodes(self, model: TargetModel, snapshot: Snapshot) -> np.ndarray | None:
+        """Moving ports: each approaching chaser's own node (ports.PortPlanner); None: the paper's field."""
+        if not model.moving_ports:
+            return None
+        chasers = self._mission.chasers
+        approaching = np.array([chasers[c].phase in ("approaching", "docking") for c in snapshot.ids])
+        return self._ports.nodes(
+            snapshot.ids,
+            snapshot.positions,
+            approaching & snapshot.usable,
+            model.ports,
+            model.port_normals,
+            model.port_motion_m,  # type: ignore[arg-type]
+            self._mission.occupied,
+            self.settings.ports,
+        )
 
     def _record(
         self, progress: ChaserProgress, position: np.ndarray, accel: np.ndarray, go: Go | None

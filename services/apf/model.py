@@ -32,7 +32,9 @@ from msgspec import Meta
 from schemas.common import LAB_LIMIT_M
 from schemas.keys import CHUNK_PATTERN
 from schemas.vision import CORNER_INSET, TargetObservation
+from services.apf.fusion import mirror_mask
 from services.apf.guard import body_box_points, box_lattice, keepout_points
+from services.apf.ports import BodyPose, port_frame
 
 MirrorRule = Literal["single_view", "always", "never"]
 CentroidSource = Literal["vision", "tracker", "fixed"]
@@ -99,6 +101,22 @@ class TargetModel:
     chaser_points: tuple[int, ...] = ()
     """Per observation (in the order given), valid points dropped for lying on a chaser
     (ModelSettings.chaser_exclusion_m)."""
+    port_normals: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    """(P, 3) each port's outward normal (the face it sits on)."""
+    check_ports: np.ndarray | None = None
+    """(P, 3) the ports where the docking check measures them (moving ports: predicted at the check, while
+    `ports` are where they will be when the command lands); None: `ports`."""
+    port_motion_m: np.ndarray | None = None
+    """(P,) moving ports: each one's predicted motion over the final approach (ports.PortSettings)."""
+
+    @property
+    def dock_ports(self) -> np.ndarray:
+        """The ports the docking check measures against."""
+        return self.ports if self.check_ports is None else self.check_ports
+
+    @property
+    def moving_ports(self) -> bool:
+        return self.port_motion_m is not None
 
 
 _DEFAULT_SETTINGS = ModelSettings()
@@ -198,12 +216,20 @@ def build_target_model(
     settings: ModelSettings | None = None,
     chasers_m: Sequence[np.ndarray] | None = None,
     body_half_extents_m: Sequence[float] | np.ndarray | None = None,
+    views: Sequence[np.ndarray | None] | None = None,
+    pose: BodyPose | None = None,
+    body_frame_half_m: Sequence[float] | np.ndarray | None = None,
 ) -> TargetModel:
     """The nodes of one cycle from the latest observation of each camera; TargetModelError without a body.
 
     chasers_m: per observation, (K, 3) where the chasers were at its capture (see without_chaser_points).
     body_half_extents_m: the body box's half extents (APF axes), as `estimate_body` measures them with the
     centroid; None takes, per axis, the largest offset of a seen body point from the centroid.
+    views: per observation, its camera's position (None unknown): with several cameras and mirror
+    single_view, a node is mirrored only where no camera sees the side its image falls on
+    (fusion.mirror_mask); None keeps the rule by camera count.
+    pose: the body's estimated pose (ports.body_pose); the ports are then on its faces (body frame half
+    extents body_frame_half_m), turned with it, and the body box of the guard turns too.
     """
     settings = _DEFAULT_SETTINGS if settings is None else settings
     center = np.asarray(centroid, dtype=np.float64).reshape(3)
@@ -236,18 +262,35 @@ def build_target_model(
     if settings.arm_root_ports:
         port_offsets += [(0.0, half[1], 0.0), (0.0, -half[1], 0.0)]
     ports = np.array(port_offsets)
+    normals = np.sign(ports)
+    body_half = half if body_frame_half_m is None else np.asarray(body_frame_half_m, dtype=np.float64)
+    if pose is not None:
+        offsets, body_normals = port_frame(body_half, settings.arm_root_ports)
+        ports, normals = offsets @ pose.attitude.T, body_normals @ pose.attitude.T
     # One array relative to the centroid, attractive rows first: [body, (mirrored body, adjacent), ports,
     # repulsive, (mirrored repulsive)]; one inflation, then plain slices.
     seen_repulsive = repulsive - center
-    if mirrored:
+    selective = views is not None and not mirrored and settings.mirror == "single_view" and len(cameras) > 1
+    if selective:
+        # Several cameras: the paper's mirror stands in only for the sides none of them sees.
+        where = [v for v in views if v is not None]  # type: ignore[union-attr]
+        body_image = relative[mirror_mask(body, center, where)] * _HALF_TURN
+        repulsive_image = seen_repulsive[mirror_mask(repulsive, center, where)] * _HALF_TURN
+        parts = (relative, body_image, ports, seen_repulsive, repulsive_image)
+        nodes = np.concatenate(parts)
+        nodes *= settings.inflation
+        nodes += center
+        split = len(nodes) - len(repulsive) - len(repulsive_image)
+    elif mirrored:
         adjacent = _adjacent_face_nodes(relative, half) if settings.adjacent_nodes else _NO_POINTS
         parts = (relative, relative * _HALF_TURN, adjacent, ports, seen_repulsive, seen_repulsive * _HALF_TURN)
     else:
         parts = (relative, ports, seen_repulsive)
-    nodes = np.concatenate(parts)
-    nodes *= settings.inflation
-    nodes += center
-    split = len(nodes) - len(repulsive) * (2 if mirrored else 1)
+    if not selective:
+        nodes = np.concatenate(parts)
+        nodes *= settings.inflation
+        nodes += center
+        split = len(nodes) - len(repulsive) * (2 if mirrored else 1)
     repulsive_parts = _REPULSIVE_PARTS + (_FRAGILE_PARTS if settings.fragile_repulsive else ())
     keepout = keepout_points(observations, repulsive_parts, CORNER_INSET)
     body_face = keepout_points(observations, ("body",), CORNER_INSET)
@@ -258,7 +301,13 @@ def build_target_model(
     # corners read whatever surface their pixels hit (the top face, the floor beyond, nothing), so the
     # face rebuilt from one frame's P2..P5 is often skewed or a few points, and misses an edge a chaser
     # then flies into.
-    body_keepout = np.concatenate([body_keepout, box_lattice(center, half)])
+    if pose is None:
+        body_keepout = np.concatenate([body_keepout, box_lattice(center, half)])
+        dock_ports = None
+    else:
+        body_keepout = np.concatenate([body_keepout, center + box_lattice(np.zeros(3), body_half) @ pose.attitude.T])
+        offsets, _ = port_frame(body_half, settings.arm_root_ports)
+        dock_ports = pose.check_centroid + settings.inflation * offsets @ pose.check_attitude.T
     return TargetModel(
         keepout=keepout,
         body_keepout=body_keepout,
@@ -269,6 +318,9 @@ def build_target_model(
         body_half_extents_m=half,
         cameras=cameras,
         chaser_points=chaser_points,
+        port_normals=normals,
+        check_ports=dock_ports,
+        port_motion_m=None if pose is None else pose.port_motion_m,
     )
 
 

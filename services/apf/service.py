@@ -3,7 +3,9 @@
 Subscribes: keys.observation('*') TargetObservation, keys.chasers() ChaserStates, keys.status('*')
 DroneStatus, keys.reply('*') CommandReply, keys.mission_control() MissionControl.
 Publishes: keys.command(<drone>) DroneCommand (Takeoff / Go / Land), keys.events() MissionEvent,
-keys.guidance() GuidanceRecord (one per cycle while a mission runs).
+keys.guidance() GuidanceRecord (one per cycle while a mission runs), keys.target_motion() TargetMotion
+(one per cycle while a mission runs, once the motion estimate has a first frame; `valid` says whether
+guidance flies on it).
 
 A MissionControl `start` resets the mission and takes every chaser off; guidance cycles run every
 cycle_s on ctx.clock (simulated time in the lab) and command only drones that are flying and idle.
@@ -22,14 +24,16 @@ from pathlib import Path
 
 from schemas.common import Header
 from schemas.keys import concrete_chunk
-from schemas.mission import Event, GuidanceRecord, MissionControl, MissionEvent
+from schemas.mission import Event, GuidanceRecord, MissionControl, MissionEvent, TargetMotion
 from schemas.tello import CommandReply, DroneCommand, DroneStatus, Go
 from schemas.tracker import ChaserStates
 from schemas.vision import TargetObservation
 from services.apf.config import ApfConfig, guidance_settings
 from services.apf.guidance import CycleOutput, Guidance, GuidanceSettings
 from services.apf.model import TargetModel
+from services.apf.motion import MotionEstimate
 from services.apf.plot import write_mission_plot
+from services.apf.rotation import quaternion_xyzw
 from services.common.bus import TypedPublisher
 from services.common.config import ConfigError
 from services.common.service import ServiceContext
@@ -70,6 +74,7 @@ class ApfService:
         bus, keys = ctx.bus, ctx.keys
         self._events = bus.publisher(keys.events(), MissionEvent, block=True)
         self._record = bus.publisher(keys.guidance(), GuidanceRecord)
+        self._motion = bus.publisher(keys.target_motion(), TargetMotion)
         self._commands: dict[str, TypedPublisher[DroneCommand]] = {}
         self._fixes: dict[str, tuple[float, float]] = {}
         """Per chaser, its last good mocap fix: (received on this clock, its age on arrival on the bridge's)."""
@@ -269,7 +274,10 @@ class ApfService:
                 late = self.guidance.late_observations
                 chaser_points = self.guidance.chaser_points
                 mission_id = self.guidance.mission_id
+                motion = self.guidance.motion
             self._publish(out, mission_id, ages)
+            if motion is not None and out.cycle:
+                self._motion.put(target_motion(self._motion.header(frame_id="apf"), motion))
         self.ctx.health.incr("cycles")
         self.ctx.health.gauge("cycle_ms", (time.perf_counter() - started) * 1e3)
         self.ctx.health.gauge("chasers_active", float(active))
@@ -296,8 +304,24 @@ def guidance_record(header: Header, mission_id: str, out: CycleOutput) -> Guidan
     )
 
 
+def target_motion(header: Header, estimate: MotionEstimate) -> TargetMotion:
+    """The motion estimate as published: as of its newest frame's capture (consumers propagate it)."""
+    return TargetMotion(
+        header=header,
+        valid=estimate.valid,
+        capture_stamp_ns=max(0, round(estimate.t_s * 1e9)),
+        centroid_m=tuple(float(v) for v in estimate.centroid),  # type: ignore[arg-type]
+        velocity_mps=tuple(float(v) for v in estimate.velocity),  # type: ignore[arg-type]
+        attitude_xyzw=quaternion_xyzw(estimate.attitude),
+        angular_velocity_radps=tuple(float(v) for v in estimate.angular_velocity),  # type: ignore[arg-type]
+        attitude_sigma_rad=float(estimate.attitude_sigma_rad),
+        angular_velocity_sigma_radps=float(estimate.rate_sigma_radps),
+        cameras=list(estimate.cameras),
+    )
+
+
 def body(ctx: ServiceContext[ApfConfig]) -> None:
     ApfService(ctx).run()
 
 
-__all__ = ["NAME", "ApfService", "CommandIds", "body", "guidance_record"]
+__all__ = ["NAME", "ApfService", "CommandIds", "body", "guidance_record", "target_motion"]

@@ -25,7 +25,7 @@ from tests.apf.scene import flown_apf_m, status
 from tests.apf.test_guard import _moving, _seen_with_phantom, frozen_next_to_a_panel
 from tests.apf.test_mission import PORT, Script, goes
 
-FEATURES = ("panel_guard", "clear_before_landing", "chaser_filter", "drift_check")
+FEATURES = ("panel_guard", "clear_before_landing", "chaser_filter", "drift_check", "camera_fusion", "moving_ports")
 
 
 def test_the_setting_is_read_from_env_and_flags_and_paper_turns_the_additions_off_in_one_place() -> None:
