@@ -4,7 +4,9 @@ the obvious numpy broadcast, measured in the same run, and how the cost grows wi
     .venv/bin/python bench/apf.py [--quick]
 
 Goals (issue 5): field 3 x 40 < 30 us, whole cycle 3 x 40 < 150 us; 100 x 1000 < 5 ms;
-1000 chasers x 1000 nodes < 60 ms. Figures are per call: the best and the median of several batches.
+1000 chasers x 1000 nodes < 60 ms. Issue 26: fusion and motion estimate < 2 ms per cycle for 3 cameras
+(the tracker's update on a tumbling mock-up, window full, at 2 and 15 FPS). Figures are per call: the
+best and the median of several batches.
 """
 
 from __future__ import annotations
@@ -185,6 +187,76 @@ def guidance_cycle_case(quick: bool) -> None:
     print(f"  best {fmt(best)}   median {fmt(median)}")
 
 
+def motion_case(quick: bool) -> None:
+    """The motion estimate's cost per guidance cycle (fusion of every new frame + the window fit) and its
+    errors, on the simulated lab's calibrated detections (sim.perception: occlusion, the real pipeline's
+    point errors and losses, false positives) of 3 cameras around a mock-up turning at 5 deg/s of yaw and
+    5 of pitch, once the window is full."""
+    from schemas.frames import WORLD_TO_APF
+    from services.apf import rotation
+    from services.apf.fusion import FusionSettings
+    from services.apf.motion import MotionSettings, MotionTracker
+    from sim.camera.geometry import CameraPose
+    from sim.perception.model import PerceptionModel, scene_of
+    from sim.world import Target
+
+    eyes = [(-3.0, 0.0, 1.2), (1.5, 2.6, 0.6), (1.5, -2.6, 1.6)]
+    cameras = [PerceptionModel(pose=CameraPose.look_at(eye)) for eye in eyes]
+    where = [tuple(float(v) for v in WORLD_TO_APF @ np.array(eye)) for eye in eyes]
+    print("\nMotion estimate per cycle (fusion + sliding-window fit), 3 calibrated cameras, window full:")
+    for fps in (2.0, 15.0):
+        rng = np.random.default_rng(1)
+        target = Target(yaw_rate_dps=5.0, pitch_rate_dps=5.0)
+        tracker = MotionTracker(MotionSettings(), FusionSettings(), (0.5, 0.4, 0.4))
+        duration, cycle, latency, period = (8.0 if quick else 14.0), 0.25, 0.1, 1.0 / fps
+        next_t = [k * period / 3 for k in range(3)]
+        newest: dict[int, tuple[TargetObservation, float]] = {}
+        costs, attitude_deg, rate_dps, now, seq = [], [], [], 0.0, 0
+        truth: dict[float, np.ndarray] = {}
+        while now < duration:
+            now += cycle
+            for k, camera in enumerate(cameras):
+                while next_t[k] + latency <= now + 1e-9:
+                    t = next_t[k]
+                    target.yaw_rad, target.pitch_rad = np.radians(5.0 * t), np.radians(5.0 * t)
+                    truth[round(t, 6)] = WORLD_TO_APF @ target.rotation
+                    detections = camera.detect(scene_of(target.parts_world(), []), rng, spin_dps=7.0)
+                    header = Header(stamp_mono_ns=0, stamp_wall_ns=0, seq=seq, frame_id="apf", source="bench/0")
+                    obs = TargetObservation(
+                        header=header,
+                        camera_id=f"cam{k}",
+                        frame_seq=seq,
+                        capture_stamp_ns=round(t * 1e9),
+                        latency_ns=round(latency * 1e9),
+                        detections=detections,
+                        camera_position_m=where[k],
+                    )
+                    seq += 1
+                    tracker.observe(obs, t + latency)
+                    newest[k] = (obs, t + latency)
+                    next_t[k] += period
+            started = time.perf_counter()
+            tracker.update(list(newest.values()), np.zeros(3), now)
+            costs.append(time.perf_counter() - started)
+            est = tracker.estimate
+            if est is None or now < 5.0:
+                continue
+            r_true = truth[round(est.t_s, 6)]
+            attitude_deg.append(math.degrees(rotation.angle_between(est.attitude, r_true)))
+            h = 1e-4
+            y, p = np.radians(5.0 * (est.t_s + h)), np.radians(5.0 * (est.t_s + h))
+            target.yaw_rad, target.pitch_rad = y, p
+            ahead = WORLD_TO_APF @ target.rotation
+            w_true = rotation.log(ahead @ r_true.T) / h
+            rate_dps.append(math.degrees(float(np.linalg.norm(est.angular_velocity - w_true))))
+        full = costs[len(costs) // 2 :]
+        print(
+            f"  {fps:4.0f} FPS: best {fmt(min(full))}   median {fmt(statistics.median(full))}   "
+            f"(rate error {math.sqrt(np.mean(np.square(rate_dps))):.2f} deg/s RMS, "
+            f"attitude error <= {max(attitude_deg):.1f} deg)"
+        )
+
+
 def growth(quick: bool) -> None:
     rng = np.random.default_rng(2)
     print("\nGrowth with N chasers at 1000 nodes (field incl. chaser-chaser):")
@@ -213,6 +285,7 @@ def main() -> int:
     print("APF guidance benchmark (numpy", np.__version__, ")")
     cycle_case(3, 4, rng, args.quick)
     guidance_cycle_case(args.quick)
+    motion_case(args.quick)
     cycle_case(100, 100, rng, args.quick)
     cycle_case(1000, 100, rng, args.quick)
     growth(args.quick)

@@ -14,7 +14,7 @@ than one camera sees the target; one camera's observation passes through untouch
   cos(view angle) and an across-ray error by sin(view angle), so a face seen obliquely is measured by
   the box's placement, not its depth. A detection with depth holes (invalid points) is likelier off its
   part: its points' sigmas grow by sqrt(5 / valid points).
-- Outliers across cameras: a detection whose points lie, by their median, beyond `outlier_sigmas` of
+- Outliers across cameras: a detection whose points lie, on average, beyond `outlier_sigmas` of
   their expected error (and `outlier_floor_m`) from the pose that every camera's points fit together
   (`motion.fit_pose`, robust) disagrees with the others: it is left out of the model. One camera's
   frame is never judged so (nothing to disagree with).
@@ -57,8 +57,8 @@ class FusionSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_f
     surface_sigma_m: Annotated[float, Meta(gt=0.0, le=1.0)] = 0.01
     """Error of the body model itself: the mock-up's parts are not exact boxes where its points land."""
     outlier_sigmas: Annotated[float, Meta(gt=0.0, le=100.0)] = 4.0
-    """A detection whose points lie, by their median, beyond this many of their sigmas from the pose
-    all cameras fit together is an outlier (and beyond outlier_floor_m)."""
+    """A detection whose points lie, on average, beyond this many of their sigmas from the pose all
+    cameras fit together is an outlier (and beyond outlier_floor_m)."""
     outlier_floor_m: Annotated[float, Meta(ge=0.0, le=5.0)] = 0.05
     """Never call a detection an outlier within this of the fitted surface (the model's own error)."""
     max_skew_s: Annotated[float, Meta(ge=0.0, le=10.0)] = 0.3
@@ -93,6 +93,22 @@ class FusedPoints:
 
     def __len__(self) -> int:
         return len(self.points)
+
+    def subset(self, keep: np.ndarray) -> FusedPoints:
+        """The rows where `keep` holds (detection indices still index `detections`)."""
+        return FusedPoints(
+            self.t_s,
+            self.points[keep],
+            self.part[keep],
+            self.ray[keep],
+            self.range_m[keep],
+            self.hole_scale[keep],
+            self.detection[keep],
+            self.new[keep],
+            self.time_s[keep],
+            self.detections,
+            self.cameras,
+        )
 
 
 def camera_position(
@@ -182,17 +198,23 @@ def normal_sigma(fused: FusedPoints, normals: np.ndarray, settings: FusionSettin
 def outlier_detections(
     fused: FusedPoints, residual_m: np.ndarray, sigma_m: np.ndarray, settings: FusionSettings
 ) -> set[tuple[int, int]]:
-    """(observation, detection) of every detection whose points disagree with the joint fit (module)."""
+    """(observation, detection) of every detection whose points disagree with the joint fit (module): their
+    mean miss, each point's clipped at twice the detection's limit so that one stray corner (a depth read on
+    the floor beyond) does not condemn the four on the part, beyond outlier_sigmas of their mean sigma and
+    outlier_floor_m."""
     out: set[tuple[int, int]] = set()
     if len(fused.cameras) < 2 or len(fused) == 0:
         return out
-    for index, owner in enumerate(fused.detections):
-        rows = fused.detection == index
-        if not rows.any():
-            continue
-        miss = float(np.median(np.abs(residual_m[rows])))
-        if miss > max(settings.outlier_floor_m, settings.outlier_sigmas * float(np.median(sigma_m[rows]))):
-            out.add(owner)
+    count = np.bincount(fused.detection, minlength=len(fused.detections)).astype(float)
+    seen = count > 0
+    sigma = np.bincount(fused.detection, weights=sigma_m, minlength=len(count))[seen] / count[seen]
+    limit = np.maximum(settings.outlier_floor_m, settings.outlier_sigmas * sigma)
+    per_point = np.full(len(count), np.inf)
+    per_point[seen] = limit
+    clipped = np.minimum(np.abs(residual_m), 2.0 * per_point[fused.detection])
+    miss = np.bincount(fused.detection, weights=clipped, minlength=len(count))[seen] / count[seen]
+    for index in np.flatnonzero(seen)[miss > limit]:
+        out.add(fused.detections[int(index)])
     return out
 
 

@@ -76,10 +76,11 @@ class MotionSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_f
     """Fewer frames in the window: not valid."""
     min_span_s: Annotated[float, Meta(ge=0.0, le=60.0)] = 1.5
     """The window's frames must span at least this long before the rates mean anything."""
-    max_attitude_sigma_deg: Annotated[float, Meta(gt=0.0, le=180.0)] = 3.0
-    """Not valid while the attitude's one-sigma is above this."""
-    max_rate_sigma_dps: Annotated[float, Meta(gt=0.0, le=100.0)] = 1.0
-    """Not valid while the angular velocity's one-sigma is above this."""
+    max_attitude_sigma_deg: Annotated[float, Meta(gt=0.0, le=180.0)] = 5.0
+    """Not valid while the attitude's one-sigma is above this (the issue's 5 deg)."""
+    max_rate_sigma_dps: Annotated[float, Meta(gt=0.0, le=100.0)] = 1.5
+    """Not valid while the angular velocity's one-sigma is above this: a port 0.44 m out then moves
+    at most 3.5 cm more or less than predicted over the 3 s final approach."""
     lost_s: Annotated[float, Meta(gt=0.0, le=60.0)] = 2.0
     """No fused frame for this long: the estimate is dropped and starts afresh."""
     response_s: Annotated[float, Meta(ge=0.0, le=10.0)] = 0.5
@@ -89,8 +90,8 @@ class MotionSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_f
     point_gate_m: Annotated[float, Meta(gt=0.0, le=5.0)] = 0.1
     """A point further than this from the fitted surface does not count in the pose fit."""
     reacquire_frames: Annotated[int, Meta(ge=1, le=1000)] = 3
-    """After this many frames in a row with fewer than half their points within the gate, the pose is
-    searched for afresh over every attitude."""
+    """After this many frames in a row with fewer than half their body points within the gate, the pose
+    is searched for afresh over every attitude."""
     panel_size_m: tuple[Size, Size, Size] = (0.3, 0.6, 0.02)
     """Each solar panel: x depth, y span, z thickness (body frame)."""
     panel_gap_m: Annotated[float, Meta(ge=0.0, le=10.0)] = 0.05
@@ -390,7 +391,10 @@ class WindowFit:
     def _residuals(self, pts: FusedPoints, state: tuple) -> tuple[np.ndarray, ...]:  # type: ignore[type-arg]
         r_mat, w_s, w_b, c, v = state
         tau = pts.time_s - self.t_r
-        frame_tau, index = np.unique(tau, return_inverse=True)
+        # Points come in frames, each on one capture time, in order: one rotation per frame.
+        starts = np.flatnonzero(np.concatenate([[True], tau[1:] != tau[:-1]])) if len(tau) else np.zeros(0, int)
+        frame_tau = tau[starts]
+        index = np.repeat(np.arange(len(starts)), np.diff(np.append(starts, len(tau))))
         a = rotation.exp(w_s * frame_tau[:, None])
         b = rotation.exp(w_b * frame_tau[:, None])
         model = a @ r_mat @ b
@@ -553,7 +557,7 @@ class MotionTracker:
             last = self._last_added.get(obs.camera_id)
             if last is not None and t - last < 1.0 / self.MAX_FRAME_RATE_HZ - 1e-9:
                 continue
-            frame = collect_points([obs], [t], [True], self.camera_positions_m, prior)
+            frame = self._near_target(collect_points([obs], [t], [True], self.camera_positions_m, prior), prior)
             if len(frame):
                 self._last_added[obs.camera_id] = t
                 frames.append(frame)
@@ -565,12 +569,15 @@ class MotionTracker:
         self._last_fused_s = now_s
         window = self.window
         try:
-            if window.state is None or self._bad >= self.settings.reacquire_frames:
+            fresh_start = window.state is None or self._bad >= self.settings.reacquire_frames
+            if fresh_start:
                 self._acquire(frames, prior)
             else:
                 for frame in frames:
                     window.add(frame)
-            est = window.solve()
+            # Warm from the last cycle's optimum, which the new frames move a little: the fit is nearly
+            # linear there and two Gauss-Newton steps land on it; from an acquisition it takes more.
+            est = window.solve(6 if fresh_start else 2)
         except np.linalg.LinAlgError:
             # Points that fix no pose at all (a degenerate frame): start again from the next one.
             window.reset()
@@ -584,6 +591,15 @@ class MotionTracker:
         self.outliers = self._outliers(fresh, prior)
         return est is not None
 
+    def _near_target(self, frame: FusedPoints, prior_centroid: np.ndarray) -> FusedPoints:
+        """The frame's points within reach of the mock-up around its predicted centroid: a detection
+        beyond (a box on the background, a drone) says nothing about the pose and only costs."""
+        est = self.estimate
+        centre = prior_centroid if est is None else est.predict(frame.t_s)[1]
+        reach = float(np.max(np.linalg.norm(self.mockup.centres, axis=1) + np.linalg.norm(self.mockup.halves, axis=1)))
+        keep = np.linalg.norm(frame.points - centre, axis=1) <= reach + 2.0 * self.settings.point_gate_m
+        return frame if keep.all() else frame.subset(keep)
+
     def _acquire(self, frames: list[FusedPoints], prior_centroid: np.ndarray) -> None:
         window = self.window
         newest = frames[-1].t_s
@@ -594,13 +610,23 @@ class MotionTracker:
         fit = acquire(concat(used), self.mockup, centroid, prior, self.settings, self.fusion)
         self.acquisitions += 1
         self._bad = 0
+        if fit.inliers < 0.5 and window.state is not None:
+            # No better pose found: keep following the old one rather than start from a worse.
+            for frame in frames:
+                window.add(frame)
+            return
         window.reset()
         window.start(used, fit.attitude, fit.centroid)
 
     def _inliers(self, frame: FusedPoints) -> float:
+        """The share of the frame's body points on the predicted body (all its points without a body
+        point): the other parts' detections include the detector's false positives near the target."""
         est = self.estimate
         if est is None or not len(frame):
             return 0.0
+        body = frame.part == 0
+        if body.any():
+            frame = frame.subset(body)
         r_mat, c = est.predict(frame.t_s)
         d, _ = self.mockup.distance((frame.points - c) @ r_mat, frame.part)
         return float((np.abs(d) < self.settings.point_gate_m).mean())

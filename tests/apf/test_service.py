@@ -15,7 +15,15 @@ from pathlib import Path
 import pytest
 
 from schemas.common import Header
-from schemas.mission import Docked, Frozen, GuidanceRecord, MissionControl, MissionEvent, MissionSummary
+from schemas.mission import (
+    Docked,
+    Frozen,
+    GuidanceRecord,
+    MissionControl,
+    MissionEvent,
+    MissionSummary,
+    TargetMotion,
+)
 from schemas.system import ServiceHealth
 from schemas.tello import CommandReply, DroneCommand, DroneStatus, Go, Land, Takeoff, go_refusal
 from schemas.tracker import ChaserStates
@@ -45,6 +53,7 @@ class Recorder:
         self.commands: list[DroneCommand] = []
         self.events: list[MissionEvent] = []
         self.records: list[GuidanceRecord] = []
+        self.motions: list[TargetMotion] = []
         self.health = 0
 
     def on(self, message: object, _key: str) -> None:
@@ -55,6 +64,8 @@ class Recorder:
                 self.events.append(message)
             elif isinstance(message, GuidanceRecord):
                 self.records.append(message)
+            elif isinstance(message, TargetMotion):
+                self.motions.append(message)
             elif isinstance(message, ServiceHealth):
                 self.health += 1
 
@@ -82,7 +93,13 @@ def test_service_turns_inputs_into_commands_events_records_and_a_plot(tmp_path: 
         try:
             seen = Recorder()
             keys = ctx.keys
-            for key in (keys.command("*"), keys.events(), keys.guidance(), keys.health("apf", "t")):
+            for key in (
+                keys.command("*"),
+                keys.events(),
+                keys.guidance(),
+                keys.target_motion(),
+                keys.health("apf", "t"),
+            ):
                 ctx.bus.subscribe(key, seen.on)
             pubs = {
                 "obs": ctx.bus.publisher(keys.observation("cam0"), TargetObservation),
@@ -131,6 +148,10 @@ def test_service_turns_inputs_into_commands_events_records_and_a_plot(tmp_path: 
             assert not seen.actions(Go)
             record = seen.records[0]
             assert record.mission_id == "m1" and len(record.ports_m) == 2
+            # The motion estimate's first frame: published with the cycle, not yet valid (one frame).
+            wait_for(lambda: len(seen.motions) >= 1, "a target motion")
+            motion = seen.motions[0]
+            assert not motion.valid and motion.cameras == ["cam0"] and motion.header.frame_id == "apf"
             assert {c.chaser_id: c.phase for c in record.chasers} == {"d1": "docking", "d2": "frozen"}
 
             feed()

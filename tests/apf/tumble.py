@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+import msgspec
 import numpy as np
 
 from schemas.frames import WORLD_TO_APF
@@ -139,3 +140,72 @@ class TumblingScene:
             detections=detections,
             camera_position_m=tuple(float(v) for v in camera_m),
         )
+
+
+@dataclass
+class TrackResult:
+    """Errors of a motion estimate against the truth, from `settle_s` on (one row per cycle)."""
+
+    attitude_deg: list[float]
+    rate_dps: list[float]
+    valid: list[bool]
+    cost_s: list[float]
+    tracker: object
+
+    @property
+    def max_attitude_deg(self) -> float:
+        return max(self.attitude_deg)
+
+    @property
+    def rms_rate_dps(self) -> float:
+        return float(np.sqrt(np.mean(np.square(self.rate_dps))))
+
+
+def track(
+    scene: TumblingScene,
+    cameras_m: list[np.ndarray],
+    fps: float,
+    seed: int,
+    duration_s: float = 12.0,
+    settle_s: float = 5.0,
+    cycle_s: float = 0.25,
+    latency_s: float = 0.1,
+    settings: object = None,
+    clock: object = None,
+) -> TrackResult:
+    """Drive a MotionTracker as guidance does: each camera's frames (at `fps`, the cameras out of phase)
+    arrive `latency_s` after capture, the tracker is updated every cycle with every camera's newest; the
+    estimate is compared with the truth at its own time. `clock` (a () -> float) times each update."""
+    from services.apf.fusion import FusionSettings
+    from services.apf.motion import MotionSettings, MotionTracker
+
+    rng = np.random.default_rng(seed)
+    tracker = MotionTracker(settings or MotionSettings(), FusionSettings(), (0.5, 0.4, 0.4))  # type: ignore[arg-type]
+    period = 1.0 / fps
+    next_t = [k * period / len(cameras_m) for k in range(len(cameras_m))]
+    newest: dict[int, tuple[TargetObservation, float]] = {}
+    seq = [0] * len(cameras_m)
+    result = TrackResult([], [], [], [], tracker)
+    now = 0.0
+    while now < duration_s - 1e-9:
+        now += cycle_s
+        for k, camera in enumerate(cameras_m):
+            while next_t[k] + latency_s <= now + 1e-9:
+                obs = scene.observation(next_t[k], camera, rng, camera_id=f"cam{k}", seq=seq[k])
+                obs = msgspec.structs.replace(obs, latency_ns=round(latency_s * 1e9))
+                tracker.observe(obs, next_t[k] + latency_s)
+                newest[k] = (obs, next_t[k] + latency_s)
+                seq[k] += 1
+                next_t[k] += period
+        started = clock() if clock is not None else 0.0  # type: ignore[operator]
+        tracker.update(list(newest.values()), np.zeros(3), now)
+        if clock is not None:
+            result.cost_s.append(clock() - started)  # type: ignore[operator]
+        est = tracker.estimate
+        if est is None or now < settle_s:
+            continue
+        result.attitude_deg.append(math.degrees(rotation.angle_between(est.attitude, scene.attitude(est.t_s))))
+        rate = est.angular_velocity - scene.angular_velocity(est.t_s)
+        result.rate_dps.append(math.degrees(float(np.linalg.norm(rate))))
+        result.valid.append(est.valid)
+    return result
