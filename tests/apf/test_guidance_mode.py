@@ -27,7 +27,7 @@ from tests.apf.test_mission import PORT, Script, goes
 
 pytestmark = pytest.mark.integration
 
-FEATURES = ("panel_guard", "clear_before_landing", "chaser_filter", "drift_check")
+FEATURES = ("panel_guard", "clear_before_landing", "chaser_filter", "drift_check", "camera_fusion", "moving_ports")
 
 
 def test_the_setting_is_read_from_env_and_flags_and_paper_turns_the_additions_off_in_one_place() -> None:
