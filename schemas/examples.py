@@ -151,6 +151,14 @@ EXAMPLES: dict[type[Message], Message] = {
                 command=(-20, 0, 0, 100),
             )
         ],
+        inputs={"vision/cam0/observation": 17, "tracker/chasers": 240, "tello/d1/status": 61, "tello/d1/reply": 2},
+        inputs_received_ns={
+            "vision/cam0/observation": 1_460_000_000,
+            "tracker/chasers": 1_495_000_000,
+            "tello/d1/status": 1_400_000_000,
+            "tello/d1/reply": 1_210_000_000,
+        },
+        cycle_ns=1_499_000_000,
     ),
     MissionControl: MissionControl(
         header=HEADER, mission_id="test-01", command="start", chaser_ids=["d1", "d2"], preset="paper"

@@ -7,7 +7,7 @@ from typing import Annotated, Literal
 import msgspec
 from msgspec import Meta
 
-from schemas.common import Finite, Id, Message, NonNegative, Quat, Stamp, Text, Vec3
+from schemas.common import Finite, Id, Message, NonNegative, Quat, Seq, Stamp, Text, Vec3
 
 Phase = Literal["waiting", "approaching", "docking", "docked", "inspection_orbit", "failed", "frozen"]
 Outcome = Literal["docked", "inspection_orbit", "failed", "unfinished"]
@@ -95,6 +95,18 @@ class GuidanceRecord(Message, kw_only=True, frozen=True):
     ports_m: list[Vec3] = []
     centroid_m: Vec3 | None = None
     chasers: list[ChaserGuidance] = []
+    inputs: dict[Text, Seq] = {}
+    """What the cycle was computed from: per input stream, named by its key below the lab
+    (`vision/<camera>/observation`, `tracker/chasers`, `tello/<drone>/status`, `tello/<drone>/reply`),
+    the `header.seq` of the newest message of it the guidance core had been fed when the cycle ran. A
+    recorder hears the same messages on its own subscription, in an order of its own, so its recording
+    alone cannot say which side of a cycle a message fell on."""
+    inputs_received_ns: dict[Text, Stamp] = {}
+    """Per stream in `inputs`, when the APF received that newest message, on its clock: the receive time
+    its staleness checks measured from."""
+    cycle_ns: Stamp | None = None
+    """The APF's clock when the cycle ran (`header.stamp_mono_ns` is when the record was published,
+    after the cycle's commands). None from a producer of minor 2 or older."""
 
 
 class MissionControl(Message, kw_only=True, frozen=True):

@@ -73,6 +73,11 @@ class ApfService:
         self._commands: dict[str, TypedPublisher[DroneCommand]] = {}
         self._fixes: dict[str, tuple[float, float]] = {}
         """Per chaser, its last good mocap fix: (received on this clock, its age on arrival on the bridge's)."""
+        self._fed: dict[str, tuple[int, int]] = {}
+        """Per input stream (its key below the lab), the newest message the core was fed: (its header.seq,
+        received on this clock in ns). Each GuidanceRecord carries it, so a re-run knows each cycle's inputs."""
+        self._cycle_fed: tuple[int, dict[str, tuple[int, int]]] = (0, {})
+        """The clock and `_fed` when the cycle being published ran, taken under `lock` with its inputs."""
         bus.subscribe(keys.observation("*"), self._on_observation, schema=TargetObservation, queue=16)
         bus.subscribe(keys.chasers(), self._on_chasers, schema=ChaserStates, queue=16)
         bus.subscribe(keys.status("*"), self._on_status, schema=DroneStatus, queue=64)
@@ -81,13 +86,19 @@ class ApfService:
 
     # ---- inputs (worker threads) ---------------------------------------------------------------
 
-    def _on_observation(self, message: TargetObservation, _key: str) -> None:
-        with self.lock:
-            self.guidance.on_observation(message, self.ctx.clock.now_s())
+    def _feed(self, key: str, message: TargetObservation | ChaserStates | DroneStatus | CommandReply) -> float:
+        """The receive time to feed `message` to the core with, noted as its stream's newest (under `lock`)."""
+        now_ns = self.ctx.clock.now_ns()
+        self._fed[key.removeprefix(self.ctx.keys.prefix + "/")] = (message.header.seq, now_ns)
+        return now_ns * 1e-9
 
-    def _on_chasers(self, message: ChaserStates, _key: str) -> None:
+    def _on_observation(self, message: TargetObservation, key: str) -> None:
         with self.lock:
-            now_s = self.ctx.clock.now_s()
+            self.guidance.on_observation(message, self._feed(key, message))
+
+    def _on_chasers(self, message: ChaserStates, key: str) -> None:
+        with self.lock:
+            now_s = self._feed(key, message)
             self.guidance.on_chasers(message, now_s)
             for body in message.chasers:
                 if body.tracking_valid and not body.stale:
@@ -115,13 +126,13 @@ class ApfService:
         if not self._from_its_own_key(message.drone_id, key):
             return
         with self.lock:
-            self.guidance.on_status(message, self.ctx.clock.now_s())
+            self.guidance.on_status(message, self._feed(key, message))
 
     def _on_reply(self, message: CommandReply, key: str) -> None:
         if not self._from_its_own_key(message.drone_id, key):
             return
         with self.lock:
-            self.guidance.on_reply(message, self.ctx.clock.now_s())
+            self.guidance.on_reply(message, self._feed(key, message))
         if message.outcome == "rejected":
             # Guidance never builds a command the drone refuses; a rejection means a limit mismatch.
             self.ctx.health.incr("rejected_commands")
@@ -218,7 +229,8 @@ class ApfService:
             self.ctx.health.incr("holds")
 
     def _publish_record(self, mission_id: str, out: CycleOutput) -> None:
-        self._record.put(guidance_record(self._record.header(frame_id="apf"), mission_id, out))
+        cycle_ns, fed = self._cycle_fed
+        self._record.put(guidance_record(self._record.header(frame_id="apf"), mission_id, out, fed, cycle_ns))
 
     def _write_plot(self, mission_id: str) -> None:
         plot_dir = self.ctx.config.plot_dir
@@ -262,8 +274,10 @@ class ApfService:
             with self.lock:
                 if not self.guidance.running:
                     return
-                now_s = self.ctx.clock.now_s()
+                now_ns = self.ctx.clock.now_ns()
+                now_s = now_ns * 1e-9
                 out = self.guidance.cycle(now_s)
+                self._cycle_fed = (now_ns, dict(self._fed))
                 ages = self._input_ages(now_s)
                 active = sum(1 for p in self.guidance.chasers.values() if not p.finished)
                 late = self.guidance.late_observations
@@ -281,9 +295,17 @@ def _points(array: object) -> list[tuple[float, float, float]]:
     return [(float(x), float(y), float(z)) for x, y, z in array.tolist()]  # type: ignore[attr-defined]
 
 
-def guidance_record(header: Header, mission_id: str, out: CycleOutput) -> GuidanceRecord:
-    """The per-cycle record (nodes, chaser states, accelerations, commands) for plots and recordings."""
+def guidance_record(
+    header: Header,
+    mission_id: str,
+    out: CycleOutput,
+    fed: dict[str, tuple[int, int]] | None = None,
+    cycle_ns: int | None = None,
+) -> GuidanceRecord:
+    """The per-cycle record (nodes, chaser states, accelerations, commands) for plots and recordings;
+    `fed`: per input stream, the (seq, receive ns) of the newest message the cycle was computed from."""
     model: TargetModel | None = out.model
+    fed = fed or {}
     return GuidanceRecord(
         header=header,
         mission_id=mission_id,
@@ -293,6 +315,9 @@ def guidance_record(header: Header, mission_id: str, out: CycleOutput) -> Guidan
         ports_m=_points(model.ports) if model else [],
         centroid_m=tuple(float(v) for v in model.centroid) if model else None,  # type: ignore[arg-type]
         chasers=out.chasers,
+        inputs={stream: seq for stream, (seq, _received_ns) in fed.items()},
+        inputs_received_ns={stream: received_ns for stream, (_seq, received_ns) in fed.items()},
+        cycle_ns=cycle_ns,
     )
 
 

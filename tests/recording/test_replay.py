@@ -113,69 +113,114 @@ def _action(action: object) -> tuple[str, tuple[int, ...]]:
     return type(action).__name__, tuple(getattr(action, f) for f in fields if hasattr(action, f))
 
 
-def rerun_guidance(records: list[Recorded], config: ApfConfig) -> tuple[list[tuple], list[tuple]]:
-    """Feeds the replayed inputs to a fresh Guidance core in recorded order, on the bus clock they were
-    received at (the last ClockTick before each), and runs a cycle where the recording has one (at its
-    GuidanceRecord's stamp; the cycle number says where one was lost). Returns (recorded, replayed)
-    commands as (drone, command id, action)."""
+_INPUTS = (TargetObservation, ChaserStates, DroneStatus, CommandReply)
+
+
+def _stream(key: str) -> str:
+    """A bus key below `marvin/<lab>/`: how GuidanceRecord.inputs names an input stream."""
+    return key.split("/", 2)[2]
+
+
+def rerun_guidance(records: list[Recorded], config: ApfConfig) -> tuple[list[tuple], list[tuple], int]:
+    """Runs a fresh Guidance core over a recording, each cycle on the inputs its GuidanceRecord lists.
+
+    The recorder hears the inputs on a subscription of its own, so the recording's order says nothing of
+    which side of a cycle the APF got a message on; the record's `inputs` does: before each cycle, every
+    stream listed is fed exactly up to the seq it names (a later message that the recording holds before
+    the record is held back, an earlier one it holds after is fed), in recorded order, the newest of each
+    at the receive time the APF used (`inputs_received_ns`); the cycle runs at `cycle_ns`. A message the
+    APF had been fed before the newest is fed at the bus clock it was recorded at (the last ClockTick
+    before it), never later than the newest. Returns (recorded, replayed) commands as (drone, command id,
+    action), and how many cycles could not be given the APF's inputs: a record lost on the way to the
+    recorder (its publisher drops under congestion; that cycle runs on the messages recorded before the
+    next record), or a listed newest message the recording lacks."""
     first_id = next(r.message.command_id for r in records if isinstance(r.message, DroneCommand))
     guidance = Guidance(guidance_settings(config), itertools.count(first_id))
+    feed = {
+        TargetObservation: guidance.on_observation,
+        ChaserStates: guidance.on_chasers,
+        DroneStatus: guidance.on_status,
+        CommandReply: guidance.on_reply,
+    }
+    streams: dict[str, list[tuple[int, int, object]]] = {}  # per stream: (record index, bus clock ns, message)
+    now_ns = 0
+    for index, record in enumerate(records):
+        if isinstance(record.message, ClockTick):
+            now_ns = max(now_ns, record.message.sim_time_ns)
+        elif isinstance(record.message, _INPUTS):
+            streams.setdefault(_stream(record.key), []).append((index, now_ns, record.message))
+    next_of = dict.fromkeys(streams, 0)  # per stream, its first message not fed yet
+    fed_ns = dict.fromkeys(streams, 0)  # per stream, the receive time its last message was fed at
+
+    def feed_up_to(upto: dict[str, int], received_ns: dict[str, int], before_index: int | None) -> bool:
+        """Feeds each stream up to its seq in `upto` (and, with `before_index`, only what was recorded
+        before it); True if every listed newest message was found."""
+        chosen: list[tuple[int, int, str, object]] = []
+        complete = True
+        for stream, seq in upto.items():
+            queue, k = streams.get(stream, []), next_of.get(stream, 0)
+            while k < len(queue) and queue[k][2].header.seq <= seq:
+                if before_index is not None and queue[k][0] > before_index:
+                    break
+                index, tick_ns, message = queue[k]
+                newest = message.header.seq == seq and stream in received_ns
+                at_ns = received_ns[stream] if newest else min(tick_ns, received_ns.get(stream, tick_ns))
+                fed_ns[stream] = max(fed_ns[stream], at_ns)
+                chosen.append((index, fed_ns[stream], stream, message))
+                k += 1
+            complete &= k > 0 and queue[k - 1][2].header.seq == seq
+            if stream in next_of:
+                next_of[stream] = k
+        for _index, at_ns, _stream_name, message in sorted(chosen, key=lambda c: c[0]):
+            feed[type(message)](message, at_ns * 1e-9)
+        return complete
+
     now_ns = 0
     last_cycle = 0
+    inexact = 0
     recorded: list[tuple] = []
     replayed: list[tuple] = []
-    for record in records:
-        message, now_s = record.message, now_ns / 1e9
+    for index, record in enumerate(records):
+        message = record.message
         if isinstance(message, ClockTick):
             now_ns = max(now_ns, message.sim_time_ns)
-        elif isinstance(message, TargetObservation):
-            guidance.on_observation(message, now_s)
-        elif isinstance(message, ChaserStates):
-            guidance.on_chasers(message, now_s)
-        elif isinstance(message, DroneStatus):
-            guidance.on_status(message, now_s)
-        elif isinstance(message, CommandReply):
-            guidance.on_reply(message, now_s)
         elif isinstance(message, MissionControl) and message.command == "start":
             guidance.settings = guidance_settings(config, message.preset, dict(message.extra))
-            out = guidance.start(message.mission_id, list(message.chaser_ids), now_s)
+            out = guidance.start(message.mission_id, list(message.chaser_ids), now_ns * 1e-9)
             last_cycle = 0
             replayed += [(c.drone_id, c.command_id, _action(c.action)) for c in out.commands]
         elif isinstance(message, DroneCommand):
             recorded.append((message.drone_id, message.command_id, _action(message.action)))
         elif isinstance(message, GuidanceRecord) and guidance.running:
-            # A record lost on the way to the recorder (its publisher drops under congestion) is still a
-            # cycle the APF ran: run it too, one cycle_s before the next.
+            assert message.inputs and message.cycle_ns is not None  # a record of minor 3 or newer
             cycle_s = guidance.settings.mission.cycle_s
             while True:
                 missing = message.cycle - last_cycle - 1
-                out = guidance.cycle(message.header.stamp_mono_ns / 1e9 - max(0, missing) * cycle_s)
+                if missing > 0:  # a lost record: what the recording holds before this one, at most its inputs
+                    inexact += 1
+                    feed_up_to(dict(message.inputs), {}, index)
+                    out = guidance.cycle(message.cycle_ns * 1e-9 - missing * cycle_s)
+                else:
+                    inexact += not feed_up_to(dict(message.inputs), dict(message.inputs_received_ns), None)
+                    out = guidance.cycle(message.cycle_ns * 1e-9)
                 last_cycle = out.cycle
                 replayed += [(c.drone_id, c.command_id, _action(c.action)) for c in out.commands]
                 if out.cycle >= message.cycle or not guidance.running:
                     break
-            # The re-run may end its mission a cycle before the recording (its last landing decided on a fix
-            # a few mm newer); its commands are compared, not the cycles after its end.
             assert out.cycle == message.cycle or not guidance.running
-    return recorded, replayed
+    return recorded, replayed, inexact
 
 
 @pytest.mark.slow
 def test_guidance_rerun_on_a_recorded_campaign_test_takes_the_same_decisions(tmp_path: Path) -> None:
-    """What "same" tolerates, and why. The APF's cycle reads the newest inputs it holds when the cycle
-    starts; the recorder hears the same messages over its own subscription, so an observation or mocap
-    frame that reached the APF just after a cycle began can sit before that cycle's GuidanceRecord in the
-    recording (or the other way round), and the re-run computes that cycle with a fix a few mm newer.
-    Guidance quantises each Go axis (0 or at least the Tello's 20 cm minimum), so a few mm can flip one
-    axis by one minimum step. So: the same commands in the same order, by drone, command id and action
-    (Takeoff, Go, Land), every Go axis within 20 cm of the recorded one and most Gos identical."""
+    """The re-run takes the APF's decisions exactly: every command, to the same drone, with the same id
+    and action, every Go axis equal. Each cycle is computed from the inputs its record lists, at the
+    receive times and the clock the APF used, so nothing of the arrival order the recorder happened to
+    see, and so nothing of the machine's load, reaches the comparison."""
     from sim.campaign.runner import CampaignOptions, run_test
     from sim.campaign.scenarios import scenario_for
 
-    # Real time: the arrival jitter between the APF's subscription and the recorder's is wall time, so at
-    # 4x a millisecond of it is 4 simulated ones and the re-run flips whole decisions (which chaser moves
-    # in a cycle, a landing a cycle early), not just a quantised axis. Addresses of its own: the default
-    # ones are the end-to-end campaign test's.
+    # Addresses of its own: the default ones are the end-to-end campaign test's.
     options = CampaignOptions(
         out_dir=tmp_path,
         rate=1.0,
@@ -188,9 +233,8 @@ def test_guidance_rerun_on_a_recorded_campaign_test_takes_the_same_decisions(tmp
     assert not result.error, result.error
     records = list(read_recording(tmp_path / "test-01" / "bus.mcap"))
     config = ApfConfig(guidance="full", chaser_ids=["d1", "d2", "d3"])
-    recorded, replayed = rerun_guidance(records, config)
+    recorded, replayed, inexact = rerun_guidance(records, config)
     assert len(recorded) >= 10 and any(kind == "Go" for _d, _i, (kind, _v) in recorded)
-    assert [(d, i, kind) for d, i, (kind, _v) in replayed] == [(d, i, kind) for d, i, (kind, _v) in recorded]
-    gos = [(a[1], b[1]) for (_d, _i, a), (_e, _j, b) in zip(recorded, replayed, strict=True) if a[0] == "Go"]
-    assert all(abs(p - q) <= 20 for a, b in gos for p, q in zip(a[:3], b[:3], strict=True))
-    assert sum(a == b for a, b in gos) >= 0.8 * len(gos)
+    assert inexact == 0, f"{inexact} cycles without the APF's inputs in the recording"
+    for k, (a, b) in enumerate(itertools.zip_longest(recorded, replayed)):
+        assert a == b, f"At command {k}: recorded {a}, replayed {b}"
