@@ -62,7 +62,7 @@ def register(parser: argparse.ArgumentParser) -> None:
         help="seconds for the whole check; keep it above the service's health_period_s (default 5)",
     )
     parser.add_argument("--strict", action="store_true", help="count `degraded` as down")
-    # Also takes the runtime's flags (--lab, --zenoh-connect, ...), to ask from another host.
+    # Also takes the runtime's flags (--lab, --zenoh.connect, ...), to ask from another host.
     parser.set_defaults(func=_run, runtime_flags=True)
 
 

@@ -37,8 +37,9 @@ from schemas.system import ClockTick
 from services.common.config import ConfigError, RuntimeConfig, load_config
 from services.common.service import ServiceContext, install_signal_handlers
 
-ACTING_TOPICS = ("apf/cmd/*", "estop", "estop/**")
-"""Keys (under the lab) left out unless `--topics` names them: replayed onto a live lab they act on drones."""
+ACTING_TOPICS = ("apf/cmd/*", "estop", "estop/**", "mission/control")
+"""Keys (under the lab) left out unless `--topics` names them: replayed onto a live lab they act on drones
+(a recorded mission start would take a live APF's drones off)."""
 
 
 @dataclass(frozen=True)

@@ -21,6 +21,7 @@ import inspect
 import itertools
 import json
 import os
+import sys
 import textwrap
 import tomllib
 import types
@@ -242,12 +243,29 @@ def _lookup(values: Mapping[str, Any], path: tuple[str, ...]) -> tuple[bool, Any
 
 def _assign(values: dict[str, Any], path: tuple[str, ...], value: Any) -> None:
     node = values
-    for part in path[:-1]:
+    for depth, part in enumerate(path[:-1]):
         child = node.get(part)
-        if not isinstance(child, dict):
+        if child is None:
             child = node[part] = {}
+        elif not isinstance(child, dict):
+            # A TOML `mission = 3` must fail as it does without the override, not be replaced by it.
+            name = ".".join(path[: depth + 1])
+            raise ConfigError(f"setting `{name}`: Expected a table (a TOML section), got {child!r}")
         node = child
     node[path[-1]] = value
+
+
+def renamed_settings(cls: type[RuntimeConfig], env: Mapping[str, str]) -> list[str]:
+    """One line for each `MARVIN_*` variable in `env` that is not a setting of `cls` but names one of its
+    section fields without the section (`MARVIN_T_FAIL_S` for `MARVIN_MISSION_T_FAIL_S`): a lab's env file
+    from before the settings had sections would otherwise fall back to defaults without a word."""
+    settings = {leaf.env for leaf in leaves(cls)}
+    lines = []
+    for leaf in leaves(cls):
+        flat = ENV_PREFIX + leaf.path[-1].upper()
+        if len(leaf.path) > 1 and flat in env and flat not in settings:
+            lines.append(f"{flat} is not a setting (ignored); did you mean {leaf.env}?")
+    return lines
 
 
 def _container_kind(annotation: Any) -> str:
@@ -347,6 +365,8 @@ def load_config(
     """Merge the sources in order of precedence and validate; raises ConfigError naming the setting."""
     env = os.environ if env is None else env
     args = build_parser(cls, prog).parse_args(list(argv) if argv is not None else [])
+    for line in renamed_settings(cls, env):
+        print(f"{prog or 'marvin'}: warning: {line}", file=sys.stderr, flush=True)
     merged: dict[str, Any] = {}
     config_path = args.config or env.get(CONFIG_ENV)
     if config_path:

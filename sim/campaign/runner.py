@@ -18,13 +18,11 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import msgspec
-
 from schemas.mission import Docked, Failed, MissionControl, MissionEvent, MissionSummary, PhaseChanged, TargetMotion
 from schemas.tello import CommandReply, DroneStatus
 from schemas.tracker import ChaserStates
 from schemas.vision import TargetObservation
-from services.common.config import RuntimeConfig, env_for
+from services.common.config import RuntimeConfig, env_for, replace_config
 from services.tracker_bridge.config import TrackerConfig
 from sim.camera.frontend import SyntheticCamera
 from sim.campaign.labsetup import TRACKER_SETTINGS, LabWorld, addresses, build_lab, lab_cameras
@@ -238,9 +236,10 @@ def service_plan(lab: str, test_dir: Path, options: CampaignOptions) -> list[Ser
 
 
 def expected_tokens(options: CampaignOptions) -> set[tuple[str, str]]:
-    """The (service, instance) liveliness tokens of a test's services: one vision per camera."""
+    """The (service, instance) liveliness tokens of a test's services: one vision per camera, its instance
+    the camera's id (`cam0`, as the compose files name a vision board)."""
     tokens = {(name, "0") for name in SERVICES if name != VISION}
-    return tokens | {(VISION, str(index)) for index in range(options.lab_world.cameras)}
+    return tokens | {(VISION, camera) for camera in options.lab_world.camera_ids()}
 
 
 def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions, *, camera: int = 0) -> dict[str, str]:
@@ -249,7 +248,7 @@ def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions, *
     where = addresses(options.drone_base, options.natnet_address)
     common = {
         "MARVIN_LAB": lab,
-        "MARVIN_INSTANCE": str(camera) if name == VISION else "0",
+        "MARVIN_INSTANCE": options.lab_world.camera_ids()[camera] if name == VISION else "0",
         "MARVIN_CLOCK": "bus",
         "MARVIN_LOG_LEVEL": "INFO",
     }
@@ -416,7 +415,7 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
     test_dir.mkdir(parents=True, exist_ok=True)
     base = options.runtime or RuntimeConfig()
     lab_name = base.lab if options.external_services else f"c{scenario.test}x{uuid.uuid4().hex[:8]}"
-    lab_config = msgspec.structs.replace(base, lab=lab_name, instance="lab")
+    lab_config = replace_config(base, lab=lab_name, instance="lab")
     started = time.monotonic()
     run.state = "starting"
     reset_chaos = getattr(options.chaos, "reset", None)

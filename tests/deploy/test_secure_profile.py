@@ -123,7 +123,7 @@ SERVICES = {
         [],
     ),
     "gateway": ("tello_gateway", [K.status("d1"), K.reply("d1")], [K.command("*"), K.estop(), K.clock()], ["apf"]),
-    "operator": ("operator", [K.mission_control(), K.estop()], [K.events()], []),
+    "operator": ("operator", [K.mission_control(), K.estop()], [K.events()], ["tello_gateway"]),
     "sim": ("sim", [K.clock(), K.camera_frame("cam0"), K.mission_control()], [K.everything()], ["*"]),
 }
 
@@ -141,6 +141,8 @@ def test_every_role_can_do_what_its_service_does(role: str) -> None:
     for watched in [*watches, service]:
         key = K.alive(watched, "*")
         assert role in _allowed(acl, "declare_liveliness_subscriber", "ingress", key), f"{role} cannot watch {key}"
+        # `marvin health` and `marvin mission estop` ask who is alive with a liveliness query.
+        assert role in _allowed(acl, "liveliness_query", "ingress", key), f"{role} cannot ask who holds {key}"
         assert role in _allowed(acl, "liveliness_token", "egress", key)
 
 

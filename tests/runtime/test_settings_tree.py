@@ -182,3 +182,27 @@ def test_without_a_file_the_settings_are_the_config() -> None:
     assert _get(conf, "mode") == "peer"
     assert _get(conf, "scouting/multicast/enabled") is True
     assert _get(conf, "transport/link/tx/lease") == 2000
+
+
+def test_a_section_field_named_without_its_section_is_reported_not_silently_dropped(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    """An env file from before the sections (`MARVIN_T_FAIL_S`) falls back to the default: say so."""
+    from services.apf.config import ApfConfig
+
+    config = load_config(ApfConfig, [], {"MARVIN_T_FAIL_S": "12"}, prog="marvin-apf")
+    assert config.mission.t_fail_s == 3.0
+    assert (
+        "MARVIN_T_FAIL_S is not a setting (ignored); did you mean MARVIN_MISSION_T_FAIL_S?" in capsys.readouterr().err
+    )
+    load_config(ApfConfig, [], {"MARVIN_MISSION_T_FAIL_S": "12", "MARVIN_LAB": "x"}, prog="marvin-apf")
+    assert capsys.readouterr().err == ""
+
+
+def test_a_toml_value_where_a_section_belongs_fails_even_with_an_override(tmp_path: Path) -> None:
+    path = tmp_path / "apf.toml"
+    path.write_text("mission = 3\n")
+    from services.apf.config import ApfConfig
+
+    with pytest.raises(ConfigError, match="setting `mission`: Expected a table"):
+        load_config(ApfConfig, ["--config", str(path)], {"MARVIN_MISSION_T_FAIL_S": "4"})
