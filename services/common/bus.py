@@ -27,6 +27,14 @@ Handler = Callable[[Any, str], None]
 
 log = logging.getLogger("marvin.bus")
 
+CONNECT_TIMEOUT_MS = -1
+"""Zenoh's `connect/timeout_ms`: -1 dials the `connect` endpoints until one answers. Zenoh's default for a
+client (0: one try, then the session fails to open) would make a service started before its router exit;
+a supervisor would restart it in a loop instead of it waiting."""
+CONNECT_RETRY = {"period_init_ms": 500, "period_max_ms": 2000, "period_increase_factor": 2}
+"""Zenoh's `connect/retry`: the first re-dial after 0.5 s, doubling to every 2 s, so a router that comes up
+(or back) is reached within about 2 s: inside the 5 s a supervisor's restart takes."""
+
 
 def zenoh_config(config: RuntimeConfig) -> zenoh.Config:
     """The session's Zenoh config. Without a file: the zenoh settings. With `zenoh.config`: the file, and on
@@ -57,6 +65,29 @@ def zenoh_config(config: RuntimeConfig) -> zenoh.Config:
         # Keep-alive a few times per lease so a frozen peer is noticed within one lease.
         conf.insert_json5("transport/link/tx/keep_alive", "4")
     return conf
+
+
+def retry_connect(conf: zenoh.Config) -> zenoh.Config:
+    """A long-running service's session: dial for ever and never fail on an unreachable endpoint, with
+    Zenoh's own connect settings, wherever a config file does not set them. Not for a command-line tool,
+    which must answer within its timeout (an e-stop, a health check)."""
+    for key, value in (
+        ("connect/timeout_ms", CONNECT_TIMEOUT_MS),
+        ("connect/exit_on_failure", False),
+        ("connect/retry", CONNECT_RETRY),
+    ):
+        if json.loads(conf.get_json(key)) is None:
+            conf.insert_json5(key, json.dumps(value))
+    return conf
+
+
+def connect_endpoints(conf: zenoh.Config) -> list[str]:
+    """The endpoints a session with `conf` dials, whatever the mode (a config file may give them per mode)."""
+    endpoints = json.loads(conf.get_json("connect/endpoints"))
+    if isinstance(endpoints, dict):
+        mode = json.loads(conf.get_json("mode")) or "peer"
+        endpoints = endpoints.get(mode, [])
+    return [str(e) for e in endpoints or []]
 
 
 class TypedPublisher(Generic[M]):

@@ -6,6 +6,7 @@ never undeclared would otherwise keep the process alive (zenoh-python 1.x).
 
 from __future__ import annotations
 
+import json
 import logging
 import signal
 import sys
@@ -18,7 +19,7 @@ import zenoh
 
 from schemas.keys import Keys
 from schemas.system import ClockTick, ServiceHealth
-from services.common.bus import Bus, zenoh_config
+from services.common.bus import CONNECT_RETRY, Bus, connect_endpoints, retry_connect, zenoh_config
 from services.common.clock import BusClock, Clock, WallClock
 from services.common.config import ConfigError, RuntimeConfig, load_config
 from services.common.health import Health
@@ -28,12 +29,23 @@ C = TypeVar("C", bound=RuntimeConfig)
 
 EXIT_BAD_CONFIG = 2
 
+UNREACHABLE_AFTER_S = 2.0
+"""A session still dialling after this long says so in the log: a reachable router answers in well under a
+second, even over TLS on a Pi."""
+
+
+class StoppedWhileConnectingError(Exception):
+    """Shutdown was asked for before the router could be reached."""
+
 
 class ServiceContext(Generic[C]):
     """Everything a service body needs; use as a context manager (`ServiceContext.open`)."""
 
-    def __init__(self, name: str, config: C, clock: Clock | None = None) -> None:
+    def __init__(self, name: str, config: C, clock: Clock | None = None, *, wait_for_router: bool = False) -> None:
+        """`wait_for_router`: a service's context, which waits for an unreachable router instead of failing
+        to open (bus.retry_connect); a command-line tool's fails at once, as it must answer in time."""
         self.name = name
+        self.wait_for_router = wait_for_router
         self.config = config
         self.keys = Keys(config.lab)
         self.source = f"{name}/{config.instance}"
@@ -52,8 +64,10 @@ class ServiceContext(Generic[C]):
         self._started_ns = 0
 
     @classmethod
-    def open(cls, name: str, config: C, clock: Clock | None = None) -> ServiceContext[C]:
-        return cls(name, config, clock)
+    def open(
+        cls, name: str, config: C, clock: Clock | None = None, *, wait_for_router: bool = False
+    ) -> ServiceContext[C]:
+        return cls(name, config, clock, wait_for_router=wait_for_router)
 
     @property
     def bus(self) -> Bus:
@@ -68,10 +82,7 @@ class ServiceContext(Generic[C]):
         return self._session
 
     def __enter__(self) -> ServiceContext[C]:
-        try:
-            self._session = zenoh.open(zenoh_config(self.config))
-        except zenoh.ZError as exc:
-            raise ConfigError(f"setting `zenoh.*`: Zenoh cannot open a session with it: {exc}") from None
+        self._session = self._open_session()
         try:
             self._bus = Bus(self._session, self.source, self.clock, self.health)
             if isinstance(self.clock, BusClock):
@@ -89,6 +100,61 @@ class ServiceContext(Generic[C]):
             self._close()
             raise
         return self
+
+    def _open_session(self) -> zenoh.Session:
+        """Open the Zenoh session; ConfigError for a config Zenoh refuses. Waiting for the router, a client
+        whose router is not up yet waits in `zenoh.open`, Zenoh itself re-dialling (bus.CONNECT_RETRY), so
+        the open runs on a thread of its own: the service says once that it waits, and a stop signal still
+        ends it (StoppedWhileConnectingError)."""
+        try:
+            conf = zenoh_config(self.config)
+            if not self.wait_for_router:
+                return zenoh.open(conf)
+            retry_connect(conf)
+        except zenoh.ZError as exc:
+            raise ConfigError(f"setting `zenoh.*`: Zenoh cannot open a session with it: {exc}") from None
+        endpoints = connect_endpoints(conf)
+        opened: dict[str, object] = {}
+        done, lock = threading.Event(), threading.Lock()
+
+        def open_it() -> None:
+            try:
+                session = zenoh.open(conf)
+                with lock:
+                    if "abandoned" in opened:  # stopped while it dialled: nobody else will close it
+                        session.close()
+                    opened["session"] = session
+            except zenoh.ZError as exc:
+                opened["error"] = exc
+            finally:
+                done.set()
+
+        threading.Thread(target=open_it, name="zenoh-open", daemon=True).start()
+        waited = not done.wait(UNREACHABLE_AFTER_S)
+        if waited:
+            retry = json.loads(conf.get_json("connect/retry")) or {}
+            first, most = (retry.get(k, CONNECT_RETRY[k]) for k in ("period_init_ms", "period_max_ms"))
+            period = f"{first / 1e3:g}-{most / 1e3:g} s" if isinstance(first, int | float) else "its retry settings"
+            self.log.warning(
+                "router %s not reachable yet; retrying (zenoh connect retry, every %s)",
+                ", ".join(endpoints) or "(scouted)",
+                period,
+            )
+        while not done.wait(0.1):
+            if self.stop.is_set():
+                with lock:
+                    opened["abandoned"] = True
+                    late = opened.get("session")
+                if isinstance(late, zenoh.Session):
+                    late.close()
+                raise StoppedWhileConnectingError(f"stopped before reaching {', '.join(endpoints) or 'a router'}")
+        if "error" in opened:
+            raise ConfigError(f"setting `zenoh.*`: Zenoh cannot open a session with it: {opened['error']}") from None
+        if waited:
+            self.log.info("router reached: session open")
+        session = opened["session"]
+        assert isinstance(session, zenoh.Session)
+        return session
 
     def __exit__(
         self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
@@ -171,7 +237,7 @@ def run_service(name: str, config_cls: type[C], body: Body[C], argv: Sequence[st
         print(f"{prog}: {exc}", file=sys.stderr)
         return EXIT_BAD_CONFIG
     setup_logging(config.log.level, config.log.format)
-    context = ServiceContext(name, config)
+    context = ServiceContext(name, config, wait_for_router=True)
     install_signal_handlers(context.stop)
     try:
         with context:
@@ -180,7 +246,7 @@ def run_service(name: str, config_cls: type[C], body: Body[C], argv: Sequence[st
     except ConfigError as exc:
         print(f"{prog}: {exc}", file=sys.stderr)
         return EXIT_BAD_CONFIG
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, StoppedWhileConnectingError):
         pass
     context.log.info("stopped")
     return 0
