@@ -3,8 +3,9 @@
 Safety, on top of each `DroneLink`'s command rules:
 - watchdog: a flying drone that has had nothing to do and no command from guidance for `watchdog_s`
   is told `stop` (hover), once per silence; the link's keep-alive then stops it landing itself;
-- guidance gone: once a guidance liveliness token has been seen, the last one vanishing lands every
-  flying drone (stopping a running move first);
+- guidance gone: once a guidance liveliness token has been seen, the last one vanishing stops every
+  flying drone where it is (`stop`, its queued command dropped) and lands it if no guidance token is back
+  within `guidance_grace_s` (a restarted APF resumes its mission within that time);
 - no guidance at all: a drone found flying with no guidance token present and no command from the bus
   for `orphan_land_s` is landed (the gateway restarted mid-flight while guidance was down too);
 - e-stop: `emergency` to every drone at once, bypassing every queue; commands are refused until the
@@ -31,6 +32,13 @@ class SafetySettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_f
     """No command from guidance for this long with nothing to do -> `stop` (hover); 0: off."""
     orphan_land_s: OptionalSeconds = 10.0
     """Flying, no guidance liveliness token and no command for this long -> land; 0: off (hover for ever)."""
+    guidance_grace_s: OptionalSeconds = 10.0
+    """Guidance's last liveliness token gone: every flying drone hovers (`stop`) this long for guidance to
+    come back, then is landed; 0: landed at once. A supervisor restarts a crashed APF within a few
+    seconds and it resumes its mission from its checkpoint (`checkpoint.resume_s`, the same 10 s): the
+    drones must still be in the air. The gateway's keep-alive stops a hovering Tello landing itself
+    (15 s without a command), so the limit is how long a drone may hover unguided: 10 s, as long as the
+    APF waits out a silent gateway (`mission.t_outage_s`)."""
 
 
 class GatewayCore:
@@ -55,6 +63,8 @@ class GatewayCore:
         self.watchdog_fired = dict.fromkeys(drone_ips, False)
         self.guidance_tokens: set[str] = set()
         self.guidance_seen = False
+        self.guidance_lost_s: float | None = None
+        """When the last guidance token went (None while one is held, or before any was seen)."""
         self._started_s: float | None = None
         self.counters: dict[str, int] = {
             "unknown_sources": 0,
@@ -62,6 +72,7 @@ class GatewayCore:
             "watchdog_stops": 0,
             "battery_landings": 0,
             "guidance_lost_landings": 0,
+            "guidance_lost_holds": 0,
             "estops": 0,
         }
 
@@ -89,15 +100,25 @@ class GatewayCore:
         if alive:
             self.guidance_tokens.add(key)
             self.guidance_seen = True
+            self.guidance_lost_s = None
             return []
         self.guidance_tokens.discard(key)
-        if not self.guidance_seen or self.guidance_tokens:
+        if not self.guidance_seen or self.guidance_tokens or self.guidance_lost_s is not None:
             return []
+        self.guidance_lost_s = now_s
         effects: list[Effect] = []
         for link in self.links.values():
-            if link.flying and not link.estopped:  # an e-stopped drone's motors are off: nothing to land
+            # An e-stopped drone's motors are off, and one landing already is on its way down.
+            if not link.flying or link.estopped or link.forced_reason:
+                continue
+            if self.safety.guidance_grace_s <= 0:
                 self.counters["guidance_lost_landings"] += 1
                 effects += link.force_land(now_s, "guidance gone")
+            else:
+                # What the gone guidance decided is no longer watched by anyone: stop it, fly nothing queued.
+                self.counters["guidance_lost_holds"] += 1
+                effects += link.drop_pending("guidance gone")
+                effects += link.hover(now_s, "guidance gone: hovering until it is back")
         return effects
 
     # --- UDP inputs -------------------------------------------------------------------------------
@@ -125,6 +146,7 @@ class GatewayCore:
             effects += self._battery(link, now_s)
             effects += self._watchdog(drone_id, link, now_s)
             effects += self._orphaned(drone_id, link, now_s, self._started_s)
+            effects += self._guidance_gone(link, now_s)
         return effects
 
     def _battery(self, link: DroneLink, now_s: float) -> list[Effect]:
@@ -147,15 +169,33 @@ class GatewayCore:
 
     def _orphaned(self, drone_id: str, link: DroneLink, now_s: float, started_s: float) -> list[Effect]:
         limit = self.safety.orphan_land_s
-        if limit <= 0 or self.guidance_tokens or not link.flying or link.forced_reason or link.estopped:
-            return []
+        if limit <= 0 or self.guidance_seen or not link.flying or link.forced_reason or link.estopped:
+            return []  # guidance seen here, then gone: `_guidance_gone` decides
         quiet_s = now_s - max(self.last_guidance_s[drone_id], started_s)
         if quiet_s < limit:
             return []
         self.counters["guidance_lost_landings"] += 1
         return link.force_land(now_s, f"no guidance: no token and no command for {quiet_s:.1f} s")
 
+    def _guidance_gone(self, link: DroneLink, now_s: float) -> list[Effect]:
+        lost_s, limit = self.guidance_lost_s, self.safety.guidance_grace_s
+        if lost_s is None or limit <= 0 or not link.flying or link.forced_reason or link.estopped:
+            return []
+        if now_s - lost_s < limit:
+            return []
+        self.counters["guidance_lost_landings"] += 1
+        return link.force_land(now_s, f"guidance gone for {now_s - lost_s:.1f} s")
+
     # --- status -----------------------------------------------------------------------------------
+    def status_known(self, drone_id: str, now_s: float) -> bool:
+        """Whether the gateway knows enough to publish a drone's status: it has heard from the drone, or the
+        drone has had `link_timeout_s` to answer (its link is then down). A gateway restarted under flying
+        drones learns they fly from their state stream: a status before it would say `flying: false`."""
+        link = self.links[drone_id]
+        if link.last_rx_s is not None:
+            return True
+        return self._started_s is not None and now_s - self._started_s >= link.settings.link_timeout_s
+
     def status_fields(self, drone_id: str) -> dict[str, object]:
         """DroneStatus fields (no header), clamped into the schema's ranges."""
         link = self.links[drone_id]

@@ -548,6 +548,13 @@ class DroneLink:
         self.last_error = f"emergency: {reason}"
         return self._preempt("emergency", None, now_s, reason)
 
+    def drop_pending(self, reason: str) -> list[Effect]:
+        """Forget the queued bus command (its sender is gone), reported `dropped`."""
+        if self.pending is None:
+            return []
+        command, self.pending = self.pending, None
+        return [Report(self.drone_id, command.command_id, "dropped", reason)]
+
     def hover(self, now_s: float, reason: str) -> list[Effect]:
         return self._preempt("stop", None, now_s, reason)
 

@@ -195,7 +195,13 @@ class TelloGateway:
     def _on_guidance(self, key: str, alive: bool) -> None:
         with self._lock:
             effects = self._decided(self.core.guidance_liveliness(key, alive, self.clock.now_s()))
-        if effects:
+        if effects and self.config.safety.guidance_grace_s > 0:
+            log.warning(
+                "guidance %s gone: every flying drone hovers, landed unless guidance is back within %g s",
+                key,
+                self.config.safety.guidance_grace_s,
+            )
+        elif effects:
             log.warning("guidance %s gone: landing every flying drone", key)
         self._publish_reports(effects)
 
@@ -285,8 +291,9 @@ class TelloGateway:
                 log.exception("gateway: timer step failed")
 
     def publish_status(self) -> None:
+        now = self.clock.now_s()
         with self._lock:
-            fields = {drone_id: self.core.status_fields(drone_id) for drone_id in self.addresses}
+            fields = {d: self.core.status_fields(d) for d in self.addresses if self.core.status_known(d, now)}
             counters = self._counter_totals()
         for drone_id, values in fields.items():
             publisher = self._status_pubs[drone_id]

@@ -142,6 +142,50 @@ def test_a_flying_drone_without_guidance_is_landed_after_orphan_land_s() -> None
     assert "land" not in sends(core.tick(30.8)) and core.counters["guidance_lost_landings"] == 1
 
 
+def test_guidance_gone_hovers_its_drones_and_lands_them_only_after_the_grace() -> None:
+    core = ready_core(guidance_grace_s=10.0, orphan_land_s=10.0)
+    core.submit(cmd(1, Takeoff()), 0.0)
+    core.on_reply("d1", IP, b"ok", 3.0)
+    core.guidance_liveliness("apf/0", True, 3.0)
+    core.submit(cmd(2, Go(x_cm=50, y_cm=0, z_cm=0, speed_cmps=50)), 4.0)
+    queued = core.submit(cmd(3, Go(x_cm=0, y_cm=50, z_cm=0, speed_cmps=50)), 4.1)  # waits behind the go
+    assert queued == []
+    effects = core.guidance_liveliness("apf/0", False, 5.0)
+    assert sends(effects) == ["stop"], "the gone guidance's move is stopped, not landed"
+    assert Report("d1", 3, "dropped", "guidance gone") in effects
+    assert core.counters["guidance_lost_holds"] == 1 and core.counters["guidance_lost_landings"] == 0
+    core.on_reply("d1", IP, b"ok", 5.05)  # the stop's
+    # No command since 4.1 s: the orphan rule would land at once; guidance was seen, so the grace decides.
+    assert "land" not in sends(stream(core, 5.1, 14.9, h=80))
+    assert "go 0 50 0 50" not in sends(stream(core, 14.9, 15.0, h=80))
+    assert "land" in sends(stream(core, 15.0, 15.2, h=80))
+    assert core.counters["guidance_lost_landings"] == 1
+
+
+def test_guidance_back_within_the_grace_keeps_the_drones_flying() -> None:
+    core = ready_core(guidance_grace_s=10.0)
+    core.submit(cmd(1, Takeoff()), 0.0)
+    core.on_reply("d1", IP, b"ok", 3.0)
+    core.guidance_liveliness("apf/0", True, 3.0)
+    sends(core.guidance_liveliness("apf/0", False, 5.0))
+    core.on_reply("d1", IP, b"ok", 5.05)
+    core.guidance_liveliness("apf/0", True, 12.0)  # the restarted APF's token
+    assert "land" not in sends(stream(core, 12.0, 40.0, h=80))
+    assert not core.links["d1"].forced_reason and core.counters["guidance_lost_landings"] == 0
+    assert sends(core.submit(cmd(5, Go(x_cm=50, y_cm=0, z_cm=0, speed_cmps=50)), 40.0)) == ["go 50 0 0 50"]
+
+
+def test_a_restarted_gateway_says_nothing_of_a_drone_before_hearing_from_it() -> None:
+    core = GatewayCore({"d1": IP}, LinkSettings(link_timeout_s=3.0))
+    assert sends(core.tick(100.0)) == ["command"]  # SDK mode again: never a takeoff
+    assert not core.status_known("d1", 100.5)
+    core.on_state(IP, format_state(TelloState(bat=80, h=80)), 100.6)
+    assert core.status_known("d1", 100.6) and core.status_fields("d1")["flying"] is True
+    silent = GatewayCore({"d1": IP}, LinkSettings(link_timeout_s=3.0))
+    silent.tick(100.0)
+    assert not silent.status_known("d1", 102.9) and silent.status_known("d1", 103.0)
+
+
 def test_estop_bypasses_everything_and_drops_the_queue() -> None:
     core = ready_core()
     core.submit(cmd(1, Takeoff()), 0.0)
@@ -235,7 +279,7 @@ def test_a_forced_landing_whose_land_times_out_is_sent_again_until_the_drone_is_
 
 
 def test_an_emergency_ends_a_forced_landing() -> None:
-    core = ready_core()
+    core = ready_core(guidance_grace_s=0.0)
     core.submit(cmd(1, Takeoff()), 0.0)
     core.on_reply("d1", IP, b"ok", 3.0)
     core.guidance_liveliness("apf/0", True, 3.0)

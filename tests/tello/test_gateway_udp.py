@@ -122,6 +122,7 @@ def test_drones_flying_with_no_guidance_at_all_are_landed(lab: Lab) -> None:
     assert all(lab.sim.drones[d].auto_landings == 0 for d in DRONES)
 
 
+@pytest.mark.parametrize("lab", [{"guidance_grace_s": 0.0}], indirect=True)
 def test_guidance_gone_lands_every_drone(lab: Lab) -> None:
     take_off_all(lab)
     token = lab.ctx.session.liveliness().declare_token(lab.ctx.keys.alive("apf", "0"))
@@ -130,6 +131,22 @@ def test_guidance_gone_lands_every_drone(lab: Lab) -> None:
     assert wait_until(lambda: lab.sim.drones["d1"].mode == "moving")
     token.undeclare()
     assert wait_until(lambda: not any(lab.sim.drones[d].flying for d in DRONES), 15.0)
+    assert lab.gateway.core.counters["guidance_lost_landings"] == 3
+
+
+@pytest.mark.parametrize("lab", [{"guidance_grace_s": 4.0}], indirect=True)
+def test_guidance_gone_stops_the_move_and_lands_after_the_grace(lab: Lab) -> None:
+    take_off_all(lab)
+    token = lab.ctx.session.liveliness().declare_token(lab.ctx.keys.alive("apf", "0"))
+    assert wait_until(lambda: lab.gateway.core.guidance_seen)
+    send(lab, "d1", Go(x_cm=200, y_cm=0, z_cm=0, speed_cmps=20))
+    assert wait_until(lambda: lab.sim.drones["d1"].mode == "moving")
+    token.undeclare()
+    assert wait_until(lambda: lab.gateway.core.guidance_lost_s is not None)
+    lost_s = lab.gateway.core.guidance_lost_s
+    assert wait_until(lambda: lab.sim.drones["d1"].mode != "moving", 5.0), "the move was not stopped"
+    assert lab.clock.now_s() < lost_s + 4.0 and all(lab.sim.drones[d].flying for d in DRONES)
+    assert wait_until(lambda: not any(lab.sim.drones[d].flying for d in DRONES), 20.0)
     assert lab.gateway.core.counters["guidance_lost_landings"] == 3
 
 
