@@ -1,6 +1,6 @@
 """marvin-apf settings: a few service leaves and one section per guidance concern, each the very settings
-object its core reads (`[mission]`, `[gains]`, `[model]`, `[command]`, `[centroid]`, `[guard]`, `[drift]`;
-env `MARVIN_MISSION_T_FAIL_S`, flag `--mission.t-fail-s`)."""
+object its core reads (`[mission]`, `[gains]`, `[model]`, `[command]`, `[centroid]`, `[guard]`, `[drift]`,
+and `[checkpoint]`, the mission a restart resumes; env `MARVIN_MISSION_T_FAIL_S`, flag `--mission.t-fail-s`)."""
 
 from __future__ import annotations
 
@@ -10,6 +10,7 @@ import msgspec
 from msgspec import Meta
 
 from schemas.keys import CHUNK_PATTERN
+from services.apf.checkpoint import CheckpointSettings
 from services.apf.drift import DriftSettings
 from services.apf.field import Gains
 from services.apf.guard import GuardSettings
@@ -46,6 +47,7 @@ class ApfConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     centroid: CentroidSettings = CentroidSettings()
     guard: GuardSettings = GuardSettings()
     drift: DriftSettings = DriftSettings()
+    checkpoint: CheckpointSettings = CheckpointSettings()
 
 
 EXTRA_OVERRIDES = frozenset(

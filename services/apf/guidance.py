@@ -203,12 +203,22 @@ class Guidance:
         self._inputs.track(states, now_s)
 
     def on_status(self, status: DroneStatus, now_s: float) -> None:
+        previous = self._inputs.statuses.get(status.drone_id)
         self._inputs.status(status, now_s)
         progress = self._mission.chasers.get(status.drone_id)
+        if progress is not None and previous is not None and status.last_command_id < previous[0].last_command_id:
+            # A restarted gateway: the command it was carrying will never be answered, and may or may not
+            # have been flown, so it no longer blocks the next one and the drift reckoning starts again.
+            self._forget_pending(progress, now_s)
         pending = None if progress is None else progress.pending_id
         done = pending is not None and pending <= status.last_command_id <= self._last_issued_id
         if progress is not None and done and not status.busy:
             progress.pending_id = None
+
+    def _forget_pending(self, progress: ChaserProgress, now_s: float) -> None:
+        if progress.pending_id is not None:
+            self._mission.drift[progress.chaser_id].confirmed(progress.pending_id, False, now_s)
+        progress.pending_id = None
 
     def on_reply(self, reply: CommandReply, now_s: float) -> list[Event]:
         progress = self._mission.chasers.get(reply.drone_id)
@@ -239,6 +249,18 @@ class Guidance:
             out.events.append(self._mission.finish(now_s, "no chasers"))
             out.finished = True
         return out
+
+    def resume(self, mission: Mission, last_issued_id: int) -> None:
+        """Carry on with a mission a previous run of the service checkpointed (checkpoint.restore): no
+        takeoff, the next cycle guides it from the inputs that arrive from now on."""
+        self._mission = mission
+        self._target.reset()
+        self._last_issued_id = max(self._last_issued_id, last_issued_id)
+
+    @property
+    def mission(self) -> Mission:
+        """The mission under way (or the last one), for a checkpoint."""
+        return self._mission
 
     def abort(self, now_s: float, reason: str = "aborted") -> CycleOutput:
         """Land everything and close the mission with a summary."""
@@ -436,6 +458,8 @@ class Guidance:
         entry = self._inputs.statuses.get(progress.chaser_id)
         if entry is None or not entry[0].flying or entry[0].busy:
             return False
+        if not self._inputs.status_fresh(progress.chaser_id, now_s, self.settings.mission.t_stale_s):
+            return False  # its gateway is silent (restarting): a command now would be lost
         waited_s = now_s - progress.pending_since_s
         return progress.pending_id is None or waited_s >= self.settings.mission.pending_timeout_s
 

@@ -31,7 +31,7 @@ def check_health(
     if progress.command_errors >= s.max_command_errors:
         return progress.fail(now_s, f"drone error ({progress.last_error})")
     last_status_s = entry[1] if entry is not None else mission.started_s
-    if now_s - last_status_s > s.t_fail_s:
+    if now_s - last_status_s > s.t_outage_s:
         return progress.fail(now_s, "no drone status")
     down_since = inputs.link_down_since.get(cid)
     if down_since is not None and now_s - down_since > s.t_fail_s:
@@ -51,8 +51,11 @@ def check_health(
         # A Tello lands itself (15 s without a command, a flat battery): nothing will fly it again.
         return progress.fail(now_s, "down on its own: the drone landed while it was guided")
     track = inputs.tracks.get(cid)
-    last_good_s = track.received_s if track is not None else progress.phase_since_s
-    if now_s - max(last_good_s, mission.started_s) > s.t_fail_s:
+    last_good_s = max(track.received_s if track is not None else progress.phase_since_s, mission.started_s)
+    # Frames that came without a good sample of it count against t_fail; a tracker that sends no frames at
+    # all (restarting) against t_outage.
+    frames_s = inputs.mocap_received_s if inputs.mocap_received_s is not None else last_good_s
+    if frames_s - last_good_s > s.t_fail_s or now_s - last_good_s > s.t_outage_s:
         return progress.fail(now_s, "lost tracking")
     if track is not None and track.usable:
         idle = entry is not None and not entry[0].busy and progress.pending_id is None

@@ -64,7 +64,14 @@ class MissionSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_
     t_stale_s: Seconds = 1.0
     """A chaser state older than this is not moved on."""
     t_fail_s: Seconds = 3.0
-    """Lost tracking, link down or no drone status for longer than this fails the chaser."""
+    """Lost tracking (mocap frames arrive, without the chaser) or its drone's link down for longer than
+    this fails the chaser."""
+    t_outage_s: Seconds = 10.0
+    """A feed silent altogether (no drone status: the gateway is down; no mocap frame: the tracker bridge
+    is down) for longer than this fails the chaser. Shorter, guidance holds: it sends nothing on stale
+    data, so a service its supervisor restarts within a few seconds is held through. 10 s: a Tello lands
+    itself 15 s after its last command, and a gateway that is down sends none, so failing at 10 s leaves
+    the restarted gateway 5 s to carry the chaser's Land before the drone comes down on its own."""
     takeoff_timeout_s: Seconds = 20.0
     """A chaser not airborne this long after its takeoff was sent fails."""
     battery_min_pct: Annotated[int, Meta(ge=0, le=100)] = 10
@@ -79,7 +86,15 @@ class MissionSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_
     """Land every chaser still flying when the mission ends."""
 
     def __post_init__(self) -> None:
-        for name in ("cycle_s", "stuck_timeout_s", "t_stale_s", "t_fail_s", "takeoff_timeout_s", "mission_timeout_s"):
+        for name in (
+            "cycle_s",
+            "stuck_timeout_s",
+            "t_stale_s",
+            "t_fail_s",
+            "t_outage_s",
+            "takeoff_timeout_s",
+            "mission_timeout_s",
+        ):
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):
                 raise ValueError(f"Expected {name} > 0, got {value} - at MissionSettings.{name}")

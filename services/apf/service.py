@@ -10,27 +10,34 @@ cycle_s on ctx.clock (simulated time in the lab) and command only drones that ar
 The mission ends when every chaser is docked, in a final inspection orbit or failed (or at
 mission_timeout_s): a MissionSummary event follows and the Figure 9 PNG is written to plot_dir.
 `abort` lands every chaser and closes the mission the same way.
+Restarts: the running mission is checkpointed to `checkpoint.dir` every cycle (services/apf/checkpoint.py);
+a service that starts and finds a checkpoint of a running mission younger than `checkpoint.resume_s`
+resumes it (no takeoff; a PhaseChanged per chaser says so), else deletes it and starts clean. A stop on a
+signal aborts the mission (every chaser lands) like any other end: only a crash leaves one to resume.
 Health: counters `cycles`, `commands`, `events`, `holds`, `missions`, `plot_errors`, `bad_control`;
 gauges `cycle_ms`, `chasers_active`.
 """
 
 from __future__ import annotations
 
+import os
 import threading
 import time
 from pathlib import Path
 
 from schemas.common import Header
 from schemas.keys import concrete_chunk
-from schemas.mission import Event, GuidanceRecord, MissionControl, MissionEvent
+from schemas.mission import Event, GuidanceRecord, MissionControl, MissionEvent, PhaseChanged
 from schemas.tello import CommandReply, DroneCommand, DroneStatus, Go
 from schemas.tracker import ChaserStates
 from schemas.vision import TargetObservation
+from services.apf import checkpoint
 from services.apf.config import ApfConfig, guidance_settings
 from services.apf.guidance import CycleOutput, Guidance, GuidanceSettings
 from services.apf.model import TargetModel
 from services.apf.plot import write_mission_plot
 from services.common.bus import TypedPublisher
+from services.common.clock import BusClock, WallClock
 from services.common.config import ConfigError
 from services.common.service import ServiceContext
 
@@ -50,6 +57,11 @@ class CommandIds:
             self._next += 1
             return value
 
+    def after(self, issued: int) -> None:
+        """Never hand out `issued` or less (a resumed mission's commands: the wall clock may have gone back)."""
+        with self._lock:
+            self._next = max(self._next, issued + 1)
+
 
 class ApfService:
     def __init__(self, ctx: ServiceContext[ApfConfig]) -> None:
@@ -67,6 +79,12 @@ class ApfService:
         self.lock = threading.Lock()
         self._output_lock = threading.RLock()  # taken before `lock`, never after it (start calls abort)
         self.missions_started = 0
+        directory = config.checkpoint.dir
+        self.checkpoint_path = Path(directory) / f"apf-{config.lab}-{config.instance}.checkpoint" if directory else None
+        self._checkpoint_failing = False
+        self._settle_until_s: float | None = None
+        """After a resume, no cycle before this: every input is heard again first (a docked chaser with no
+        fix would be landed where it is, a chaser with no status taken as gone)."""
         bus, keys = ctx.bus, ctx.keys
         self._events = bus.publisher(keys.events(), MissionEvent, block=True)
         self._record = bus.publisher(keys.guidance(), GuidanceRecord)
@@ -159,6 +177,7 @@ class ApfService:
             self.ctx.health.incr("missions")
             self.ctx.log.info("mission %s started with %s", mission_id, chaser_ids)
             self._publish(out, mission_id)
+            self.save_checkpoint()
 
     def abort(self, reason: str) -> None:
         with self._output_lock:
@@ -169,6 +188,90 @@ class ApfService:
                 mission_id = self.guidance.mission_id
             self.ctx.log.info("mission %s aborted: %s", mission_id, reason)
             self._publish(out, mission_id)
+            self.save_checkpoint()
+
+    # ---- checkpoint -----------------------------------------------------------------------------
+
+    def save_checkpoint(self) -> None:
+        """The running mission to its file (write, then rename over: a reader never sees half of one); a
+        mission that is over removes it. A failing disk is logged once and counted, never fatal."""
+        path = self.checkpoint_path
+        if path is None:
+            return
+        config = self.ctx.config
+        with self.lock:
+            running = self.guidance.running
+            if running:
+                saved = checkpoint.snapshot(
+                    self.guidance.mission,
+                    self.guidance.settings,
+                    self.guidance.last_issued_id,
+                    lab=config.lab,
+                    instance=config.instance,
+                    now_s=self.ctx.clock.now_s(),
+                )
+        try:
+            if not running:
+                path.unlink(missing_ok=True)
+                return
+            path.parent.mkdir(parents=True, exist_ok=True)
+            partial = path.with_name(path.name + ".partial")
+            # No fsync: a crashed process leaves its writes in the page cache, and after a power cut there
+            # is nothing to resume (the drones land on their own).
+            partial.write_bytes(checkpoint.encode(saved))
+            os.replace(partial, path)
+            self._checkpoint_failing = False
+        except OSError as exc:
+            self.ctx.health.incr("checkpoint_errors")
+            if not self._checkpoint_failing:
+                self.ctx.log.warning("mission checkpoint not written to %s: %s", path, exc)
+            self._checkpoint_failing = True
+
+    def resume_or_start_clean(self) -> bool:
+        """Resume the checkpointed mission if it may be (checkpoint.why_not_resume), else delete the file;
+        True when a mission was resumed. Under a simulated clock, after its first tick (time is 0 before)."""
+        path = self.checkpoint_path
+        if path is None or not path.exists():
+            return False
+        config, clock = self.ctx.config, self.ctx.clock
+        if isinstance(clock, BusClock):
+            wall = WallClock()
+            while clock.first_tick_ns is None and wall.sleep(0.05, self.ctx.stop):
+                pass
+        try:
+            saved = checkpoint.decode(path.read_bytes())
+            now_s = clock.now_s()
+            why = checkpoint.why_not_resume(
+                saved, lab=config.lab, instance=config.instance, now_s=now_s, resume_s=config.checkpoint.resume_s
+            )
+        except (OSError, ValueError) as exc:
+            why = str(exc)
+        if why:
+            self.ctx.log.info("starting clean, checkpoint %s deleted: %s", path, why)
+            path.unlink(missing_ok=True)
+            return False
+        age_s = now_s - saved.saved_s
+        with self._output_lock:
+            with self.lock:
+                self.guidance.settings = saved.settings
+                self.guidance.resume(checkpoint.restore(saved), saved.last_issued_id)
+                self.ids.after(saved.last_issued_id)
+                self.missions_started += 1
+                # Statuses come at 10 Hz and mocap faster: within t_stale every feed is heard from again.
+                self._settle_until_s = clock.now_s() + saved.settings.mission.t_stale_s
+                phases = {cid: p.phase for cid, p in self.guidance.chasers.items()}
+            reason = f"resumed: mission {saved.mission_id} from a checkpoint {age_s:.1f} s old"
+            events = [PhaseChanged(chaser_id=c, previous=ph, phase=ph, reason=reason) for c, ph in phases.items()]
+            for event in events:
+                self._publish_event(saved.mission_id, event)
+        self.ctx.health.incr("missions_resumed")
+        self.ctx.log.warning(
+            "mission %s resumed from a checkpoint %.1f s old: %s",
+            saved.mission_id,
+            age_s,
+            ", ".join(f"{c} {ph}" for c, ph in phases.items()),
+        )
+        return True
 
     # ---- output ---------------------------------------------------------------------------------
 
@@ -238,7 +341,8 @@ class ApfService:
 
     def run(self) -> None:
         config, clock, stop = self.ctx.config, self.ctx.clock, self.ctx.stop
-        if config.auto_start:
+        resumed = self.resume_or_start_clean()
+        if config.auto_start and not resumed:
             self.start(f"auto-{clock.wall_ns() // 1_000_000}", list(config.chaser_ids))
         # The grid is in integer nanoseconds: in float seconds, a wake-up exactly k cycles late could
         # floor to k - 1 and put the next slot 1e-14 s ahead, which a clock runs at once.
@@ -263,6 +367,9 @@ class ApfService:
                 if not self.guidance.running:
                     return
                 now_s = self.ctx.clock.now_s()
+                if self._settle_until_s is not None and now_s < self._settle_until_s:
+                    return
+                self._settle_until_s = None
                 out = self.guidance.cycle(now_s)
                 ages = self._input_ages(now_s)
                 active = sum(1 for p in self.guidance.chasers.values() if not p.finished)
@@ -270,6 +377,7 @@ class ApfService:
                 chaser_points = self.guidance.chaser_points
                 mission_id = self.guidance.mission_id
             self._publish(out, mission_id, ages)
+        self.save_checkpoint()
         self.ctx.health.incr("cycles")
         self.ctx.health.gauge("cycle_ms", (time.perf_counter() - started) * 1e3)
         self.ctx.health.gauge("chasers_active", float(active))

@@ -44,6 +44,8 @@ class Inputs:
     link_down_since: dict[str, float] = field(default_factory=dict)
     grounded_since: dict[str, float] = field(default_factory=dict)
     """Per drone, since when its status says it is on the ground (not flying)."""
+    mocap_received_s: float | None = None
+    """When the newest mocap frame (ChaserStates, whatever it holds) arrived: a tracker that is down sends none."""
     late_observations: int = 0
     """Observations dropped for arriving after a newer capture of the same camera."""
 
@@ -61,6 +63,7 @@ class Inputs:
         self.observations[observation.camera_id] = (observation, now_s)
 
     def track(self, states: ChaserStates, now_s: float) -> None:
+        self.mocap_received_s = now_s
         for body in states.chasers:
             usable = body.tracking_valid and not body.stale
             previous = self.tracks.get(body.id)
@@ -84,6 +87,11 @@ class Inputs:
             self.grounded_since.pop(status.drone_id, None)
         else:
             self.grounded_since.setdefault(status.drone_id, now_s)
+
+    def status_fresh(self, chaser_id: str, now_s: float, t_stale_s: float) -> bool:
+        """Its drone's last status arrived within t_stale: a command now reaches a gateway that is up."""
+        entry = self.statuses.get(chaser_id)
+        return entry is not None and now_s - entry[1] <= t_stale_s
 
     def flying(self, chaser_id: str) -> bool:
         """Flying by its last status; a drone never heard from counts as flying (an obstacle)."""

@@ -97,8 +97,8 @@ def test_help_shows_each_settings_docstring_default_and_env_by_section() -> None
     assert "--zenoh.mode {peer,client,router}" in text
     apf = " ".join(build_parser(ApfConfig).format_help().split())
     assert (
-        "--mission.t-fail-s FLOAT Lost tracking, link down or no drone status for longer than this fails the "
-        "chaser. (default 3.0; env MARVIN_MISSION_T_FAIL_S)"
+        "--mission.t-fail-s FLOAT Lost tracking (mocap frames arrive, without the chaser) or its drone's link "
+        "down for longer than this fails the chaser. (default 3.0; env MARVIN_MISSION_T_FAIL_S)"
     ) in apf
 
 
