@@ -21,5 +21,5 @@ RUN pip install ".[${EXTRA}]"
 RUN useradd --create-home --uid 1000 marvin
 # compose mounts its named volumes here; made and owned now, or Docker creates them root-owned and the
 # service (not root) cannot write its plots or campaign runs.
-RUN mkdir -p /var/lib/marvin/plots /var/lib/marvin/runs && chown -R marvin:marvin /var/lib/marvin
+RUN mkdir -p /var/lib/marvin/plots /var/lib/marvin/state /var/lib/marvin/runs && chown -R marvin:marvin /var/lib/marvin
 USER marvin

@@ -101,4 +101,5 @@ services:
 
 volumes:
   plots:
+  state:
   runs:

@@ -1,4 +1,5 @@
-# The apf board: guidance, which needs nothing but the bus; its plots go to the `plots` volume.
+# The apf board: guidance, which needs nothing but the bus; its plots go to the `plots` volume, its mission
+# checkpoint to `state`.
 #
 #   docker compose -f deploy/compose/apf.yaml --env-file deploy/boards.env up -d
 name: marvin-z-apf
@@ -12,3 +13,4 @@ services:
 
 volumes:
   plots:
+  state:

@@ -80,8 +80,12 @@ services:
       MARVIN_INSTANCE: "0"
       MARVIN_CHASER_IDS: d1,d2,d3
       MARVIN_PLOT_DIR: /var/lib/marvin/plots
+      # The mission checkpoint a restarted container resumes (within checkpoint.resume_s): on a volume,
+      # so it outlives the container compose replaces.
+      MARVIN_CHECKPOINT_DIR: /var/lib/marvin/state
     volumes:
       - plots:/var/lib/marvin/plots
+      - state:/var/lib/marvin/state
 
   tello-gateway:
     <<: *service
@@ -111,4 +115,5 @@ services:
 # volumes from the file it runs, not from the one a service extends.
 volumes:
   plots:
+  state:
   runs:
