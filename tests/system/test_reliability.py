@@ -18,8 +18,13 @@ pytestmark = pytest.mark.slow
 
 
 def messages(path: Path) -> list[tuple[str, dict]]:
+    """The bus's messages (JSON channels; the recording's derived Foxglove scene channels are not the bus)."""
     with open(path, "rb") as handle:
-        return [(c.topic.split("/", 2)[2], json.loads(m.data)) for _s, c, m in make_reader(handle).iter_messages()]
+        return [
+            (c.topic.split("/", 2)[2], json.loads(m.data))
+            for _s, c, m in make_reader(handle).iter_messages()
+            if c.message_encoding == "json"
+        ]
 
 
 def goes_between(recorded: list[tuple[str, dict]], start_s: float, end_s: float) -> list[dict]:
@@ -45,57 +50,62 @@ def held_during(recorded: list[tuple[str, dict]], start_s: float, end_s: float) 
 
 
 def test_kill_each_service_in_turn(tmp_path: Path) -> None:
-    kills = [Kill("vision", 8.0, 3.0), Kill("tracker_bridge", 15.0, 3.0), Kill("tello_gateway", 22.0, 3.0)]
-    apf_kill = Kill("apf", 29.0, 4.0)
-    chaos = Chaos(kills=[*kills, apf_kill])
-    # A mission long enough for all four drills: the newer preset (10 cycles within 0.3 m), test 5's
-    # far starts and a 0.5 s guidance cycle (about 60 s of simulated time without the drills).
-    # A restart takes a second or two of real time, several simulated seconds: t_fail is raised so an
-    # outage is held through (stale hold), not failed (which the APF tests cover).
+    """Each service killed -9 and restarted 3 s later (a supervisor's restart; with its start-up, an outage
+    of about 4 s), one after the other in one mission, with the default settings: every outage is held
+    through and the mission carries on to its end, every chaser docked."""
+    # Test 5's far starts: the first chaser docks about 15 s into an undisturbed mission, and every outage
+    # holds it up for its length, so all four drills land before the mission's end.
+    inputs = [Kill("vision", 4.0, 3.0), Kill("tracker_bridge", 9.0, 3.0), Kill("tello_gateway", 14.0, 3.0)]
+    apf_kill = Kill("apf", 19.0, 3.0)
+    chaos = Chaos(kills=[*inputs, apf_kill])
+    # Real time, as a supervisor's restart takes real seconds. Drones and Motive on addresses of their
+    # own: a campaign beside it keeps the default ones.
     options = CampaignOptions(
         out_dir=tmp_path,
-        rate=2.5,
-        timeout_sim_s=60.0,
+        rate=1.0,
+        timeout_sim_s=150.0,
         chaos=chaos,
-        preset="newer",
-        service_env={"apf": {"MARVIN_MISSION_T_FAIL_S": "12", "MARVIN_MISSION_CYCLE_S": "0.5"}},
+        drone_base="127.0.93.1",
+        natnet_address="127.0.94.1",
     )
     result = run_test(scenario_for(5, faults="none"), options)
     assert result.service_restarts == {"vision": 1, "tracker_bridge": 1, "tello_gateway": 1, "apf": 1}
     recorded = messages(tmp_path / "test-05" / "bus.mcap")
-    docked_s = sorted(
-        m["header"]["stamp_mono_ns"] / 1e9 for t, m in recorded if t == "apf/events" and m["event"]["type"] == "docked"
-    )
-    for kill in kills:
-        assert len([d for d in docked_s if d <= (kill.killed_at_s or 0)]) < 3, (
-            f"mission over before {kill.service} died"
-        )
-    for kill in kills[:2]:
+    events = [(m["header"]["stamp_mono_ns"] / 1e9, m["event"]) for t, m in recorded if t == "apf/events"]
+    docked_s = sorted(stamp for stamp, event in events if event["type"] == "docked")
+    for kill in [*inputs, apf_kill]:
         assert kill.killed_at_s is not None and kill.restarted_at_s is not None
-        # Guidance stops moving the drones within a second of losing its input (stale hold).
+        assert len([d for d in docked_s if d <= kill.killed_at_s]) < 3, f"mission over before {kill.service} died"
+    for kill in inputs:
+        # Guidance stops moving the drones within a second of losing an input (stale hold, stale status).
         late = goes_between(recorded, kill.killed_at_s + 1.5, kill.restarted_at_s)
         assert not late, f"{len(late)} moves flown on stale {kill.service} data"
         if kill.service == "vision":  # no target model: guidance says it holds
             assert held_during(recorded, kill.killed_at_s, kill.restarted_at_s + 1), "no hold after vision died"
     # Every restarted service rejoined: its health was heard again after the restart.
-    for kill in [*kills, apf_kill]:
+    for kill in [*inputs, apf_kill]:
         name = kill.service
         assert any(
             t.startswith(f"health/{name}/") and m["header"]["stamp_mono_ns"] / 1e9 > (kill.restarted_at_s or 1e9)
             for t, m in recorded
         ), f"{name} never came back"
-    # Guidance killed for good measure: the gateway lands every drone (its liveliness lease ran out).
-    assert apf_kill.killed_at_s is not None
-    landings = [
-        m for t, m in recorded if t.startswith("health/tello_gateway/") and m["counters"].get("guidance_lost_landings")
+    # The restarted gateway took the drones back in SDK mode: no takeoff but the mission's three.
+    takeoffs = [m for t, m in recorded if t.startswith("apf/cmd/") and m["action"]["type"] == "takeoff"]
+    assert len(takeoffs) == 3
+    # The APF killed: the gateway held the drones hovering (no landing) and the restarted APF resumed.
+    gateway = [m["counters"] for t, m in recorded if t.startswith("health/tello_gateway/")]
+    assert any(c.get("guidance_lost_holds", 0) > 0 for c in gateway), "the gateway never held for guidance"
+    assert not any(c.get("guidance_lost_landings", 0) for c in gateway), "the gateway landed drones"
+    resumed = [
+        e
+        for stamp, e in events
+        if e["type"] == "phase_changed" and e["reason"].startswith("resumed: mission test-05")
+        if stamp > apf_kill.restarted_at_s
     ]
-    assert landings, "the gateway never said it landed the drones for lost guidance"
-    status_after = [
-        (t, m)
-        for t, m in recorded
-        if t.endswith("/status") and m["header"]["stamp_mono_ns"] / 1e9 > apf_kill.killed_at_s + 10.0
-    ]
-    assert status_after and not any(m["flying"] for _t, m in status_after), "a drone was still flying"
+    assert {e["chaser_id"] for e in resumed} == {"d1", "d2", "d3"}, "the restarted APF did not resume"
+    assert [m for t, m in recorded if t == "apf/events" and m["event"]["type"] == "failed"] == []
+    assert {d.outcome for d in result.drones} == {"docked"}, result.to_json()
+    assert result.contacts == []
 
 
 def test_a_flood_of_malformed_messages_changes_no_outcome(tmp_path: Path) -> None:
