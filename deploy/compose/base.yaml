@@ -95,12 +95,16 @@ services:
       MARVIN_INSTANCE: "0"
       MARVIN_CHASER_IDS: d1,d2,d3
       MARVIN_PLOT_DIR: /var/lib/marvin/plots
+      # The mission checkpoint a restarted container resumes (within checkpoint.resume_s): on a volume,
+      # so it outlives the container compose replaces.
+      MARVIN_CHECKPOINT_DIR: /var/lib/marvin/state
     volumes:
       # The secure profile (docs/lab.md): every role's Zenoh file, and this board's certificates (the
       # role's ROLE.pem, ROLE-key.pem and ca.pem from `marvin certs`); read only with ZENOH_CONFIG set.
       - ../zenoh:/etc/marvin/zenoh:ro
       - ${MARVIN_CERTS_DIR:-/etc/marvin/certs}:/etc/marvin/certs:ro
       - plots:/var/lib/marvin/plots
+      - state:/var/lib/marvin/state
 
   tello-gateway:
     <<: *service
@@ -149,4 +153,5 @@ services:
 # volumes from the file it runs, not from the one a service extends.
 volumes:
   plots:
+  state:
   runs:

@@ -1,7 +1,7 @@
 """marvin-apf settings: a few service leaves and one section per guidance concern, each the very settings
 object its core reads (`[mission]`, `[gains]`, `[model]`, `[command]`, `[centroid]`, `[guard]`, `[drift]`,
-`[fusion]`, `[motion]`, `[ports]`;
-env `MARVIN_MISSION_T_FAIL_S`, flag `--mission.t-fail-s`)."""
+`[fusion]`, `[motion]`, `[ports]`, and `[checkpoint]`, the mission a restart resumes; env
+`MARVIN_MISSION_T_FAIL_S`, flag `--mission.t-fail-s`)."""
 
 from __future__ import annotations
 
@@ -11,6 +11,7 @@ import msgspec
 from msgspec import Meta
 
 from schemas.keys import CHUNK_PATTERN
+from services.apf.checkpoint import CheckpointSettings
 from services.apf.drift import DriftSettings
 from services.apf.field import Gains
 from services.apf.fusion import FusionSettings
@@ -54,6 +55,7 @@ class ApfConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     fusion: FusionSettings = FusionSettings()
     motion: MotionSettings = MotionSettings()
     ports: PortSettings = PortSettings()
+    checkpoint: CheckpointSettings = CheckpointSettings()
 
 
 EXTRA_OVERRIDES = frozenset(
