@@ -120,12 +120,16 @@ def test_a_three_camera_test_starts_one_vision_board_per_camera(tmp_path: Path) 
     visions = [p for p in plan if (p.module_of or p.name) == "vision"]
     assert [p.name for p in visions] == ["vision", "vision-cam1", "vision-cam2"]
     assert len({p.log_path for p in plan}) == len(plan) == 6
-    assert [p.env["MARVIN_INSTANCE"] for p in visions] == ["0", "1", "2"]
+    assert [p.env["MARVIN_INSTANCE"] for p in visions] == [
+        "cam0",
+        "cam1",
+        "cam2",
+    ]  # as the compose boards name a vision instance
     assert [p.env["MARVIN_CAMERA_ID"] for p in visions] == ["cam0", "cam1", "cam2"]
     matrices = [np.array(json.loads(p.env["MARVIN_EXTRINSICS_MATRIX"])) for p in visions]
     for matrix, pose in zip(matrices, options.lab_world.camera_poses_for_vision(), strict=True):
         np.testing.assert_allclose(matrix, pose.camera_to_apf_matrix(), atol=1e-6)
-    assert ("vision", "2") in expected_tokens(options) and len(expected_tokens(options)) == 6
+    assert ("vision", "cam2") in expected_tokens(options) and len(expected_tokens(options)) == 6
     # One camera: the same cam0 board as before, nothing else.
     single = CampaignOptions(out_dir=tmp_path, lab_world=LabWorld(calibration_seed=1))
     assert [p.name for p in service_plan("labx", tmp_path, single)] == [
