@@ -454,7 +454,9 @@ def target_motion(header: Header, estimate: MotionEstimate) -> TargetMotion:
 
 
 def body(ctx: ServiceContext[ApfConfig]) -> None:
-    ApfService(ctx).run()
+    service = ApfService(ctx)  # subscribes to its inputs and to mission control
+    ctx.announce()
+    service.run()
 
 
 __all__ = ["NAME", "ApfService", "CommandIds", "body", "guidance_record", "target_motion"]

@@ -42,10 +42,23 @@ class StoppedWhileConnectingError(Exception):
 class ServiceContext(Generic[C]):
     """Everything a service body needs; use as a context manager (`ServiceContext.open`)."""
 
-    def __init__(self, name: str, config: C, clock: Clock | None = None, *, wait_for_router: bool = False) -> None:
+    def __init__(
+        self,
+        name: str,
+        config: C,
+        clock: Clock | None = None,
+        *,
+        wait_for_router: bool = False,
+        announce_on_open: bool = True,
+    ) -> None:
         """`wait_for_router`: a service's context, which waits for an unreachable router instead of failing
-        to open (bus.retry_connect); a command-line tool's fails at once, as it must answer in time."""
+        to open (bus.retry_connect); a command-line tool's fails at once, as it must answer in time.
+        `announce_on_open` False: the liveliness token waits for `announce()`, which a service's body calls
+        once its subscriptions are declared, so whoever waits for the token (the campaign, an operator)
+        cannot put a message the service is not yet listening for."""
         self.name = name
+        self._announce_on_open = announce_on_open
+        self._announced = False
         self.wait_for_router = wait_for_router
         self.config = config
         self.keys = Keys(config.lab)
@@ -91,7 +104,8 @@ class ServiceContext(Generic[C]):
                 self._bus.subscribe(
                     self.keys.clock(), lambda tick, _key: bus_clock.update(tick.sim_time_ns), schema=ClockTick
                 )
-            self._bus.liveliness_token(self.keys.alive(self.name, self.config.instance))
+            if self._announce_on_open:
+                self.announce()
             self._health_pub = self._bus.publisher(self.keys.health(self.name, self.config.instance), ServiceHealth)
             self._started_ns = self.clock.now_ns()
             self._health_thread = threading.Thread(target=self._health_loop, name="health", daemon=True)
@@ -101,6 +115,12 @@ class ServiceContext(Generic[C]):
             self._close()
             raise
         return self
+
+    def announce(self) -> None:
+        """Declare this process's liveliness token `alive/<service>/<instance>` (once)."""
+        if not self._announced:
+            self.bus.liveliness_token(self.keys.alive(self.name, self.config.instance))
+            self._announced = True
 
     def _open_session(self) -> zenoh.Session:
         """Open the Zenoh session; ConfigError for a config Zenoh refuses. Waiting for the router, a client
@@ -243,7 +263,8 @@ def run_service(name: str, config_cls: type[C], body: Body[C], argv: Sequence[st
         print(f"{prog}: {exc}", file=sys.stderr)
         return EXIT_BAD_CONFIG
     setup_logging(config.log.level, config.log.format)
-    context = ServiceContext(name, config, wait_for_router=True)
+    # The body announces the service (its liveliness token) once it listens: see ServiceContext.announce.
+    context = ServiceContext(name, config, wait_for_router=True, announce_on_open=False)
     install_signal_handlers(context.stop)
     try:
         with context:

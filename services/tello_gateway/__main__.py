@@ -12,6 +12,7 @@ SERVICE_NAME = "tello_gateway"
 def body(ctx: ServiceContext[GatewayConfig]) -> None:
     gateway = TelloGateway(ctx.config, ctx.clock, ctx.bus, ctx.keys, ctx.health)
     gateway.start()
+    ctx.announce()
     try:
         ctx.log.info("gateway up: %s", ", ".join(f"{k}@{h}:{p}" for k, (h, p) in gateway.addresses.items()))
         ctx.wait()

@@ -169,6 +169,7 @@ def replay(bridge: TrackerBridge, path: str) -> None:
 def body(ctx: ServiceContext[TrackerConfig]) -> None:
     config = ctx.config
     bridge = TrackerBridge(ctx)
+    ctx.announce()
     watchdog = threading.Thread(target=bridge.watchdog, name="stale-watchdog", daemon=True)
     watchdog.start()
     try:

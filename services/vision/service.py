@@ -162,6 +162,7 @@ def body(ctx: ServiceContext[VisionConfig]) -> None:
 
     overlapped = AsyncPipeline(pipeline, sink, jobs=ctx.config.jobs, on_error=on_error)
     source = make_source(ctx)
+    ctx.announce()
     ctx.log.info(
         "model %s input %s, source %s",
         pipeline.detector.loaded.path,
