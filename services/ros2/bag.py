@@ -19,6 +19,7 @@ from collections import Counter
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import msgspec
 from mcap.reader import make_reader
@@ -26,6 +27,8 @@ from rosbags.rosbag2 import StoragePlugin, Writer
 
 from schemas.common import Message
 from schemas.registry import schema_for_key
+from services.common.config import ConfigError
+from services.replay import recording_parts
 from services.ros2.convert import Converter, RosMessage
 from services.ros2.rihs import rihs01
 from services.ros2.typestore import typestore
@@ -45,6 +48,13 @@ class ExportSummary:
     bad: Counter[str] = field(default_factory=Counter)
 
 
+def _records(path: Path) -> Iterator[tuple[Any, Any, Any]]:
+    """Every MCAP record of a recording, or of the series the recorder rotated it into, in order."""
+    for part in recording_parts(path):
+        with part.open("rb") as handle:
+            yield from make_reader(handle).iter_messages(log_time_order=True)
+
+
 def recorded_messages(path: Path, converter: Converter, summary: ExportSummary) -> Iterator[tuple[int, RosMessage]]:
     """(log time ns, ROS message) for every convertible message of a recording, in log-time order."""
     decoders: dict[str, msgspec.json.Decoder] = {}
@@ -52,38 +62,37 @@ def recorded_messages(path: Path, converter: Converter, summary: ExportSummary) 
     # lab, the only one with frames on the bus, every publisher shares one host and one clock) gives the
     # wall-clock offset that turns it into a ROS stamp.
     wall_offset_ns = 0
-    with path.open("rb") as handle:
-        for _schema, channel, record in make_reader(handle).iter_messages(log_time_order=True):
-            topic = channel.topic
-            summary.source[topic] += 1
-            if channel.message_encoding != "json" or not topic.startswith("marvin/"):
-                # The recorder's own Foxglove scene channels (`/marvin/...`, protobuf) are derived, not bus
-                # messages: the export builds its markers from the bus messages themselves.
-                summary.skipped[topic] += 1
-                continue
-            if topic.endswith(COLOR_SUFFIX):
-                ros = _recorded_image(converter, record.data, wall_offset_ns)
-                if ros is None:
-                    summary.bad[topic] += 1
-                    continue
-                summary.written[ros.topic] += 1
-                yield record.log_time, ros
-                continue
-            try:
-                decoder = decoders.get(topic)
-                if decoder is None:
-                    decoder = decoders.setdefault(topic, msgspec.json.Decoder(schema_for_key(topic)))
-                message: Message = decoder.decode(record.data)
-            except (KeyError, msgspec.DecodeError):
+    for _schema, channel, record in _records(path):
+        topic = channel.topic
+        summary.source[topic] += 1
+        if channel.message_encoding != "json" or not topic.startswith("marvin/"):
+            # The recorder's own Foxglove scene channels (`/marvin/...`, protobuf) are derived, not bus
+            # messages: the export builds its markers from the bus messages themselves.
+            summary.skipped[topic] += 1
+            continue
+        if topic.endswith(COLOR_SUFFIX):
+            ros = _recorded_image(converter, record.data, wall_offset_ns)
+            if ros is None:
                 summary.bad[topic] += 1
                 continue
-            wall_offset_ns = message.header.stamp_wall_ns - message.header.stamp_mono_ns
-            converted = converter.convert(message)
-            if not converted:
-                summary.skipped[topic] += 1
-            for ros in converted:
-                summary.written[ros.topic] += 1
-                yield record.log_time, ros
+            summary.written[ros.topic] += 1
+            yield record.log_time, ros
+            continue
+        try:
+            decoder = decoders.get(topic)
+            if decoder is None:
+                decoder = decoders.setdefault(topic, msgspec.json.Decoder(schema_for_key(topic)))
+            message: Message = decoder.decode(record.data)
+        except (KeyError, msgspec.DecodeError):
+            summary.bad[topic] += 1
+            continue
+        wall_offset_ns = message.header.stamp_wall_ns - message.header.stamp_mono_ns
+        converted = converter.convert(message)
+        if not converted:
+            summary.skipped[topic] += 1
+        for ros in converted:
+            summary.written[ros.topic] += 1
+            yield record.log_time, ros
 
 
 def _recorded_image(converter: Converter, data: bytes, wall_offset_ns: int) -> RosMessage | None:
@@ -128,8 +137,10 @@ def register(parser: argparse.ArgumentParser) -> None:
 
 
 def _run_ros2bag(args: argparse.Namespace) -> int:
-    if not args.recording.is_file():
-        print(f"marvin export ros2bag: {args.recording}: no such file", flush=True)
+    try:
+        recording_parts(args.recording)
+    except ConfigError as exc:
+        print(f"marvin export ros2bag: {exc}", flush=True)
         return 2
     if args.out.exists():
         print(f"marvin export ros2bag: {args.out} exists already; name a new folder", flush=True)

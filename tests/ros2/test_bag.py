@@ -229,3 +229,16 @@ def test_a_recording_with_the_foxglove_scene_exports_only_the_bus_messages(tmp_p
     assert sum(exported.bad.values()) == 0, exported.bad
     assert not any(topic.startswith("/marvin/") for topic in exported.source if topic in exported.bad)
     assert sum(exported.written.values()) > 0
+
+
+def test_a_rotated_recording_is_exported_part_after_part(
+    recording: tuple[Path, list[tuple[str, Message]]], tmp_path: Path
+) -> None:
+    """`marvin record --max-bytes` writes F-0001.mcap, F-0002.mcap, ...: the export of F.mcap reads them all."""
+    source, _messages = recording
+    for part in ("run-0001.mcap", "run-0002.mcap"):
+        (tmp_path / part).write_bytes(source.read_bytes())
+    one = export_ros2bag(source, tmp_path / "one")
+    both = export_ros2bag(tmp_path / "run.mcap", tmp_path / "both")
+    assert sum(both.written.values()) == 2 * sum(one.written.values()) > 0
+    assert main(["export", "ros2bag", str(tmp_path / "none.mcap"), "--out", str(tmp_path / "x")]) == 2
