@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import signal
 import sys
 import threading
 import time
@@ -311,6 +312,10 @@ def _run_cli(args: argparse.Namespace) -> int:
         lab.close()
         print(f"marvin sim lab: cannot start the lab's sockets: {exc}", file=sys.stderr)
         return 2
+    # Ctrl-C stops the lab even when this process was started with SIGINT ignored (a background job of a
+    # non-interactive shell, a supervisor): SIGINT and SIGTERM both end the loop below.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGTERM, signal.default_int_handler)
     try:
         lab.resume()
         print(

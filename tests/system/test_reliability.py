@@ -112,9 +112,11 @@ class TimedChaos(Chaos):
     """Chaos that notes the simulated time its flood started and stopped."""
 
     flood_span_s: tuple[float, float] = (0.0, 0.0)
+    step_s: float = 0.0
 
     def _start_flood(self, lab) -> None:
         self.flood_span_s = (lab.time_s, lab.time_s)
+        self.step_s = lab.step_s
         super()._start_flood(lab)
 
     def close(self) -> None:
@@ -135,7 +137,10 @@ def test_a_flood_of_malformed_messages_changes_no_outcome(tmp_path: Path) -> Non
     # The span is the mission's own length (about 20-30 s of flight here, varying with the drones): the
     # flood must have covered a real mission, and its count is checked to the step below.
     assert end_s - start_s > 10.0
-    assert abs(chaos.flood_sent - hz * (end_s - start_s)) <= hz * 0.01 + 1, (chaos.flood_sent, chaos.flood_span_s)
+    # To the step: the flood's hook sends, after each step, what falls due by the next one's end, and the
+    # span's end is read when the flood closes, between two steps; so the count is exact to two steps.
+    tolerance = 2 * hz * chaos.step_s + 1
+    assert abs(chaos.flood_sent - hz * (end_s - start_s)) <= tolerance, (chaos.flood_sent, chaos.flood_span_s)
     assert {d.outcome for d in result.drones} <= {"docked", "inspection_orbit"}, result.to_json()
     assert result.contacts == []
     recorded = messages(tmp_path / "test-01" / "bus.mcap")
