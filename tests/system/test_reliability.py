@@ -109,21 +109,30 @@ def test_kill_each_service_in_turn(tmp_path: Path) -> None:
 
 
 class TimedChaos(Chaos):
-    """Chaos that notes the simulated time its flood started and stopped."""
+    """Chaos that notes, on the lab's own clock, when its flood started and the end of the last step its
+    hook sent for, so the flood's count can be checked exactly."""
 
-    flood_span_s: tuple[float, float] = (0.0, 0.0)
-    step_s: float = 0.0
+    start_ns: int = 0
+    last_end_ns: int = 0
+    period_ns: int = 0
 
     def _start_flood(self, lab) -> None:
-        self.flood_span_s = (lab.time_s, lab.time_s)
-        self.step_s = lab.step_s
-        super()._start_flood(lab)
+        with lab.lock:  # no step in between: the flood reads the same clock
+            self.start_ns = self.last_end_ns = lab.clock.now_ns()
+            self.period_ns = round(1e9 / self.flood_hz)
+            super()._start_flood(lab)
+            inner = lab.step_hooks[-1]
 
-    def close(self) -> None:
-        if self._flood_lab is not None:
-            with self._flood_lab.lock:
-                self.flood_span_s = (self.flood_span_s[0], self._flood_lab.time_s)
-                super().close()
+            def noted() -> None:
+                inner()
+                self.last_end_ns = lab.clock.now_ns() + round(lab.step_s * 1e9)
+
+            lab.step_hooks[-1] = noted
+            self._flood_step = noted
+
+    @property
+    def flood_span_s(self) -> tuple[float, float]:
+        return self.start_ns / 1e9, self.last_end_ns / 1e9
 
 
 def test_a_flood_of_malformed_messages_changes_no_outcome(tmp_path: Path) -> None:
@@ -137,10 +146,9 @@ def test_a_flood_of_malformed_messages_changes_no_outcome(tmp_path: Path) -> Non
     # The span is the mission's own length (about 20-30 s of flight here, varying with the drones): the
     # flood must have covered a real mission, and its count is checked to the step below.
     assert end_s - start_s > 10.0
-    # To the step: the flood's hook sends, after each step, what falls due by the next one's end, and the
-    # span's end is read when the flood closes, between two steps; so the count is exact to two steps.
-    tolerance = 2 * hz * chaos.step_s + 1
-    assert abs(chaos.flood_sent - hz * (end_s - start_s)) <= tolerance, (chaos.flood_sent, chaos.flood_span_s)
+    # Exactly every payload due by the end of the last step the flood's hook ran for: one per period.
+    expected = (chaos.last_end_ns - chaos.start_ns) // chaos.period_ns
+    assert chaos.flood_sent == expected, (chaos.flood_sent, expected, chaos.flood_span_s)
     assert {d.outcome for d in result.drones} <= {"docked", "inspection_orbit"}, result.to_json()
     assert result.contacts == []
     recorded = messages(tmp_path / "test-01" / "bus.mcap")
