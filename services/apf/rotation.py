@@ -1,5 +1,6 @@
 """SO(3) helpers for the motion estimate, vectorised: rotation vectors <-> matrices, the left Jacobian,
-quaternions. Rotation vectors are the axis times the angle (rad); matrices act on column vectors."""
+matrices of quaternions (the other way is schemas.frames.quaternion_xyzw). Rotation vectors are the axis
+times the angle (rad); matrices act on column vectors."""
 
 from __future__ import annotations
 
@@ -66,17 +67,6 @@ def left_jacobian(v: np.ndarray) -> np.ndarray:
     return np.eye(3) + a * k + b * (k @ k)
 
 
-def quaternion_xyzw(r: np.ndarray) -> tuple[float, float, float, float]:
-    """Unit quaternion (x, y, z, w), w >= 0, of one rotation matrix."""
-    v = log(r)
-    theta = float(np.linalg.norm(v))
-    if theta < _SMALL:
-        return (0.0, 0.0, 0.0, 1.0)
-    axis = v / theta
-    s = np.sin(theta / 2.0)
-    return (float(axis[0] * s), float(axis[1] * s), float(axis[2] * s), float(np.cos(theta / 2.0)))
-
-
 def from_quaternion(q_xyzw: tuple[float, float, float, float] | np.ndarray) -> np.ndarray:
     """The rotation matrix of a quaternion (x, y, z, w); normalised first."""
     x, y, z, w = np.asarray(q_xyzw, dtype=np.float64) / np.linalg.norm(q_xyzw)
@@ -94,4 +84,4 @@ def angle_between(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.linalg.norm(log(a @ b.T)))
 
 
-__all__ = ["angle_between", "exp", "from_quaternion", "left_jacobian", "log", "quaternion_xyzw", "skew"]
+__all__ = ["angle_between", "exp", "from_quaternion", "left_jacobian", "log", "skew"]

@@ -28,6 +28,7 @@ import time
 from pathlib import Path
 
 from schemas.common import Header
+from schemas.frames import quaternion_xyzw
 from schemas.keys import concrete_chunk
 from schemas.mission import Event, GuidanceRecord, MissionControl, MissionEvent, PhaseChanged, TargetMotion
 from schemas.tello import CommandReply, DroneCommand, DroneStatus, Go
@@ -39,7 +40,6 @@ from services.apf.guidance import CycleOutput, Guidance, GuidanceSettings
 from services.apf.model import TargetModel
 from services.apf.motion import MotionEstimate
 from services.apf.plot import write_mission_plot
-from services.apf.rotation import quaternion_xyzw
 from services.common.bus import TypedPublisher
 from services.common.clock import BusClock, WallClock
 from services.common.config import ConfigError
