@@ -14,7 +14,8 @@ from datetime import datetime
 from pathlib import Path
 
 from sim.campaign.labsetup import MAX_CAMERAS, WORLDS, LabWorld, parse_target_at
-from sim.campaign.options import campaign_options, selected_scenarios
+from sim.campaign.options import campaign_options, monte_carlo_engine, selected_scenarios
+from sim.campaign.parallel import SchedulerUnreachableError
 from sim.campaign.runs import run_monte_carlo, run_table_2
 from sim.campaign.scenarios import SUITES
 from sim.campaign.summary import report_monte_carlo, report_table_2
@@ -54,6 +55,21 @@ def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--timeout", type=float, default=300.0, help="simulated seconds before a test is aborted")
     parser.add_argument("--monte-carlo", type=int, default=0, metavar="N", help="N randomised runs instead of Table 2")
     parser.add_argument("--mc-faults", action="store_true", help="Monte Carlo: inject random faults in half the runs")
+    parser.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        metavar="N",
+        help="Monte Carlo: runs in N processes on this machine (default: its cores; 1: in this process); "
+        "the summary is the same for any N",
+    )
+    parser.add_argument(
+        "--scheduler",
+        default="",
+        metavar="ADDRESS",
+        help="Monte Carlo: send the runs to the Dask cluster whose scheduler is at ADDRESS (tcp://host:8786; "
+        "default: DASK_SCHEDULER_ADDRESS when --workers is not given either), docs/decisions/0009",
+    )
     parser.add_argument("--no-record", action="store_true", help="skip the MCAP recording")
     parser.add_argument("--quiet", action="store_true", help="no live progress display")
     parser.add_argument(
@@ -128,6 +144,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         scenarios = selected_scenarios(args)
         lab_world = lab_world_from(args)
+        engine = monte_carlo_engine(args) if args.monte_carlo else None
     except ValueError as exc:
         return _usage_error(exc)
     if threading.current_thread() is threading.main_thread():
@@ -138,9 +155,18 @@ def run(args: argparse.Namespace) -> int:
     except ValueError as exc:  # a ConfigError of the MARVIN_* settings, or --chaos
         return _usage_error(exc)
     if args.monte_carlo:
-        results, wall_s = run_monte_carlo(
-            scenarios, lab_world, preset=args.preset, timeout_s=args.timeout, guidance=args.guidance, quiet=args.quiet
-        )
+        try:
+            results, wall_s = run_monte_carlo(
+                scenarios,
+                lab_world,
+                preset=args.preset,
+                timeout_s=args.timeout,
+                guidance=args.guidance,
+                quiet=args.quiet,
+                engine=engine,
+            )
+        except SchedulerUnreachableError as exc:
+            return _usage_error(exc)
         report_monte_carlo(
             results, lab_world, out, guidance=args.guidance, preset=args.preset, seed=args.seed, wall_s=wall_s
         )
@@ -159,7 +185,7 @@ def run(args: argparse.Namespace) -> int:
     return 0 if all(not r.error for r in results) else 1
 
 
-def _usage_error(exc: ValueError) -> int:
+def _usage_error(exc: Exception) -> int:
     print(f"marvin campaign: {exc}")
     return 2
 

@@ -7,9 +7,12 @@ the flag; the command prints it on one line and exits 2.
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import ipaddress
 import os
+from collections.abc import Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -18,6 +21,9 @@ from sim.campaign.chaos import Chaos, parse_kills
 from sim.campaign.labsetup import LabWorld, addresses
 from sim.campaign.runner import CampaignOptions
 from sim.campaign.scenarios import SUITES, Scenario, random_scenario, scenario_for
+
+if TYPE_CHECKING:
+    from sim.campaign.parallel import MonteCarloEngine
 
 
 def selected_scenarios(args: argparse.Namespace) -> list[Scenario]:
@@ -31,6 +37,8 @@ def selected_scenarios(args: argparse.Namespace) -> list[Scenario]:
         raise ValueError(f"--drone-base, --natnet-address, --gateway-address: {exc}") from None
     if args.monte_carlo < 0:
         raise ValueError(f"Expected --monte-carlo N >= 1 (0: Table 2), got {args.monte_carlo}")
+    if not args.monte_carlo and (args.workers is not None or args.scheduler):
+        raise ValueError("--workers, --scheduler: only with --monte-carlo (Table 2's tests run one at a time)")
     if args.monte_carlo:
         return _monte_carlo_scenarios(args)
     suite = args.suite
@@ -51,6 +59,25 @@ def _monte_carlo_scenarios(args: argparse.Namespace) -> list[Scenario]:
     rng = np.random.default_rng(args.seed)
     tumble = args.suite == "tumble"
     return [random_scenario(i + 1, rng, with_faults=args.mc_faults, tumble=tumble) for i in range(args.monte_carlo)]
+
+
+def monte_carlo_engine(args: argparse.Namespace, environ: Mapping[str, str] = os.environ) -> MonteCarloEngine:
+    """Where the Monte Carlo's runs are computed: --scheduler's Dask cluster, else --workers processes,
+    else the cluster DASK_SCHEDULER_ADDRESS names, else one process per core; ValueError naming the flag."""
+    from sim.campaign.parallel import SCHEDULER_ENV, MonteCarloEngine, default_workers
+
+    if args.workers is not None and args.workers < 1:
+        cores = default_workers()
+        raise ValueError(f"Expected --workers N >= 1 processes (default: this machine's {cores}), got {args.workers}")
+    if args.scheduler and args.workers is not None:
+        raise ValueError("--workers: not with --scheduler (the cluster's own workers compute the runs)")
+    scheduler = args.scheduler or ("" if args.workers is not None else environ.get(SCHEDULER_ENV, ""))
+    if scheduler and importlib.util.find_spec("distributed") is None:
+        source = "--scheduler" if args.scheduler else SCHEDULER_ENV
+        raise ValueError(f"{source}: needs Dask's distributed package (pip install 'marvin-z[sim]')")
+    if scheduler:
+        return MonteCarloEngine(scheduler=scheduler)
+    return MonteCarloEngine(workers=args.workers if args.workers is not None else default_workers())
 
 
 def _test_numbers(tests: str, suite: str = "table2") -> list[int]:
@@ -87,4 +114,4 @@ def campaign_options(args: argparse.Namespace, out: Path, lab_world: LabWorld) -
     )
 
 
-__all__ = ["campaign_options", "selected_scenarios"]
+__all__ = ["campaign_options", "monte_carlo_engine", "selected_scenarios"]

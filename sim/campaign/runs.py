@@ -1,15 +1,20 @@
 """Running a campaign's tests: Table 2 one test at a time against the services (runner.run_test), under
-the live display; or the Monte Carlo in process (montecarlo.run_closed_loop)."""
+the live display; or the Monte Carlo's closed loop (montecarlo.run_closed_loop) in this process, over
+processes or on a Dask cluster (parallel)."""
 
 from __future__ import annotations
 
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from sim.campaign.labsetup import LabWorld
 from sim.campaign.live import LiveProgress
 from sim.campaign.runner import CampaignOptions, TestResult, TestRun, run_test
 from sim.campaign.scenarios import Scenario
+
+if TYPE_CHECKING:
+    from sim.campaign.parallel import MonteCarloEngine
 
 
 def run_table_2(
@@ -34,33 +39,43 @@ def run_table_2(
 
 
 def run_monte_carlo(
-    scenarios: list[Scenario], lab_world: LabWorld, *, preset: str, timeout_s: float, guidance: str, quiet: bool
+    scenarios: list[Scenario],
+    lab_world: LabWorld,
+    *,
+    preset: str,
+    timeout_s: float,
+    guidance: str,
+    quiet: bool,
+    engine: MonteCarloEngine | None = None,
 ) -> tuple[list[TestResult], float]:
-    """In-process closed loop (real world, flight model and guidance core; measured camera and mocap);
-    (results, wall seconds)."""
-    from rich.progress import Progress
+    """In-process closed loop (real world, flight model and guidance core; measured camera and mocap),
+    each run where `engine` says (default: one after another in this process), under a progress bar
+    that counts the runs finished anywhere; (results in the scenarios' order, wall seconds)."""
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
 
-    from sim.campaign.montecarlo import run_closed_loop
-    from sim.perception.model import PerceptionModel
+    from sim.campaign.parallel import ClosedLoopSettings, MonteCarloEngine, run_scenarios
 
-    # The lab's camera is the model calibrated on the real pipeline; the ideal world's is perfect.
-    perception = PerceptionModel() if lab_world.lab else None
+    engine = engine or MonteCarloEngine()
+    settings = ClosedLoopSettings(lab_world=lab_world, preset=preset, max_s=timeout_s, guidance_mode=guidance)
     started = time.monotonic()
-    results: list[TestResult] = []
-    with Progress(disable=quiet) as progress:
-        task = progress.add_task("Monte Carlo", total=len(scenarios))
-        for scenario in scenarios:
-            results.append(
-                run_closed_loop(
-                    scenario,
-                    preset=preset,
-                    max_s=timeout_s,
-                    perception=perception,
-                    lab_world=lab_world,
-                    guidance_mode=guidance,
-                )
-            )
-            progress.advance(task)
+    columns = (
+        TextColumn("{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        TextColumn("ETA"),
+        TimeRemainingColumn(),
+    )
+    with Progress(*columns, disable=quiet) as progress:
+        task = progress.add_task(f"Monte Carlo ({engine.describe()})", total=len(scenarios))
+        results = run_scenarios(scenarios, settings, engine, on_finished=lambda: progress.advance(task))
     return results, time.monotonic() - started
 
 
