@@ -26,6 +26,8 @@ from sim.perception.model import PerceptionModel
 SCHEDULER_ENV = "DASK_SCHEDULER_ADDRESS"
 """Dask's own setting for the scheduler a client connects to (dask.config's `scheduler-address`): honoured
 when neither --scheduler nor --workers is given."""
+SCHEDULER_CONNECT_TIMEOUT_S = 20.0
+"""How long a Dask client keeps trying a scheduler that does not answer before the command gives up."""
 WALL_CLOCK_FIELDS = (("monte_carlo", "wall_s"),)
 """summary.json's fields (as key paths) that depend on how fast the runs were computed, not on what they
 computed: the only ones in which one worker's summary and N workers' (or a cluster's) may differ."""
@@ -144,7 +146,7 @@ def _on_dask(
     from distributed import as_completed as dask_as_completed
 
     try:
-        client = Client(address, timeout="20s")
+        client = Client(address, timeout=f"{SCHEDULER_CONNECT_TIMEOUT_S}s")
     except OSError as exc:
         raise SchedulerUnreachableError(f"--scheduler {address}: {exc}") from None
     results: list[TestResult | None] = [None] * len(scenarios)
