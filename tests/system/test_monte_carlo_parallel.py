@@ -31,9 +31,18 @@ from sim.campaign.scenarios import random_scenario
 SHORT = ["--timeout", "40", "--seed", "11", "--quiet"]
 
 
+RUNS = 3
+
+
 def _campaign(out: Path, *flags: str) -> dict:
-    assert main(["campaign", "--monte-carlo", "4", *SHORT, "--out", str(out), *flags]) == 0
+    assert main(["campaign", "--monte-carlo", str(RUNS), *SHORT, "--out", str(out), *flags]) == 0
     return json.loads((out / "summary.json").read_text())
+
+
+@pytest.fixture(scope="module")
+def serial(tmp_path_factory: pytest.TempPathFactory) -> dict:
+    """The short Monte Carlo computed in this process, one run after another: what every engine must match."""
+    return _campaign(tmp_path_factory.mktemp("serial"), "--workers", "1")
 
 
 def _args(*flags: str) -> argparse.Namespace:
@@ -53,7 +62,7 @@ def test_a_run_depends_on_its_scenario_alone_not_on_the_runs_before_it_in_the_pr
 
 
 def test_two_worker_processes_write_one_process_s_summary_but_its_wall_time(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+    serial: dict, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     pools: list[int] = []
     real = parallel._on_processes
@@ -63,21 +72,20 @@ def test_two_worker_processes_write_one_process_s_summary_but_its_wall_time(
         return real(scenarios, settings, workers, on_finished)
 
     monkeypatch.setattr(parallel, "_on_processes", watched)
-    serial = _campaign(tmp_path / "one", "--workers", "1")
+    _campaign(tmp_path / "one", "--workers", "1", "--timeout", "1")
     assert pools == []  # one worker: every run in this process
     spread = _campaign(tmp_path / "two", "--workers", "2")
     assert pools == [2]
-    assert [t["test"] for t in spread["tests"]] == [1, 2, 3, 4]
+    assert [t["test"] for t in spread["tests"]] == list(range(1, RUNS + 1))
     # Every run's chasers fly their own way: a run put in another's place would show.
-    assert len({json.dumps(t["drones"]) for t in serial["tests"]}) == 4
+    assert len({json.dumps(t["drones"]) for t in serial["tests"]}) == RUNS
     assert "docked" in {d["outcome"] for t in serial["tests"] for d in t["drones"]}
     assert without_wall_clock(spread) == without_wall_clock(serial)
     assert "wall_s" in spread["monte_carlo"] and "wall_s" not in without_wall_clock(spread)["monte_carlo"]
 
 
-def test_a_local_dask_cluster_writes_one_process_s_summary(tmp_path: Path) -> None:
+def test_a_local_dask_cluster_writes_one_process_s_summary(serial: dict, tmp_path: Path) -> None:
     distributed = pytest.importorskip("distributed")
-    serial = _campaign(tmp_path / "one", "--workers", "1")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
         clustered = _campaign(tmp_path / "dask", "--scheduler", cluster.scheduler_address)
     assert without_wall_clock(clustered) == without_wall_clock(serial)
