@@ -74,7 +74,7 @@ def monte_carlo_engine(args: argparse.Namespace, environ: Mapping[str, str] = os
     scheduler = args.scheduler or ("" if args.workers is not None else environ.get(SCHEDULER_ENV, ""))
     if scheduler and importlib.util.find_spec("distributed") is None:
         source = "--scheduler" if args.scheduler else SCHEDULER_ENV
-        raise ValueError(f"{source}: needs Dask's distributed package (pip install 'marvin-z[sim]')")
+        raise ValueError(f"{source}: needs Dask's distributed package (pip install 'marvin-z[cluster]')")
     if scheduler:
         return MonteCarloEngine(scheduler=scheduler)
     return MonteCarloEngine(workers=args.workers if args.workers is not None else default_workers())

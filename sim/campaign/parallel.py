@@ -17,6 +17,7 @@ from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 
+from services.apf.guard import GuardSettings
 from sim.campaign.labsetup import LabWorld
 from sim.campaign.montecarlo import run_closed_loop
 from sim.campaign.runner import TestResult
@@ -51,6 +52,9 @@ class ClosedLoopSettings:
     preset: str = "paper"
     max_s: float = 300.0
     guidance_mode: str = "full"
+    guard: GuardSettings | None = None
+    """The panel guard's settings (None: its defaults): what a sweep of clearances varies from one batch of
+    the same seeds to the next."""
 
 
 @dataclass(frozen=True)
@@ -88,6 +92,7 @@ def run_one(scenario: Scenario, settings: ClosedLoopSettings) -> TestResult:
         perception=worker_perception(settings.lab_world.lab),
         lab_world=settings.lab_world,
         guidance_mode=settings.guidance_mode,
+        guard=settings.guard,
     )
 
 

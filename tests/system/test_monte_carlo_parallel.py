@@ -85,7 +85,8 @@ def test_two_worker_processes_write_one_process_s_summary_but_its_wall_time(
 
 
 def test_a_local_dask_cluster_writes_one_process_s_summary(serial: dict, tmp_path: Path) -> None:
-    distributed = pytest.importorskip("distributed")
+    import distributed
+
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
         clustered = _campaign(tmp_path / "dask", "--scheduler", cluster.scheduler_address)
     assert without_wall_clock(clustered) == without_wall_clock(serial)
@@ -142,9 +143,23 @@ def test_the_engine_is_the_flags_then_dask_s_own_variable_then_every_core() -> N
 def test_a_scheduler_that_does_not_answer_is_one_line_and_exit_2(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    pytest.importorskip("distributed")
     monkeypatch.setattr(parallel, "SCHEDULER_CONNECT_TIMEOUT_S", 1.0)
     flags = ["--monte-carlo", "2", "--scheduler", "tcp://127.0.0.1:9", "--quiet", "--out", str(tmp_path)]
     assert main(["campaign", *flags]) == 2
     printed = capsys.readouterr().out
     assert "--scheduler tcp://127.0.0.1:9" in printed and not (tmp_path / "summary.json").exists()
+
+
+def test_a_sweep_s_guard_settings_reach_the_runs_in_the_worker_processes() -> None:
+    from services.apf.guard import GuardSettings
+    from sim.campaign.montecarlo import run_closed_loop
+
+    rng = np.random.default_rng(8)
+    scenarios = [random_scenario(k + 1, rng, with_faults=False) for k in range(2)]
+    unguarded = GuardSettings(enabled=False)
+    settings = ClosedLoopSettings(lab_world=LabWorld(kind="ideal"), max_s=20.0, guard=unguarded)
+    swept = run_scenarios(scenarios, settings, MonteCarloEngine(workers=2))
+    alone = [run_closed_loop(s, max_s=20.0, guard=unguarded) for s in scenarios]
+    guarded = [run_closed_loop(s, max_s=20.0) for s in scenarios]
+    assert [r.to_json() for r in swept] == [r.to_json() for r in alone]
+    assert [r.to_json() for r in swept] != [r.to_json() for r in guarded]
