@@ -49,9 +49,13 @@ class ClosedLoopSettings:
     model, which each process builds once for itself (worker_perception)."""
 
     lab_world: LabWorld
+    """The world every run flies in (its kind, cameras, calibration seed)."""
     preset: str = "paper"
+    """The docking check (`--preset`): paper or newer."""
     max_s: float = 300.0
+    """Simulated seconds before a run is cut off (`--timeout`)."""
     guidance_mode: str = "full"
+    """MARVIN-Z's guidance or the paper's (`--guidance`)."""
     guard: GuardSettings | None = None
     """The panel guard's settings (None: its defaults): what a sweep of clearances varies from one batch of
     the same seeds to the next."""
