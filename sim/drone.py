@@ -13,6 +13,7 @@ Behaviour, as the real drone does it:
 - Battery drains over about `params.flight_endurance_s` of flight; at `params.forced_land_pct` the
   drone lands itself, below `params.takeoff_min_pct` it refuses to take off (`error motor stop`).
 - `params.auto_land_s` (15 s) without a command after the last one finished: it lands itself.
+- `crash(what)` (the world's collision model, `sim.collision`): motors off, it falls and stays down.
 
 The lab's realism (`lab_drone_params`, `lab_link_params`, `Downwash`), all off in `DroneParams()`:
 - Ringing (`settle_natural_hz` > 0): the drone overshoots by `overshoot_fraction` of the move (up to
@@ -60,6 +61,13 @@ FLYING_MODES: frozenset[str] = frozenset({"taking_off", "hovering", "moving", "l
 GRAVITY_MPS2 = 9.81
 SDK_MAX_SPEED_MPS = 1.0
 """The fastest `go` the SDK accepts (100 cm/s): full load in the drain model."""
+
+CRASHED_TAKEOFF_REPLY = "error motor stop"
+"""What a crashed drone answers to `takeoff`. Judgment: no source states a Tello's words after a prop strike;
+its firmware cuts the motors when a propeller stalls, and `error motor stop` is the reply it is seen to give
+when it will not spin its motors up (DJITelloPy issue 15, a flat battery). Its Wi-Fi side is unharmed: it
+goes on answering queries (`battery?`, `height?` 0dm) and `go` as on the ground (`error motor stop`), `land`
+with `error`, and streaming its state (h 0, no speed, the floor under its ToF)."""
 
 
 class DroneRefusedError(Exception):
@@ -257,6 +265,8 @@ class TelloDrone:
         self.idle_since_s = 0.0
         self.commanded_speed_cmps = 100
         self.auto_landings = 0
+        self.crashed_on: str | None = None
+        """What the drone hit, once it has crashed (`crash`); None while it has not."""
         self.yaw_rad = math.radians(self.params.initial_yaw_deg)
         self._ringing: _Ringing | None = None
         # Displacement from where the controller holds the drone (pushes, battery sag); it sees it and
@@ -345,6 +355,8 @@ class TelloDrone:
     def takeoff(self) -> None:
         if self.flying:
             raise DroneRefusedError("error")
+        if self.crashed_on is not None:
+            raise DroneRefusedError(CRASHED_TAKEOFF_REPLY)
         if self.battery_pct < self.params.takeoff_min_pct:
             raise DroneRefusedError("error motor stop")
         goal = self._nominal.copy()
@@ -408,6 +420,14 @@ class TelloDrone:
         if self.flying:
             self.mode = "falling"
             self._velocity = np.zeros(3)
+
+    def crash(self, what: str) -> None:
+        """A prop strike on `what` (`sim.collision`): the motors stop at once and the drone falls, as in
+        `emergency`; a running motion ends without its `ok`. It stays down for the rest of the test: a takeoff
+        is refused with CRASHED_TAKEOFF_REPLY, while its Wi-Fi keeps answering and streaming state (h 0)."""
+        if self.crashed_on is None:
+            self.crashed_on = what
+        self.emergency()
 
     # --- physics ---------------------------------------------------------------------------------
     def step(self, dt_s: float) -> None:

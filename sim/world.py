@@ -15,6 +15,7 @@ from typing import Protocol
 import numpy as np
 
 from schemas.vision import PartClass
+from sim.collision import CollisionModel, Crash, DockingTouch
 
 
 def rotation_zyx(yaw_rad: float, pitch_rad: float, roll_rad: float) -> np.ndarray:
@@ -155,8 +156,15 @@ class World:
     time_s: float = 0.0
     downwash: DroneInteraction | None = None
     """The drones' rotor wakes on each other; None: drones fly as if alone."""
+    collisions: CollisionModel = field(default_factory=CollisionModel)
+    """The lab's collision rules (`sim.collision`): what a flying drone may touch, and the room around it."""
+    crashes: list[Crash] = field(default_factory=list)
+    """Every touch that ended a flight, in order (a drone crashes once: it stays down)."""
+    docking_touches: list[DockingTouch] = field(default_factory=list)
+    """Every slow touch of a docking port, in order: not a contact."""
 
     def step(self, dt_s: float) -> None:
+        """Turn the target, move the drones, then crash every drone that touches what it must not."""
         if dt_s <= 0:
             raise ValueError(f"Expected dt_s > 0, got {dt_s}")
         self.target.step(dt_s)
@@ -165,3 +173,6 @@ class World:
         for drone in self.drones.values():
             drone.step(dt_s)
         self.time_s += dt_s
+        crashes, touches = self.collisions.check(self.time_s, self.target, self.drones, -self.floor_depth_m)
+        self.crashes.extend(crashes)
+        self.docking_touches.extend(touches)

@@ -1,4 +1,4 @@
-"""Ground truth the campaign judges by (not what the services believe): separations and contacts."""
+"""Ground truth the campaign judges by (not what the services believe): separations, contacts and crashes."""
 
 from __future__ import annotations
 
@@ -7,18 +7,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from sim.collision import CHASER_PREFIX, Crash, DockingTouch
 from sim.world import World
 
-CONTACT_CHASER_M = 0.25
-"""Two chasers closer than this (centre to centre) have touched."""
-DRONE_RADIUS_M = 0.09
-"""Half the paper's drone: "The Tello drones are 18 cm long and wide and 9 cm tall" (the Tello Talent
-with its expansion board and guards; the bare frame's 98 x 92.5 mm would miss grazes of 7-9 cm)."""
-PART_CONTACT_M = DRONE_RADIUS_M
-"""A chaser centre this close to a part's box has touched it."""
-DOCKING_ZONE_M = 0.3
-"""Touching the body this close to a docking port (a body face centre) is docking, not a collision."""
 AIRBORNE_M = 0.05
+"""A drone this far above the floor is in the air (its path and separations are recorded)."""
 
 
 def _distance_to_box(point: np.ndarray, center: np.ndarray, rotation: np.ndarray, half: np.ndarray) -> float:
@@ -29,22 +22,32 @@ def _distance_to_box(point: np.ndarray, center: np.ndarray, rotation: np.ndarray
 
 @dataclass(frozen=True)
 class Contact:
+    """A touch that was not a docking touch, from the world's collision model (`sim.collision`). Only a flying
+    drone's touches count, and each ends its flight: every contact is a crash."""
+
     time_s: float
     drones: tuple[str, ...]
     what: str
-    gap_m: float
+    """The part's class, "platform", "wall", "ceiling", "floor", or "chaser" (two drones)."""
+    speed_mps: float
+    """Speed relative to what was hit."""
 
     def __str__(self) -> str:
-        return f"{'-'.join(self.drones)}-{self.what} {self.gap_m:.2f} m at t={self.time_s:.1f} s"
+        return f"{'-'.join(self.drones)}-{self.what} crash at {self.speed_mps:.2f} m/s, t={self.time_s:.1f} s"
 
 
 @dataclass
 class TruthRecorder:
     """Called under the world lock after steps; samples every `period_s` of simulated time.
 
-    Contacts: two chasers closer than CONTACT_CHASER_M; a chaser touching a panel, antenna or
-    thruster; a chaser touching the body away from its docking ports. A docked chaser counts until it
-    is down: it flies out of the target's way and lands in the lab, among the parts and the others.
+    Contacts come from the world's collision model, every step, not sampled: a chaser's box touching a part, the
+    platform's post, a wall, the ceiling, the floor outside a landing, or another chaser, anything but a
+    docking touch (a slow touch of a docking port, `docking_touches`). Each such touch crashes the drone
+    (`crashes`). Two chasers touching are one contact (both crash). A docked chaser counts until it is down: it
+    flies out of the target's way and lands in the lab, among the parts and the others.
+
+    Separations (`min_pair_m`, centre to centre) and the closest approach to a panel (`min_panel_m`, centre to
+    the panel's box) are sampled.
     """
 
     world: World
@@ -54,12 +57,23 @@ class TruthRecorder:
     found: list[Contact] = field(default_factory=list)
     paths: dict[str, list[tuple[float, float, float, float]]] = field(default_factory=dict)
     _next_s: float = 0.0
+    _crashes_read: int = 0
 
     @property
     def contacts(self) -> list[str]:
         return [str(c) for c in self.found]
 
+    @property
+    def crashes(self) -> list[Crash]:
+        """The world's crashes so far (each a `sim.collision.Crash`: time_s, drone_id, what, speed_mps)."""
+        return list(self.world.crashes)
+
+    @property
+    def docking_touches(self) -> list[DockingTouch]:
+        return list(self.world.docking_touches)
+
     def sample(self) -> None:
+        self._read_crashes()
         if self.world.time_s < self._next_s:
             return
         now = self.world.time_s
@@ -78,23 +92,23 @@ class TruthRecorder:
                 gap = float(np.linalg.norm(airborne[a] - airborne[b]))
                 for k in (a, b):
                     self.min_pair_m[k] = min(self.min_pair_m.get(k, math.inf), gap)
-                if gap < CONTACT_CHASER_M:
-                    self._contact(Contact(now, (a, b), "chaser", gap))
-        parts = self.world.target.parts_world()
-        half_x = self.world.target.geometry.body_size_m[0] / 2
-        ports = [self.world.target.to_world(np.array([sign * half_x, 0.0, 0.0])) for sign in (1.0, -1.0)]
+        panels = [(p, c, r) for p, c, r in self.world.target.parts_world() if p.part == "solar_panel"]
         for drone_id, position in airborne.items():
-            for part, center, rot in parts:
+            for part, center, rot in panels:
                 gap = _distance_to_box(position, center, rot, np.asarray(part.half_extents_m))
-                if part.part == "solar_panel":
-                    self.min_panel_m[drone_id] = min(self.min_panel_m.get(drone_id, math.inf), gap)
-                if gap >= PART_CONTACT_M:
-                    continue
-                if part.part == "body" and min(np.linalg.norm(position - p) for p in ports) < DOCKING_ZONE_M:
-                    continue
-                self._contact(Contact(now, (drone_id,), part.part, gap))
+                self.min_panel_m[drone_id] = min(self.min_panel_m.get(drone_id, math.inf), gap)
+
+    def _read_crashes(self) -> None:
+        crashes = self.world.crashes
+        for crash in crashes[self._crashes_read :]:
+            if crash.what.startswith(CHASER_PREFIX):
+                pair = tuple(sorted((crash.drone_id, crash.what.removeprefix(CHASER_PREFIX))))
+                self._contact(Contact(crash.time_s, pair, "chaser", crash.speed_mps))
+            else:
+                self._contact(Contact(crash.time_s, (crash.drone_id,), crash.what, crash.speed_mps))
+        self._crashes_read = len(crashes)
 
     def _contact(self, contact: Contact) -> None:
-        # One per pair is enough; a hover next to a panel would otherwise flood the list.
+        # One per pair is enough: both chasers of a touch report it.
         if not any(c.drones == contact.drones and c.what == contact.what for c in self.found):
             self.found.append(contact)
