@@ -61,6 +61,7 @@ class TruthRecorder:
 
     @property
     def contacts(self) -> list[str]:
+        self._read_crashes()
         return [str(c) for c in self.found]
 
     @property
@@ -71,6 +72,10 @@ class TruthRecorder:
     @property
     def docking_touches(self) -> list[DockingTouch]:
         return list(self.world.docking_touches)
+
+    def crash_outcomes(self) -> dict[str, str]:
+        """Each crashed drone's failure as the campaign states it: "crash: <what it hit>"."""
+        return {crash.drone_id: f"crash: {crash.what}" for crash in self.world.crashes}
 
     def sample(self) -> None:
         self._read_crashes()

@@ -79,16 +79,21 @@ def test_the_mocap_streams_the_pitched_and_rolled_target() -> None:
 
 
 def test_a_drone_at_the_pitched_docking_port_touches_no_thruster() -> None:
-    # Pitched 90 deg the +x docking face looks down, where the level body's thruster hangs.
-    world = World(target=Target(pitch_rad=math.radians(90.0)))
-    half_x = world.target.geometry.body_size_m[0] / 2
-    world.drones["d1"] = TelloDrone("d1", (0.0, 0.0, -half_x - 0.05), np.random.default_rng(0), floor_z_m=-1.0)
-    truth = TruthRecorder(world)
-    truth.sample()
-    assert truth.found == []
-    level = TruthRecorder(dataclasses.replace(world, target=Target()))
-    level.sample()
-    assert [c.what for c in level.found] == ["thruster"]
+    # Pitched 90 deg the +x docking face looks down, where the level body's thruster hangs; the drone is
+    # 13 cm beside the platform's post, its top 5 mm under the face.
+    def hovering_under(target: Target) -> TruthRecorder:
+        world = World(target=target)
+        half_x = world.target.geometry.body_size_m[0] / 2
+        drone = TelloDrone("d1", (0.0, 0.13, -half_x - 0.05), np.random.default_rng(0), floor_z_m=-1.0)
+        drone.mode = "hovering"
+        world.drones["d1"] = drone
+        truth = TruthRecorder(world)
+        world.step(0.01)
+        truth.sample()
+        return truth
+
+    assert hovering_under(Target(pitch_rad=math.radians(90.0))).found == []
+    assert [c.what for c in hovering_under(Target()).found] == ["thruster"]
 
 
 def test_the_monte_carlos_ideal_camera_sees_the_pitched_body() -> None:

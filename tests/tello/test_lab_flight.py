@@ -140,17 +140,29 @@ def test_yaw_drifts_only_while_flying() -> None:
     assert math.atan2(moved[1], moved[0]) == pytest.approx(heading + math.pi / 2, abs=1e-9)
 
 
+STACK_X_M = 1.5
+"""Where the stack of drones flies: clear of the mock-up and its post at the origin."""
+
+
 def hover_world(downwash: bool, with_top: bool, top_xy: tuple[float, float] = (0.05, 0.0)) -> World:
+    """The low drone takes off; the top one already hovers 1.3 m up (two 18 cm frames 5 cm apart cannot both
+    stand on the floor: their guards would touch as they lift off)."""
     world = World(downwash=Downwash(np.random.default_rng(3)) if downwash else None)
-    world.drones["low"] = TelloDrone(
-        "low", (0.0, 0.0, FLOOR), np.random.default_rng(1), floor_z_m=FLOOR, params=DroneParams(takeoff_height_m=0.8)
+    low = TelloDrone(
+        "low",
+        (STACK_X_M, 0.0, FLOOR),
+        np.random.default_rng(1),
+        floor_z_m=FLOOR,
+        params=DroneParams(takeoff_height_m=0.8),
     )
+    world.drones["low"] = low
     if with_top:
-        world.drones["top"] = TelloDrone(
-            "top", (*top_xy, FLOOR), np.random.default_rng(2), floor_z_m=FLOOR, params=DroneParams(takeoff_height_m=1.3)
+        top = TelloDrone(
+            "top", (STACK_X_M + top_xy[0], top_xy[1], FLOOR + 1.3), np.random.default_rng(2), floor_z_m=FLOOR
         )
-    for drone in world.drones.values():
-        drone.takeoff()  # type: ignore[attr-defined]
+        top.mode = "hovering"
+        world.drones["top"] = top
+    low.takeoff()
     return world
 
 
