@@ -195,10 +195,11 @@ class LabBounds:
 
     drone_size_m: tuple[float, float, float] = TELLO_FRAME_SIZE_M
     """The drone's box (see TELLO_FRAME_SIZE_M)."""
-    room_size_m: tuple[float, float, float] = (8.0, 8.0, 4.0)
+    room_size_m: tuple[float, float, float] = (9.0, 9.0, 4.0)
     """Inside of the lab, x by y by floor-to-ceiling height, centred horizontally on the motion platform's post.
-    Judgment: a university motion-capture flight room (the Table 2 layouts reach 2.4 m from the target, the
-    R-bar starts 3.2 m above the floor), a typical OptiTrack volume being 6-10 m across and 3-4 m high."""
+    Judgment: the simulated mocap's cameras hang on its walls, on a ring 4.5 m out under a 4 m ceiling
+    (`sim.natnet.realism`); the Table 2 layouts reach 2.4 m from the target, the R-bar starts 3.2 m above the
+    floor."""
     platform_post_size_m: tuple[float, float] = (0.06, 0.06)
     """The motion platform's post, x by y: a square post from the floor up to the mock-up's lowest point at
     rest (the thruster's underside), which does not turn with the gimbals. Judgment: a 60 mm aluminium
