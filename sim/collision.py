@@ -13,7 +13,8 @@ What counts (docs/decisions/0012-collision-model.md):
   on the body.
 - Every other touch by a flying drone crashes it: a part (by its class), the post ("platform"), a wall
   ("wall"), the ceiling ("ceiling"), the floor outside a landing ("floor": a drone that is not landing, or
-  lands faster than `landing_touch_max_mps`), another drone ("chaser:<id>"; both crash when both fly).
+  lands faster than `landing_touch_max_mps`), another drone ("chaser:<id>"; both crash when both fly; a drone
+  on the floor or falling is an obstacle, not a victim).
 - Only flying drones are checked: a drone on the floor has its motors off, and a falling one (e-stopped or
   crashed) has already ended its flight; its fall is not stopped by what lies below.
 """
@@ -325,25 +326,34 @@ class CollisionModel:
                 del self._on_port[drone_id]
         if not flying:
             return [], []
-        positions = {k: tuple(map(float, d.position_m)) for k, d in flying.items()}
+        # Drones down (landed, or falling with their motors cut) are obstacles to the flying ones, not victims.
+        bodies: dict[str, CrashableDrone] = {
+            k: d  # type: ignore[misc]
+            for k, d in sorted(drones.items())
+            if hasattr(d, "crash")
+        }
+        positions = {k: tuple(map(float, d.position_m)) for k, d in bodies.items()}
         boxes: dict[str, Box] = {}
 
         def box_of(drone_id: str) -> Box:
             if drone_id not in boxes:
-                drone = flying[drone_id]
+                drone = bodies[drone_id]
                 boxes[drone_id] = drone_box(positions[drone_id], drone.orientation_xyzw, self.bounds.drone_size_m)
             return boxes[drone_id]
 
         hits: dict[str, tuple[str, float]] = {}
-        ids = list(flying)
+        ids = list(bodies)
         for i, a in enumerate(ids):
             for b in ids[i + 1 :]:
+                if a not in flying and b not in flying:
+                    continue
                 if math.dist(positions[a], positions[b]) > 2.0 * self._drone_radius_m:
                     continue
                 if boxes_touch(box_of(a), box_of(b)):
-                    speed = float(np.linalg.norm(np.asarray(flying[a].velocity_mps) - flying[b].velocity_mps))
-                    hits.setdefault(a, (CHASER_PREFIX + b, speed))
-                    hits.setdefault(b, (CHASER_PREFIX + a, speed))
+                    speed = float(np.linalg.norm(np.asarray(bodies[a].velocity_mps) - bodies[b].velocity_mps))
+                    for one, other in ((a, b), (b, a)):
+                        if one in flying:
+                            hits.setdefault(one, (CHASER_PREFIX + other, speed))
         docked: list[DockingTouch] = []
         scene: _Scene | None = None
         reach = self._drone_radius_m + _mockup_radius_m(target.geometry)

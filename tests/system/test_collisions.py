@@ -302,3 +302,18 @@ def test_the_monte_carlo_radio_reports_the_crashed_drone_down_and_its_refusal() 
     assert (takeoff.outcome, takeoff.detail) == ("error", "error motor stop")
     status = radio.take_statuses()[-1]
     assert status.link_up and not status.flying and status.height_cm == 0
+
+
+def test_a_drone_landing_onto_one_on_the_floor_crashes_and_the_one_below_does_not() -> None:
+    world = World()
+    below = TelloDrone("d2", (1.5, 0.0, -world.floor_depth_m), np.random.default_rng(1), -world.floor_depth_m)
+    world.drones["d2"] = below
+    above = _hovering(world, "d1", (1.55, 0.05, -0.5))
+    above.land()
+    for _ in range(round(3.0 / DT)):
+        world.step(DT)
+    assert [(c.drone_id, c.what) for c in world.crashes] == [("d1", "chaser:d2")]
+    assert below.crashed_on is None and below.mode == "landed"
+    truth = TruthRecorder(world)
+    truth.sample()
+    assert [(c.drones, c.what) for c in truth.found] == [(("d1", "d2"), "chaser")]
