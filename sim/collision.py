@@ -25,7 +25,6 @@ import functools
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from functools import cached_property
 from typing import Protocol
 
 import numpy as np
@@ -51,6 +50,11 @@ class Box:
     center_m: np.ndarray
     rotation: np.ndarray
     half_extents_m: np.ndarray
+    bounding_radius_m: float = field(init=False, repr=False, compare=False)
+    """Half its diagonal: the sphere about its centre that holds it."""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "bounding_radius_m", math.sqrt(float(self.half_extents_m @ self.half_extents_m)))
 
     @staticmethod
     def of(
@@ -63,10 +67,6 @@ class Box:
             np.eye(3) if rotation is None else np.asarray(rotation, dtype=float),
             np.asarray(half_extents_m, dtype=float),
         )
-
-    @cached_property
-    def bounding_radius_m(self) -> float:
-        return math.sqrt(float(self.half_extents_m @ self.half_extents_m))
 
     def corners(self) -> np.ndarray:
         """The 8 corners (8, 3), world frame."""
@@ -292,10 +292,14 @@ class _Scene:
             for part, center, rotation in target.parts_world()
         ]
         self.centroid_m = np.asarray(target.position_m, dtype=float)
+        self._omega_radps: np.ndarray | None = None
 
-    @cached_property
+    @property
     def omega_radps(self) -> np.ndarray:
-        return np.asarray(self.target.angular_velocity_world(), dtype=float)
+        """The target's angular velocity, computed only when a touch needs it."""
+        if self._omega_radps is None:
+            self._omega_radps = np.asarray(self.target.angular_velocity_world(), dtype=float)
+        return self._omega_radps
 
 
 @dataclass
