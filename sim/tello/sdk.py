@@ -6,7 +6,8 @@ Pure text in, text out; the UDP front-end is `sim.tello.simulator`. The codec sh
 Answers follow the real firmware where its wording is known (see /work/shared/NOTES.md and the
 DJITelloPy issue tracker): `ok`; `out of range` for a `go` outside the SDK limits (a real drone answers
 `go 10 10 10 20` so, DJITelloPy issue 236); `unknown command: <text>` (issue 138); `error motor stop`
-for a takeoff on a flat battery or a move on the ground (issue 15); plain `error` otherwise.
+for a takeoff on a flat battery or a move on the ground (issue 15), and for a takeoff after a crash
+(`sim.drone.CRASHED_TAKEOFF_REPLY`: the drone stays down, its state streaming h 0); plain `error` otherwise.
 Queries answer in the firmware's units: `speed?` "100.0", `time?` "12s", `height?` "8dm", `tof?` "801mm".
 """
 
