@@ -211,7 +211,8 @@ class LabBounds:
     Judgment (the paper's ports are the faces' centroids; it gives no fixture size)."""
     dock_approach_max_mps: float = 0.20
     """A docking touch closes on the face slower than this; faster is a crash on the body. Judgment: a soft
-    capture of an 87 g guarded drone at a slow walk's fifth (full-size docking systems take 0.03-0.1 m/s)."""
+    capture of the 87 g guarded drone at a fifth of the SDK's top speed (full-size docking systems close at
+    0.03-0.1 m/s)."""
     landing_touch_max_mps: float = 0.6
     """A landing drone meets the floor slower than this (the flight model lands at 0.5 m/s and slows to the
     floor); faster, or touching the floor when not landing, is a crash."""
