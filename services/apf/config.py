@@ -1,6 +1,6 @@
 """marvin-apf settings: a few service leaves and one section per guidance concern, each the very settings
 object its core reads (`[mission]`, `[gains]`, `[model]`, `[command]`, `[centroid]`, `[guard]`, `[drift]`,
-`[fusion]`, `[motion]`, `[ports]`, and `[checkpoint]`, the mission a restart resumes; env
+`[fusion]`, `[motion]`, `[ports]`, `[final]`, and `[checkpoint]`, the mission a restart resumes; env
 `MARVIN_MISSION_T_FAIL_S`, flag `--mission.t-fail-s`)."""
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ from schemas.keys import CHUNK_PATTERN
 from services.apf.checkpoint import CheckpointSettings
 from services.apf.drift import DriftSettings
 from services.apf.field import Gains
+from services.apf.final_approach import FinalApproachSettings
 from services.apf.fusion import FusionSettings
 from services.apf.guard import GuardSettings
 from services.apf.guidance import GuidanceMode, GuidanceSettings
@@ -33,7 +34,8 @@ class ApfConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     guidance: GuidanceMode = "full"
     """`paper`: the paper's algorithm alone as a baseline (Eq. 1-3, the target model, the docking checker
     with its freeze, landing, the inspection orbit); guard.enabled, guard.clear_before_landing,
-    drift.enabled, the chaser filter (model.chaser_exclusion_m), ports.moving and the fusion of several
+    drift.enabled, the chaser filter (model.chaser_exclusion_m), ports.moving, final.enabled,
+    the docking check at the face (model.check_at_face) and the fusion of several
     cameras beyond concatenation are then off whatever they say. `full`:
     MARVIN-Z. Both turn every Go into the drone's body frame by its mocap heading (the Tello's interface,
     not the algorithm)."""
@@ -55,6 +57,7 @@ class ApfConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     fusion: FusionSettings = FusionSettings()
     motion: MotionSettings = MotionSettings()
     ports: PortSettings = PortSettings()
+    final: FinalApproachSettings = FinalApproachSettings()
     checkpoint: CheckpointSettings = CheckpointSettings()
 
 
@@ -92,6 +95,7 @@ def guidance_settings(
         fusion=config.fusion,
         motion=config.motion,
         ports=config.ports,
+        final=config.final,
         guidance=config.guidance,
     )
 

@@ -134,6 +134,8 @@ point farther out is a stray depth reading, not a reason to fly metres across th
 
 LANDING_BEARINGS_DEG = (0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0)
 """Ways out of the swept circle, from straight out from the axis: the first that is clear is flown."""
+GO_RESOLUTION_M = 0.01
+"""A Go's axes are whole centimetres."""
 LANDING_EXTRA_M = (0.0, 0.25, 0.5)
 """How much farther than the circle's edge a way out may go, where the spot at the edge is taken."""
 
@@ -193,7 +195,9 @@ def landing_move(
         along = float(outward @ direction)
         to_edge = max(-along + math.sqrt(max(along * along - distance * distance + radius * radius, 0.0)), 0.0)
         for extra in LANDING_EXTRA_M:
-            step = direction * (to_edge + extra)
+            # One centimetre more than the edge: a Go is whole centimetres, and rounded down it would end
+            # the way out just inside the circle, where the chaser may not land.
+            step = direction * (to_edge + extra + GO_RESOLUTION_M)
             if not step.any():
                 continue
             # The largest body axis at least the minimum move, or the drone refuses the command.

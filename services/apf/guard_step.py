@@ -22,9 +22,21 @@ def keepout_of(model: TargetModel, guard: GuardSettings) -> tuple[np.ndarray, np
 
 
 def plan_guard(
-    model: TargetModel, positions: np.ndarray, planned_m: np.ndarray, yaw_rad: np.ndarray, guard: GuardSettings
+    model: TargetModel,
+    positions: np.ndarray,
+    planned_m: np.ndarray,
+    yaw_rad: np.ndarray,
+    guard: GuardSettings,
+    final_rows: np.ndarray | None = None,
+    final_clearance_m: tuple[float, float, float] = (0.0, 0.0, 0.0),
 ) -> tuple[np.ndarray, np.ndarray]:
-    """(verdict (N,), displacement (N, 3) to fly instead) for the field's planned moves (guard_commands)."""
+    """(verdict (N,), displacement (N, 3) to fly instead) for the planned moves (guard_commands).
+
+    final_rows (N,): chasers on their final approach or docking (final_approach.plan_leg), judged with
+    final_clearance_m, (panels, body, own), the first two at most the guard's own: their moves are
+    measured legs to a stand-off in front of a docking face, not the field's pull towards the body's
+    centre that the guard's clearances stand against; keep-out points within `own` of such a chaser are
+    taken for the chaser itself."""
     keepout, clearance = keepout_of(model, guard)
     # Near the target the port is the goal: a diverted chaser slides round the body towards it.
     goals = positions + planned_m
@@ -32,7 +44,28 @@ def plan_guard(
         finite = np.isfinite(positions).all(axis=1)
         nearest = np.linalg.norm(positions[finite, None, :] - model.ports[None, :, :], axis=2).argmin(axis=1)
         goals[finite] = model.ports[nearest]
-    return guard_commands(positions, planned_m, keepout, guard, clearance, goals, yaw_rad)
+    verdict, instead = guard_commands(positions, planned_m, keepout, guard, clearance, goals, yaw_rad)
+    if final_rows is not None and final_rows.any():
+        panels_m, body_m, own_m = final_clearance_m
+        docking = clearance.copy()
+        docking[: len(model.keepout)] = min(panels_m, guard.clearance_m)
+        docking[len(model.keepout) :] = min(body_m, guard.body_clearance_m)
+        for k in np.flatnonzero(final_rows):
+            # Close to the body the camera sees the chaser over the face it docks at: detections' boxes
+            # take its pixels, and their faces put keep-out points on the chaser itself.
+            not_itself = np.linalg.norm(keepout - positions[k], axis=1) >= own_m
+            end = positions[k : k + 1] + planned_m[k : k + 1]
+            v, i = guard_commands(
+                positions[k : k + 1],
+                planned_m[k : k + 1],
+                keepout[not_itself],
+                guard,
+                docking[not_itself],
+                end,
+                yaw_rad[k : k + 1],
+            )
+            verdict[k], instead[k] = v[0], i[0]
+    return verdict, instead
 
 
 def guard_move(

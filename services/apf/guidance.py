@@ -34,7 +34,8 @@ from services.apf.departures import (
 from services.apf.docking import dock
 from services.apf.drift import DriftSettings
 from services.apf.field import Gains
-from services.apf.field_step import compute_commands, field_move, plan_field
+from services.apf.field_step import FieldPlan, compute_commands, field_move, plan_field
+from services.apf.final_approach import FinalApproachSettings, plan_leg
 from services.apf.fusion import FusionSettings
 from services.apf.guard import HOLD, NONE, RETREAT, SLIDE, GuardSettings
 from services.apf.guard_step import guard_move, keepout_of, plan_guard
@@ -67,10 +68,12 @@ class GuidanceSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown
     fusion: FusionSettings = FusionSettings()
     motion: MotionSettings = MotionSettings()
     ports: PortSettings = PortSettings()
+    final: FinalApproachSettings = FinalApproachSettings()
     guidance: GuidanceMode = "full"
     """`full`: MARVIN-Z. `paper`: the paper's algorithm alone, as a baseline: Eq. 1-3, the target model,
     the docking checker with its freeze, landing and the inspection orbit; the panel guard, the chaser
-    filter, the drift monitor, the way out before landing, the fusion of several cameras beyond
+    filter, the drift monitor, the way out before landing, the final approach and the docking check at
+    the face, the fusion of several cameras beyond
     concatenation and the moving ports are off whatever `guard`, `model`, `drift` and `ports` say
     (applied here, once; the motion estimate still runs and is published, for the figures). Both turn
     each Go into the drone's body frame by its mocap heading: that is the Tello's command interface, not
@@ -81,9 +84,10 @@ class GuidanceSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown
             # The one place `paper` overrides MARVIN-Z's additions; everything downstream reads the result.
             replace, force = msgspec.structs.replace, msgspec.structs.force_setattr
             force(self, "guard", replace(self.guard, enabled=False, clear_before_landing=False))
-            force(self, "model", replace(self.model, chaser_exclusion_m=0.0))
+            force(self, "model", replace(self.model, chaser_exclusion_m=0.0, check_at_face=False))
             force(self, "drift", replace(self.drift, enabled=False))
             force(self, "ports", replace(self.ports, moving=False))
+            force(self, "final", replace(self.final, enabled=False))
         elif self.guidance != "full":
             raise ValueError(f"Expected guidance 'full' or 'paper', got {self.guidance!r} - at GuidanceSettings")
 
@@ -98,9 +102,11 @@ class GuidanceSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown
             "panel_guard": self.guard.enabled,
             "clear_before_landing": self.guard.enabled and self.guard.clear_before_landing,
             "chaser_filter": self.model.chaser_exclusion_m > 0,
+            "dock_check_at_face": self.model.check_at_face,
             "drift_check": self.drift.enabled,
             "camera_fusion": self.guidance == "full",
             "moving_ports": self.ports.moving and self.motion.enabled,
+            "final_approach": self.final.enabled,
             "heading_compensation": True,
         }
 
@@ -373,7 +379,17 @@ class Guidance:
         )
         nodes = self._port_nodes(model, snapshot)
         plan = plan_field(model, snapshot, dt, yaw, commandable, self.settings, nodes)
-        verdict, instead = plan_guard(model, positions, plan.planned, yaw, self.settings.guard)
+        holding, on_final = self._final_approach(model, snapshot, commandable, yaw, plan)
+        final = self.settings.final
+        verdict, instead = plan_guard(
+            model,
+            positions,
+            plan.planned,
+            yaw,
+            self.settings.guard,
+            on_final,
+            (final.panel_clearance_m, final.body_clearance_m, final.own_image_m),
+        )
         for k, cid in enumerate(ids):
             progress = mission.chasers[cid]
             go: Go | None = None
@@ -381,13 +397,48 @@ class Guidance:
             if verdict[k] != NONE and usable[k] and (commandable[k] or self._guardable(progress, now_s)):
                 self._guard_interventions[int(verdict[k])] += 1
                 go, events = guard_move(progress, int(verdict[k]), instead[k], yaw[k], positions[k], now_s, s)
-            elif commandable[k]:
+            elif commandable[k] and not holding[k]:
                 go, events = field_move(progress, plan.commands[k], bool(plan.has_command[k]), positions[k], now_s, s)
             if go is not None:
                 out.commands.append(self._send(progress, go, now_s))
             out.events += events
             if np.isfinite(positions[k]).all():
                 out.chasers.append(self._record(progress, positions[k], plan.accel[k], go))
+
+    def _final_approach(
+        self, model: TargetModel, snapshot: Snapshot, commandable: np.ndarray, yaw: np.ndarray, plan: FieldPlan
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Replace the field's move of each commandable chaser near a free fixed port by its final-approach
+        leg (final_approach.plan_leg), before the guard judges the moves; ((N,) where it holds, (N,) where
+        it is on its final approach)."""
+        n = len(snapshot.ids)
+        holding, on_final = np.zeros(n, dtype=bool), np.zeros(n, dtype=bool)
+        if not self.settings.final.enabled or model.moving_ports:
+            return holding, on_final
+        free = [port not in self._mission.occupied for port in range(len(model.dock_ports))]
+        for k, cid in enumerate(snapshot.ids):
+            phase = self._mission.chasers[cid].phase
+            if phase == "docking":
+                # Held at its stand-off while the check counts: the guard must not push it back out.
+                on_final[k] = True
+                continue
+            if not commandable[k] or phase not in ("approaching", "inspection_orbit"):
+                continue
+            leg = plan_leg(
+                snapshot.positions[k], float(yaw[k]), model.dock_ports, model.port_normals, free, self.settings.final
+            )
+            if leg is None:
+                continue
+            on_final[k] = True
+            if leg.go is None:
+                holding[k] = True
+                plan.has_command[k] = False
+                plan.planned[k] = 0.0
+                continue
+            plan.commands[k] = leg.go
+            plan.has_command[k] = True
+            plan.planned[k] = apf_move_m(float(yaw[k]), np.asarray(leg.go[:3], dtype=np.float64))
+        return holding, on_final
 
     def _port_nodes(self, model: TargetModel, snapshot: Snapshot) -> np.ndarray | None:
         """Moving ports: each approaching chaser's own node (ports.PortPlanner); None: the paper's field."""

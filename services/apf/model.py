@@ -63,6 +63,12 @@ class ModelSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fi
     """Antenna and thruster points are repulsive; False ignores them."""
     arm_root_ports: bool = False
     """Two more docking ports at the solar-array arm roots (body faces on +-y)."""
+    check_at_face: bool = True
+    """The docking check measures each chaser against its port on the body face (the estimated face
+    centre), where a dock physically happens and where the world judges it; False measures against the
+    inflated port node the field flies to, as the paper's checker did (1.75 x the half extent out from
+    the centroid: 0.19 m off a 0.5 m body's face, so a chaser within 0.5 m of it can stand 0.7 m from the
+    face). Off under `guidance = "paper"`."""
     chaser_exclusion_m: Annotated[float, Meta(ge=0.0, le=5.0)] = 0.2
     """A non-body point this close to a chaser (where it was at capture) is that chaser; 0 keeps all.
     Half the paper's 18 cm drone, plus the depth error at 3 m and the box centre's offset from the
@@ -301,13 +307,14 @@ def build_target_model(
     # corners read whatever surface their pixels hit (the top face, the floor beyond, nothing), so the
     # face rebuilt from one frame's P2..P5 is often skewed or a few points, and misses an edge a chaser
     # then flies into.
+    check_scale = 1.0 if settings.check_at_face else settings.inflation
     if pose is None:
         body_keepout = np.concatenate([body_keepout, box_lattice(center, half)])
-        dock_ports = None
+        dock_ports = center + ports if settings.check_at_face else None
     else:
         body_keepout = np.concatenate([body_keepout, center + box_lattice(np.zeros(3), body_half) @ pose.attitude.T])
         offsets, _ = port_frame(body_half, settings.arm_root_ports)
-        dock_ports = pose.check_centroid + settings.inflation * offsets @ pose.check_attitude.T
+        dock_ports = pose.check_centroid + check_scale * offsets @ pose.check_attitude.T
     return TargetModel(
         keepout=keepout,
         body_keepout=body_keepout,

@@ -38,25 +38,26 @@ def test_landing_move_leaves_the_swept_circle_radially() -> None:
     radius = 0.85 + 0.35
     # Already outside the circle (at any height): land where it is.
     assert landing_move(centroid + np.array([1.25, 0.0, -0.6]), centroid, keepout, 0.35) == ClearBelow()
-    # Inside: out along its own bearing from the axis, to the circle, level.
+    # Inside: out along its own bearing from the axis, to the circle and a centimetre beyond (a Go's
+    # resolution, so that rounding never leaves it inside), level.
     bearing = np.array([0.6, 0.8, 0.0])
     position = centroid + 0.5 * bearing + np.array([0.0, 0.0, -0.4])
     move = way_out(position, centroid, keepout, 0.35)
     assert move[2] == 0.0
     assert np.allclose(move[:2] / np.linalg.norm(move[:2]), bearing[:2])
-    assert np.linalg.norm((position + move - centroid)[:2]) == pytest.approx(radius)
+    assert np.linalg.norm((position + move - centroid)[:2]) == pytest.approx(radius + 0.01)
     # Just inside: still a move the Tello accepts (its larger axis at least 20 cm).
     move = way_out(centroid + np.array([radius - 0.01, 0.0, 0.0]), centroid, keepout, 0.35)
     assert go_refusal(*(round(v) for v in move * 100), 100) is None
     # Per-point clearances: the circle is the farthest point plus its own clearance.
     wide = way_out(position, centroid, keepout, np.array([0.35, 0.6]))
-    assert np.linalg.norm((position + wide - centroid)[:2]) == pytest.approx(0.85 + 0.6)
+    assert np.linalg.norm((position + wide - centroid)[:2]) == pytest.approx(0.85 + 0.6 + 0.01)
     # Over the axis any way is out; a stray keep-out point 9 m away does not send it across the lab.
     over = way_out(centroid.copy(), centroid, keepout[1:], 0.35)
-    assert over[0] == pytest.approx(radius)
+    assert over[0] == pytest.approx(radius + 0.01)
     stray = np.vstack([keepout, centroid + np.array([9.0, 0.0, 0.0])])
     far = way_out(centroid + np.array([0.5, 0.0, 0.0]), centroid, stray, 0.35)
-    assert far[0] == pytest.approx(LANDING_RADIUS_LIMIT_M - 0.5)
+    assert far[0] == pytest.approx(LANDING_RADIUS_LIMIT_M - 0.5 + 0.01)
     assert landing_move(centroid, centroid, np.zeros((0, 3)), 0.35) == ClearBelow()
     assert landing_move(np.full(3, np.nan), centroid, keepout, 0.35) == ClearBelow()
 

@@ -27,7 +27,16 @@ from tests.apf.test_mission import PORT, Script, goes
 
 pytestmark = pytest.mark.integration
 
-FEATURES = ("panel_guard", "clear_before_landing", "chaser_filter", "drift_check", "camera_fusion", "moving_ports")
+FEATURES = (
+    "panel_guard",
+    "clear_before_landing",
+    "chaser_filter",
+    "dock_check_at_face",
+    "drift_check",
+    "camera_fusion",
+    "moving_ports",
+    "final_approach",
+)
 
 
 def test_the_setting_is_read_from_env_and_flags_and_paper_turns_the_additions_off_in_one_place() -> None:
@@ -144,4 +153,4 @@ def test_the_service_reports_which_additions_run(caplog: pytest.LogCaptureFixtur
 def test_model_settings_other_than_the_chaser_filter_are_the_paper_s_own() -> None:
     custom = ModelSettings(inflation=1.5, mirror="always", chaser_exclusion_m=0.3)
     paper = GuidanceSettings(model=custom, guidance="paper")
-    assert paper.model == ModelSettings(inflation=1.5, mirror="always", chaser_exclusion_m=0.0)
+    assert paper.model == ModelSettings(inflation=1.5, mirror="always", chaser_exclusion_m=0.0, check_at_face=False)

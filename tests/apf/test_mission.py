@@ -17,7 +17,8 @@ from services.apf.integrate import CommandSettings
 from services.apf.mission import MissionSettings
 from tests.apf.scene import chaser_states, header, mockup_observation, status
 
-PORT = np.array([0.4375, 0.0, 0.0])
+PORT = np.array([0.25, 0.0, 0.0])
+"""The +x docking port as the check measures it: the body face centre (ModelSettings.check_at_face)."""
 FAR = {"d1": (2.0, 0.0, -0.5), "d2": (-2.0, 0.5, -0.5), "d3": (0.5, -2.0, -1.0)}
 
 
@@ -101,10 +102,10 @@ def test_docking_freezes_the_others_then_lands_the_docked_chaser() -> None:
     out = script.step()  # n_dock = 2 (paper preset)
     assert script.phase("d1") == "docked"
     assert [e.chaser_id for e in script.events(Docked)] == ["d1"]
-    # Docked 0.74 m from the target's axis, inside the 1.21 m circle its panel tips sweep (with the
+    # Docked 0.55 m from the target's axis, inside the 1.21 m circle its panel tips sweep (with the
     # clearance): it flies out along +x before it lands, straight down, past where any part can be.
     departure = goes(out)["d1"]
-    assert departure.x_cm == round((np.hypot(0.15, 0.85) + 0.35 - 0.7375) * 100)
+    assert departure.x_cm == round((np.hypot(0.15, 0.85) + 0.35 + 0.01 - (PORT[0] + 0.3)) * 100)
     assert departure.y_cm == departure.z_cm == 0
     assert not any(isinstance(c.action, Land) for c in out.commands)
     assert {"d2", "d3"} <= set(goes(out)), "the others move again at once"

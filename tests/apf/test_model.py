@@ -54,6 +54,10 @@ def test_hand_made_observation_gives_the_nodes_by_hand() -> None:
 def test_mockup_ports_sit_on_the_x_axis_from_the_measured_body_depth() -> None:
     model = build_target_model([mockup_observation()])
     np.testing.assert_allclose(model.ports, [[0.4375, 0, 0], [-0.4375, 0, 0]])
+    # The docking check measures at the face centres, where the dock is; the paper's at the inflated nodes.
+    np.testing.assert_allclose(model.dock_ports, [[0.25, 0, 0], [-0.25, 0, 0]])
+    paper_check = build_target_model([mockup_observation()], settings=ModelSettings(check_at_face=False))
+    np.testing.assert_allclose(paper_check.dock_ports, paper_check.ports)
     assert len(model.repulsive) == 2 * 4 * 5  # two panels, antenna, thruster; seen + mirrored
     # Inflation: every node is 1.75 times as far from the centroid as the raw point.
     raw = build_target_model([mockup_observation()], settings=ModelSettings(inflation=1.0))

@@ -13,7 +13,7 @@ from services.apf.drift import DriftSettings
 from services.apf.field_step import compute_commands
 from services.apf.guidance import Guidance, GuidanceSettings
 from services.apf.mission import MissionSettings
-from services.apf.model import build_target_model
+from services.apf.model import ModelSettings, build_target_model
 from services.apf.motion import REST_ATTITUDE, MotionEstimate
 from services.apf.ports import PortPlanner, PortSettings, body_pose
 from services.apf.state import Mission, Snapshot
@@ -38,9 +38,19 @@ def test_the_ports_sit_on_the_body_s_x_faces_as_it_will_be_when_the_command_land
     expected = [INFLATION * 0.25 * np.array([math.cos(a), math.sin(a), 0.0]) for a in np.radians([45.0, 225.0])]
     np.testing.assert_allclose(model.ports, expected, atol=1e-9)
     np.testing.assert_allclose(model.port_normals, np.array(expected) / (INFLATION * 0.25), atol=1e-9)
-    # The docking check's ports are where the body is at the check (30 + 5 deg), not at the command.
-    checked = [INFLATION * 0.25 * np.array([math.cos(a), math.sin(a), 0.0]) for a in np.radians([35.0, 215.0])]
+    # The docking check's ports are on the body's faces (not inflated) where the body is at the check
+    # (30 + 5 deg), not at the command.
+    checked = [0.25 * np.array([math.cos(a), math.sin(a), 0.0]) for a in np.radians([35.0, 215.0])]
     np.testing.assert_allclose(model.dock_ports, checked, atol=1e-9)
+    at_node = build_target_model(
+        [mockup_observation()],
+        np.zeros(3),
+        pose=pose,
+        body_frame_half_m=HALF,
+        views=None,
+        settings=ModelSettings(check_at_face=False),
+    )
+    np.testing.assert_allclose(at_node.dock_ports, INFLATION * np.array(checked), atol=1e-9)
     # Over the final approach (3 s at 10 deg/s) a port at 0.44 m moves 0.23 m.
     np.testing.assert_allclose(pose.port_motion_m, 2 * INFLATION * 0.25 * math.sin(math.radians(15.0)), rtol=1e-9)
 

@@ -84,7 +84,7 @@ def test_service_turns_inputs_into_commands_events_records_and_a_plot(tmp_path: 
     lab = f"t{uuid.uuid4().hex[:8]}"
     clock = ManualClock()
     config = ApfConfig(lab=lab, instance="t", plot_dir=str(tmp_path), chaser_ids=["d1", "d2"], health_period_s=0.2)
-    near_port = {"d1": (0.8, 0.0, 0.0), "d2": (-1.8, 0.4, -0.5)}
+    near_port = {"d1": (0.6, 0.0, 0.0), "d2": (-1.8, 0.4, -0.5)}
     with (
         ServiceContext.open("apf", config, clock=clock) as service_ctx,
         ServiceContext.open("tester", RuntimeConfig(lab=lab, instance="x")) as ctx,
