@@ -15,6 +15,7 @@ import numpy as np
 
 from schemas.common import Header
 from schemas.frames import WORLD_TO_APF
+from schemas.mission import Docked
 from schemas.tello import DroneCommand
 from schemas.tracker import ChaserStates, RigidBodyState
 from schemas.vision import Detection, TargetObservation, TargetPoint
@@ -27,6 +28,7 @@ from services.tracker_bridge.natnet.frame import FrameOfData, FrameSuffix
 from services.vision.localise import Extrinsics
 from sim.camera.depth_model import D435I_SIGMA_PER_M2
 from sim.camera.geometry import RECOMMENDED_CAMERA_POSITION_M, CameraPose
+from sim.campaign.judge import DockingJudge
 from sim.campaign.labsetup import (
     CAMERA_RATE_HZ,
     DEPTH_BIAS_M,
@@ -261,6 +263,7 @@ def run_closed_loop(
     settings = GuidanceSettings(mission=mission, guidance=guidance_mode, **extra)  # type: ignore[arg-type]
     guidance = Guidance(settings, itertools.count(1))
     truth = TruthRecorder(world)
+    judge = DockingJudge(world, cycle_s=mission.cycle_s)
     faults = {f.kind: f.drone for f in scenario.faults}
     if "imu" in faults:
         drones[faults["imu"]].faults.imu_drift_mps = IMU_DRIFT_MPS
@@ -286,6 +289,7 @@ def run_closed_loop(
         now += STEP_S
         steps += 1
         truth.sample()
+        judge.sample()
         radio.step(now)
         for reply in radio.take_replies():
             guidance.on_reply(reply, now)
@@ -339,6 +343,9 @@ def run_closed_loop(
         if mocap is None:
             guidance.on_chasers(track(world, rng, now, ghost), now)
         out = guidance.cycle(now)
+        for event in out.events:
+            if isinstance(event, Docked):
+                judge.on_docked(event.chaser_id, preset)
         commands = out.commands
         next_cycle += cycle_s
     # The last cycle's commands (the mission's last landings) still fly; the truth watches them down.
@@ -347,4 +354,6 @@ def run_closed_loop(
     while any(drone.flying for drone in drones.values()) and world.time_s < landed_by:
         advance()
     now -= started_s
-    return build_result(scenario, guidance.summary, truth, sim_duration_s=now, wall_s=0.0, missing_reason="time limit")
+    return build_result(
+        scenario, guidance.summary, truth, judge=judge, sim_duration_s=now, wall_s=0.0, missing_reason="time limit"
+    )

@@ -1,4 +1,5 @@
-"""The campaign's outputs: a table like the paper's Table 2, summary.json, Monte Carlo statistics."""
+"""The campaign's outputs: a table like the paper's Table 2, summary.json, Monte Carlo statistics; every
+outcome in them is the truth judge's (sim.campaign.judge), with guidance's own word counted beside it."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ import statistics
 from collections.abc import Sequence
 from pathlib import Path
 
+from sim.campaign.judge import percentiles
 from sim.campaign.motion import NO_ESTIMATE
 from sim.campaign.runner import TestResult
 from sim.campaign.scenarios import rates_label
@@ -67,6 +69,26 @@ def comparison(results: Sequence[TestResult]) -> dict:
             all(d.outcome in ("docked", "inspection_orbit") for d in r.drones) for r in results
         ),
         "paper_tests_without_failure": paper_ok if paper_tests else None,
+    }
+
+
+def truth_summary(results: Sequence[TestResult]) -> dict:
+    """Guidance's word against the truth's: chasers docked by each, every disagreement per test, and the
+    world at guidance's docks (true stand-off from the face, distance to the port, approach speed)."""
+    drones = [d for r in results for d in r.drones]
+    docks = [d.truth for d in drones if d.truth is not None]
+    per_test = {str(r.test): r.disagreements() for r in results}
+    return {
+        "docked_by_guidance": sum(d.guidance_outcome == "docked" for d in drones),
+        "docked_by_truth": sum(d.outcome == "docked" for d in drones),
+        "disagreements": {
+            "count": sum(len(v) for v in per_test.values()),
+            "per_test": {test: v for test, v in per_test.items() if v},
+        },
+        "crashes": sum(bool(d.crash) for d in drones),
+        "standoff_m": percentiles(t.standoff_m for t in docks),
+        "distance_to_port_m": percentiles(t.distance_m for t in docks),
+        "approach_speed_mps": percentiles(t.speed_mps for t in docks),
     }
 
 
@@ -141,7 +163,22 @@ def format_table(results: Sequence[TestResult]) -> str:
     lines.append(f"per test: {c['tests_without_failure']} of {c['tests']} without a failed chaser")
     if c["paper_tests_without_failure"] is not None:
         lines[-1] += f"; paper: {c['paper_tests_without_failure']} of {c['tests']}"
+    lines.append(truth_line(truth_summary(results)))
     return "\n".join(lines)
+
+
+def truth_line(truth: dict) -> str:
+    """The table's last line: outcomes are the truth's, and how far guidance's own count differs."""
+    standoff = truth["standoff_m"]
+    text = (
+        f"outcomes judged by the truth: {truth['docked_by_truth']} docked by the truth, "
+        f"{truth['docked_by_guidance']} by guidance, {truth['disagreements']['count']} disagreements, "
+        f"{truth['crashes']} crashes"
+    )
+    if standoff["p50"] is not None:
+        text += f"; true stand-off at guidance's docks p50 / p95 / max {standoff['p50']:.2f} / "
+        text += f"{standoff['p95']:.2f} / {standoff['max']:.2f} m"
+    return text
 
 
 def write_summary(path: Path, results: Sequence[TestResult], extra: dict | None = None) -> dict:
@@ -152,6 +189,7 @@ def write_summary(path: Path, results: Sequence[TestResult], extra: dict | None 
         "test_success_rate": round(test_success_rate(results), 4),
         "comparison": comparison(results),
         "contacts": sum(len(r.contacts) for r in results),
+        "truth": truth_summary(results),
         **(extra or {}),
     }
     path.write_text(json.dumps(summary, indent=2) + "\n")
@@ -183,6 +221,7 @@ def monte_carlo_stats(results: Sequence[TestResult]) -> dict:
             "max": round(max(times), 2) if times else None,
         },
         "failure_reasons": failures,
+        "truth": truth_summary(results),
     }
 
 

@@ -2,8 +2,9 @@
 processes on the same Zenoh bus (peer mode, loopback), real Tello UDP, real NatNet, real RGB-D frames.
 
 The campaign is the lab's operator: it sets the scenario up, waits for every service's liveliness
-token, lets simulated time run, starts the mission with MissionControl, and takes the outcome from
-the APF's MissionSummary, judged against the world's truth (separations, contacts).
+token, lets simulated time run, starts the mission with MissionControl, and scores every chaser from the
+world's truth: what the APF's MissionSummary says is kept beside it, and a dock counts only when the truth
+judge (sim.campaign.judge) agrees; separations, contacts and crashes are the world's too.
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ import math
 import threading
 import time
 import uuid
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -25,6 +26,7 @@ from schemas.vision import TargetObservation
 from services.common.config import RuntimeConfig, env_for, replace_config
 from services.tracker_bridge.config import TrackerConfig
 from sim.camera.frontend import SyntheticCamera
+from sim.campaign.judge import CrashRecord, DockingJudge, DockTruth, first_crashes, judged_outcome
 from sim.campaign.labsetup import TRACKER_SETTINGS, LabWorld, addresses, build_lab, lab_cameras
 from sim.campaign.motion import MotionRecorder, TargetTruth
 from sim.campaign.processes import ServiceProcess, ServiceSet
@@ -67,10 +69,27 @@ class CampaignOptions:
 class DroneResult:
     id: str
     outcome: str
+    """By the truth: docked only when guidance said so and the world agrees (sim.campaign.judge)."""
     reason: str = ""
     time_to_dock_s: float | None = None
     min_sep_m: float | None = None
     min_panel_m: float | None = None
+    guidance_outcome: str = ""
+    """What the APF's MissionSummary said (empty: as `outcome`, for results built by hand)."""
+    guidance_reason: str = ""
+    truth: DockTruth | None = None
+    """The world at guidance's Docked event, None when guidance never docked this chaser."""
+    crash: str = ""
+    """What the chaser crashed into, if it did (a crash after its dock leaves it docked)."""
+
+    @property
+    def disagrees(self) -> bool:
+        """Guidance says docked, the truth does not."""
+        return self.guidance_outcome == "docked" and self.outcome != "docked"
+
+    def to_json(self) -> dict:
+        out = {k: v for k, v in vars(self).items() if k != "truth"}
+        return {**out, "truth": self.truth.to_json() if self.truth is not None else None}
 
 
 @dataclass
@@ -113,7 +132,8 @@ class TestResult:
             "layout": self.layout,
             "yaw_dps": self.yaw_dps,
             "faults": self.faults,
-            "drones": [vars(d) for d in self.drones],
+            "drones": [d.to_json() for d in self.drones],
+            "disagreements": self.disagreements(),
             "contacts": self.contacts,
             "sim_duration_s": round(self.sim_duration_s, 2),
             "wall_s": round(self.wall_s, 2),
@@ -135,6 +155,14 @@ class TestResult:
     @property
     def tumbling(self) -> bool:
         return self.pitch_dps != 0.0 or self.roll_dps != 0.0
+
+    def disagreements(self) -> list[dict]:
+        """Every chaser guidance calls docked and the truth does not, with the truth's reason."""
+        return [
+            {"drone": d.id, "guidance": d.guidance_outcome, "truth": d.outcome, "reason": d.reason}
+            for d in self.drones
+            if d.disagrees
+        ]
 
 
 def input_age_summary(observation_ages_s: list[float], mocap_ages_s: list[float]) -> dict:
@@ -302,6 +330,10 @@ class TestRun:
         self.services: ServiceSet | None = None
         self.lab = None
         self.events: list[str] = []
+        self.judge: DockingJudge | None = None
+        """Scores each Docked from the lab's world as it arrives (set by run_test with the lab)."""
+        self.preset = "paper"
+        """The docking preset the mission was started with: the range and hold the judge applies."""
 
     def on_event(self, message: MissionEvent, _key: str) -> None:
         event = message.event
@@ -310,6 +342,9 @@ class TestRun:
             self.events.append(f"{event.chaser_id}: {event.previous} -> {event.phase} {event.reason}".rstrip())
         elif isinstance(event, Docked):
             self.docked[event.chaser_id] = event
+            if self.judge is not None and self.lab is not None:
+                with self.lab.lock:  # the world as it stands when guidance's word arrives
+                    self.judge.on_docked(event.chaser_id, self.preset)
         elif isinstance(event, Failed):
             self.failures[event.chaser_id] = event.reason
         elif isinstance(event, MissionSummary):
@@ -432,6 +467,9 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
     run.lab = lab
     truth = TruthRecorder(lab.world)
     lab.step_hooks.append(truth.sample)
+    judge = DockingJudge(lab.world)
+    lab.step_hooks.append(judge.sample)
+    run.judge, run.preset = judge, options.preset
     motion = MotionRecorder(TargetTruth(lab.world.target, lab.world.time_s))
     services = ServiceSet([] if options.external_services else service_plan(lab_name, test_dir, options))
     run.services = services
@@ -506,7 +544,7 @@ def run_test(scenario: Scenario, options: CampaignOptions, run: TestRun | None =
             rates.close()
         services.stop()
         lab.close()
-    result = _result(scenario, run, truth, error, time.monotonic() - started)
+    result = _result(scenario, run, truth, judge, error, time.monotonic() - started)
     result.cameras = camera_rates
     result.target_motion = motion.summary()
     if motion.start_s is not None:
@@ -543,11 +581,14 @@ def _wait_until_down(lab: SimLab) -> None:
         lab.clock.sleep(0.2)
 
 
-def _result(scenario: Scenario, run: TestRun, truth: TruthRecorder, error: str, wall_s: float) -> TestResult:
+def _result(
+    scenario: Scenario, run: TestRun, truth: TruthRecorder, judge: DockingJudge, error: str, wall_s: float
+) -> TestResult:
     return build_result(
         scenario,
         run.summary,
         truth,
+        judge=judge,
         sim_duration_s=run.sim_time_s,
         wall_s=wall_s,
         error=error,
@@ -562,22 +603,35 @@ def build_result(
     *,
     sim_duration_s: float,
     wall_s: float,
+    judge: DockingJudge,
     error: str = "",
     missing_reason: str = "no summary",
+    crashes: Iterable[CrashRecord] = (),
 ) -> TestResult:
-    """A test's result: outcomes from the APF's summary, separations and contacts from the truth."""
+    """A test's result judged by the truth: what the APF's summary says is kept as guidance's word, the
+    outcome is the judge's (a dock the world does not confirm, or any crash before it, fails the chaser);
+    separations and contacts are the truth recorder's. `crashes`: the world's crash records."""
     outcomes = {c.chaser_id: c for c in summary.chasers} if summary else {}
+    crashed = first_crashes(crashes)
     drones = []
     for drone_id in DRONE_IDS:
-        outcome = outcomes.get(drone_id)
+        said = outcomes.get(drone_id)
+        guidance_outcome = said.outcome if said else "unfinished"
+        guidance_reason = said.reason if said else missing_reason
+        dock, crash = judge.docks.get(drone_id), crashed.get(drone_id)
+        outcome, reason = judged_outcome(guidance_outcome, guidance_reason, dock, crash)
         drones.append(
             DroneResult(
                 id=drone_id,
-                outcome=outcome.outcome if outcome else "unfinished",
-                reason=outcome.reason if outcome else missing_reason,
-                time_to_dock_s=_rounded(outcome.time_to_dock_s) if outcome else None,
+                outcome=outcome,
+                reason=reason,
+                time_to_dock_s=_rounded(said.time_to_dock_s) if said and outcome == "docked" else None,
                 min_sep_m=_rounded(truth.min_pair_m.get(drone_id)),
                 min_panel_m=_rounded(truth.min_panel_m.get(drone_id)),
+                guidance_outcome=guidance_outcome,
+                guidance_reason=guidance_reason,
+                truth=dock,
+                crash=crash.what if crash is not None else "",
             )
         )
     return TestResult(

@@ -76,7 +76,7 @@ def report_table_2(
 ) -> None:
     """Print the results table and the pace, and write summary.json."""
     extra = table_2_extra(results, lab_world, guidance=guidance, rate=rate, preset=preset, seed=seed, wall_s=wall_s)
-    print(f"world {lab_world.kind}, guidance {guidance}, rate {rate:g}x")
+    print(f"world {lab_world.kind}, guidance {guidance}, rate {rate:g}x, preset {preset}: outcomes judged by the truth")
     print(format_table(results))
     write_summary(out / "summary.json", results, extra)
     # The lab slows below the asked rate where the machine cannot keep up (sim/lab.py): say so.
