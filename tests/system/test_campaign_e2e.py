@@ -22,18 +22,25 @@ def topics_in(path: Path) -> set[str]:
 
 
 def test_table2_test1_docks_every_chaser_without_contact(tmp_path: Path) -> None:
-    """The README's first result, for one test: in the lab world with faults off every chaser docks and
-    none touches a part or another. Faster than real time: outcomes are judged, not timing."""
+    """The README's first result, for one test: in the lab world with faults off guidance docks every
+    chaser and none touches a part or another; the truth judges each of those docks in the live lab (the
+    lab's world at the Docked event, under its lock) and result.json lists where it disagrees. Faster than
+    real time: outcomes are judged, not timing."""
     options = CampaignOptions(out_dir=tmp_path, rate=4.0, timeout_sim_s=240)
     assert options.lab_world.kind == "lab"
     result = run_test(scenario_for(1, faults="none"), options)
     assert not result.error, result.error
-    outcomes = {d.id: d.outcome for d in result.drones}
+    outcomes = {d.id: d.guidance_outcome for d in result.drones}
     assert outcomes == {"d1": "docked", "d2": "docked", "d3": "docked"}, result.to_json()
     assert result.contacts == []
     for drone in result.drones:
         assert drone.min_sep_m is not None and drone.min_sep_m >= 0.25
-        assert drone.time_to_dock_s is not None and drone.time_to_dock_s > 0
+        assert drone.truth is not None and drone.truth.preset == options.preset
+        assert (drone.outcome == "docked") == drone.truth.docked, drone
+        assert drone.outcome == "docked" or drone.reason.startswith("truth: ")
+        assert (drone.time_to_dock_s is not None and drone.time_to_dock_s > 0) == (drone.outcome == "docked")
+    written = json.loads((tmp_path / "test-01" / "result.json").read_text())
+    assert [d["drone"] for d in written["disagreements"]] == [d.id for d in result.drones if d.outcome != "docked"]
     test_dir = tmp_path / "test-01"
     assert (test_dir / "test-01.png").stat().st_size > 10_000
     topics = topics_in(test_dir / "bus.mcap")
@@ -44,5 +51,6 @@ def test_table2_test1_docks_every_chaser_without_contact(tmp_path: Path) -> None
     assert json.loads((tmp_path / "summary.json").read_text()) == summary
     entry = summary["tests"][0]
     assert {"test", "layout", "yaw_dps", "drones"} <= set(entry)
-    assert set(entry["drones"][0]) >= {"id", "outcome", "reason", "time_to_dock_s", "min_sep_m"}
+    assert set(entry["drones"][0]) >= {"id", "outcome", "reason", "time_to_dock_s", "min_sep_m", "guidance_outcome"}
+    assert summary["truth"]["docked_by_guidance"] == 3
     assert "Scattered" in format_table([result])

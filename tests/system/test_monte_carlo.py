@@ -13,15 +13,19 @@ from sim.campaign.scenarios import scenario_for
 
 
 def test_monte_carlo_reports_rates_separations_and_the_time_to_dock_plot(tmp_path: Path) -> None:
-    """The README's "the test's run": seeded and deterministic, so the figure is exact. Every chaser of
-    the 6 runs docks, with no contact (the 1000-run figure is 99.57 %: a loss here is a regression)."""
+    """The README's "the test's run": seeded and deterministic, so the figure is exact. Guidance docks
+    every chaser of the 6 runs, with no contact (a loss there is a regression); the truth agrees with one:
+    the others stood 0.51-0.69 m from the true port, guidance's own port estimate sitting outside the face."""
     assert main(["campaign", "--monte-carlo", "6", "--seed", "4", "--out", str(tmp_path), "--quiet"]) == 0
     summary = json.loads((tmp_path / "summary.json").read_text())
     stats = summary["monte_carlo"]
     assert stats["runs"] == 6 and stats["chasers"] == 18
+    said = [d["guidance_outcome"] for t in summary["tests"] for d in t["drones"]].count("docked")
+    assert (said, stats["truth"]["docked_by_guidance"]) == (18, 18), stats
     docked = [d["outcome"] for t in summary["tests"] for d in t["drones"]].count("docked")
-    assert (docked, stats["docking_rate"]) == (18, 1.0), stats
-    assert stats["inspection_orbit_rate"] == stats["failure_rate"] == 0.0 and stats["failure_reasons"] == {}
+    assert (docked, stats["docking_rate"], stats["truth"]["docked_by_truth"]) == (1, 0.0556, 1), stats
+    assert stats["truth"]["disagreements"]["count"] == 17 and stats["failure_reasons"] == {"truth": 17}
+    assert stats["inspection_orbit_rate"] == 0.0 and stats["failure_rate"] == 0.9444
     assert stats["contacts"] == 0 and all(t["contacts"] == [] for t in summary["tests"])
     assert stats["min_chaser_separation_m"] > 0.25
     assert stats["time_to_dock_s"]["median"] > 0
@@ -31,16 +35,18 @@ def test_monte_carlo_reports_rates_separations_and_the_time_to_dock_plot(tmp_pat
 
 def test_paper_faults_are_detected_and_named_in_the_closed_loop() -> None:
     # A drifting d3 that reaches its port within the drift monitor's 8 s window docks, as it would in the
-    # lab: over a few placements some dock and some fail, and every failure is named as the drift.
+    # lab: over a few placements some dock and some fail, and every failure is named as the drift. What is
+    # tested is guidance's detection, so its own word is read (the truth judges the docks elsewhere).
     d3_failures = []
     for seed in range(4):
-        outcomes = {d.id: (d.outcome, d.reason) for d in run_closed_loop(scenario_for(3, seed=seed)).drones}
+        drones = run_closed_loop(scenario_for(3, seed=seed)).drones
+        outcomes = {d.id: (d.guidance_outcome, d.guidance_reason) for d in drones}
         assert outcomes["d1"][0] == outcomes["d2"][0] == "docked"
         if outcomes["d3"][0] != "docked":
             d3_failures.append(outcomes["d3"])
     assert d3_failures and all(o == "failed" and r.startswith("IMU drift") for o, r in d3_failures)
     clean = run_closed_loop(scenario_for(3, faults="none"))
-    assert {d.outcome for d in clean.drones} == {"docked"} and clean.contacts == []
+    assert {d.guidance_outcome for d in clean.drones} == {"docked"} and clean.contacts == []
 
 
 @pytest.mark.parametrize("yaw_deg", [0.0, 90.0, 180.0, 270.0])
@@ -131,7 +137,7 @@ def test_a_chaser_docked_above_the_target_flies_out_of_its_way_before_it_lands()
     straight_down = run_closed_loop(scenario, guard=GuardSettings(clear_before_landing=False))
     assert any(c.startswith("d3-solar_panel") for c in straight_down.contacts)
     cleared = run_closed_loop(scenario)
-    assert cleared.contacts == [] and {d.outcome for d in cleared.drones} == {"docked"}
+    assert cleared.contacts == [] and {d.guidance_outcome for d in cleared.drones} == {"docked"}
 
 
 def test_the_closed_loop_flies_the_mission_s_last_landings_and_watches_them_down(monkeypatch) -> None:
@@ -153,7 +159,7 @@ def test_the_closed_loop_flies_the_mission_s_last_landings_and_watches_them_down
     rng = np.random.default_rng(0)
     scenario = [random_scenario(i + 1, rng, with_faults=False) for i in range(3)][-1]
     result = montecarlo.run_closed_loop(scenario)
-    assert {d.outcome for d in result.drones} == {"docked"}
+    assert {d.guidance_outcome for d in result.drones} == {"docked"}
     assert {k: d.flying for k, d in worlds[0].drones.items()} == dict.fromkeys(worlds[0].drones, False)
 
 

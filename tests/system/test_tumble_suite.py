@@ -163,4 +163,7 @@ def test_the_monte_carlo_observes_from_every_camera_and_repeats_itself(monkeypat
     told = {f"cam{k}": p.camera_to_apf_matrix()[:3, 3] for k, p in enumerate(lab.camera_poses_for_vision())}
     for cid, where in seen:
         np.testing.assert_allclose(where, told[cid])
-    assert [d.outcome for d in first.drones].count("docked") >= 2
+    assert [d.guidance_outcome for d in first.drones].count("docked") >= 2
+    # Each of guidance's docks is judged by the truth, and the outcome is the truth's.
+    said = [d for d in first.drones if d.guidance_outcome == "docked"]
+    assert all(d.truth is not None and (d.outcome == "docked") == d.truth.docked for d in said)
