@@ -606,13 +606,14 @@ def build_result(
     judge: DockingJudge,
     error: str = "",
     missing_reason: str = "no summary",
-    crashes: Iterable[CrashRecord] = (),
+    crashes: Iterable[CrashRecord] | None = None,
 ) -> TestResult:
     """A test's result judged by the truth: what the APF's summary says is kept as guidance's word, the
     outcome is the judge's (a dock the world does not confirm, or any crash before it, fails the chaser);
-    separations and contacts are the truth recorder's. `crashes`: the world's crash records."""
+    separations and contacts are the truth recorder's. `crashes`: crash records (None: the truth recorder's
+world's, `World.crashes`)."""
     outcomes = {c.chaser_id: c for c in summary.chasers} if summary else {}
-    crashed = first_crashes(crashes)
+    crashed = first_crashes(truth.crashes if crashes is None else crashes)
     drones = []
     for drone_id in DRONE_IDS:
         said = outcomes.get(drone_id)

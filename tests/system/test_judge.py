@@ -17,6 +17,7 @@ from sim.campaign.report import format_table, monte_carlo_stats, write_summary
 from sim.campaign.runner import build_result
 from sim.campaign.scenarios import scenario_for
 from sim.campaign.truth import TruthRecorder
+from sim.collision import Crash as WorldCrash
 from sim.world import Target, World
 
 FACE_X_M = 0.25
@@ -224,3 +225,11 @@ def test_the_monte_carlo_judges_every_dock_guidance_reports() -> None:
     assert said and all(d.truth is not None and d.truth.preset == "newer" for d in said)
     assert all((d.outcome == "docked") == d.truth.docked for d in said)  # type: ignore[union-attr]
     assert all(d.truth is None for d in result.drones if d.guidance_outcome != "docked")
+
+
+def test_without_crash_records_the_result_reads_the_world_s_own() -> None:
+    # The campaign and the Monte Carlo pass none: a crash the world recorded must still fail the chaser.
+    world, truth, judge = _three_docks()
+    world.crashes.append(WorldCrash(time_s=1.0, drone_id="d3", what="solar_panel", speed_mps=0.4))
+    result = build_result(scenario_for(1), _summary("d1", "d2", "d3"), truth, judge=judge, sim_duration_s=9, wall_s=0)
+    assert (result.drones[2].outcome, result.drones[2].reason) == ("failed", "crash: solar_panel")
