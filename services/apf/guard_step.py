@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 
 from schemas.mission import Event
-from schemas.tello import GO_SPEED_MAX_CMPS, Go
-from services.apf.guard import HOLD, GuardSettings, guard_commands
+from schemas.tello import GO_MIN_MOVE_CM, GO_SPEED_MAX_CMPS, Go
+from services.apf.guard import HOLD, RETREAT, GuardSettings, guard_commands
 from services.apf.integrate import go_axes_cm
 from services.apf.mission import ChaserProgress, MissionSettings, note_stuck
 from services.apf.model import TargetModel
@@ -27,16 +27,19 @@ def plan_guard(
     planned_m: np.ndarray,
     yaw_rad: np.ndarray,
     guard: GuardSettings,
-    final_rows: np.ndarray | None = None,
+    final_normals: np.ndarray | None = None,
     final_clearance_m: tuple[float, float, float] = (0.0, 0.0, 0.0),
 ) -> tuple[np.ndarray, np.ndarray]:
     """(verdict (N,), displacement (N, 3) to fly instead) for the planned moves (guard_commands).
 
-    final_rows (N,): chasers on their final approach or docking (final_approach.plan_leg), judged with
-    final_clearance_m, (panels, body, own), the first two at most the guard's own: their moves are
-    measured legs to a stand-off in front of a docking face, not the field's pull towards the body's
-    centre that the guard's clearances stand against; keep-out points within `own` of such a chaser are
-    taken for the chaser itself."""
+    final_normals (N, 3): for each chaser on its final approach or docking (final_approach.plan_leg) the
+    outward normal of its port, NaN rows for the others. Those chasers are judged with final_clearance_m,
+    (panels, body, own), the first two at most the guard's own: their moves are measured legs to a
+    stand-off in front of a docking face, not the field's pull towards the body's centre that the guard's
+    clearances stand against; keep-out points within `own` of such a chaser are taken for the chaser
+    itself. One of them that must step away backs out along its port's normal, the way it came in: in front
+    of the face the nearest keep-out point may lie between it and the camera (a detection's corner on the
+    chaser's own image), and stepping away from that point would take it into the body."""
     keepout, clearance = keepout_of(model, guard)
     # Near the target the port is the goal: a diverted chaser slides round the body towards it.
     goals = positions + planned_m
@@ -45,7 +48,10 @@ def plan_guard(
         nearest = np.linalg.norm(positions[finite, None, :] - model.ports[None, :, :], axis=2).argmin(axis=1)
         goals[finite] = model.ports[nearest]
     verdict, instead = guard_commands(positions, planned_m, keepout, guard, clearance, goals, yaw_rad)
-    if final_rows is not None and final_rows.any():
+    final_rows = (
+        np.zeros(len(positions), dtype=bool) if final_normals is None else np.isfinite(final_normals).all(axis=1)
+    )
+    if final_rows.any():
         panels_m, body_m, own_m = final_clearance_m
         docking = clearance.copy()
         docking[: len(model.keepout)] = min(panels_m, guard.clearance_m)
@@ -65,6 +71,8 @@ def plan_guard(
                 yaw_rad[k : k + 1],
             )
             verdict[k], instead[k] = v[0], i[0]
+            if verdict[k] == RETREAT:
+                instead[k] = final_normals[k] * (GO_MIN_MOVE_CM / 100.0)
     return verdict, instead
 
 

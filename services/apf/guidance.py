@@ -379,7 +379,7 @@ class Guidance:
         )
         nodes = self._port_nodes(model, snapshot)
         plan = plan_field(model, snapshot, dt, yaw, commandable, self.settings, nodes)
-        holding, on_final = self._final_approach(model, snapshot, commandable, yaw, plan)
+        holding, final_normals = self._final_approach(model, snapshot, commandable, yaw, plan)
         final = self.settings.final
         verdict, instead = plan_guard(
             model,
@@ -387,7 +387,7 @@ class Guidance:
             plan.planned,
             yaw,
             self.settings.guard,
-            on_final,
+            final_normals,
             (final.panel_clearance_m, final.body_clearance_m, final.own_image_m),
         )
         for k, cid in enumerate(ids):
@@ -410,17 +410,19 @@ class Guidance:
     ) -> tuple[np.ndarray, np.ndarray]:
         """Replace the field's move of each commandable chaser near a free fixed port by its final-approach
         leg (final_approach.plan_leg), before the guard judges the moves; ((N,) where it holds, (N,) where
-        it is on its final approach)."""
+        the outward normal of the port each chaser on its final approach or docking flies to, NaN rows for the
+        others)."""
         n = len(snapshot.ids)
-        holding, on_final = np.zeros(n, dtype=bool), np.zeros(n, dtype=bool)
+        holding, normals = np.zeros(n, dtype=bool), np.full((n, 3), np.nan)
         if not self.settings.final.enabled or model.moving_ports:
-            return holding, on_final
+            return holding, normals
         free = [port not in self._mission.occupied for port in range(len(model.dock_ports))]
         for k, cid in enumerate(snapshot.ids):
             phase = self._mission.chasers[cid].phase
-            if phase == "docking":
-                # Held at its stand-off while the check counts: the guard must not push it back out.
-                on_final[k] = True
+            port = self._mission.chasers[cid].dock_port
+            if phase == "docking" and port is not None and port < len(model.port_normals):
+                # Held at its stand-off while the check counts: the guard judges it as on the way in.
+                normals[k] = model.port_normals[port]
                 continue
             if not commandable[k] or phase not in ("approaching", "inspection_orbit"):
                 continue
@@ -429,7 +431,7 @@ class Guidance:
             )
             if leg is None:
                 continue
-            on_final[k] = True
+            normals[k] = model.port_normals[leg.port]
             if leg.go is None:
                 holding[k] = True
                 plan.has_command[k] = False
@@ -438,7 +440,7 @@ class Guidance:
             plan.commands[k] = leg.go
             plan.has_command[k] = True
             plan.planned[k] = apf_move_m(float(yaw[k]), np.asarray(leg.go[:3], dtype=np.float64))
-        return holding, on_final
+        return holding, normals
 
     def _port_nodes(self, model: TargetModel, snapshot: Snapshot) -> np.ndarray | None:
         """Moving ports: each approaching chaser's own node (ports.PortPlanner); None: the paper's field."""
