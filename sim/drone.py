@@ -31,8 +31,16 @@ The lab's realism (`lab_drone_params`, `lab_link_params`, `Downwash`), all off i
   commanded speed and the hover sinks by `hover_sag_at_empty_m` d^2 (the pack's voltage knee makes both
   grow towards empty); the drain rises by `load_drain_factor` times the load (speed over the SDK's
   1 m/s plus the push against gravity).
-- The SDK link (`params.link`, read by `sim.tello.simulator`): a base loss rate on every datagram and a
-  random delay on every reply, on top of the faults' `packet_loss_rate` and `reply_delay_s`.
+- Hover wander (`hover_wander_*`): a flying drone holding position by its own vision positioning wanders
+  slowly about where it believes it is (an Ornstein-Uhlenbeck goal it follows through a lag), unseen by it.
+- Per-move scale error (`move_scale_error`): each `go` flies the commanded vector times (1 + e), e drawn
+  per move (its optical-flow odometry misjudges distance).
+- Command latency (`command_latency_min_s`, `_max_s`): a `go` starts a drawn time after it arrives (busy
+  meanwhile, the last move's swing going on).
+- The SDK link (`params.link`, a two-state `LinkParams` channel whose state per drone is `link_channel`,
+  read by `sim.tello.simulator` and the Monte Carlo's radio through `link_loss_rate` and
+  `link_reply_delay_s`): a loss rate on every datagram and a random delay on every reply, both far worse
+  in a burst, on top of the faults' `packet_loss_rate` and `reply_delay_s`.
 
 Faults (`drone.faults`, a `DroneFaults`; the campaign sets them per test, under the world lock):
 - `imu_drift_mps`: after every finished move a random velocity of this standard deviation (per
@@ -72,23 +80,73 @@ class DroneRefusedError(Exception):
 
 @dataclass(frozen=True)
 class LinkParams:
-    """The Wi-Fi link's own imperfection, present without any fault (`sim.tello.simulator` applies it)."""
+    """The Wi-Fi link's own imperfection, present without any fault (`sim.tello.simulator` applies it).
+
+    A two-state (Gilbert-Elliott) channel: mostly good, with the base loss and delay; now and then a burst
+    (interference, a retry storm on the access point) in which datagrams are lost far more often and wait
+    longer. Each state lasts an exponential time (`between_bursts_mean_s`, `burst_mean_s`); with either at 0
+    the channel never bursts and every datagram is lost independently at `loss_rate`.
+    """
 
     loss_rate: float = 0.0
-    """Probability that any datagram to or from the drone is lost (combined with the fault's rate)."""
+    """Good state: probability that any datagram to or from the drone is lost (combined with the fault's)."""
     delay_min_s: float = 0.0
     """Every reply leaves at least this long after its cause."""
     delay_mean_extra_s: float = 0.0
-    """Mean of the exponential extra delay on top of `delay_min_s` (0: no random part)."""
+    """Good state: mean of the exponential extra delay on top of `delay_min_s` (0: no random part)."""
     delay_max_s: float = 0.0
-    """The random delay (min + extra) never exceeds this (retries in the Wi-Fi chip give up)."""
+    """Good state: the random delay (min + extra) never exceeds this (retries in the Wi-Fi chip give up)."""
+    burst_loss_rate: float = 0.0
+    """In a burst: probability that any datagram is lost."""
+    burst_delay_mean_extra_s: float = 0.0
+    """In a burst: mean of the exponential extra delay on top of `delay_min_s`."""
+    burst_delay_max_s: float = 0.0
+    """In a burst: the delay's cap (more retries and back-off before the chip gives up)."""
+    burst_mean_s: float = 0.0
+    """Mean duration of a burst (exponential); 0: the channel never bursts."""
+    between_bursts_mean_s: float = 0.0
+    """Mean time between bursts (exponential); 0: the channel never bursts."""
 
-    def reply_delay_s(self, rng: np.random.Generator) -> float:
-        """One reply's delay; draws from `rng` only when there is a random part."""
-        if self.delay_mean_extra_s <= 0:
+    @property
+    def bursty(self) -> bool:
+        return self.burst_mean_s > 0 and self.between_bursts_mean_s > 0
+
+    def reply_delay_s(self, rng: np.random.Generator, *, bursting: bool = False) -> float:
+        """One reply's delay in the good state (or in a burst); draws from `rng` only when there is a random part."""
+        mean, cap = (
+            (self.burst_delay_mean_extra_s, self.burst_delay_max_s)
+            if bursting
+            else (self.delay_mean_extra_s, self.delay_max_s)
+        )
+        if mean <= 0:
             return self.delay_min_s
-        extra = float(rng.exponential(self.delay_mean_extra_s))
-        return min(self.delay_min_s + extra, max(self.delay_max_s, self.delay_min_s))
+        extra = float(rng.exponential(mean))
+        return min(self.delay_min_s + extra, max(cap, self.delay_min_s))
+
+    def state_loss_rate(self, *, bursting: bool) -> float:
+        return self.burst_loss_rate if bursting else self.loss_rate
+
+
+@dataclass
+class LinkChannel:
+    """Where one drone's two-state channel stands: in a burst or not, as of simulated `at_s`."""
+
+    bursting: bool = False
+    at_s: float = 0.0
+
+    def advance(self, link: LinkParams, now_s: float, rng: np.random.Generator) -> bool:
+        """Move the channel on to `now_s` (the exact two-state Markov transition over the elapsed time, so the
+        statistics do not depend on how often it is asked); whether it is bursting then."""
+        elapsed = now_s - self.at_s
+        if not link.bursty or elapsed <= 0:
+            return self.bursting
+        self.at_s = now_s
+        into, out = 1.0 / link.between_bursts_mean_s, 1.0 / link.burst_mean_s
+        share = into / (into + out)
+        settled = math.exp(-(into + out) * elapsed)
+        p_bursting = share + (1.0 - share) * settled if self.bursting else share * (1.0 - settled)
+        self.bursting = bool(rng.random() < p_bursting)
+        return self.bursting
 
 
 @dataclass
@@ -134,6 +192,22 @@ class DroneParams:
     """Hover height lost at an empty battery (times depletion squared)."""
     load_drain_factor: float = 0.0
     """Drain at full load is (1 + this) times the hover drain."""
+    hover_wander_horizontal_m: float = 0.0
+    """Standard deviation, per horizontal axis, of the slow wander of a drone holding position by its own
+    vision positioning system; unseen by the drone. 0: it holds exactly."""
+    hover_wander_vertical_m: float = 0.0
+    """The same, vertically."""
+    hover_wander_tau_s: float = 5.0
+    """Correlation time of that wander (an Ornstein-Uhlenbeck process)."""
+    hover_wander_lag_s: float = 1.0
+    """The drone follows its wander through a first-order lag of this time constant, so it moves smoothly."""
+    move_scale_error: float = 0.0
+    """Standard deviation of each `go`'s scale error: the drone flies the commanded vector times (1 + e),
+    e drawn afresh per move (its optical-flow odometry misjudges distance); 0: exact."""
+    command_latency_min_s: float = 0.0
+    """A `go` starts at least this long after its datagram arrives (the Tello's own processing)."""
+    command_latency_max_s: float = 0.0
+    """... and at most this long (uniform in between; 0 for both: at once)."""
     link: LinkParams = field(default_factory=LinkParams)
     """The SDK link's own delays and losses."""
 
@@ -266,6 +340,18 @@ class TelloDrone:
         self._hold_velocity = np.zeros(3)
         self._push: np.ndarray | None = None
         self._last_push_mps2 = 0.0
+        self.link_channel = LinkChannel()
+        """Where this drone's Wi-Fi channel stands (`link_loss_rate`, `link_reply_delay_s`)."""
+        # A `go` waiting out the drone's own processing: its body-frame vector (m) and speed (cm/s).
+        self._pending_go: tuple[np.ndarray, int] | None = None
+        self._latency_left_s = 0.0
+        # The hover wander, folded into the unseen drift offset as it moves; only wandering drones draw for it.
+        p = self.params
+        self._wanders = p.hover_wander_horizontal_m > 0 or p.hover_wander_vertical_m > 0
+        self._wander_rng = np.random.default_rng(self.rng.integers(2**32)) if self._wanders else None
+        self._wander_goal = np.zeros(3)
+        self._wander = np.zeros(3)
+        self._wander_velocity = np.zeros(3)
 
     # --- DroneBody -------------------------------------------------------------------------------
     @property
@@ -276,7 +362,7 @@ class TelloDrone:
 
     @property
     def velocity_mps(self) -> np.ndarray:
-        drift = self._drift_velocity if self.flying else np.zeros(3)
+        drift = self._drift_velocity + self._wander_velocity if self.flying else np.zeros(3)
         if self._held:
             return self._velocity + drift + self._hold_velocity
         return self._velocity + drift
@@ -331,6 +417,17 @@ class TelloDrone:
         self._push = accel if self._push is None else self._push + accel
         self._held = True
 
+    def link_loss_rate(self) -> float:
+        """Chance that a datagram to or from the drone is lost on its link now (the channel's state at the
+        drone's simulated time), without the fault's loss."""
+        link = self.params.link
+        return link.state_loss_rate(bursting=self.link_channel.advance(link, self.time_s, self.rng))
+
+    def link_reply_delay_s(self) -> float:
+        """One reply's delay on its link now, without the fault's delay."""
+        link = self.params.link
+        return link.reply_delay_s(self.rng, bursting=self.link_channel.advance(link, self.time_s, self.rng))
+
     def take_replies(self) -> list[str]:
         """Replies of finished motions, oldest first (the front-end sends them)."""
         replies = list(self._replies)
@@ -351,12 +448,26 @@ class TelloDrone:
         goal[2] = self.floor_z_m + self.params.takeoff_height_m
         self._segments = deque([_Segment(self._nominal.copy(), goal, self.params.takeoff_speed_mps, 1.0)])
         self._spin_up_left_s = self.params.spin_up_s
+        self._wander_goal, self._wander, self._wander_velocity = np.zeros(3), np.zeros(3), np.zeros(3)
         self.mode = "taking_off"
 
     def go(self, x_cm: int, y_cm: int, z_cm: int, speed_cmps: int) -> None:
         if not self.flying:
             raise DroneRefusedError("error motor stop")
         delta = np.array([x_cm, y_cm, z_cm], dtype=float) / 100.0
+        p = self.params
+        if p.command_latency_max_s > 0:
+            # The move starts once the drone has processed it; the last move's swing goes on meanwhile.
+            self._pending_go = (delta, speed_cmps)
+            self._latency_left_s = float(self.rng.uniform(p.command_latency_min_s, p.command_latency_max_s))
+            self.commanded_speed_cmps = speed_cmps
+            self.mode = "moving"
+            return
+        self._start_go(delta, speed_cmps)
+
+    def _start_go(self, delta: np.ndarray, speed_cmps: int) -> None:
+        if self.params.move_scale_error > 0:
+            delta = delta * (1.0 + self.params.move_scale_error * float(self.rng.normal()))
         if self.yaw_rad != 0.0:
             delta = _yaw_matrix(self.yaw_rad) @ delta
         self._ringing = None
@@ -390,6 +501,7 @@ class TelloDrone:
             return
         self._segments.clear()
         self._ringing = None
+        self._pending_go = None
         self._spin_up_left_s = 0.0
         self._velocity = np.zeros(3)
         self.mode = "hovering" if self.height_m > self.params.ground_contact_m else "landed"
@@ -404,6 +516,7 @@ class TelloDrone:
         """Motors off at once: the drone falls to the floor."""
         self._segments.clear()
         self._ringing = None
+        self._pending_go = None
         self._fold_hold()
         if self.flying:
             self.mode = "falling"
@@ -423,6 +536,8 @@ class TelloDrone:
                 self.yaw_rad = _wrap(self.yaw_rad + math.radians(self.params.yaw_drift_dps) * dt_s)
         if self._held:
             self._step_hold(dt_s)
+        if self._wanders and self.mode in ("hovering", "moving"):
+            self._step_wander(dt_s)
         if self.mode in BUSY_MODES:
             self._follow_segments(dt_s)
         elif self.mode == "hovering":
@@ -456,6 +571,19 @@ class TelloDrone:
         self._hold_velocity = self._hold_velocity + accel * dt_s
         self._hold_offset = self._hold_offset + self._hold_velocity * dt_s
 
+    def _step_wander(self, dt_s: float) -> None:
+        """Exact Ornstein-Uhlenbeck steps of the wander's goal (statistics independent of the step size), and
+        the drone's lagged follow of it, added to the offset it cannot see."""
+        p, rng = self.params, self._wander_rng
+        assert rng is not None
+        keep = math.exp(-dt_s / p.hover_wander_tau_s)
+        sigma = np.array([p.hover_wander_horizontal_m, p.hover_wander_horizontal_m, p.hover_wander_vertical_m])
+        self._wander_goal = self._wander_goal * keep + math.sqrt(1.0 - keep * keep) * sigma * rng.normal(size=3)
+        move = (self._wander_goal - self._wander) * (1.0 - math.exp(-dt_s / p.hover_wander_lag_s))
+        self._wander = self._wander + move
+        self._drift_offset += move
+        self._wander_velocity = move / dt_s
+
     def _ring(self, dt_s: float) -> None:
         ringing = self._ringing
         assert ringing is not None
@@ -476,6 +604,15 @@ class TelloDrone:
         return math.hypot(*self._velocity) / SDK_MAX_SPEED_MPS + self._last_push_mps2 / GRAVITY_MPS2
 
     def _follow_segments(self, dt_s: float) -> None:
+        if self._pending_go is not None:
+            if self._ringing is not None:
+                self._ring(dt_s)
+            self._latency_left_s -= dt_s
+            if self._latency_left_s <= 0:
+                delta, speed_cmps = self._pending_go
+                self._pending_go = None
+                self._start_go(delta, speed_cmps)
+            return
         if self._spin_up_left_s > 0:
             self._spin_up_left_s -= dt_s
             return
@@ -530,6 +667,7 @@ class TelloDrone:
         self._nominal[2] += self._drift_offset[2]
         self._drift_offset[2] = 0.0
         self._ringing = None
+        self._pending_go = None
         self._fold_hold()
         goal = self._nominal.copy()
         goal[2] = self.floor_z_m
@@ -623,9 +761,37 @@ TELLO_TALENT_HOVER_S = 13 * 60.0
 """The Tello Talent's rated flight time (Ryze/DJI specifications: 13 min, 1100 mAh 3.8 V pack)."""
 
 
-def lab_link_params() -> LinkParams:
-    """The lab's Wi-Fi link to one Tello (see `LinkParams` and the table in `lab_drone_params`)."""
-    return LinkParams(loss_rate=0.02, delay_min_s=0.02, delay_mean_extra_s=0.04, delay_max_s=0.25)
+LAB_TELLOS_ON_ACCESS_POINT = 3
+"""The campaign's Tellos share one access point (Table 2's three chasers)."""
+TELLO_HOVER_ACCURACY_HORIZONTAL_M = 0.3
+"""Tello data sheet: hover accuracy +-0.3 m horizontally with the vision positioning system."""
+TELLO_HOVER_ACCURACY_VERTICAL_M = 0.1
+"""Tello data sheet: hover accuracy +-0.1 m vertically."""
+
+
+def lab_link_params(tellos_on_access_point: int = LAB_TELLOS_ON_ACCESS_POINT) -> LinkParams:
+    """The lab's Wi-Fi link to one Tello among `tellos_on_access_point` on one access point (see `LinkParams`
+    and the table in `lab_drone_params`).
+
+    Contention: every station on the access point competes for the same air time (802.11 DCF: the chance
+    that a frame collides, and the back-off before it goes, grow with the number of stations, Bianchi 2000),
+    so the good state's loss and mean extra delay, and how often bursts come, scale with the number of
+    Tellos, from the lab's three (2 % loss, 20 ms + Exp(40 ms), a burst every 10 s on average).
+    """
+    if tellos_on_access_point < 1:
+        raise ValueError(f"Expected at least one Tello on the access point, got {tellos_on_access_point}")
+    share = tellos_on_access_point / LAB_TELLOS_ON_ACCESS_POINT
+    return LinkParams(
+        loss_rate=min(0.02 * share, 0.5),
+        delay_min_s=0.02,
+        delay_mean_extra_s=0.04 * share,
+        delay_max_s=0.25,
+        burst_loss_rate=0.5,
+        burst_delay_mean_extra_s=0.15,
+        burst_delay_max_s=1.0,
+        burst_mean_s=0.3,
+        between_bursts_mean_s=10.0 / share,
+    )
 
 
 def lab_drone_params(rng: np.random.Generator, **overrides: Any) -> DroneParams:
@@ -649,8 +815,13 @@ def lab_drone_params(rng: np.random.Generator, **overrides: Any) -> DroneParams:
     | load_drain_factor | 0.5 | judgment: stop-and-go flying at ~0.5 m/s gives 8-10 min, not 13 |
     | speed_sag_at_empty | 0.3 | judgment: about -7 % at half charge, -20 % near forced landing |
     | hover_sag_at_empty_m | 0.12 m | judgment: about 3 cm low at half charge, 8 cm near forced landing |
-    | link.loss_rate | 0.02 each way | 2.4 GHz station mode with five drones and the mocap on one band |
-    | link.delay | 20 ms + Exp(40 ms), <= 250 ms | Tello round trips of tens of ms with spikes of a few 100 ms |
+    | hover_wander_horizontal_m, _vertical_m | 0.15 m, 0.05 m (std) | Tello data sheet hover accuracy
+    |   | over tau 5 s, followed with a 1 s lag | +-0.3 m horizontal, +-0.1 m vertical (VPS) read as 2 sigma |
+    | move_scale_error | 3 % (std, per move) | judgment: optical-flow odometry scaled by the ToF height |
+    | command_latency | U(30, 100) ms before a `go` starts | judgment: the Tello's own command processing |
+    | link (`lab_link_params`, 3 Tellos on one access point) | good: 2 % loss each way, | 2.4 GHz station mode |
+    |   | 20 ms + Exp(40 ms) <= 250 ms; bursts every 10 s, | with the drones and the mocap on one band; |
+    |   | 0.3 s long, 50 % loss, 20 ms + Exp(150 ms) <= 1 s | Gilbert-Elliott channel, contention per Bianchi |
     """
     drawn = DroneParams(
         overshoot_fraction=float(rng.uniform(0.10, 0.30)),
@@ -667,6 +838,13 @@ def lab_drone_params(rng: np.random.Generator, **overrides: Any) -> DroneParams:
         load_drain_factor=0.5,
         speed_sag_at_empty=0.3,
         hover_sag_at_empty_m=0.12,
+        hover_wander_horizontal_m=TELLO_HOVER_ACCURACY_HORIZONTAL_M / 2.0,
+        hover_wander_vertical_m=TELLO_HOVER_ACCURACY_VERTICAL_M / 2.0,
+        hover_wander_tau_s=5.0,
+        hover_wander_lag_s=1.0,
+        move_scale_error=0.03,
+        command_latency_min_s=0.03,
+        command_latency_max_s=0.1,
         link=lab_link_params(),
     )
     return replace(drawn, **overrides)

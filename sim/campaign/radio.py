@@ -6,7 +6,8 @@ SDK handler (`sim.tello.sdk.answer`) unless lost, its answers and the `ok`s of f
 after the link's delay unless lost, and the state string streams at the Tello's 10 Hz. The gateway's rules
 (one command in flight, timeouts, retries of safe commands, quarantine, strays, keep-alive, watchdog) are
 therefore the gateway's, not a copy of them; what guidance hears is the gateway's CommandReply and
-DroneStatus. The losses and delays are `sim.tello.simulator`'s (`loss_rate`, the link's reply delay).
+DroneStatus. The losses and delays are `sim.tello.simulator`'s (`loss_rate`, `reply_delay_s`): the same
+two-state channel per drone, moved on with the drone's simulated time, as the campaign's UDP link.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ from services.tello_gateway.link import Report, Send
 from services.tello_gateway.sdk import format_state
 from sim.drone import TelloDrone
 from sim.tello.sdk import answer, drone_state, parse_command
-from sim.tello.simulator import loss_rate
+from sim.tello.simulator import loss_rate, reply_delay_s
 
 STATE_PERIOD_S = 0.1
 """The Tello streams its state at 10 Hz."""
@@ -107,7 +108,7 @@ class Radio:
 
     def _answer(self, drone_id: str, text: str, now_s: float) -> None:
         drone = self.drones[drone_id]
-        delay_s = drone.faults.reply_delay_s + drone.params.link.reply_delay_s(drone.rng)
+        delay_s = reply_delay_s(drone)
         # A drone's replies leave in order: a late one holds back those behind it.
         due = max(now_s + delay_s, self._last_due.get(drone_id, 0.0))
         self._last_due[drone_id] = due

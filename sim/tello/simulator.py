@@ -14,9 +14,11 @@ Per drone, as the real one: replies go back to the sender of the command; once a
 `state_port` (8890 unless a test moves it). Faults on `drone.faults` (see `sim.drone`) apply here:
 `link_lost` silences the drone both ways, `packet_loss_rate` drops datagrams either way,
 `reply_delay_s` holds every reply back. The link's own imperfection (`drone.params.link`, a
-`sim.drone.LinkParams`, zero unless the lab world sets it) comes on top: its `loss_rate` is an
-independent chance of losing each datagram, and every reply waits its random delay on top of the
-fault's. Replies of one drone never overtake each other (one Wi-Fi queue per drone).
+`sim.drone.LinkParams`, zero unless the lab world sets it) comes on top: a two-state channel per drone
+(`TelloDrone.link_channel`, moved on with the drone's simulated time) gives the chance of losing each
+datagram and every reply's random delay, both worse in a burst, on top of the fault's (`loss_rate`,
+`reply_delay_s`; the Monte Carlo's radio uses the same two). Replies of one drone never overtake each
+other (one Wi-Fi queue per drone).
 
 Counters: `sim.counters` (datagrams in/out, dropped by fault, sent state packets).
 """
@@ -204,7 +206,7 @@ class TelloSimulator:
         return rate > 0 and bool(drone.rng.random() < rate)
 
     def _reply_delay(self, drone: TelloDrone) -> float:
-        return drone.faults.reply_delay_s + drone.params.link.reply_delay_s(drone.rng)
+        return reply_delay_s(drone)
 
     # --- send ----------------------------------------------------------------------------------
     def _reply(self, drone_id: str, text: str, delay_s: float) -> None:
@@ -271,8 +273,13 @@ class TelloSimulator:
 
 
 def loss_rate(drone: TelloDrone) -> float:
-    """Chance that one datagram to or from `drone` is lost: the fault's and the link's, independent."""
-    fault, base = drone.faults.packet_loss_rate, drone.params.link.loss_rate
+    """Chance that one datagram to or from `drone` is lost now: the fault's and the link's channel's, independent."""
+    fault, base = drone.faults.packet_loss_rate, drone.link_loss_rate()
     if base <= 0:
         return fault
     return 1.0 - (1.0 - fault) * (1.0 - base)
+
+
+def reply_delay_s(drone: TelloDrone) -> float:
+    """One reply's delay now: the fault's and the link's channel's."""
+    return drone.faults.reply_delay_s + drone.link_reply_delay_s()

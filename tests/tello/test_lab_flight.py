@@ -300,3 +300,152 @@ def test_the_drain_is_faster_under_load_and_modest_over_a_five_minute_test() -> 
     assert moving_used > hover_used * 1.1
     # Real but modest: about half a pack in 5 min of stop-and-go, and still above 90 % of the commanded speed.
     assert 30 < moving_used < 60 and 0.9 < speed_share < 0.98
+
+
+def hover_for(drone: TelloDrone, seconds: float) -> list[np.ndarray]:
+    """Positions at every step of a hover of `seconds`, the auto-land timer kept off by commands."""
+    positions = []
+    for k in range(round(seconds / DT)):
+        if k % 500 == 0:
+            drone.heard_command()
+        drone.step(DT)
+        positions.append(drone.position_m)
+    return positions
+
+
+def test_a_lab_tello_wanders_in_hover_where_the_ideal_one_stays_put() -> None:
+    wandering = DroneParams(hover_wander_horizontal_m=0.15, hover_wander_vertical_m=0.05)
+    spreads = {}
+    for name, params in (("ideal", DroneParams()), ("lab", wandering)):
+        drone = make(params, seed=21)
+        take_off(drone)
+        start = drone.position_m
+        offsets = np.array(hover_for(drone, 300.0)) - start
+        spreads[name] = offsets.std(axis=0)
+        believed_still = drone.reported_velocity_mps
+        assert np.allclose(believed_still, 0.0)  # the drone does not see its wander
+    assert np.allclose(spreads["ideal"], 0.0)
+    # 300 s is 60 correlation times: the spread is near its stationary size (a little under the goal's
+    # 0.15 / 0.05 m through the 1 s lag), and slow: not a jitter.
+    assert 0.08 < spreads["lab"][0] < 0.2 and 0.08 < spreads["lab"][1] < 0.2
+    assert 0.025 < spreads["lab"][2] < 0.07
+
+
+def test_the_wander_is_slow_and_its_velocity_is_what_moves_the_drone() -> None:
+    drone = make(DroneParams(hover_wander_horizontal_m=0.15, hover_wander_vertical_m=0.05), seed=22)
+    take_off(drone)
+    hover_for(drone, 20.0)
+    before = drone.position_m
+    drone.step(DT)
+    assert np.allclose((drone.position_m - before) / DT, drone.velocity_mps, atol=1e-9)
+    assert float(np.linalg.norm(drone.velocity_mps)) < 0.5  # smooth: a real drone's drift, not a jump
+
+
+def test_a_lab_go_lands_off_by_its_scale_error_and_the_ideal_one_exactly() -> None:
+    landed = {}
+    for name, params in (("ideal", DroneParams()), ("lab", DroneParams(move_scale_error=0.03))):
+        misses = []
+        for seed in range(40):
+            drone = make(params, seed=seed)
+            take_off(drone)
+            start = drone.position_m
+            drone.go(100, 0, 0, 50)
+            while drone.busy:
+                drone.step(DT)
+            misses.append(float(drone.position_m[0] - start[0]) - 1.0)
+        landed[name] = np.array(misses)
+    assert np.abs(landed["ideal"]).max() < 1e-9
+    # 3 % of 1 m: misses of a few cm either way, spread as the scale error is.
+    assert 0.015 < landed["lab"].std() < 0.045 and landed["lab"].min() < -0.01 < 0.01 < landed["lab"].max()
+
+
+def test_a_lab_go_starts_late_by_the_drones_own_processing() -> None:
+    def started_after(params: DroneParams, seed: int) -> float:
+        drone = make(params, seed=seed)
+        take_off(drone)
+        start, t = drone.position_m, 0.0
+        drone.go(50, 0, 0, 50)
+        assert drone.busy  # it is moving as far as the SDK is concerned: other commands are ignored
+        while float(np.linalg.norm(drone.position_m - start)) < 1e-6:
+            drone.step(DT)
+            t += DT
+        return t
+
+    assert started_after(DroneParams(), 1) == pytest.approx(DT)
+    late = [started_after(DroneParams(command_latency_min_s=0.03, command_latency_max_s=0.1), s) for s in range(20)]
+    assert min(late) >= 0.03 and max(late) <= 0.1 + 2 * DT and max(late) - min(late) > 0.03
+
+
+def test_a_stop_during_the_latency_cancels_the_move() -> None:
+    drone = make(DroneParams(command_latency_min_s=0.1, command_latency_max_s=0.1))
+    take_off(drone)
+    start = drone.position_m
+    drone.go(50, 0, 0, 50)
+    drone.step(0.05)
+    drone.stop()
+    for _ in range(200):
+        drone.step(DT)
+    assert np.allclose(drone.position_m, start) and drone.take_replies() == []
+
+
+def loss_runs(params: LinkParams, seconds: float, seed: int) -> tuple[np.ndarray, float]:
+    """Lengths of the runs of consecutive lost datagrams, one datagram every 0.1 s (the state rate), and
+    the share lost."""
+    drone = make(DroneParams(link=params), seed=seed)
+    lost = []
+    for _ in range(round(seconds / 0.1)):
+        drone.time_s += 0.1
+        lost.append(bool(drone.rng.random() < loss_rate(drone)))
+    runs, current = [], 0
+    for gone in lost:
+        if gone:
+            current += 1
+        elif current:
+            runs.append(current)
+            current = 0
+    return np.array(runs), float(np.mean(lost))
+
+
+def test_lab_losses_come_in_bursts_where_independent_losses_do_not() -> None:
+    bursty, bursty_share = loss_runs(lab_link_params(), 20_000.0, seed=31)
+    flat, flat_share = loss_runs(LinkParams(loss_rate=bursty_share), 20_000.0, seed=31)
+    # The same share lost (about 3.4 %), arranged differently: runs of 3 or more are a matter of chance
+    # (p^2 ~ 0.1 %) when each datagram is lost on its own, and common in a 0.3 s burst at 50 % loss.
+    assert flat_share == pytest.approx(bursty_share, rel=0.1)
+    assert 0.025 < bursty_share < 0.045
+    assert (flat >= 3).mean() < 0.005 and flat.max() <= 4
+    assert (bursty >= 3).mean() > 0.02 and (bursty >= 2).mean() > 2.5 * (flat >= 2).mean() and bursty.max() >= 8
+
+
+def test_bursts_are_later_and_the_channel_does_not_depend_on_how_often_it_is_asked() -> None:
+    link = lab_link_params()
+    rng = np.random.default_rng(0)
+    good = np.array([link.reply_delay_s(rng) for _ in range(5000)])
+    burst = np.array([link.reply_delay_s(rng, bursting=True) for _ in range(5000)])
+    assert good.max() <= 0.25 < burst.max() <= 1.0 and np.median(burst) > 2 * np.median(good)
+
+    def bursting_share(every_s: float) -> float:
+        drone = make(DroneParams(link=link), seed=32)
+        states = []
+        for _ in range(round(40_000.0 / every_s)):
+            drone.time_s += every_s
+            drone.link_loss_rate()
+            states.append(drone.link_channel.bursting)
+        return float(np.mean(states))
+
+    expected = link.burst_mean_s / (link.burst_mean_s + link.between_bursts_mean_s)
+    assert bursting_share(0.05) == pytest.approx(expected, rel=0.2)
+    assert bursting_share(1.0) == pytest.approx(expected, rel=0.2)
+
+
+def test_more_tellos_on_one_access_point_lose_more_and_wait_longer() -> None:
+    one, three, five = lab_link_params(1), lab_link_params(3), lab_link_params(5)
+    assert one.loss_rate < three.loss_rate < five.loss_rate
+    assert one.delay_mean_extra_s < three.delay_mean_extra_s < five.delay_mean_extra_s
+    assert one.between_bursts_mean_s > three.between_bursts_mean_s > five.between_bursts_mean_s
+    assert three == lab_link_params()
+    _, alone = loss_runs(one, 20_000.0, seed=33)
+    _, crowded = loss_runs(five, 20_000.0, seed=33)
+    assert crowded > 2 * alone
+    with pytest.raises(ValueError, match="at least one Tello"):
+        lab_link_params(0)
