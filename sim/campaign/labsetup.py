@@ -4,6 +4,7 @@ synthetic camera, and the fault schedule. The addresses here are the ones the se
 from __future__ import annotations
 
 import ipaddress
+import math
 from dataclasses import dataclass
 from typing import Literal
 
@@ -22,7 +23,7 @@ from sim.camera.geometry import (
 )
 from sim.camera.optics import lab_camera_realism
 from sim.campaign.scenarios import DRONE_IDS, FLOOR_DEPTH_M, Scenario
-from sim.drone import Downwash, DroneParams, TelloDrone, lab_drone_params
+from sim.drone import Downwash, DroneParams, TelloDrone, lab_drone_params, lab_link_params
 from sim.lab import SimLab
 from sim.natnet.realism import lab_mocap_realism
 from sim.natnet.server import NatNetServer
@@ -97,13 +98,41 @@ class LabWorld:
         return self.kind == "lab"
 
     def mockup(self) -> MockupGeometry:
-        """The mock-up as built: its body a few cm off the drawing's (the nominal size guidance is given),
-        per axis, drawn once per campaign seed as the calibration is."""
-        nominal = np.asarray(MockupGeometry().body_size_m)
-        built = nominal + np.random.default_rng([self.calibration_seed, 0xB0D1]).uniform(
-            -MOCKUP_SIZE_ERROR_M, MOCKUP_SIZE_ERROR_M, 3
+        """The mock-up as built: every part a little off the drawing's (the nominal sizes guidance is given),
+        per dimension, drawn once per campaign seed as the calibration is: each dimension up to
+        MOCKUP_SIZE_ERROR_M or MOCKUP_SIZE_ERROR_SHARE of it off, whichever is smaller (the body's first,
+        then the panels, their gap, the antenna, the thruster)."""
+        drawing = MockupGeometry()
+        rng = np.random.default_rng([self.calibration_seed, 0xB0D1])
+
+        def built(*nominal: float) -> tuple[float, ...]:
+            sizes = np.asarray(nominal)
+            reach = np.minimum(MOCKUP_SIZE_ERROR_M, MOCKUP_SIZE_ERROR_SHARE * sizes)
+            return tuple(float(v) for v in sizes + rng.uniform(-1.0, 1.0, sizes.size) * reach)
+
+        return MockupGeometry(
+            body_size_m=built(*drawing.body_size_m),  # type: ignore[arg-type]
+            panel_size_m=built(*drawing.panel_size_m),  # type: ignore[arg-type]
+            panel_gap_m=built(drawing.panel_gap_m)[0],
+            antenna_size_m=built(*drawing.antenna_size_m),  # type: ignore[arg-type]
+            thruster_size_m=built(*drawing.thruster_size_m),  # type: ignore[arg-type]
         )
-        return MockupGeometry(body_size_m=(float(built[0]), float(built[1]), float(built[2])))
+
+    def placement(self) -> TargetPlacement:
+        """Where the motion platform really holds the mock-up against where the operator meant it: the
+        centroid a few cm off `target_at_m` and each gimbal a few degrees off its zero, drawn once per
+        campaign seed as the mock-up is; none in the ideal world."""
+        if not self.lab:
+            return TargetPlacement()
+        rng = np.random.default_rng([self.calibration_seed, 0x91AC])
+        offset = rng.uniform(-PLACEMENT_OFFSET_M, PLACEMENT_OFFSET_M, 3)
+        yaw, pitch, roll = rng.uniform(-PLACEMENT_ANGLE_DEG, PLACEMENT_ANGLE_DEG, 3)
+        return TargetPlacement(
+            offset_m=(float(offset[0]), float(offset[1]), float(offset[2])),
+            yaw_deg=float(yaw),
+            pitch_deg=float(pitch),
+            roll_deg=float(roll),
+        )
 
     def camera_pose_for_vision(self) -> CameraPose:
         """cam0's pose as its vision service is told it: the true one in the ideal world, the calibrated
@@ -143,8 +172,27 @@ class LabWorld:
 
 
 MOCKUP_SIZE_ERROR_M = 0.03
-"""How far each of the lab mock-up's body dimensions may differ from its drawing: a hand-built box of
-foam board and foil, measured with a tape."""
+"""How far each of the lab mock-up's dimensions may differ from its drawing: a hand-built box of foam
+board and foil, panels and parts cut by hand, measured with a tape."""
+MOCKUP_SIZE_ERROR_SHARE = 0.25
+"""... and at most this share of the dimension: a 2 cm thick panel or a 4 cm antenna is not 3 cm off."""
+PLACEMENT_OFFSET_M = 0.03
+"""How far, per axis, the target's centroid stands from where the operator meant it: a mock-up bolted
+onto the motion platform by eye and tape (judgment, erring hard)."""
+PLACEMENT_ANGLE_DEG = 3.0
+"""How far each gimbal stands from its zero at the start (the platform homed by eye; judgment)."""
+
+
+@dataclass(frozen=True)
+class TargetPlacement:
+    """The motion platform's error at the start: a centroid offset (world metres) and gimbal angles (deg)."""
+
+    offset_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    yaw_deg: float = 0.0
+    pitch_deg: float = 0.0
+    roll_deg: float = 0.0
+
+
 TARGET_REACH_M = 1.0
 """How far from the lab centre the motion platform may stand: the drones' layouts and the camera's view
 are drawn around the centre, and the floor is FLOOR_DEPTH_M below it."""
@@ -185,11 +233,15 @@ def addresses(drone_base: str = "127.0.0.2", natnet_host: str = "127.0.0.1") -> 
 
 def build_world(scenario: Scenario, lab_world: LabWorld | None = None) -> World:
     lab_world = lab_world or LabWorld(kind="ideal")
+    placed = lab_world.placement()
     target = Target(
         yaw_rate_dps=scenario.yaw_dps,
         pitch_rate_dps=scenario.pitch_dps,
         roll_rate_dps=scenario.roll_dps,
-        position_m=lab_world.target_at_m,
+        position_m=tuple(float(a + d) for a, d in zip(lab_world.target_at_m, placed.offset_m, strict=True)),  # type: ignore[arg-type]
+        yaw_rad=math.radians(placed.yaw_deg),
+        pitch_rad=math.radians(placed.pitch_deg),
+        roll_rad=math.radians(placed.roll_deg),
     )
     if lab_world.lab:
         target.geometry = lab_world.mockup()
@@ -202,10 +254,15 @@ def build_world(scenario: Scenario, lab_world: LabWorld | None = None) -> World:
         world.downwash = Downwash(np.random.default_rng([scenario.seed, 0xD0E7]))
     # The operator lays the Table 2 layouts out around the target, wherever it stands.
     tx, ty, tz = lab_world.target_at_m
-    for drone_id, (x, y, hover_z) in scenario.start_positions().items():
+    starts = scenario.start_positions()
+    # Every Tello of the test shares the lab's one access point: the link's contention counts them.
+    link = lab_link_params(len(starts))
+    for drone_id, (x, y, hover_z) in starts.items():
         takeoff_height_m = max(0.3, hover_z + tz + FLOOR_DEPTH_M)
         params = (
-            lab_drone_params(np.random.default_rng(lab_rng.integers(2**32)), takeoff_height_m=takeoff_height_m)
+            lab_drone_params(
+                np.random.default_rng(lab_rng.integers(2**32)), takeoff_height_m=takeoff_height_m, link=link
+            )
             if lab_world.lab
             else DroneParams(takeoff_height_m=takeoff_height_m)
         )

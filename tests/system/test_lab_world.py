@@ -10,6 +10,7 @@ from sim.campaign.report import comparison, format_table
 from sim.campaign.runner import DroneResult, TestResult
 from sim.campaign.scenarios import TABLE_2, scenario_for
 from sim.natnet.frames import TARGET_NAME, snapshot
+from sim.world import MockupGeometry
 
 
 def test_a_target_placed_elsewhere_moves_its_parts_its_mocap_body_and_the_layout_with_it() -> None:
@@ -70,3 +71,37 @@ def test_the_lab_mock_up_is_built_a_few_cm_off_the_drawing_guidance_is_given() -
     # One mock-up for the whole campaign: the same seed builds the same box for every test.
     again = build_world(scenario_for(7, faults="none"), LabWorld(calibration_seed=4))
     assert again.target.geometry == lab.target.geometry
+
+
+def test_every_part_of_the_lab_mock_up_is_built_off_the_drawing_within_its_share() -> None:
+    drawing, built = MockupGeometry(), LabWorld(calibration_seed=4).mockup()
+    for name in ("body_size_m", "panel_size_m", "antenna_size_m", "thruster_size_m"):
+        nominal, real = np.array(getattr(drawing, name)), np.array(getattr(built, name))
+        off = np.abs(real - nominal)
+        assert (off <= np.minimum(0.03, 0.25 * nominal) + 1e-12).all() and (off > 1e-4).all(), name
+    assert built.panel_gap_m != drawing.panel_gap_m and abs(built.panel_gap_m - drawing.panel_gap_m) <= 0.0125
+    # The body keeps its draw (the first from the seed's stream), whatever is built after it.
+    assert LabWorld(calibration_seed=4).mockup().body_size_m == built.body_size_m
+
+
+def test_the_lab_target_starts_a_little_off_where_the_operator_meant_and_the_ideal_exactly() -> None:
+    scenario = scenario_for(2, faults="none")
+    ideal = build_world(scenario, LabWorld(kind="ideal")).target
+    assert ideal.position_m == (0.0, 0.0, 0.0) and np.allclose(ideal.rotation, np.eye(3))
+    lab = build_world(scenario, LabWorld(calibration_seed=4)).target
+    offset = np.array(lab.position_m)
+    assert 0.0 < np.abs(offset).max() <= 0.03
+    angles = np.degrees([lab.yaw_rad, lab.pitch_rad, lab.roll_rad])
+    assert 0.0 < np.abs(angles).max() <= 3.0
+    tilt = np.degrees(np.arccos(np.clip((np.trace(lab.rotation) - 1.0) / 2.0, -1.0, 1.0)))
+    assert 0.2 < tilt < 5.2  # no longer aligned with guidance's frame
+    # One platform for the whole campaign; another campaign seed stands it elsewhere.
+    again = build_world(scenario_for(9, faults="none"), LabWorld(calibration_seed=4)).target
+    assert (again.position_m, again.yaw_rad, again.pitch_rad) == (lab.position_m, lab.yaw_rad, lab.pitch_rad)
+    other = build_world(scenario, LabWorld(calibration_seed=5)).target
+    assert other.position_m != lab.position_m
+    # The layouts are still laid out around where the operator meant the target, not where it stands.
+    assert (
+        build_world(scenario, LabWorld(calibration_seed=4)).drones["d1"].start_position_m[:2]
+        == (build_world(scenario, LabWorld(kind="ideal")).drones["d1"].start_position_m[:2])
+    )
