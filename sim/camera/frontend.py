@@ -21,7 +21,7 @@ from __future__ import annotations
 import dataclasses
 import logging
 import threading
-from collections import Counter
+from collections import Counter, deque
 from dataclasses import dataclass
 
 import numpy as np
@@ -61,11 +61,17 @@ class SyntheticCamera:
         seed: int = 0,
         realism: CameraRealism | None = None,
         phase_s: float = 0.0,
+        publish_delay_s: float = 0.0,
     ) -> None:
         """`pose` is the true pose the frames are rendered from (the vision service gets a calibrated one,
         sim.camera.geometry.calibrated_pose); `realism` the lab's optics (sim.camera.optics), None: ideal.
         `phase_s`: simulated seconds from `start` to the first frame (free-running cameras of one lab are
-        not in step; spreading their renders also spreads the load)."""
+        not in step; spreading their renders also spreads the load). `publish_delay_s`: simulated seconds
+        from a frame's capture to its publication (a slower vision board's latency: the frame keeps its
+        capture stamp, so what is detected in it is that much older when it arrives)."""
+        if publish_delay_s < 0:
+            raise ValueError(f"Expected publish_delay_s >= 0, got {publish_delay_s}")
+        self.publish_delay_s = publish_delay_s
         if not 0.1 <= rate_hz <= 90.0:
             raise ValueError(f"Expected rate_hz in 0.1..90 (D435i streams up to 90 Hz), got {rate_hz}")
         if not 0.0 <= phase_s < 1.0 / rate_hz:
@@ -124,10 +130,16 @@ class SyntheticCamera:
     def _run(self) -> None:
         period_ns = round(1e9 / self.rate_hz)
         due_ns = self.clock.now_ns() + round(self.phase_s * 1e9)
+        delay_ns = round(self.publish_delay_s * 1e9)
+        held: deque[tuple[int, RgbdFrame]] = deque()
         while not self._stop.is_set():
             now_ns = self.clock.now_ns()
-            if now_ns < due_ns:
-                if not self.clock.sleep((due_ns - now_ns) * 1e-9, self._stop):
+            while held and held[0][0] <= now_ns:
+                self._publisher.put(held.popleft()[1])
+                self.stats["published"] += 1
+            wake_ns = min(due_ns, held[0][0]) if held else due_ns
+            if now_ns < wake_ns:
+                if not self.clock.sleep((wake_ns - now_ns) * 1e-9, self._stop):
                     return
                 continue
             missed = (now_ns - due_ns) // period_ns
@@ -138,8 +150,12 @@ class SyntheticCamera:
                 self.stats["suppressed"] += 1
                 continue
             try:
-                self._publisher.put(self.capture())
-                self.stats["published"] += 1
+                frame = self.capture()
+                if delay_ns > 0:
+                    held.append((frame.capture_stamp_ns + delay_ns, frame))
+                else:
+                    self._publisher.put(frame)
+                    self.stats["published"] += 1
             except Exception:  # a bad render must not kill the camera thread
                 self.stats["errors"] += 1
                 log.exception("camera %s: frame failed", self.camera_id)

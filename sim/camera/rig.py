@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from schemas.vision import CameraIntrinsics
-from sim.camera.depth_model import DepthModel, DepthModelConfig
+from sim.camera.depth_model import DepthModel, DepthModelConfig, lab_depth_config
 from sim.camera.geometry import CameraPose, box_corners, project
 from sim.camera.materials import lab_materials
 from sim.camera.optics import CameraRealism, apply_glare
@@ -65,7 +65,8 @@ class LabCameraRig:
         seed: int = 0,
         realism: CameraRealism | None = None,
     ) -> None:
-        """`realism`: the lab camera's optics (sim.camera.optics.lab_camera_realism); None renders the ideal world."""
+        """`realism`: the lab camera's optics (sim.camera.optics.lab_camera_realism); None renders the ideal world.
+        `depth_config`: the depth model's; None: the lab's (`lab_depth_config`) with `realism`, else the ideal's."""
         if intrinsics.model != "none" and any(intrinsics.coeffs):
             raise ValueError(
                 f"Expected undistorted intrinsics for rendering, got {intrinsics.model} {intrinsics.coeffs}"
@@ -74,6 +75,8 @@ class LabCameraRig:
         self.lighting = lighting or LightingDrift()
         statics = [] if floor_depth_m is None else [floor_box(floor_depth_m, self.materials["floor"])]
         self.renderer = Renderer(intrinsics, pose, statics, background_bgr8, self.lighting.base)
+        if depth_config is None and realism is not None:
+            depth_config = lab_depth_config(intrinsics.width)
         self.depth_model = DepthModel(intrinsics.width, intrinsics.height, seed, depth_config)
         self.realism = realism
         self.last_subframes = 1

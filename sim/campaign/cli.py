@@ -13,7 +13,14 @@ import threading
 from datetime import datetime
 from pathlib import Path
 
-from sim.campaign.labsetup import MAX_CAMERAS, WORLDS, LabWorld, parse_target_at
+from sim.campaign.labsetup import (
+    MAX_CAMERAS,
+    PI_NCS2_EXTRA_LATENCY_S,
+    VISION_BOARD_EXTRA_LATENCY_S,
+    WORLDS,
+    LabWorld,
+    parse_target_at,
+)
 from sim.campaign.options import campaign_options, selected_scenarios
 from sim.campaign.runs import run_monte_carlo, run_table_2
 from sim.campaign.scenarios import SUITES
@@ -93,7 +100,17 @@ def add_world_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="X,Y,Z",
         help="where the target's centroid stands, world metres (guidance finds it by vision)",
     )
-    parser.add_argument("--camera-fps", type=float, default=LabWorld.camera_fps, help="synthetic camera frame rate")
+    parser.add_argument(
+        "--camera-fps", type=float, default=LabWorld.camera_fps, help="synthetic camera frame rate (the paper's: 2)"
+    )
+    parser.add_argument(
+        "--vision-board",
+        choices=tuple(VISION_BOARD_EXTRA_LATENCY_S),
+        default=LabWorld.vision_board,
+        help="what runs the detector: x86 (this machine) or pi (the paper's Raspberry Pi 4 + NCS2: every "
+        f"observation {PI_NCS2_EXTRA_LATENCY_S * 1000:.0f} ms older; the paper's row: --camera-fps 2 "
+        "--vision-board pi)",
+    )
     parser.add_argument(
         "--cameras",
         type=int,
@@ -112,6 +129,7 @@ def lab_world_from(args: argparse.Namespace) -> LabWorld:
         camera_fps=args.camera_fps,
         calibration_seed=args.seed,
         cameras=args.cameras,
+        vision_board=args.vision_board,
     )
 
 

@@ -74,6 +74,16 @@ LINK_LOSS_START_S = 15.0
 WorldKind = Literal["lab", "ideal"]
 WORLDS: tuple[str, ...] = ("lab", "ideal")
 
+PI_NCS2_EXTRA_LATENCY_S = 0.2
+"""How much later than this machine's detector a Raspberry Pi 4 with an Intel NCS2 (the paper's vision
+board) publishes a frame's observation. The one measured figure found: YOLOv8s-pose at 640 x 640 on one
+NCS2 (OpenVINO MYRIAD plugin, benchmark_app) runs at 6.13 FPS, about 160 ms a frame (openvinotoolkit/
+openvino_notebooks issue 1141); YOLOv5s at 416 px is about 0.42 of that work (70 ms on the stick), and the
+Pi 4's own share (resizing, the USB transfer, NMS and deprojection in Python on its Cortex-A72) is a
+judgment of another 100-150 ms: about 0.2 s more than an x86 detector's tens of ms, erring hard."""
+VISION_BOARD_EXTRA_LATENCY_S: dict[str, float] = {"x86": 0.0, "pi": PI_NCS2_EXTRA_LATENCY_S}
+"""`--vision-board`: what runs the detector, and how much later than this machine it publishes."""
+
 
 @dataclass(frozen=True)
 class LabWorld:
@@ -92,6 +102,15 @@ class LabWorld:
     cameras: int = 1
     """Synthetic D435i cameras around the target (sim.camera.geometry.ring_poses), each with its own
     vision service; 1: the campaign's one camera."""
+    vision_board: str = "x86"
+    """What runs each camera's detector: x86 (this machine's detector latency only) or pi (the paper's
+    Raspberry Pi 4 with an NCS2: every frame reaches vision PI_NCS2_EXTRA_LATENCY_S later, keeping its
+    capture stamp, so guidance sees older data, as on the Pi)."""
+
+    @property
+    def frame_delay_s(self) -> float:
+        """How long after its capture each frame reaches its vision service (the board's extra latency)."""
+        return VISION_BOARD_EXTRA_LATENCY_S[self.vision_board]
 
     @property
     def lab(self) -> bool:
@@ -162,6 +181,9 @@ class LabWorld:
             raise ValueError(f"Expected a world in {', '.join(WORLDS)}, got {self.kind!r}")
         if not 1 <= self.cameras <= MAX_CAMERAS:
             raise ValueError(f"Expected 1..{MAX_CAMERAS} cameras, got {self.cameras}")
+        if self.vision_board not in VISION_BOARD_EXTRA_LATENCY_S:
+            boards = ", ".join(VISION_BOARD_EXTRA_LATENCY_S)
+            raise ValueError(f"Expected a vision board in {boards}, got {self.vision_board!r}")
         if not 0.5 <= self.camera_fps <= 30.0:
             raise ValueError(f"Expected a camera frame rate in 0.5..30 FPS, got {self.camera_fps:g}")
         if len(self.target_at_m) != 3 or max(abs(v) for v in self.target_at_m) > TARGET_REACH_M:
@@ -318,6 +340,7 @@ def build_lab(
                 seed=camera_seed(scenario.seed, k),
                 realism=lab_camera_realism() if lab_world.lab else None,
                 phase_s=k / (lab_world.cameras * lab_world.camera_fps),
+                publish_delay_s=lab_world.frame_delay_s,
             )
         )
         for k, (camera_id, pose) in enumerate(zip(lab_world.camera_ids(), lab_world.camera_poses(), strict=True))

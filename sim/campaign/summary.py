@@ -47,6 +47,7 @@ def table_2_extra(
         "target_at_m": list(lab_world.target_at_m),
         "camera_fps": lab_world.camera_fps,
         "cameras": lab_world.cameras,
+        "vision_board": lab_world.vision_board,
         "camera_rates": camera_rates(results),
         "wall_s": round(wall_s, 1),
         "rate": rate,

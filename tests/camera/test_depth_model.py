@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
+import pytest
 
 from sim.camera.depth_model import D435I_SIGMA_PER_M2, DepthModel
 from sim.camera.geometry import D435I_COLOR_848X480, CameraPose
@@ -102,3 +104,51 @@ def test_the_lab_s_dark_thruster_and_the_drones_lose_depth_as_dark_paint_does() 
 
     materials = lab_materials()
     assert materials["thruster"].hole_prob == materials["drone"].hole_prob > 10 * materials["antenna"].hole_prob
+
+
+def test_the_lab_depth_error_is_the_render_s_own_resolution_s() -> None:
+    from sim.camera.depth_model import depth_sigma_per_m2, lab_depth_config
+
+    assert depth_sigma_per_m2(848) == pytest.approx(D435I_SIGMA_PER_M2)
+    assert depth_sigma_per_m2(424) == pytest.approx(2.0 * D435I_SIGMA_PER_M2)  # half the focal, twice the error
+    w, h = 424, 240
+
+    def std_at_3_m(model: DepthModel) -> float:
+        out = model.apply(np.full((h, w), 3.0, np.float32), np.zeros((h, w), np.int16), np.zeros((h, w), np.float32))
+        return float((out[out > 0] * model.config.depth_scale_m).std())
+
+    ideal, lab = std_at_3_m(DepthModel(w, h, seed=10)), std_at_3_m(DepthModel(w, h, 10, lab_depth_config(w)))
+    assert ideal == pytest.approx(9 * D435I_SIGMA_PER_M2, rel=0.15)  # 3.2 cm at 3 m
+    assert lab == pytest.approx(18 * D435I_SIGMA_PER_M2, rel=0.15) and lab > 1.7 * ideal  # 6.4 cm
+
+
+def test_the_lab_s_surface_holes_are_patches_not_single_pixels() -> None:
+    from sim.camera.depth_model import lab_depth_config
+
+    w, h = 424, 240
+    depth, ids = np.full((h, w), 2.0, np.float32), np.zeros((h, w), np.int16)
+    foil = np.full((h, w), 0.12, np.float32)  # the lab's foil (sim.camera.materials)
+
+    def holes(model: DepthModel) -> tuple[float, float]:
+        out = model.apply(depth, ids, foil)
+        _count, _labels, stats, _ = cv2.connectedComponentsWithStats((out == 0).astype(np.uint8), connectivity=4)
+        sizes = stats[1:, cv2.CC_STAT_AREA]
+        return float((out == 0).mean()), float(sizes.mean())
+
+    ideal_share, ideal_size = holes(DepthModel(w, h, seed=11))
+    lab_share, lab_size = holes(DepthModel(w, h, 11, lab_depth_config(w)))
+    # The same share of the foil is lost, in blobs of tens of pixels rather than pixels alone.
+    assert ideal_share == pytest.approx(0.12, abs=0.02) and lab_share == pytest.approx(0.12, abs=0.04)
+    assert ideal_size < 1.5 and lab_size > 10.0
+
+
+def test_the_lab_camera_rig_uses_the_lab_depth_and_the_ideal_rig_the_ideal_one() -> None:
+    from sim.camera.depth_model import lab_depth_config
+    from sim.camera.geometry import scaled_intrinsics
+    from sim.camera.optics import lab_camera_realism
+
+    small = scaled_intrinsics(D435I_COLOR_848X480, 424, 240)
+    pose = CameraPose.look_at((-3.0, 0.0, 1.2))
+    assert LabCameraRig(small, pose, seed=1).depth_model.config == DepthModel(424, 240).config
+    lab = LabCameraRig(small, pose, seed=1, realism=lab_camera_realism()).depth_model.config
+    assert lab == lab_depth_config(424)

@@ -145,3 +145,46 @@ def test_the_cli_camera_sends_its_clock_so_a_vision_service_on_the_bus_clock_sha
     assert times == sorted(times) and times[-1] > 2e9  # 2.5 s at twice real time
     # Frames are stamped on the clock sent (on the service's own clock they would be hours off).
     assert abs(frames[-1].capture_stamp_ns - times[-1]) < 0.5e9
+
+
+def test_a_pi_class_board_delivers_each_frame_late_with_its_capture_stamp() -> None:
+    from schemas.common import Header
+    from sim.camera.geometry import scaled_intrinsics
+    from tests.waiting import wait_until
+
+    clock = ManualClock()
+    arrivals: list[tuple[int, int]] = []
+
+    class Recorder:
+        def header(self, frame_id: str = "") -> Header:
+            return Header(stamp_mono_ns=clock.now_ns(), stamp_wall_ns=0, seq=0, frame_id=frame_id, source="t/0")
+
+        def put(self, message: RgbdFrame) -> None:
+            arrivals.append((clock.now_ns(), message.capture_stamp_ns))
+
+    small = scaled_intrinsics(D435I_COLOR_848X480, 106, 60)
+    for delay_s in (0.0, 0.2):
+        arrivals.clear()
+        clock = ManualClock()
+        camera = SyntheticCamera(
+            World(), threading.RLock(), clock, Recorder(), intrinsics=small, rate_hz=2.0, publish_delay_s=delay_s
+        )
+        camera.start()
+        try:
+            if delay_s == 0:
+                # The x86 board: the frame of t = 0 leaves at t = 0.
+                assert wait_until(lambda: len(arrivals) == 1)
+                assert arrivals[0] == (0, 0)
+                continue
+            threading.Event().wait(0.3)  # time for the render of t = 0
+            clock.advance(0.15)
+            threading.Event().wait(0.3)
+            assert arrivals == []  # captured, not yet through the Pi's detector
+            clock.advance(0.05)
+            assert wait_until(lambda: len(arrivals) == 1)
+            arrived_ns, captured_ns = arrivals[0]
+            assert captured_ns == 0 and arrived_ns == round(0.2e9)  # old data, stamped when it was taken
+        finally:
+            camera.close()
+    with pytest.raises(ValueError, match="publish_delay_s"):
+        SyntheticCamera(World(), threading.RLock(), ManualClock(), Recorder(), publish_delay_s=-0.1)

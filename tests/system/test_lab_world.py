@@ -32,6 +32,7 @@ def test_a_target_placed_elsewhere_moves_its_parts_its_mocap_body_and_the_layout
         ({"kind": "perfect"}, "world"),
         ({"camera_fps": 0.1}, "frame rate"),
         ({"target_at_m": (3.0, 0.0, 0.0)}, "lab centre"),
+        ({"vision_board": "gpu"}, "vision board"),
     ],
 )
 def test_a_wrong_world_is_refused_with_what_is_wrong(kwargs: dict, words: str) -> None:
@@ -105,3 +106,19 @@ def test_the_lab_target_starts_a_little_off_where_the_operator_meant_and_the_ide
         build_world(scenario, LabWorld(calibration_seed=4)).drones["d1"].start_position_m[:2]
         == (build_world(scenario, LabWorld(kind="ideal")).drones["d1"].start_position_m[:2])
     )
+
+
+def test_the_paper_s_pi_vision_board_delays_every_frame_and_the_flag_names_it() -> None:
+    import argparse
+
+    from sim.campaign.cli import add_world_arguments, lab_world_from
+    from sim.campaign.labsetup import PI_NCS2_EXTRA_LATENCY_S
+
+    parser = argparse.ArgumentParser()
+    add_world_arguments(parser)
+    parser.add_argument("--seed", type=int, default=0)
+    assert lab_world_from(parser.parse_args([])).frame_delay_s == 0.0
+    paper = lab_world_from(parser.parse_args(["--camera-fps", "2", "--vision-board", "pi"]))
+    assert (paper.camera_fps, paper.vision_board, paper.frame_delay_s) == (2.0, "pi", PI_NCS2_EXTRA_LATENCY_S)
+    assert 0.1 <= PI_NCS2_EXTRA_LATENCY_S <= 0.5
+    assert "Raspberry Pi" in parser.format_help()
