@@ -71,6 +71,7 @@ def observe(
     frame_period_s: float = 1.0 / CAMERA_RATE_HZ,
     camera_id: str = "cam0",
     camera_position_m: np.ndarray | None = None,
+    board_latency_s: float = 0.0,
 ) -> TargetObservation:
     """What camera `camera_id`'s vision service reports to guidance at `now_s`.
 
@@ -78,10 +79,20 @@ def observe(
     every part every cycle, P1..P5 of the face that fills most of its view, range noise only. A
     PerceptionModel (the lab): the calibrated pipeline from its pose, looking at the world as it was at the
     frame's capture, one latency and up to a frame period before `now_s`, its points deprojected with the
-    pose vision was told (`vision_pose`, the lab's calibration; None: the true one)."""
+    pose vision was told (`vision_pose`, the lab's calibration; None: the true one); `board_latency_s` on
+    top of its measured latency (a slower vision board, `LabWorld.frame_delay_s`; the perfect camera has none)."""
     if perception is not None:
         return _observe_calibrated(
-            world, rng, now_s, depth_scale, perception, vision_pose, depth_bias_m, frame_period_s, camera_id
+            world,
+            rng,
+            now_s,
+            depth_scale,
+            perception,
+            vision_pose,
+            depth_bias_m,
+            frame_period_s,
+            camera_id,
+            board_latency_s,
         )
     camera = np.asarray(RECOMMENDED_CAMERA_POSITION_M if camera_position_m is None else camera_position_m)
     detections = []
@@ -127,8 +138,9 @@ def _observe_calibrated(
     depth_bias_m: float = 0.0,
     frame_period_s: float = 1.0 / CAMERA_RATE_HZ,
     camera_id: str = "cam0",
+    board_latency_s: float = 0.0,
 ) -> TargetObservation:
-    latency_s = perception.latency_s(rng)
+    latency_s = perception.latency_s(rng) + board_latency_s
     # Guidance reads the newest published frame: captured one latency and up to a frame period before.
     age_s = latency_s + float(rng.uniform(0.0, frame_period_s))
     # The platform turns at constant rates and a drone at its velocity over the frame's age: rewind both.
@@ -334,6 +346,7 @@ def run_closed_loop(
                     frame_period_s=frame_period_s,
                     camera_id=camera_id,
                     camera_position_m=true_poses[k].position_m,
+                    board_latency_s=lab_world.frame_delay_s,
                 )
                 guidance.on_observation(observation, now)
         if mocap is None:

@@ -290,3 +290,22 @@ def test_the_monte_carlo_s_camera_sends_frames_at_its_frame_rate(monkeypatch, fp
     montecarlo.run_closed_loop(scenario_for(1, faults="none"), lab_world=LabWorld(kind="ideal", camera_fps=fps))
     assert len(cycles) > 40
     assert abs(len(frames) / len(cycles) - share) <= 0.03
+
+
+def test_the_monte_carlo_s_pi_vision_board_sees_older_frames_by_its_latency() -> None:
+    """`--vision-board pi`: the Monte Carlo's vision, like the lab's camera, publishes each frame the
+    board's extra latency later, stamped when it was captured."""
+    import numpy as np
+
+    from sim.campaign.labsetup import PI_NCS2_EXTRA_LATENCY_S, LabWorld
+    from sim.campaign.montecarlo import observe
+    from sim.perception.model import PerceptionModel
+    from sim.world import World
+
+    perception = PerceptionModel()
+    x86 = observe(World(), np.random.default_rng(3), 5.0, perception=perception)
+    delay = LabWorld(vision_board="pi").frame_delay_s
+    pi = observe(World(), np.random.default_rng(3), 5.0, perception=perception, board_latency_s=delay)
+    assert delay == PI_NCS2_EXTRA_LATENCY_S
+    assert x86.capture_stamp_ns - pi.capture_stamp_ns == pytest.approx(delay * 1e9, abs=2)
+    assert pi.latency_ns - x86.latency_ns == pytest.approx(delay * 1e9, abs=2)
