@@ -4,6 +4,7 @@ synthetic camera, and the fault schedule. The addresses here are the ones the se
 from __future__ import annotations
 
 import ipaddress
+import math
 from dataclasses import dataclass
 from typing import Literal
 
@@ -22,7 +23,7 @@ from sim.camera.geometry import (
 )
 from sim.camera.optics import lab_camera_realism
 from sim.campaign.scenarios import DRONE_IDS, FLOOR_DEPTH_M, Scenario
-from sim.drone import Downwash, DroneParams, TelloDrone, lab_drone_params
+from sim.drone import Downwash, DroneParams, TelloDrone, lab_drone_params, lab_link_params
 from sim.lab import SimLab
 from sim.natnet.realism import lab_mocap_realism
 from sim.natnet.server import NatNetServer
@@ -73,6 +74,16 @@ LINK_LOSS_START_S = 15.0
 WorldKind = Literal["lab", "ideal"]
 WORLDS: tuple[str, ...] = ("lab", "ideal")
 
+PI_NCS2_EXTRA_LATENCY_S = 0.2
+"""How much later than this machine's detector a Raspberry Pi 4 with an Intel NCS2 (the paper's vision
+board) publishes a frame's observation. The one measured figure found: YOLOv8s-pose at 640 x 640 on one
+NCS2 (OpenVINO MYRIAD plugin, benchmark_app) runs at 6.13 FPS, about 160 ms a frame (openvinotoolkit/
+openvino_notebooks issue 1141); YOLOv5s at 416 px is about 0.42 of that work (70 ms on the stick), and the
+Pi 4's own share (resizing, the USB transfer, NMS and deprojection in Python on its Cortex-A72) is a
+judgment of another 100-150 ms: about 0.2 s more than an x86 detector's tens of ms, erring hard."""
+VISION_BOARD_EXTRA_LATENCY_S: dict[str, float] = {"x86": 0.0, "pi": PI_NCS2_EXTRA_LATENCY_S}
+"""`--vision-board`: what runs the detector, and how much later than this machine it publishes."""
+
 
 @dataclass(frozen=True)
 class LabWorld:
@@ -91,19 +102,56 @@ class LabWorld:
     cameras: int = 1
     """Synthetic D435i cameras around the target (sim.camera.geometry.ring_poses), each with its own
     vision service; 1: the campaign's one camera."""
+    vision_board: str = "x86"
+    """What runs each camera's detector: x86 (this machine's detector latency only) or pi (the paper's
+    Raspberry Pi 4 with an NCS2: every frame reaches vision PI_NCS2_EXTRA_LATENCY_S later, keeping its
+    capture stamp, so guidance sees older data, as on the Pi)."""
+
+    @property
+    def frame_delay_s(self) -> float:
+        """How long after its capture each frame reaches its vision service (the board's extra latency)."""
+        return VISION_BOARD_EXTRA_LATENCY_S[self.vision_board]
 
     @property
     def lab(self) -> bool:
         return self.kind == "lab"
 
     def mockup(self) -> MockupGeometry:
-        """The mock-up as built: its body a few cm off the drawing's (the nominal size guidance is given),
-        per axis, drawn once per campaign seed as the calibration is."""
-        nominal = np.asarray(MockupGeometry().body_size_m)
-        built = nominal + np.random.default_rng([self.calibration_seed, 0xB0D1]).uniform(
-            -MOCKUP_SIZE_ERROR_M, MOCKUP_SIZE_ERROR_M, 3
+        """The mock-up as built: every part a little off the drawing's (the nominal sizes guidance is given),
+        per dimension, drawn once per campaign seed as the calibration is: each dimension up to
+        MOCKUP_SIZE_ERROR_M or MOCKUP_SIZE_ERROR_SHARE of it off, whichever is smaller (the body's first,
+        then the panels, their gap, the antenna, the thruster)."""
+        drawing = MockupGeometry()
+        rng = np.random.default_rng([self.calibration_seed, 0xB0D1])
+
+        def built(*nominal: float) -> tuple[float, ...]:
+            sizes = np.asarray(nominal)
+            reach = np.minimum(MOCKUP_SIZE_ERROR_M, MOCKUP_SIZE_ERROR_SHARE * sizes)
+            return tuple(float(v) for v in sizes + rng.uniform(-1.0, 1.0, sizes.size) * reach)
+
+        return MockupGeometry(
+            body_size_m=built(*drawing.body_size_m),  # type: ignore[arg-type]
+            panel_size_m=built(*drawing.panel_size_m),  # type: ignore[arg-type]
+            panel_gap_m=built(drawing.panel_gap_m)[0],
+            antenna_size_m=built(*drawing.antenna_size_m),  # type: ignore[arg-type]
+            thruster_size_m=built(*drawing.thruster_size_m),  # type: ignore[arg-type]
         )
-        return MockupGeometry(body_size_m=(float(built[0]), float(built[1]), float(built[2])))
+
+    def placement(self) -> TargetPlacement:
+        """Where the motion platform really holds the mock-up against where the operator meant it: the
+        centroid a few cm off `target_at_m` and each gimbal a few degrees off its zero, drawn once per
+        campaign seed as the mock-up is; none in the ideal world."""
+        if not self.lab:
+            return TargetPlacement()
+        rng = np.random.default_rng([self.calibration_seed, 0x91AC])
+        offset = rng.uniform(-PLACEMENT_OFFSET_M, PLACEMENT_OFFSET_M, 3)
+        yaw, pitch, roll = rng.uniform(-PLACEMENT_ANGLE_DEG, PLACEMENT_ANGLE_DEG, 3)
+        return TargetPlacement(
+            offset_m=(float(offset[0]), float(offset[1]), float(offset[2])),
+            yaw_deg=float(yaw),
+            pitch_deg=float(pitch),
+            roll_deg=float(roll),
+        )
 
     def camera_pose_for_vision(self) -> CameraPose:
         """cam0's pose as its vision service is told it: the true one in the ideal world, the calibrated
@@ -133,6 +181,9 @@ class LabWorld:
             raise ValueError(f"Expected a world in {', '.join(WORLDS)}, got {self.kind!r}")
         if not 1 <= self.cameras <= MAX_CAMERAS:
             raise ValueError(f"Expected 1..{MAX_CAMERAS} cameras, got {self.cameras}")
+        if self.vision_board not in VISION_BOARD_EXTRA_LATENCY_S:
+            boards = ", ".join(VISION_BOARD_EXTRA_LATENCY_S)
+            raise ValueError(f"Expected a vision board in {boards}, got {self.vision_board!r}")
         if not 0.5 <= self.camera_fps <= 30.0:
             raise ValueError(f"Expected a camera frame rate in 0.5..30 FPS, got {self.camera_fps:g}")
         if len(self.target_at_m) != 3 or max(abs(v) for v in self.target_at_m) > TARGET_REACH_M:
@@ -143,8 +194,27 @@ class LabWorld:
 
 
 MOCKUP_SIZE_ERROR_M = 0.03
-"""How far each of the lab mock-up's body dimensions may differ from its drawing: a hand-built box of
-foam board and foil, measured with a tape."""
+"""How far each of the lab mock-up's dimensions may differ from its drawing: a hand-built box of foam
+board and foil, panels and parts cut by hand, measured with a tape."""
+MOCKUP_SIZE_ERROR_SHARE = 0.25
+"""... and at most this share of the dimension: a 2 cm thick panel or a 4 cm antenna is not 3 cm off."""
+PLACEMENT_OFFSET_M = 0.03
+"""How far, per axis, the target's centroid stands from where the operator meant it: a mock-up bolted
+onto the motion platform by eye and tape (judgment, erring hard)."""
+PLACEMENT_ANGLE_DEG = 3.0
+"""How far each gimbal stands from its zero at the start (the platform homed by eye; judgment)."""
+
+
+@dataclass(frozen=True)
+class TargetPlacement:
+    """The motion platform's error at the start: a centroid offset (world metres) and gimbal angles (deg)."""
+
+    offset_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    yaw_deg: float = 0.0
+    pitch_deg: float = 0.0
+    roll_deg: float = 0.0
+
+
 TARGET_REACH_M = 1.0
 """How far from the lab centre the motion platform may stand: the drones' layouts and the camera's view
 are drawn around the centre, and the floor is FLOOR_DEPTH_M below it."""
@@ -185,11 +255,15 @@ def addresses(drone_base: str = "127.0.0.2", natnet_host: str = "127.0.0.1") -> 
 
 def build_world(scenario: Scenario, lab_world: LabWorld | None = None) -> World:
     lab_world = lab_world or LabWorld(kind="ideal")
+    placed = lab_world.placement()
     target = Target(
         yaw_rate_dps=scenario.yaw_dps,
         pitch_rate_dps=scenario.pitch_dps,
         roll_rate_dps=scenario.roll_dps,
-        position_m=lab_world.target_at_m,
+        position_m=tuple(float(a + d) for a, d in zip(lab_world.target_at_m, placed.offset_m, strict=True)),  # type: ignore[arg-type]
+        yaw_rad=math.radians(placed.yaw_deg),
+        pitch_rad=math.radians(placed.pitch_deg),
+        roll_rad=math.radians(placed.roll_deg),
     )
     if lab_world.lab:
         target.geometry = lab_world.mockup()
@@ -202,10 +276,15 @@ def build_world(scenario: Scenario, lab_world: LabWorld | None = None) -> World:
         world.downwash = Downwash(np.random.default_rng([scenario.seed, 0xD0E7]))
     # The operator lays the Table 2 layouts out around the target, wherever it stands.
     tx, ty, tz = lab_world.target_at_m
-    for drone_id, (x, y, hover_z) in scenario.start_positions().items():
+    starts = scenario.start_positions()
+    # Every Tello of the test shares the lab's one access point: the link's contention counts them.
+    link = lab_link_params(len(starts))
+    for drone_id, (x, y, hover_z) in starts.items():
         takeoff_height_m = max(0.3, hover_z + tz + FLOOR_DEPTH_M)
         params = (
-            lab_drone_params(np.random.default_rng(lab_rng.integers(2**32)), takeoff_height_m=takeoff_height_m)
+            lab_drone_params(
+                np.random.default_rng(lab_rng.integers(2**32)), takeoff_height_m=takeoff_height_m, link=link
+            )
             if lab_world.lab
             else DroneParams(takeoff_height_m=takeoff_height_m)
         )
@@ -261,6 +340,7 @@ def build_lab(
                 seed=camera_seed(scenario.seed, k),
                 realism=lab_camera_realism() if lab_world.lab else None,
                 phase_s=k / (lab_world.cameras * lab_world.camera_fps),
+                publish_delay_s=lab_world.frame_delay_s,
             )
         )
         for k, (camera_id, pose) in enumerate(zip(lab_world.camera_ids(), lab_world.camera_poses(), strict=True))
