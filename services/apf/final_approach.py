@@ -7,7 +7,7 @@ checker's range) before the field is too weak for a minimum move. Under full gui
 `range_m` of a free port, on the port's outward side and inside the cone `cone_deg` about its normal,
 stops flying the field and makes the approach a docking rig would: to the approach point `approach_m`
 out along the port's normal, then, once the stand-off point (`standoff_m` off the face) is within
-`last_leg_m`, in to it in one move, each at `speed_cmps`. There the docking check (a chaser within
+`last_leg_m`, in to it in one move at `last_leg_speed_cmps`. There the docking check (a chaser within
 r_dock of the face port) freezes every chaser and counts while it hovers.
 
 The last leg is short because a Tello overshoots a move by 10-30 % of its length (the paper's "Drone
@@ -72,7 +72,11 @@ class FinalApproachSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_un
     roots in the image, and detections there carry its depth, so their faces put keep-out points on it,
     which the guard would then flee. The guarded Tello's half-diagonal (0.13 m) and the depth error."""
     speed_cmps: Annotated[int, Meta(ge=10, le=100)] = 40
-    """The legs' speed: slow enough that a touch of the face is a docking touch, not a strike."""
+    """The speed of the leg to the approach point."""
+    last_leg_speed_cmps: Annotated[int, Meta(ge=10, le=100)] = 15
+    """The speed of the last leg in: below the 0.2 m/s at which a docking fixture still captures a
+    touching drone instead of being struck (the simulated lab's `sim.collision` figure, a judgment), so an
+    overshoot onto the face at the port is a dock, not a crash."""
 
     def __post_init__(self) -> None:
         if self.body_clearance_m >= self.standoff_m:
@@ -138,7 +142,7 @@ def plan_leg(
     goal = docked_at if near else approach_at
     move = goal - position
     x, y, z = go_axes_cm(yaw_rad, move)
-    return Leg(port, goal, (x, y, z, settings.speed_cmps))
+    return Leg(port, goal, (x, y, z, settings.last_leg_speed_cmps if near else settings.speed_cmps))
 
 
 __all__ = ["FinalApproachSettings", "Leg", "plan_leg"]

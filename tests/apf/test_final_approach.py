@@ -48,6 +48,7 @@ def test_first_to_the_approach_point_then_in_to_the_stand_off_then_it_holds() ->
     leg = plan_leg(at_approach, 0.0, PORTS, NORMALS, FREE, SETTINGS)
     np.testing.assert_allclose(leg.goal_m, [0.25 + SETTINGS.standoff_m, 0.0, 0.0])
     np.testing.assert_allclose(at_approach + flown(leg), leg.goal_m, atol=0.006)
+    assert leg.go is not None and leg.go[3] == SETTINGS.last_leg_speed_cmps < SETTINGS.speed_cmps
     held = plan_leg(leg.goal_m + np.array([0.03, 0.02, 0.0]), 0.0, PORTS, NORMALS, FREE, SETTINGS)
     assert held is not None and held.go is None, "within hold_m of the stand-off point it sends nothing"
 
