@@ -61,15 +61,19 @@ def ray_entry(origin: np.ndarray, directions: np.ndarray, scene: SceneBoxes) -> 
     """(R, 3) ray directions from `origin` -> (R, B) ray parameter where each ray enters each box (inf: misses).
 
     Slab test in each box's frame; the camera is outside every box, so the entry is the nearest surface."""
-    d_local = np.einsum("rk,bkj->rbj", directions, scene.rotations)  # R_b^T d for every ray and box
+    n_box = len(scene.centers)
+    # R_b^T d for every ray and box, as one matrix product (an einsum here cost most of a frame's time).
+    d_local = (directions @ scene.rotations.transpose(1, 0, 2).reshape(3, 3 * n_box)).reshape(-1, n_box, 3)
     o_local = np.einsum("bk,bkj->bj", origin[None, :] - scene.centers, scene.rotations)
     with np.errstate(divide="ignore", invalid="ignore"):
         inv = 1.0 / d_local
         t1 = (-scene.halves[None] - o_local[None]) * inv
         t2 = (scene.halves[None] - o_local[None]) * inv
-    # A ray parallel to a slab (inv inf) gives +-inf or NaN: NaN where it lies on the slab's plane; treat as miss.
-    t_near = np.nanmax(np.minimum(t1, t2), axis=2)
-    t_far = np.nanmin(np.maximum(t1, t2), axis=2)
+    # A ray parallel to a slab (inv inf) gives +-inf or NaN: NaN where it lies on the slab's plane; treat as miss
+    # (fmax and fmin skip a NaN as nanmax and nanmin do, without their cost).
+    low, high = np.minimum(t1, t2), np.maximum(t1, t2)
+    t_near = np.fmax(np.fmax(low[:, :, 0], low[:, :, 1]), low[:, :, 2])
+    t_far = np.fmin(np.fmin(high[:, :, 0], high[:, :, 1]), high[:, :, 2])
     hit = (t_far >= np.maximum(t_near, 0.0)) & np.isfinite(t_near)
     return np.where(hit, np.maximum(t_near, 0.0), np.inf)
 
