@@ -22,6 +22,14 @@ calibration.json:
 - false positives: per drone in view, the probability it is reported as each class; per frame, the rate of
   other unmatched detections by class, and their boxes;
 - latency: the wall time of the pipeline's synchronous `process` per frame on this machine.
+
+    PYTHONPATH=$PWD python -m tools.calibrate_perception --timing-from RUN/test-01/bus.mcap [...]
+
+replaces only the `timing` block (sim.perception.model.LiveTiming, the lab Monte Carlo's clocks) with what
+live campaign recordings at `--rate 1` show: each observation's `latency_ns`; each guidance cycle's clock
+reading past its slot on the APF's grid (GuidanceRecord.cycle_ns); each DroneCommand's publish after its
+cycle (lab clock) plus its bus hop (the recorder's log time after the command's wall stamp). A full fit
+keeps the timing block the output file already has.
 """
 
 from __future__ import annotations
@@ -414,6 +422,68 @@ def fit(m: Measurements, command: str, wall_s: float) -> dict:
     }
 
 
+TIMING_MIN_SAMPLES = 20
+"""A timing table needs this many samples: fewer say nothing of a tail."""
+
+
+def lateness_on_grid(cycles_ns: np.ndarray, cycle_ns: int) -> np.ndarray:
+    """How far past its slot each cycle ran (ns), on a grid of `cycle_ns` whose phase is unknown (the APF's
+    grid starts with the service): the phase is taken where the widest gap of the cycles' phases (mod one
+    cycle) ends, so cycles on time read 0 and late ones their lateness, whatever the phase."""
+    phase = np.sort(cycles_ns % cycle_ns)
+    gaps = np.diff(np.append(phase, phase[0] + cycle_ns))
+    grid_phase = int(phase[(int(np.argmax(gaps)) + 1) % len(phase)])
+    return (cycles_ns - grid_phase) % cycle_ns
+
+
+def measure_timing(recordings: list[Path]) -> dict:
+    """The `timing` block (LiveTiming's fields) from live campaign recordings (one bus.mcap per test)."""
+    from schemas.mission import GuidanceRecord
+    from schemas.tello import DroneCommand
+    from schemas.vision import TargetObservation
+    from services.apf.mission import MissionSettings
+    from services.replay import read_recording
+
+    cycle_ns = round(MissionSettings().cycle_s * 1e9)
+    vision: list[float] = []
+    lateness: list[float] = []
+    command: list[float] = []
+    for path in recordings:
+        cycles: list[int] = []
+        commands: list[tuple[int, int]] = []  # (publish stamp on the lab clock, bus hop ns)
+        observations: list[tuple[int, int]] = []  # (capture stamp, latency ns)
+        for record in read_recording(path, ["vision/**", "apf/**"]):
+            message = record.message
+            if isinstance(message, TargetObservation):
+                observations.append((message.capture_stamp_ns, message.latency_ns))
+            elif isinstance(message, GuidanceRecord) and message.cycle_ns is not None:
+                cycles.append(message.cycle_ns)
+            elif isinstance(message, DroneCommand):
+                commands.append((message.header.stamp_mono_ns, record.log_time_ns - message.header.stamp_wall_ns))
+        if not cycles:
+            continue
+        ordered = np.sort(np.asarray(cycles, dtype=np.int64))
+        # The mission's frames only: the first ones, before it, wait for a vision service still warming up.
+        vision += [latency / 1e9 for capture, latency in observations if capture >= ordered[0]]
+        lateness += (lateness_on_grid(ordered, cycle_ns) / 1e9).tolist()
+        for stamp_ns, hop_ns in commands:
+            k = int(np.searchsorted(ordered, stamp_ns, side="right")) - 1
+            if k >= 0:
+                command.append((stamp_ns - int(ordered[k]) + max(0, hop_ns)) / 1e9)
+    for name, values in (("vision latency", vision), ("cycle lateness", lateness), ("command latency", command)):
+        if len(values) < TIMING_MIN_SAMPLES:
+            where = ", ".join(map(str, recordings))
+            raise SystemExit(f"{name}: {len(values)} samples in {where}, need {TIMING_MIN_SAMPLES}")
+    return {
+        "source": f"python -m tools.calibrate_perception --timing-from {' '.join(str(p) for p in recordings)}",
+        "samples": {"observations": len(vision), "cycles": len(lateness), "moves": len(command)},
+        "levels": list(LEVELS),
+        "vision_latency_s": _quantiles(np.asarray(vision)),
+        "cycle_lateness_s": _quantiles(np.asarray(lateness)),
+        "command_latency_s": _quantiles(np.asarray(command)),
+    }
+
+
 def geometry_only():
     """A Calibration with no tables: the model's geometry (`nominal`) needs none."""
     from sim.perception.model import Calibration
@@ -467,12 +537,33 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--renders", type=int, default=1500)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", type=Path, default=CALIBRATION_PATH)
+    parser.add_argument(
+        "--timing-from",
+        type=Path,
+        nargs="+",
+        default=None,
+        metavar="BUS_MCAP",
+        help="live campaign recordings (rate 1): replace only the timing block of --out with theirs",
+    )
+    parser.add_argument("--source-run", default="", help="with --timing-from: the command line that recorded them")
     args = parser.parse_args(argv)
+    existing = json.loads(args.out.read_text()) if args.out.exists() else {}
+    if args.timing_from:
+        timing = measure_timing(args.timing_from)
+        if args.source_run:
+            timing["recorded_by"] = args.source_run
+        existing["timing"] = timing
+        args.out.write_text(json.dumps(existing, separators=(",", ":")) + "\n")
+        lat = timing["vision_latency_s"]
+        print(f"timing from {timing['samples']}: vision latency median {lat[LEVELS.index(0.5)]:.3f} s -> {args.out}")
+        return 0
     started = time.monotonic()
     model = PerceptionModel(calibration=geometry_only())
     m = measure(args.renders, args.seed, model=model)
     command = f"python -m tools.calibrate_perception --renders {args.renders} --seed {args.seed}"
     cal = fit(m, command, time.monotonic() - started)
+    if "timing" in existing:
+        cal["timing"] = existing["timing"]  # measured on the live campaign, not by these renders
     args.out.write_text(json.dumps(cal, separators=(",", ":")) + "\n")
     print(summary(cal))
     print(f"{args.renders} renders in {cal['source']['wall_s']} s -> {args.out}")

@@ -15,7 +15,10 @@ the vision service would publish for it, without an image:
 - false positives: each drone in view is reported as a part class with its measured probability (a dark drone
   reads as a thruster), and background detections come per frame by class (Poisson, measured rate) at boxes
   the real detector drew in the calibration renders;
-- latency: capture-to-publish drawn from the quantiles measured on the calibration machine (`latency_s`).
+- the RealSense fault's extra holes (`hole_rate`): each point's depth window is traced pixel by pixel, with the
+  depth model's edge holes, and a point whose window keeps fewer valid pixels than localise needs is lost;
+- latency: capture-to-publish drawn from the quantiles the live campaign measured (`timing`, see `LiveTiming`),
+  or where a calibration has none, those measured on the calibration machine (`latency_s`).
 
 Pure: the rng is passed in, nothing is read from a clock or a file after `load`.
 """
@@ -30,6 +33,7 @@ import numpy as np
 
 from schemas.vision import CORNER_INSET, PART_CLASSES, CameraIntrinsics, Detection, TargetPoint
 from services.vision.localise import DepthPolicy, Extrinsics, image_points, reject_background
+from sim.camera.depth_model import DepthModelConfig
 from sim.camera.geometry import CameraPose, recommended_pose
 from sim.camera.render import drone_box
 from sim.perception.geometry import SceneBoxes, Visibility, surface_depth, visibility
@@ -67,6 +71,39 @@ def _draw_rows(tables: np.ndarray, u: np.ndarray, levels: np.ndarray) -> np.ndar
 
 
 @dataclass(frozen=True)
+class LiveTiming:
+    """How late things happen in the live campaign at `--rate 1`, measured from one of its recordings by
+    `python -m tools.calibrate_perception --timing-from RUN/test-NN/bus.mcap` (the run is named in `source`).
+    Each table is quantiles at `levels` (drawn piecewise linear between them, `draw`)."""
+
+    levels: np.ndarray
+    vision_latency_s: np.ndarray
+    """Capture to publish of each observation, as its vision service stamps it (`latency_ns`): rendering,
+    the frame's bus hop, inference and localisation on the loaded campaign machine."""
+    cycle_lateness_s: np.ndarray
+    """How far past its slot on its own grid each guidance cycle read its clock (GuidanceRecord.cycle_ns)."""
+    command_latency_s: np.ndarray
+    """From a cycle to its move reaching the gateway: the cycle's own work up to the DroneCommand's publish
+    (its stamp after `cycle_ns`, lab clock) and the bus hop to the recorder (wall clocks of one machine)."""
+    source: str
+
+    @classmethod
+    def from_json(cls, data: dict) -> LiveTiming:
+        arr = np.asarray
+        return cls(
+            levels=arr(data["levels"]),
+            vision_latency_s=arr(data["vision_latency_s"]),
+            cycle_lateness_s=arr(data["cycle_lateness_s"]),
+            command_latency_s=arr(data["command_latency_s"]),
+            source=data["source"],
+        )
+
+    def draw(self, table: np.ndarray, rng: np.random.Generator) -> float:
+        """One draw from one of the tables above, seconds."""
+        return float(_draw(rng, table, self.levels, ()))
+
+
+@dataclass(frozen=True)
 class Calibration:
     """The tables tools/calibrate_perception.py fits (see its docstring for how each is measured)."""
 
@@ -94,8 +131,10 @@ class Calibration:
     background_boxes: dict[str, np.ndarray]
     """class -> (K, 4) boxes those false detections had, pixels."""
     latency_s: np.ndarray
-    """(level,) capture-to-publish seconds."""
+    """(level,) capture-to-publish seconds of the pipeline alone, on the (idle) calibration machine."""
     raw: dict
+    timing: LiveTiming | None = None
+    """The live campaign's timing, when the calibration carries it (`LiveTiming`)."""
 
     @classmethod
     def load(cls, path: Path | str = CALIBRATION_PATH) -> Calibration:
@@ -120,6 +159,7 @@ class Calibration:
             },
             latency_s=arr(data["latency_s"]),
             raw=data,
+            timing=LiveTiming.from_json(data["timing"]) if "timing" in data else None,
         )
 
 
@@ -173,8 +213,11 @@ class PerceptionModel:
         return PerceptionModel(self.calibration, pose, self.intrinsics, self.floor_z_m, self.policy)
 
     def latency_s(self, rng: np.random.Generator) -> float:
-        """One capture-to-publish latency, seconds."""
+        """One capture-to-publish latency, seconds: as the live campaign measured it where the calibration
+        carries its timing (the lab Monte Carlo's), else the pipeline's alone on the calibration machine."""
         cal = self.calibration
+        if cal.timing is not None:
+            return cal.timing.draw(cal.timing.vision_latency_s, rng)
         return float(_draw(rng, cal.latency_s, cal.levels, ()))
 
     def nominal(self, scene: list[ScenePart]) -> tuple[Visibility, np.ndarray, np.ndarray, SceneBoxes]:
@@ -233,14 +276,15 @@ class PerceptionModel:
         depth_scale: float = 1.0,
         depth_bias_m: float = 0.0,
         told: Extrinsics | None = None,
+        hole_rate: float = 0.0,
     ) -> list[Detection]:
         """The detections the vision service would publish for this scene; points in the APF frame.
 
         `depth_scale` > 1 widens the error along the ray by the D435i's range-squared noise times
-        sqrt(depth_scale^2 - 1), and `depth_bias_m` adds to every depth (the paper's RealSense failure: the
-        camera's noise scaled and biased). Its extra holes are left out: vision's window medians find
-        enough valid pixels under them (tests/apf/test_centroid.py). `told`: the extrinsics vision deprojects
-        with (the lab's calibration, a few cm and a degree off); None: the true pose's."""
+        sqrt(depth_scale^2 - 1), `depth_bias_m` adds to every depth and `hole_rate` drops that share of the
+        depth pixels more (the paper's RealSense failure: the camera's noise scaled and biased, extra holes;
+        see `window_losses`). `told`: the extrinsics vision deprojects with (the lab's calibration, a few cm
+        and a degree off); None: the true pose's."""
         cal = self.calibration
         seen, box_px, points, boxes = self.nominal(scene)
         classes = [s.part for s in scene]
@@ -277,7 +321,64 @@ class PerceptionModel:
                     # Its range bin picks its error table: its centre's range, else the lab centre's.
                     where = p[0] if np.isfinite(p[0]).all() else self.pose.position_m
                     reported.append((cls, box, p, float(np.linalg.norm(where))))
-        return self._with_errors(reported, rng, depth_scale, depth_bias_m, told or self.extrinsics)
+        holes = None
+        if hole_rate > 0.0 and reported:
+            holes = self.window_losses(boxes, np.array([r[1] for r in reported]).reshape(-1, 4), hole_rate, rng)
+        return self._with_errors(reported, rng, depth_scale, depth_bias_m, told or self.extrinsics, holes)
+
+    def window_losses(
+        self, boxes: SceneBoxes, box_px: np.ndarray, hole_rate: float, rng: np.random.Generator
+    ) -> np.ndarray:
+        """(N, 5) True where a point of these boxes loses its depth to `hole_rate` extra holes alone.
+
+        Localise reads a point as the median of the valid pixels in its window (`DepthPolicy.window_px`
+        square) and needs `min_valid_px` of them. Each window pixel is traced (its first surface, the floor
+        included), holed as the campaign's depth model holes it (no surface or out of range; within
+        `edge_width_px` of a part boundary or a 5 cm depth step with `edge_hole_prob`), then each survivor
+        is dropped with `hole_rate`. A point is lost here when the drop takes its window below the need
+        and the window met it before: the holes without the fault are already in the measured `lost`."""
+        cfg, policy = DepthModelConfig(), self.policy
+        n = len(box_px)
+        losses = np.zeros(n * 5, bool)
+        half = policy.window_px // 2
+        reach = half + cfg.edge_width_px  # the pixels whose edge marks can reach the window
+        side = 2 * reach + 2  # one more row and column before: an edge mark compares a pixel with those
+        offsets = np.arange(-reach - 1, reach + 1)
+        centres = np.rint(image_points(np.nan_to_num(box_px), CORNER_INSET).reshape(-1, 2) - 0.5)
+        # Only the points on some surface can lose their depth (tracing costs most of the model's time).
+        points = np.flatnonzero(np.isfinite(box_px).all(axis=1).repeat(5))
+        width, height = self.intrinsics.width, self.intrinsics.height
+        cols = np.clip(centres[points, 0:1] + offsets, 0, width - 1)
+        rows = np.clip(centres[points, 1:2] + offsets, 0, height - 1)
+        pixels = np.stack(np.broadcast_arrays(cols[:, None, :], rows[:, :, None]), axis=-1).reshape(-1, 2)
+        depth, hit = surface_depth(boxes, self.pose, self.intrinsics, pixels)
+        depth = depth.reshape(-1, side, side)
+        hit = hit.reshape(-1, side, side)
+        on_surface = np.isfinite(depth[:, 1 + reach, 1 + reach])
+        surface = np.nan_to_num(depth, nan=0.0)
+        # Edge marks as the depth model sets them: a pixel whose part or depth differs from its left or
+        # upper neighbour, then grown by edge_width_px in every direction.
+        mark = np.zeros(depth.shape, bool)
+        mark[:, :, 1:] |= (hit[:, :, 1:] != hit[:, :, :-1]) | (np.abs(np.diff(surface, axis=2)) > 0.05)
+        mark[:, 1:, :] |= (hit[:, 1:, :] != hit[:, :-1, :]) | (np.abs(np.diff(surface, axis=1)) > 0.05)
+        grow = cfg.edge_width_px
+        first = 1 + reach - half
+        near_edge = np.zeros((len(depth), policy.window_px, policy.window_px), bool)
+        for dy in range(-grow, grow + 1):
+            for dx in range(-grow, grow + 1):
+                near_edge |= mark[
+                    :, first + dy : first + dy + policy.window_px, first + dx : first + dx + policy.window_px
+                ]
+        seen = depth[:, first : first + policy.window_px, first : first + policy.window_px]
+        lo, hi = max(cfg.min_range_m, policy.min_depth_m), min(cfg.max_range_m, policy.max_depth_m)
+        valid = np.isfinite(seen) & (seen >= lo) & (seen <= hi)
+        valid &= ~(near_edge & (rng.random(valid.shape) < cfg.edge_hole_prob))
+        kept = valid & (rng.random(valid.shape) >= hole_rate)
+        need = policy.min_valid_px
+        before = valid.reshape(len(valid), -1).sum(axis=1) >= need
+        after = kept.reshape(len(kept), -1).sum(axis=1) >= need
+        losses[points] = on_surface & before & ~after
+        return losses.reshape(n, 5)
 
     def _with_errors(
         self,
@@ -286,6 +387,7 @@ class PerceptionModel:
         depth_scale: float,
         depth_bias_m: float,
         extrinsics: Extrinsics,
+        holes: np.ndarray | None = None,
     ) -> list[Detection]:
         cal = self.calibration
         if not reported:
@@ -303,6 +405,8 @@ class PerceptionModel:
         classes = [r[0] for r in reported]
         error = self.point_errors(classes, range_bin, rng)
         lost = rng.random((n, 5)) < np.array([cal.lost[c][_KINDS] for c in classes])
+        if holes is not None:
+            lost |= holes
         if depth_scale > 1.0:
             from sim.camera.depth_model import D435I_SIGMA_PER_M2
 
@@ -332,4 +436,13 @@ class PerceptionModel:
         return detections
 
 
-__all__ = ["CALIBRATION_PATH", "COMPONENTS", "PART_CLASSES", "Calibration", "PerceptionModel", "ScenePart", "scene_of"]
+__all__ = [
+    "CALIBRATION_PATH",
+    "COMPONENTS",
+    "PART_CLASSES",
+    "Calibration",
+    "LiveTiming",
+    "PerceptionModel",
+    "ScenePart",
+    "scene_of",
+]
