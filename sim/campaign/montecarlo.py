@@ -3,11 +3,18 @@ model and the APF Guidance core are the real ones; the camera and the mocap are 
 measurement models (the camera: a perfect one in the ideal world, or sim.perception's model calibrated on
 the real vision pipeline in the lab; mocap noise), and the radio by direct calls. Used for
 `marvin campaign --monte-carlo N` (hundreds of runs in minutes).
+
+Timing, in the lab world, as the live campaign's (`LabClocks`): each camera free-runs at its frame rate and
+phase, its frame taken of the world as it is at capture and handed to guidance when its latency (drawn from
+the live campaign's, sim.perception.model.LiveTiming) has passed; guidance cycles on its own grid, each
+cycle as late as the live APF's were, and its moves reach the gateway a command latency later. The ideal
+world keeps a frame at each cycle, taken then, and moves sent at once.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import heapq
 import itertools
 
 import msgspec
@@ -15,7 +22,7 @@ import numpy as np
 
 from schemas.common import Header
 from schemas.frames import WORLD_TO_APF
-from schemas.tello import DroneCommand
+from schemas.tello import DroneCommand, Go
 from schemas.tracker import ChaserStates, RigidBodyState
 from schemas.vision import Detection, TargetObservation, TargetPoint
 from services.apf.guard import GuardSettings
@@ -31,6 +38,7 @@ from sim.campaign.labsetup import (
     CAMERA_RATE_HZ,
     DEPTH_BIAS_M,
     DEPTH_ERROR_SCALE,
+    DEPTH_HOLE_RATE,
     GHOST_START_S,
     IMU_DRIFT_MPS,
     LINK_LOSS_START_S,
@@ -47,7 +55,7 @@ from sim.campaign.truth import TruthRecorder
 from sim.drone import TelloDrone
 from sim.natnet.frames import FrameBuilder, NatNetFaults, snapshot, target_part_boxes
 from sim.natnet.realism import lab_mocap_realism
-from sim.perception.model import PerceptionModel, scene_of
+from sim.perception.model import LiveTiming, PerceptionModel, scene_of
 from sim.world import World
 
 STEP_S = 0.02
@@ -71,17 +79,31 @@ def observe(
     frame_period_s: float = 1.0 / CAMERA_RATE_HZ,
     camera_id: str = "cam0",
     camera_position_m: np.ndarray | None = None,
+    hole_rate: float = 0.0,
+    latency_s: float | None = None,
 ) -> TargetObservation:
     """What camera `camera_id`'s vision service reports to guidance at `now_s`.
 
     perception None (the ideal world): a perfect camera at `camera_position_m` (None: the campaign camera's),
     every part every cycle, P1..P5 of the face that fills most of its view, range noise only. A
-    PerceptionModel (the lab): the calibrated pipeline from its pose, looking at the world as it was at the
-    frame's capture, one latency and up to a frame period before `now_s`, its points deprojected with the
-    pose vision was told (`vision_pose`, the lab's calibration; None: the true one)."""
+    PerceptionModel (the lab): the calibrated pipeline from its pose, its points deprojected with the pose
+    vision was told (`vision_pose`, the lab's calibration; None: the true one), `hole_rate` extra depth
+    holes (the RealSense fault). `latency_s` given: the frame captured at `now_s` of the world as it is,
+    published `latency_s` later (the lab Monte Carlo's free-running cameras); None: the newest frame
+    published by `now_s`, of the world as it was one drawn latency and up to a frame period before."""
     if perception is not None:
         return _observe_calibrated(
-            world, rng, now_s, depth_scale, perception, vision_pose, depth_bias_m, frame_period_s, camera_id
+            world,
+            rng,
+            now_s,
+            depth_scale,
+            perception,
+            vision_pose,
+            depth_bias_m,
+            frame_period_s,
+            camera_id,
+            hole_rate,
+            latency_s,
         )
     camera = np.asarray(RECOMMENDED_CAMERA_POSITION_M if camera_position_m is None else camera_position_m)
     detections = []
@@ -127,10 +149,17 @@ def _observe_calibrated(
     depth_bias_m: float = 0.0,
     frame_period_s: float = 1.0 / CAMERA_RATE_HZ,
     camera_id: str = "cam0",
+    hole_rate: float = 0.0,
+    latency_s: float | None = None,
 ) -> TargetObservation:
-    latency_s = perception.latency_s(rng)
-    # Guidance reads the newest published frame: captured one latency and up to a frame period before.
-    age_s = latency_s + float(rng.uniform(0.0, frame_period_s))
+    if latency_s is None:
+        latency_s = perception.latency_s(rng)
+        # Guidance reads the newest published frame: captured one latency and up to a frame period before.
+        age_s = latency_s + float(rng.uniform(0.0, frame_period_s))
+        published_s = now_s
+    else:
+        age_s = 0.0  # captured now; guidance gets it when its latency has passed
+        published_s = now_s + latency_s
     # The platform turns at constant rates and a drone at its velocity over the frame's age: rewind both.
     target = dataclasses.replace(world.target)
     target.step(-age_s)  # Target.step is linear in time, so a negative step rewinds it
@@ -139,7 +168,13 @@ def _observe_calibrated(
     scene = scene_of(target.parts_world(), drones)
     told = None if vision_pose is None else Extrinsics.from_matrix(vision_pose.camera_to_apf_matrix())
     detections = perception.detect(
-        scene, rng, spin_dps=spin_dps, depth_scale=depth_scale, depth_bias_m=depth_bias_m, told=told
+        scene,
+        rng,
+        spin_dps=spin_dps,
+        depth_scale=depth_scale,
+        depth_bias_m=depth_bias_m,
+        told=told,
+        hole_rate=hole_rate,
     )
     capture_ns = int((now_s - age_s) * 1e9)
     # The vision service sends its extrinsics' translation with every frame: guidance measures the body's
@@ -147,7 +182,7 @@ def _observe_calibrated(
     # centroid lands about 0.25 m towards it).
     where = (vision_pose or perception.pose).camera_to_apf_matrix()[:3, 3]
     return TargetObservation(
-        header=_header(now_s),
+        header=_header(published_s),
         camera_id=camera_id,
         frame_seq=0,
         capture_stamp_ns=max(0, capture_ns),
@@ -183,6 +218,77 @@ STARTUP_S = 1.0
 MOCAP_EVERY_STEPS = 4
 """The lab's mocap reaches guidance every this many world steps (12.5 Hz): often enough for the tracker's
 jump gate, a sixth of what the bridge sends (30 Hz), for speed."""
+TIMING_STREAM = 0x71AE
+"""Seeds the lab Monte Carlo's timing draws (the cameras' offset from guidance's grid, latencies, cycle
+lateness) on a stream of their own from the scenario's seed, apart from the camera model's draws."""
+
+
+class LabClocks:
+    """The lab Monte Carlo's timing, as the live campaign's runs (`LiveTiming`).
+
+    The cameras free-run: camera k's frames are a frame period apart, `phase_s` k / (cameras x fps) after
+    cam0's as the lab starts them (sim.campaign.labsetup), and guidance's grid starts with the APF, not with
+    the cameras, so the two grids' offset is drawn once per run, uniform over a frame period. A frame is of
+    the world at the first world step at or after its due time (stamped then), handed to guidance when its
+    vision latency has passed. A guidance cycle runs at its slot plus a drawn lateness; its moves reach
+    the gateway a drawn command latency after it, in the order they were decided."""
+
+    def __init__(
+        self, timing: LiveTiming, rng: np.random.Generator, cameras: int, frame_period_s: float, start_s: float
+    ) -> None:
+        self.timing, self.rng, self.frame_period_s = timing, rng, frame_period_s
+        offset_s = float(rng.uniform(0.0, frame_period_s))
+        self.next_capture_s = [start_s + offset_s + k * frame_period_s / cameras for k in range(cameras)]
+        self.captures_s: list[float] = []
+        """Every frame's capture time, in order (for tests and checks)."""
+        self._arrivals: list[tuple[float, int, TargetObservation]] = []
+        self._moves: list[tuple[float, int, list, tuple[float | None, dict[str, float]]]] = []
+        self._order = itertools.count()
+
+    def captures_due(self, now_s: float) -> list[int]:
+        """The cameras whose next frame is due by `now_s`, each moved on to its following frame."""
+        due = [k for k, t in enumerate(self.next_capture_s) if now_s >= t - 1e-9]
+        for k in due:
+            self.next_capture_s[k] += self.frame_period_s
+            self.captures_s.append(now_s)
+        return due
+
+    def publish(self, observation: TargetObservation, arrives_s: float) -> None:
+        heapq.heappush(self._arrivals, (arrives_s, next(self._order), observation))
+
+    def arrived(self, now_s: float) -> list[TargetObservation]:
+        """The observations whose latency has passed by `now_s`, in order of arrival."""
+        out = []
+        while self._arrivals and self._arrivals[0][0] <= now_s + 1e-9:
+            out.append(heapq.heappop(self._arrivals)[2])
+        return out
+
+    def cycle_at(self, slot_s: float) -> float:
+        """When the cycle of grid slot `slot_s` runs."""
+        return slot_s + self.timing.draw(self.timing.cycle_lateness_s, self.rng)
+
+    def send(self, commands: list, now_s: float, ages: tuple[float | None, dict[str, float]]) -> None:
+        """A cycle's moves, decided at `now_s` on inputs this old, to reach the gateway a latency later."""
+        if commands:
+            due = now_s + self.timing.draw(self.timing.command_latency_s, self.rng)
+            self._moves.append((due, next(self._order), commands, ages))
+
+    def moves_due(self, now_s: float) -> list[tuple[list, tuple[float | None, dict[str, float]]]]:
+        """The cycles' moves that reach the gateway by `now_s`, in the order they were decided."""
+        due = [m for m in self._moves if m[0] <= now_s + 1e-9]
+        self._moves = [m for m in self._moves if m[0] > now_s + 1e-9]
+        return [(commands, ages) for _due, _order, commands, ages in due]
+
+
+def input_ages(guidance: Guidance, now_s: float) -> tuple[float | None, dict[str, float]]:
+    """As the APF service reports them with a move (services/apf/service.py `_input_ages`): the newest
+    observation's age (its latency plus its time since arrival) and each chaser's fix's (the Monte
+    Carlo's mocap reaches guidance as it is taken)."""
+    observation_ages = [
+        now_s - received_s + observation.latency_ns / 1e9 for observation, received_s in guidance.observations.values()
+    ]
+    fixes = {cid: now_s - track.received_s for cid, track in guidance.tracks.items()}
+    return (min(observation_ages) if observation_ages else None), fixes
 
 
 class LabMocap:
@@ -267,6 +373,7 @@ def run_closed_loop(
     links_lost = [f.drone for f in scenario.faults if f.kind == "link"]
     depth_scale = DEPTH_ERROR_SCALE if "depth" in faults else 1.0
     depth_bias_m = DEPTH_BIAS_M if "depth" in faults else 0.0
+    hole_rate = DEPTH_HOLE_RATE if "depth" in faults else 0.0
     # The lab's vision deprojects with the calibrated pose, a few cm and a degree off the true one.
     camera_ids, true_poses = lab_world.camera_ids(), lab_world.camera_poses()
     vision_poses = lab_world.camera_poses_for_vision() if lab_world.lab else [None] * len(camera_ids)
@@ -278,16 +385,59 @@ def run_closed_loop(
     radio = Radio(drones)
     cycle_s = guidance.settings.mission.cycle_s
     now = 0.0
+    timing = None if perception is None else perception.calibration.timing
+    clocks: LabClocks | None = None
+    ages_at_send: tuple[list[float], list[float]] = ([], [])
+
+    def submit(commands: list, ages: tuple[float | None, dict[str, float]] = (None, {})) -> None:
+        observation_age_s, fixes = ages
+        for command in commands:
+            carried = {}
+            if isinstance(command.action, Go):
+                carried = {"observation_age_s": observation_age_s, "mocap_age_s": fixes.get(command.drone_id)}
+            message = DroneCommand(
+                header=_header(now),
+                drone_id=command.drone_id,
+                command_id=command.command_id,
+                action=command.action,
+                **carried,
+            )
+            radio.submit(message, now)
+
+    def capture(k: int, camera_id: str, latency_s: float | None = None) -> TargetObservation:
+        # The RealSense error is cam0's, as in the lab (labsetup.FaultSchedule).
+        return observe(
+            world,
+            rng,
+            now,
+            depth_scale if k == 0 else 1.0,
+            perceptions[k],
+            vision_poses[k],
+            depth_bias_m if k == 0 else 0.0,
+            frame_period_s=frame_period_s,
+            camera_id=camera_id,
+            camera_position_m=true_poses[k].position_m,
+            hole_rate=hole_rate if k == 0 else 0.0,
+            latency_s=latency_s,
+        )
 
     def advance() -> None:
-        """One world step, and what it carries to guidance: the gateway's replies and statuses, mocap."""
+        """One world step, and what it carries to guidance: the gateway's replies and statuses, mocap, and
+        with the lab's clocks the frames captured and arrived and the moves that reach the gateway."""
         nonlocal now, steps
         world.step(STEP_S)
         now += STEP_S
         steps += 1
         truth.sample()
+        if clocks is not None:
+            for commands, ages in clocks.moves_due(now):
+                submit(commands, ages)
         radio.step(now)
         for reply in radio.take_replies():
+            if reply.observation_age_s is not None:
+                ages_at_send[0].append(reply.observation_age_s)
+            if reply.mocap_age_s is not None:
+                ages_at_send[1].append(reply.mocap_age_s)
             guidance.on_reply(reply, now)
         for status in radio.take_statuses():
             guidance.on_status(status, now)
@@ -296,13 +446,12 @@ def run_closed_loop(
                 drones[drone_id].faults.link_lost = True
         if mocap is not None and steps % MOCAP_EVERY_STEPS == 0:
             guidance.on_chasers(mocap.frame(world, now, now > GHOST_START_S), now)
-
-    def submit(commands: list) -> None:
-        for command in commands:
-            message = DroneCommand(
-                header=_header(now), drone_id=command.drone_id, command_id=command.command_id, action=command.action
-            )
-            radio.submit(message, now)
+        if clocks is not None:
+            for k in clocks.captures_due(now):
+                latency_s = perceptions[k].latency_s(clocks.rng)  # type: ignore[union-attr]
+                clocks.publish(capture(k, camera_ids[k], latency_s), now + latency_s)
+            for observation in clocks.arrived(now):
+                guidance.on_observation(observation, now)
 
     # As the campaign's operator does: the gateway has every drone in SDK mode before the start.
     while now < STARTUP_S or not all(drone.sdk_mode for drone in drones.values()):
@@ -313,38 +462,45 @@ def run_closed_loop(
     out = guidance.start(f"mc-{scenario.test}", list(DRONE_IDS), now)
     next_cycle = now + cycle_s
     commands = out.commands
-    while guidance.running and now - started_s < max_s:
-        submit(commands)
-        while now < next_cycle:
-            advance()
-        ghost = faults.get("ghost", "") if now > GHOST_START_S else ""
-        if now >= next_frame_s:
-            # A new frame only at the camera's rate: at the paper's 2 FPS, every other cycle has none.
-            next_frame_s = max(next_frame_s + frame_period_s, now - cycle_s)
-            for k, camera_id in enumerate(camera_ids):
-                # The RealSense error is cam0's, as in the lab (labsetup.FaultSchedule).
-                observation = observe(
-                    world,
-                    rng,
-                    now,
-                    depth_scale if k == 0 else 1.0,
-                    perceptions[k],
-                    vision_poses[k],
-                    depth_bias_m if k == 0 else 0.0,
-                    frame_period_s=frame_period_s,
-                    camera_id=camera_id,
-                    camera_position_m=true_poses[k].position_m,
-                )
-                guidance.on_observation(observation, now)
-        if mocap is None:
-            guidance.on_chasers(track(world, rng, now, ghost), now)
-        out = guidance.cycle(now)
-        commands = out.commands
-        next_cycle += cycle_s
+    if lab_world.lab and timing is not None:
+        clocks = LabClocks(
+            timing, np.random.default_rng([scenario.seed, TIMING_STREAM]), len(camera_ids), frame_period_s, now
+        )
+        clocks.send(commands, now, (None, {}))
+        while guidance.running and now - started_s < max_s:
+            cycle_at = clocks.cycle_at(next_cycle)
+            while now < cycle_at - 1e-9:
+                advance()
+            out = guidance.cycle(now)
+            clocks.send(out.commands, now, input_ages(guidance, now))
+            next_cycle += cycle_s
+            while next_cycle <= now:  # woken a whole cycle late: the slots missed are skipped, as the APF does
+                next_cycle += cycle_s
+        commands = []  # the last cycles' moves are still on their way: `advance` hands them to the gateway
+    else:
+        while guidance.running and now - started_s < max_s:
+            submit(commands)
+            while now < next_cycle:
+                advance()
+            ghost = faults.get("ghost", "") if now > GHOST_START_S else ""
+            if now >= next_frame_s:
+                # A new frame only at the camera's rate: at the paper's 2 FPS, every other cycle has none.
+                next_frame_s = max(next_frame_s + frame_period_s, now - cycle_s)
+                for k, camera_id in enumerate(camera_ids):
+                    guidance.on_observation(capture(k, camera_id), now)
+            if mocap is None:
+                guidance.on_chasers(track(world, rng, now, ghost), now)
+            out = guidance.cycle(now)
+            commands = out.commands
+            next_cycle += cycle_s
     # The last cycle's commands (the mission's last landings) still fly; the truth watches them down.
     submit(commands)
     landed_by = world.time_s + LANDING_WAIT_S
     while any(drone.flying for drone in drones.values()) and world.time_s < landed_by:
         advance()
     now -= started_s
-    return build_result(scenario, guidance.summary, truth, sim_duration_s=now, wall_s=0.0, missing_reason="time limit")
+    result = build_result(
+        scenario, guidance.summary, truth, sim_duration_s=now, wall_s=0.0, missing_reason="time limit"
+    )
+    result.observation_ages_s, result.mocap_ages_s = ages_at_send
+    return result
