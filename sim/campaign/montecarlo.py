@@ -61,6 +61,11 @@ from sim.world import World
 STEP_S = 0.02
 INSET = 0.15
 MOCAP_SIGMA_M = 0.001
+TUNING_SEEDS = range(0, 1000)
+"""Campaign seeds (`--seed`) that gains, clearances and rules may be chosen on, and the tests' pinned runs
+use; the ones used so far are named in docs/decisions/0011-monte-carlo-seeds.md."""
+REPORTING_SEEDS = range(1000, 2000)
+"""Campaign seeds the README's Monte Carlo figures are measured on, never tuned on (decision 0011)."""
 
 
 def _header(now_s: float) -> Header:
