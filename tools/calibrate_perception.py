@@ -90,12 +90,21 @@ def build_pipeline(pose=None):
     return Pipeline(detector, config.depth, extrinsics)
 
 
-def random_scene(rng: np.random.Generator) -> tuple[Target, list[np.ndarray], float]:
+def random_scene(rng: np.random.Generator, any_attitude: bool = False) -> tuple[Target, list[np.ndarray], float]:
+    """The target at a random place and attitude (yaw any, pitch and roll within +-15 deg; `any_attitude`:
+    uniform over every attitude, as a target tumbling for minutes reaches), spinning, and 0-3 drones."""
+    position = tuple(rng.uniform(-0.4, 0.4, 3))
+    yaw = float(rng.uniform(0, 2 * np.pi))
+    if any_attitude:
+        # Uniform over the rotations in z-y-x angles: yaw and roll uniform, sin(pitch) uniform.
+        pitch, roll = float(np.arcsin(rng.uniform(-1.0, 1.0))), float(rng.uniform(-np.pi, np.pi))
+    else:
+        pitch, roll = float(np.radians(rng.uniform(-15, 15))), float(np.radians(rng.uniform(-15, 15)))
     target = Target(
-        position_m=tuple(rng.uniform(-0.4, 0.4, 3)),
-        yaw_rad=float(rng.uniform(0, 2 * np.pi)),
-        pitch_rad=float(np.radians(rng.uniform(-15, 15))),
-        roll_rad=float(np.radians(rng.uniform(-15, 15))),
+        position_m=position,
+        yaw_rad=yaw,
+        pitch_rad=pitch,
+        roll_rad=roll,
         yaw_rate_dps=float(rng.uniform(0.0, 5.0)),
     )
     centroid = np.asarray(target.position_m)
@@ -143,24 +152,40 @@ def _ray_frame(points: np.ndarray) -> np.ndarray:
     return np.stack([along, across_u, np.cross(along, across_u)], axis=1)
 
 
-def measure(renders: int, seed: int, pipeline=None, model: PerceptionModel | None = None) -> Measurements:
-    """Render, run the real pipeline, match, and measure against the model's geometry."""
+def measure(
+    renders: int,
+    seed: int,
+    pipeline=None,
+    model: PerceptionModel | None = None,
+    *,
+    any_attitude: bool = False,
+    poses: list | None = None,
+) -> Measurements:
+    """Render, run the real pipeline, match, and measure against the model's geometry. `poses`: the cameras
+    the renders are taken from, one rig after another (None: the campaign camera's alone); `any_attitude`:
+    the target at every attitude (`random_scene`)."""
     from services.vision.frames import Frame
+    from services.vision.localise import Extrinsics
 
-    pose = recommended_pose()
-    pipeline = pipeline or build_pipeline(pose)
-    geometry = model or PerceptionModel(calibration=geometry_only(), pose=pose)
+    poses = poses or [recommended_pose()]
+    pipeline = pipeline or build_pipeline(poses[0])
+    base = model or PerceptionModel(calibration=geometry_only(), pose=poses[0])
     rng = np.random.default_rng(seed)
     out = Measurements()
     rig = None
-    ext = pipeline.extrinsics
+    geometry, ext = base, pipeline.extrinsics
     for index in range(renders):
         if index % RIG_EVERY == 0:
+            pose = poses[(index // RIG_EVERY) % len(poses)]
+            if len(poses) > 1:
+                # The vision service of that camera: the same detector, its own extrinsics.
+                pipeline.extrinsics = Extrinsics.from_matrix(pose.camera_to_apf_matrix())
+                geometry, ext = base.at(pose), pipeline.extrinsics
             # The lab world's camera: its optics (glints, exposure blur, glare, read noise) included.
             rig = LabCameraRig(
                 CAMERA_INTRINSICS, pose, FLOOR_DEPTH_M, seed=int(rng.integers(2**31)), realism=lab_camera_realism()
             )
-        target, drones, spin = random_scene(rng)
+        target, drones, spin = random_scene(rng, any_attitude)
         capture = rig.capture(target, drones, float(rng.uniform(0, 40)), with_boxes=True)
         frame = Frame("cam0", index, 0, capture.color_bgr8, capture.depth_u16, 0.001, CAMERA_INTRINSICS)
         t0 = time.perf_counter()
@@ -395,7 +420,8 @@ def fit(m: Measurements, command: str, wall_s: float) -> dict:
             "renders": m.renders,
             "wall_s": round(wall_s, 1),
             "detections": m.detections,
-            "camera": "recommended_pose, CAMERA_INTRINSICS 424x240, floor at -1 m, LabCameraRig",
+            "camera": "recommended_pose (with --tumbling also ring_poses(3)), CAMERA_INTRINSICS 424x240, floor at "
+            "-1 m, LabCameraRig",
             "pipeline": "services.vision Pipeline.process, shipped model, VisionConfig defaults",
         },
         "bins": {**BINS, "spin_dps": spin_edges},
@@ -420,6 +446,29 @@ def fit(m: Measurements, command: str, wall_s: float) -> dict:
         "latency_source": "wall time of Pipeline.process (preprocess, OpenVINO inference, NMS, localise) per frame "
         "on the calibration machine; the frame's bus hop (~1 ms) is not in it",
     }
+
+
+TUMBLING_CAMERAS = 3
+"""The tumbling suite's cameras (`--cameras 3`): the campaign camera and the ring's two others."""
+
+
+def merged(a: Measurements, b: Measurements) -> Measurements:
+    """Two measurements as one (b's detection indices moved past a's, so a detection's points stay one)."""
+    shift = len(a.confidence)
+    return Measurements(
+        renders=a.renders + b.renders,
+        parts=a.parts + b.parts,
+        hidden_detected=a.hidden_detected + b.hidden_detected,
+        errors=a.errors + [(*e[:3], e[3] + shift, *e[4:]) for e in b.errors],
+        lost=a.lost + b.lost,
+        gained=a.gained + b.gained,
+        confidence=a.confidence + b.confidence,
+        drones_in_view=a.drones_in_view + b.drones_in_view,
+        drone_as=a.drone_as + b.drone_as,
+        background=a.background + b.background,
+        latency_s=a.latency_s + b.latency_s,
+        detections=a.detections + b.detections,
+    )
 
 
 TIMING_MIN_SAMPLES = 20
@@ -546,6 +595,14 @@ def main(argv: list[str] | None = None) -> int:
         help="live campaign recordings (rate 1): replace only the timing block of --out with theirs",
     )
     parser.add_argument("--source-run", default="", help="with --timing-from: the command line that recorded them")
+    parser.add_argument(
+        "--tumbling",
+        type=int,
+        default=0,
+        metavar="N",
+        help="N more renders with the target at every attitude, from each of the ring's cameras in turn "
+        f"(sim.camera.geometry.ring_poses({TUMBLING_CAMERAS})), fitted together with the others",
+    )
     args = parser.parse_args(argv)
     existing = json.loads(args.out.read_text()) if args.out.exists() else {}
     if args.timing_from:
@@ -561,6 +618,14 @@ def main(argv: list[str] | None = None) -> int:
     model = PerceptionModel(calibration=geometry_only())
     m = measure(args.renders, args.seed, model=model)
     command = f"python -m tools.calibrate_perception --renders {args.renders} --seed {args.seed}"
+    if args.tumbling:
+        from sim.camera.geometry import ring_poses
+
+        tumbling = measure(
+            args.tumbling, args.seed + 1, model=model, any_attitude=True, poses=ring_poses(TUMBLING_CAMERAS)
+        )
+        m = merged(m, tumbling)
+        command += f" --tumbling {args.tumbling}"
     cal = fit(m, command, time.monotonic() - started)
     if "timing" in existing:
         cal["timing"] = existing["timing"]  # measured on the live campaign, not by these renders

@@ -1,7 +1,9 @@
 """The calibrated model against the real detector + localise on renders the calibration never saw.
 
-Seed 9001's 120 renders (the calibration used seed 0's); about 25 s on a 2-core machine. Tolerances are
-3 standard deviations of what the sample sizes allow:
+Seed 9001's 120 renders (the calibration used seed 0's); about 25 s on a 2-core machine. And the tumbling
+suite's case (`tumbling`): seed 9002's 120 renders with the target at every attitude, from the three cameras
+of `--cameras 3` in turn (the calibration's `--tumbling` renders used seed 1). Tolerances are 3 standard
+deviations of what the sample sizes allow:
 - detections: the count the pipeline found against the sum of the model's probabilities for the same parts,
   with the binomial variance of the renders (sum of p (1 - p)) plus that of the calibration's own estimate of
   each cell (m^2 p (1 - p) / (n + prior) for the m parts of a cell it estimated from n);
@@ -27,12 +29,26 @@ pytestmark = pytest.mark.integration
 
 RENDERS = 120
 SEED = 9001
+TUMBLING_SEED = 9002
 
 
 @pytest.fixture(scope="module")
-def fresh():
+def level():
     model = PerceptionModel()
     return model, measure(RENDERS, SEED, model=model)
+
+
+@pytest.fixture(scope="module")
+def tumbling():
+    from sim.camera.geometry import ring_poses
+
+    model = PerceptionModel()
+    return model, measure(RENDERS, TUMBLING_SEED, model=model, any_attitude=True, poses=ring_poses(3))
+
+
+@pytest.fixture(params=["level", "tumbling"])
+def fresh(request):
+    return request.getfixturevalue(request.param)
 
 
 def test_the_model_s_detection_rate_matches_the_pipeline_s(fresh) -> None:
