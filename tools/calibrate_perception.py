@@ -1,16 +1,18 @@
 """Calibrate the Monte Carlo's perception model (sim/perception) on the real vision pipeline.
 
-    PYTHONPATH=$PWD python -m tools.calibrate_perception --renders 1500 --seed 0
+    PYTHONPATH=$PWD python -m tools.calibrate_perception --renders 2000 --seed 0 --tumbling 1000
 
-Each render is the lab camera (sim.camera.rig.LabCameraRig at the campaign pose `recommended_pose`, the
-campaign's 424x240 intrinsics, floor, lighting drift, D435i depth model) looking at the target at a random
-attitude (yaw any, pitch and roll within +-15 deg, centroid within +-0.4 m of the lab centre), spinning at
-0-5 deg/s, with 0-3 drones at random places 0.5-1.6 m from it. The frame goes through the vision service's
-own pipeline (services.vision: the shipped model, OpenVINO, the service's default thresholds and depth
-policy, the campaign's extrinsics). Detections are matched to the renderer's truth boxes (same class, IoU >=
-MATCH_IOU, best score first); the model's geometry (sim.perception.geometry) gives each part its range, view
-angle, visible fraction and the points a perfect pipeline would read. The fit writes sim/perception/
-calibration.json:
+(the committed calibration: about 2 CPU-minutes of rendering and inference, 12 minutes' wall time on a
+loaded 2-core machine). Each render is the lab camera (sim.camera.rig.LabCameraRig at the campaign pose
+`recommended_pose`, the campaign's 424x240 intrinsics, floor, lighting drift, D435i depth model) looking
+at the target at a random attitude (yaw any, pitch and roll within +-15 deg, centroid within +-0.4 m of
+the lab centre), spinning at 0-5 deg/s, with 0-3 drones at random places 0.5-1.6 m from it. `--tumbling N`
+adds N renders (seed + 1) with the target at every attitude, from the three cameras of `--cameras 3` in
+turn. The frame goes through the vision service's own pipeline (services.vision: the shipped model,
+OpenVINO, the service's default thresholds and depth policy, that camera's extrinsics). Detections are
+matched to the renderer's truth boxes (same class, IoU >= MATCH_IOU, best score first); the model's
+geometry (sim.perception.geometry) gives each part its range, view angle, visible fraction and the points
+a perfect pipeline would read. The fit writes sim/perception/calibration.json:
 - detection probability per class x spin x range x view x visible-fraction bin, each cell shrunk towards its
   class x fraction rate, that towards its class rate (`shrink`, PRIOR_WEIGHT pseudo-counts): a thin cell
   says little and falls back to its parent; spin bins are pooled unless a class's rates differ between them
@@ -631,7 +633,7 @@ def main(argv: list[str] | None = None) -> int:
         cal["timing"] = existing["timing"]  # measured on the live campaign, not by these renders
     args.out.write_text(json.dumps(cal, separators=(",", ":")) + "\n")
     print(summary(cal))
-    print(f"{args.renders} renders in {cal['source']['wall_s']} s -> {args.out}")
+    print(f"{cal['source']['renders']} renders in {cal['source']['wall_s']} s -> {args.out}")
     return 0
 
 

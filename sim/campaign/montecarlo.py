@@ -244,8 +244,6 @@ class LabClocks:
         self.timing, self.rng, self.frame_period_s = timing, rng, frame_period_s
         offset_s = float(rng.uniform(0.0, frame_period_s))
         self.next_capture_s = [start_s + offset_s + k * frame_period_s / cameras for k in range(cameras)]
-        self.captures_s: list[float] = []
-        """Every frame's capture time, in order (for tests and checks)."""
         self._arrivals: list[tuple[float, int, TargetObservation]] = []
         self._moves: list[tuple[float, int, list, tuple[float | None, dict[str, float]]]] = []
         self._order = itertools.count()
@@ -255,7 +253,6 @@ class LabClocks:
         due = [k for k, t in enumerate(self.next_capture_s) if now_s >= t - 1e-9]
         for k in due:
             self.next_capture_s[k] += self.frame_period_s
-            self.captures_s.append(now_s)
         return due
 
     def publish(self, observation: TargetObservation, arrives_s: float) -> None:

@@ -39,7 +39,7 @@ from sim.camera.render import drone_box
 from sim.perception.geometry import SceneBoxes, Visibility, surface_depth, visibility
 
 CALIBRATION_PATH = Path(__file__).resolve().parent / "calibration.json"
-"""The calibration tools/calibrate_perception.py wrote for the campaign camera and the shipped detector."""
+"""The calibration tools/calibrate_perception.py wrote for the lab's cameras and the shipped detector."""
 DRONE_HALF_EXTENTS_M = np.asarray(drone_box(np.zeros(3), None).half_extents_m)  # type: ignore[arg-type]
 """The drone as the lab's renderer draws it (Tello, 98 x 93 x 41 mm)."""
 COMPONENTS = ("along", "across_u", "across_v")
@@ -131,7 +131,7 @@ class Calibration:
     background_boxes: dict[str, np.ndarray]
     """class -> (K, 4) boxes those false detections had, pixels."""
     latency_s: np.ndarray
-    """(level,) capture-to-publish seconds of the pipeline alone, on the (idle) calibration machine."""
+    """(level,) capture-to-publish seconds of the pipeline alone, on the calibration machine as it was."""
     raw: dict
     timing: LiveTiming | None = None
     """The live campaign's timing, when the calibration carries it (`LiveTiming`)."""
@@ -207,9 +207,9 @@ class PerceptionModel:
 
     def at(self, pose: CameraPose) -> PerceptionModel:
         """The same calibrated pipeline on a camera at `pose` (another of the lab's cameras). The tables are
-        binned by what a camera sees (range, view angle, visible fraction, spin), not by where it stands, so
-        they carry over to a camera the calibration renders did not use; its lamps' glints do not (they were
-        measured from the campaign camera's place under the ceiling)."""
+        binned by what a camera sees (range, view angle, visible fraction, spin), not by where it stands, and
+        fitted on renders from the three places of `--cameras 3` (`--tumbling`); a fourth camera's own
+        glints were never rendered."""
         return PerceptionModel(self.calibration, pose, self.intrinsics, self.floor_z_m, self.policy)
 
     def latency_s(self, rng: np.random.Generator) -> float:

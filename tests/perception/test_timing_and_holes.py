@@ -46,16 +46,18 @@ def test_timing_draws_follow_the_live_campaign_s_quantiles(table: str) -> None:
             assert share <= level + 4 * sigma + 1e-9
 
 
-def test_the_model_s_latency_is_the_live_campaign_s_not_the_idle_calibration_machine_s() -> None:
+def test_the_model_s_latency_is_the_live_campaign_s_not_the_calibration_machine_s() -> None:
     cal = Calibration.load()
-    live, idle = PerceptionModel(calibration=cal), PerceptionModel(calibration=dataclasses.replace(cal, timing=None))
+    assert cal.timing is not None
+    # The pipeline's own latency set far from the live one: the draws say which table they come from.
+    pipeline_alone = np.full_like(cal.latency_s, 1.0)
+    live = PerceptionModel(calibration=dataclasses.replace(cal, latency_s=pipeline_alone))
+    bench = PerceptionModel(calibration=dataclasses.replace(cal, latency_s=pipeline_alone, timing=None))
     rng = np.random.default_rng(1)
     live_draws = [live.latency_s(rng) for _ in range(2000)]
-    idle_draws = [idle.latency_s(rng) for _ in range(2000)]
-    assert cal.timing is not None
     assert np.median(live_draws) == pytest.approx(cal.timing.vision_latency_s[6], abs=0.01)
-    assert np.median(idle_draws) == pytest.approx(cal.latency_s[6], abs=0.005)
-    assert np.median(live_draws) > 2 * np.median(idle_draws)
+    assert max(live_draws) <= cal.timing.vision_latency_s[-1]
+    assert bench.latency_s(rng) == 1.0
 
 
 def test_a_timing_table_loads_from_its_json_and_draws_inside_its_range() -> None:
