@@ -1,16 +1,18 @@
 """Calibrate the Monte Carlo's perception model (sim/perception) on the real vision pipeline.
 
-    PYTHONPATH=$PWD python -m tools.calibrate_perception --renders 1500 --seed 0
+    PYTHONPATH=$PWD python -m tools.calibrate_perception --renders 2000 --seed 0 --tumbling 1000
 
-Each render is the lab camera (sim.camera.rig.LabCameraRig at the campaign pose `recommended_pose`, the
-campaign's 424x240 intrinsics, floor, lighting drift, D435i depth model) looking at the target at a random
-attitude (yaw any, pitch and roll within +-15 deg, centroid within +-0.4 m of the lab centre), spinning at
-0-5 deg/s, with 0-3 drones at random places 0.5-1.6 m from it. The frame goes through the vision service's
-own pipeline (services.vision: the shipped model, OpenVINO, the service's default thresholds and depth
-policy, the campaign's extrinsics). Detections are matched to the renderer's truth boxes (same class, IoU >=
-MATCH_IOU, best score first); the model's geometry (sim.perception.geometry) gives each part its range, view
-angle, visible fraction and the points a perfect pipeline would read. The fit writes sim/perception/
-calibration.json:
+(the committed calibration: about 2 CPU-minutes of rendering and inference, 12 minutes' wall time on a
+loaded 2-core machine). Each render is the lab camera (sim.camera.rig.LabCameraRig at the campaign pose
+`recommended_pose`, the campaign's 424x240 intrinsics, floor, lighting drift, D435i depth model) looking
+at the target at a random attitude (yaw any, pitch and roll within +-15 deg, centroid within +-0.4 m of
+the lab centre), spinning at 0-5 deg/s, with 0-3 drones at random places 0.5-1.6 m from it. `--tumbling N`
+adds N renders (seed + 1) with the target at every attitude, from the three cameras of `--cameras 3` in
+turn. The frame goes through the vision service's own pipeline (services.vision: the shipped model,
+OpenVINO, the service's default thresholds and depth policy, that camera's extrinsics). Detections are
+matched to the renderer's truth boxes (same class, IoU >= MATCH_IOU, best score first); the model's
+geometry (sim.perception.geometry) gives each part its range, view angle, visible fraction and the points
+a perfect pipeline would read. The fit writes sim/perception/calibration.json:
 - detection probability per class x spin x range x view x visible-fraction bin, each cell shrunk towards its
   class x fraction rate, that towards its class rate (`shrink`, PRIOR_WEIGHT pseudo-counts): a thin cell
   says little and falls back to its parent; spin bins are pooled unless a class's rates differ between them
@@ -22,6 +24,14 @@ calibration.json:
 - false positives: per drone in view, the probability it is reported as each class; per frame, the rate of
   other unmatched detections by class, and their boxes;
 - latency: the wall time of the pipeline's synchronous `process` per frame on this machine.
+
+    PYTHONPATH=$PWD python -m tools.calibrate_perception --timing-from RUN/test-01/bus.mcap [...]
+
+replaces only the `timing` block (sim.perception.model.LiveTiming, the lab Monte Carlo's clocks) with what
+live campaign recordings at `--rate 1` show: each observation's `latency_ns`; each guidance cycle's clock
+reading past its slot on the APF's grid (GuidanceRecord.cycle_ns); each DroneCommand's publish after its
+cycle (lab clock) plus its bus hop (the recorder's log time after the command's wall stamp). A full fit
+keeps the timing block the output file already has.
 """
 
 from __future__ import annotations
@@ -82,12 +92,21 @@ def build_pipeline(pose=None):
     return Pipeline(detector, config.depth, extrinsics)
 
 
-def random_scene(rng: np.random.Generator) -> tuple[Target, list[np.ndarray], float]:
+def random_scene(rng: np.random.Generator, any_attitude: bool = False) -> tuple[Target, list[np.ndarray], float]:
+    """The target at a random place and attitude (yaw any, pitch and roll within +-15 deg; `any_attitude`:
+    uniform over every attitude, as a target tumbling for minutes reaches), spinning, and 0-3 drones."""
+    position = tuple(rng.uniform(-0.4, 0.4, 3))
+    yaw = float(rng.uniform(0, 2 * np.pi))
+    if any_attitude:
+        # Uniform over the rotations in z-y-x angles: yaw and roll uniform, sin(pitch) uniform.
+        pitch, roll = float(np.arcsin(rng.uniform(-1.0, 1.0))), float(rng.uniform(-np.pi, np.pi))
+    else:
+        pitch, roll = float(np.radians(rng.uniform(-15, 15))), float(np.radians(rng.uniform(-15, 15)))
     target = Target(
-        position_m=tuple(rng.uniform(-0.4, 0.4, 3)),
-        yaw_rad=float(rng.uniform(0, 2 * np.pi)),
-        pitch_rad=float(np.radians(rng.uniform(-15, 15))),
-        roll_rad=float(np.radians(rng.uniform(-15, 15))),
+        position_m=position,
+        yaw_rad=yaw,
+        pitch_rad=pitch,
+        roll_rad=roll,
         yaw_rate_dps=float(rng.uniform(0.0, 5.0)),
     )
     centroid = np.asarray(target.position_m)
@@ -135,24 +154,40 @@ def _ray_frame(points: np.ndarray) -> np.ndarray:
     return np.stack([along, across_u, np.cross(along, across_u)], axis=1)
 
 
-def measure(renders: int, seed: int, pipeline=None, model: PerceptionModel | None = None) -> Measurements:
-    """Render, run the real pipeline, match, and measure against the model's geometry."""
+def measure(
+    renders: int,
+    seed: int,
+    pipeline=None,
+    model: PerceptionModel | None = None,
+    *,
+    any_attitude: bool = False,
+    poses: list | None = None,
+) -> Measurements:
+    """Render, run the real pipeline, match, and measure against the model's geometry. `poses`: the cameras
+    the renders are taken from, one rig after another (None: the campaign camera's alone); `any_attitude`:
+    the target at every attitude (`random_scene`)."""
     from services.vision.frames import Frame
+    from services.vision.localise import Extrinsics
 
-    pose = recommended_pose()
-    pipeline = pipeline or build_pipeline(pose)
-    geometry = model or PerceptionModel(calibration=geometry_only(), pose=pose)
+    poses = poses or [recommended_pose()]
+    pipeline = pipeline or build_pipeline(poses[0])
+    base = model or PerceptionModel(calibration=geometry_only(), pose=poses[0])
     rng = np.random.default_rng(seed)
     out = Measurements()
     rig = None
-    ext = pipeline.extrinsics
+    geometry, ext = base, pipeline.extrinsics
     for index in range(renders):
         if index % RIG_EVERY == 0:
+            pose = poses[(index // RIG_EVERY) % len(poses)]
+            if len(poses) > 1:
+                # The vision service of that camera: the same detector, its own extrinsics.
+                pipeline.extrinsics = Extrinsics.from_matrix(pose.camera_to_apf_matrix())
+                geometry, ext = base.at(pose), pipeline.extrinsics
             # The lab world's camera: its optics (glints, exposure blur, glare, read noise) included.
             rig = LabCameraRig(
                 CAMERA_INTRINSICS, pose, FLOOR_DEPTH_M, seed=int(rng.integers(2**31)), realism=lab_camera_realism()
             )
-        target, drones, spin = random_scene(rng)
+        target, drones, spin = random_scene(rng, any_attitude)
         capture = rig.capture(target, drones, float(rng.uniform(0, 40)), with_boxes=True)
         frame = Frame("cam0", index, 0, capture.color_bgr8, capture.depth_u16, 0.001, CAMERA_INTRINSICS)
         t0 = time.perf_counter()
@@ -387,7 +422,8 @@ def fit(m: Measurements, command: str, wall_s: float) -> dict:
             "renders": m.renders,
             "wall_s": round(wall_s, 1),
             "detections": m.detections,
-            "camera": "recommended_pose, CAMERA_INTRINSICS 424x240, floor at -1 m, LabCameraRig",
+            "camera": "recommended_pose (with --tumbling also ring_poses(3)), CAMERA_INTRINSICS 424x240, floor at "
+            "-1 m, LabCameraRig",
             "pipeline": "services.vision Pipeline.process, shipped model, VisionConfig defaults",
         },
         "bins": {**BINS, "spin_dps": spin_edges},
@@ -411,6 +447,91 @@ def fit(m: Measurements, command: str, wall_s: float) -> dict:
         "latency_s": _quantiles(np.asarray(m.latency_s)),
         "latency_source": "wall time of Pipeline.process (preprocess, OpenVINO inference, NMS, localise) per frame "
         "on the calibration machine; the frame's bus hop (~1 ms) is not in it",
+    }
+
+
+TUMBLING_CAMERAS = 3
+"""The tumbling suite's cameras (`--cameras 3`): the campaign camera and the ring's two others."""
+
+
+def merged(a: Measurements, b: Measurements) -> Measurements:
+    """Two measurements as one (b's detection indices moved past a's, so a detection's points stay one)."""
+    shift = len(a.confidence)
+    return Measurements(
+        renders=a.renders + b.renders,
+        parts=a.parts + b.parts,
+        hidden_detected=a.hidden_detected + b.hidden_detected,
+        errors=a.errors + [(*e[:3], e[3] + shift, *e[4:]) for e in b.errors],
+        lost=a.lost + b.lost,
+        gained=a.gained + b.gained,
+        confidence=a.confidence + b.confidence,
+        drones_in_view=a.drones_in_view + b.drones_in_view,
+        drone_as=a.drone_as + b.drone_as,
+        background=a.background + b.background,
+        latency_s=a.latency_s + b.latency_s,
+        detections=a.detections + b.detections,
+    )
+
+
+TIMING_MIN_SAMPLES = 20
+"""A timing table needs this many samples: fewer say nothing of a tail."""
+
+
+def lateness_on_grid(cycles_ns: np.ndarray, cycle_ns: int) -> np.ndarray:
+    """How far past its slot each cycle ran (ns), on a grid of `cycle_ns` whose phase is unknown (the APF's
+    grid starts with the service): the phase is taken where the widest gap of the cycles' phases (mod one
+    cycle) ends, so cycles on time read 0 and late ones their lateness, whatever the phase."""
+    phase = np.sort(cycles_ns % cycle_ns)
+    gaps = np.diff(np.append(phase, phase[0] + cycle_ns))
+    grid_phase = int(phase[(int(np.argmax(gaps)) + 1) % len(phase)])
+    return (cycles_ns - grid_phase) % cycle_ns
+
+
+def measure_timing(recordings: list[Path]) -> dict:
+    """The `timing` block (LiveTiming's fields) from live campaign recordings (one bus.mcap per test)."""
+    from schemas.mission import GuidanceRecord
+    from schemas.tello import DroneCommand
+    from schemas.vision import TargetObservation
+    from services.apf.mission import MissionSettings
+    from services.replay import read_recording
+
+    cycle_ns = round(MissionSettings().cycle_s * 1e9)
+    vision: list[float] = []
+    lateness: list[float] = []
+    command: list[float] = []
+    for path in recordings:
+        cycles: list[int] = []
+        commands: list[tuple[int, int]] = []  # (publish stamp on the lab clock, bus hop ns)
+        observations: list[tuple[int, int]] = []  # (capture stamp, latency ns)
+        for record in read_recording(path, ["vision/**", "apf/**"]):
+            message = record.message
+            if isinstance(message, TargetObservation):
+                observations.append((message.capture_stamp_ns, message.latency_ns))
+            elif isinstance(message, GuidanceRecord) and message.cycle_ns is not None:
+                cycles.append(message.cycle_ns)
+            elif isinstance(message, DroneCommand):
+                commands.append((message.header.stamp_mono_ns, record.log_time_ns - message.header.stamp_wall_ns))
+        if not cycles:
+            continue
+        ordered = np.sort(np.asarray(cycles, dtype=np.int64))
+        # The mission's frames only: the first ones, before it, wait for a vision service still warming up.
+        vision += [latency / 1e9 for capture, latency in observations if capture >= ordered[0]]
+        lateness += (lateness_on_grid(ordered, cycle_ns) / 1e9).tolist()
+        for stamp_ns, hop_ns in commands:
+            k = int(np.searchsorted(ordered, stamp_ns, side="right")) - 1
+            if k >= 0:
+                command.append((stamp_ns - int(ordered[k]) + max(0, hop_ns)) / 1e9)
+    for name, values in (("vision latency", vision), ("cycle lateness", lateness), ("command latency", command)):
+        if len(values) < TIMING_MIN_SAMPLES:
+            where = ", ".join(map(str, recordings))
+            raise SystemExit(f"{name}: {len(values)} samples in {where}, need {TIMING_MIN_SAMPLES}")
+    return {
+        "source": f"python -m tools.calibrate_perception --timing-from {' '.join(str(p) for p in recordings)}",
+        "samples": {"observations": len(vision), "cycles": len(lateness), "moves": len(command)},
+        "levels": list(LEVELS),
+        "vision_latency_s": _quantiles(np.asarray(vision)),
+        "cycle_lateness_s": _quantiles(np.asarray(lateness)),
+        "command_latency_s": _quantiles(np.asarray(command)),
     }
 
 
@@ -467,15 +588,52 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--renders", type=int, default=1500)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", type=Path, default=CALIBRATION_PATH)
+    parser.add_argument(
+        "--timing-from",
+        type=Path,
+        nargs="+",
+        default=None,
+        metavar="BUS_MCAP",
+        help="live campaign recordings (rate 1): replace only the timing block of --out with theirs",
+    )
+    parser.add_argument("--source-run", default="", help="with --timing-from: the command line that recorded them")
+    parser.add_argument(
+        "--tumbling",
+        type=int,
+        default=0,
+        metavar="N",
+        help="N more renders with the target at every attitude, from each of the ring's cameras in turn "
+        f"(sim.camera.geometry.ring_poses({TUMBLING_CAMERAS})), fitted together with the others",
+    )
     args = parser.parse_args(argv)
+    existing = json.loads(args.out.read_text()) if args.out.exists() else {}
+    if args.timing_from:
+        timing = measure_timing(args.timing_from)
+        if args.source_run:
+            timing["recorded_by"] = args.source_run
+        existing["timing"] = timing
+        args.out.write_text(json.dumps(existing, separators=(",", ":")) + "\n")
+        lat = timing["vision_latency_s"]
+        print(f"timing from {timing['samples']}: vision latency median {lat[LEVELS.index(0.5)]:.3f} s -> {args.out}")
+        return 0
     started = time.monotonic()
     model = PerceptionModel(calibration=geometry_only())
     m = measure(args.renders, args.seed, model=model)
     command = f"python -m tools.calibrate_perception --renders {args.renders} --seed {args.seed}"
+    if args.tumbling:
+        from sim.camera.geometry import ring_poses
+
+        tumbling = measure(
+            args.tumbling, args.seed + 1, model=model, any_attitude=True, poses=ring_poses(TUMBLING_CAMERAS)
+        )
+        m = merged(m, tumbling)
+        command += f" --tumbling {args.tumbling}"
     cal = fit(m, command, time.monotonic() - started)
+    if "timing" in existing:
+        cal["timing"] = existing["timing"]  # measured on the live campaign, not by these renders
     args.out.write_text(json.dumps(cal, separators=(",", ":")) + "\n")
     print(summary(cal))
-    print(f"{args.renders} renders in {cal['source']['wall_s']} s -> {args.out}")
+    print(f"{cal['source']['renders']} renders in {cal['source']['wall_s']} s -> {args.out}")
     return 0
 
 
