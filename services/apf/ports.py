@@ -12,7 +12,11 @@ Each chaser then flies to its own port (`PortPlanner`): first to the approach no
 normal (standoff_m beyond the port, moving with the body), then, once it is there and the port's
 predicted motion over the final approach (final_approach_s) is below max_port_motion_m, to the port
 itself. A port that turns away faster than that sends it back to the approach node (with hysteresis:
-twice the limit). The docking check measures the distance to each port where it is predicted at the
+twice the limit). Under the mock-up stand its motion platform and the floor, and a Tello flies level: the
+way in never comes from below its port (the approach node is out along the normal with its downward part
+dropped, level with the port when the face looks down), and a port that faces further down than
+max_port_down_deg is not docked at (its chaser holds level beside it until it turns back up). The
+docking check measures the distance to each port where it is predicted at the
 check, not where it will be when the next command lands.
 """
 
@@ -49,6 +53,10 @@ class PortSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fie
     at_standoff_m: Annotated[float, Meta(gt=0.0, le=10.0)] = 0.35
     """Within this of the approach node a chaser may begin its final approach (a diagonal Tello minimum
     move: it cannot be placed closer)."""
+    max_port_down_deg: Annotated[float, Meta(ge=0.0, le=90.0)] = 45.0
+    """A port whose outward normal points further below the horizontal than this is not docked at: a level
+    Tello would meet the face's lower edge first, and the way in from below crosses the motion platform
+    and the floor (a pitching or rolling body turns each port down once a turn)."""
 
 
 def port_frame(half_extents_m: np.ndarray, arm_roots: bool) -> tuple[np.ndarray, np.ndarray]:
@@ -100,9 +108,11 @@ class PortPlanner:
     final: set[str] = field(default_factory=set)
     holds: int = 0
     """Cycles a chaser at its approach node was held there because its port was turning away."""
+    low_holds: int = 0
+    """Cycles a chaser at its approach node was held there because its port faced too far down."""
 
     def reset(self) -> None:
-        self.assigned, self.final, self.holds = {}, set(), 0
+        self.assigned, self.final, self.holds, self.low_holds = {}, set(), 0, 0
 
     def nodes(
         self,
@@ -124,31 +134,53 @@ class PortPlanner:
             if k < 0 or not flying_to_port[k] or port >= len(ports) or (port in taken and occupied.get(port) != cid):
                 del self.assigned[cid]
                 self.final.discard(cid)
-        standoff = ports + settings.standoff_m * normals
+        # APF z points down: a normal's downward part is its positive z.
+        down = np.degrees(np.arcsin(np.clip(normals[:, 2], -1.0, 1.0))) if len(normals) else np.zeros(0)
+        dockable = down <= settings.max_port_down_deg
         busy = set(self.assigned.values()) | taken
         for k, cid in enumerate(ids):
             if cid in self.assigned or not flying_to_port[k] or not np.isfinite(positions[k]).all():
                 continue
             free = [p for p in range(len(ports)) if p not in busy]
             if free:
-                port = min(free, key=lambda p: float(np.linalg.norm(positions[k] - standoff[p])))
-                self.assigned[cid] = port
-                busy.add(port)
+                standoff = [approach_node(ports[p], normals[p], positions[k], settings) for p in free]
+                # A port it can dock at first, then the nearest way in.
+                best = min(
+                    range(len(free)),
+                    key=lambda j: (not dockable[free[j]], float(np.linalg.norm(positions[k] - standoff[j]))),
+                )
+                self.assigned[cid] = free[best]
+                busy.add(free[best])
         for k, cid in enumerate(ids):
             port = self.assigned.get(cid)
             if port is None or not np.isfinite(positions[k]).all():
                 continue
+            standoff = approach_node(ports[port], normals[port], positions[k], settings)
             moving = float(port_motion_m[port])
-            if cid in self.final and moving > 2.0 * settings.max_port_motion_m:
+            if cid in self.final and (moving > 2.0 * settings.max_port_motion_m or not dockable[port]):
                 self.final.discard(cid)
-            near = float(np.linalg.norm(positions[k] - standoff[port])) <= settings.at_standoff_m
+            near = float(np.linalg.norm(positions[k] - standoff)) <= settings.at_standoff_m
             if cid not in self.final and near:
-                if moving <= settings.max_port_motion_m:
+                if not dockable[port]:
+                    self.low_holds += 1
+                elif moving <= settings.max_port_motion_m:
                     self.final.add(cid)
                 else:
                     self.holds += 1
-            out[k] = ports[port] if cid in self.final else standoff[port]
+            out[k] = ports[port] if cid in self.final else standoff
         return out
 
 
-__all__ = ["BodyPose", "PortPlanner", "PortSettings", "body_pose", "port_frame"]
+def approach_node(port: np.ndarray, normal: np.ndarray, chaser: np.ndarray, settings: PortSettings) -> np.ndarray:
+    """The node standoff_m out from the port along its normal with the normal's downward part dropped
+    (APF z points down): never below the port. A face looking straight down has no way out but sideways:
+    the node is then level with the port on the chaser's side of it."""
+    way = np.array([normal[0], normal[1], min(float(normal[2]), 0.0)])
+    if float(np.linalg.norm(way)) < 1e-3:
+        way = np.array([chaser[0] - port[0], chaser[1] - port[1], 0.0])
+        if float(np.linalg.norm(way)) < 1e-3:
+            way = np.array([1.0, 0.0, 0.0])
+    return port + settings.standoff_m * way / float(np.linalg.norm(way))
+
+
+__all__ = ["BodyPose", "PortPlanner", "PortSettings", "approach_node", "body_pose", "port_frame"]

@@ -15,7 +15,7 @@ from services.apf.guidance import Guidance, GuidanceSettings
 from services.apf.mission import MissionSettings
 from services.apf.model import build_target_model
 from services.apf.motion import REST_ATTITUDE, MotionEstimate
-from services.apf.ports import PortPlanner, PortSettings, body_pose
+from services.apf.ports import PortPlanner, PortSettings, approach_node, body_pose
 from services.apf.state import Mission, Snapshot
 from tests.apf.scene import chaser_states, mockup_observation, status
 from tests.apf.tumble import TumblingScene, cameras_around
@@ -138,3 +138,50 @@ def test_guidance_moves_the_ports_with_three_cameras_and_keeps_the_paper_s_with_
     for name in ("one", "paper"):
         assert not results[name].moving_ports
         np.testing.assert_allclose(results[name].ports[:, 1:], 0.0, atol=0.1), "the paper's ports on the APF x axis"
+
+
+def _tilted(down_deg: float) -> tuple[np.ndarray, np.ndarray]:
+    """The +-x ports of a body pitched so that the +x face looks down_deg below the horizontal (APF z down)."""
+    a = math.radians(down_deg)
+    normals = np.array([[math.cos(a), 0.0, math.sin(a)], [-math.cos(a), 0.0, -math.sin(a)]])
+    return 0.44 * normals, normals
+
+
+def test_the_way_in_never_comes_from_below_the_port() -> None:
+    # The +x face looks 30 deg down: straight out along its normal the node would lie 0.4 m below the
+    # port, where the platform and the floor are; it lies level with the port instead.
+    settings = PortSettings()
+    ports, normals = _tilted(30.0)
+    node = PortPlanner().nodes(
+        ["d1"], np.array([[2.0, 0.0, 0.3]]), np.array([True]), ports, normals, np.zeros(2), {}, settings
+    )
+    np.testing.assert_allclose(node[0], ports[0] + [settings.standoff_m, 0.0, 0.0])
+    # The port facing up keeps its way in along the normal (from above).
+    node = PortPlanner().nodes(
+        ["d1"], np.array([[-2.0, 0.0, -0.5]]), np.array([True]), ports, normals, np.zeros(2), {}, settings
+    )
+    np.testing.assert_allclose(node[0], ports[1] + settings.standoff_m * normals[1])
+
+
+def test_a_port_facing_too_far_down_is_not_docked_at_and_a_dockable_one_is_preferred() -> None:
+    settings = PortSettings()
+    ports, normals = _tilted(70.0)
+    slow = np.zeros(2)
+    planner = PortPlanner()
+    # Nearer the down-facing +x port, it still takes the -x one (facing 70 deg up: dockable).
+    node = planner.nodes(["d1"], np.array([[1.5, 0.0, 0.5]]), np.array([True]), ports, normals, slow, {}, settings)
+    assert planner.assigned == {"d1": 1}
+    np.testing.assert_allclose(node[0], ports[1] + settings.standoff_m * normals[1])
+    # With the -x port taken, it goes to the +x one's level node and holds there: no final approach.
+    planner = PortPlanner()
+    level = approach_node(ports[0], normals[0], np.array([1.5, 0.0, 0.5]), settings)
+    assert level[2] == ports[0][2], "level with the port, not below it"
+    for _ in range(3):
+        node = planner.nodes(["d1"], level[None, :], np.array([True]), ports, normals, slow, {1: "d2"}, settings)
+        np.testing.assert_allclose(node[0], level)
+    assert planner.low_holds == 3 and "d1" not in planner.final
+    # Once the face turns back up within the limit the final approach begins.
+    ports, normals = _tilted(40.0)
+    level = approach_node(ports[0], normals[0], level, settings)
+    node = planner.nodes(["d1"], level[None, :], np.array([True]), ports, normals, slow, {1: "d2"}, settings)
+    np.testing.assert_allclose(node[0], ports[0])
