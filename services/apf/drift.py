@@ -9,6 +9,11 @@ the chaser, before the drift carries it into a panel or a neighbour.
 A fix counts only if it arrived after the last confirmed move: an older one shows the drone where the
 move began, and its residual is the whole move (a mocap feed that lags on a loaded machine would fail
 healthy chasers that way).
+
+A move stops at whatever lies under the drone: told to fly down through the floor (or onto the target's
+top), a Tello stays on it. The reckoning is held above the surface the drone's time-of-flight sensor
+ranges below it (its tracked height plus the range, APF z pointing down), so a drone the floor stopped is
+not a drone whose IMU drifts; its horizontal reckoning, where an IMU's drift shows, is untouched.
 """
 
 from __future__ import annotations
@@ -20,6 +25,8 @@ from typing import Annotated
 import msgspec
 import numpy as np
 from msgspec import Meta
+
+from schemas.tello import DroneStatus
 
 
 class DriftSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fields=True):
@@ -64,9 +71,16 @@ class DriftMonitor:
             self.reckoned = None
             self.residuals.clear()
 
-    def observe(self, position_m: np.ndarray, now_s: float, idle: bool, received_s: float | None = None) -> str:
+    def observe(
+        self,
+        position_m: np.ndarray,
+        now_s: float,
+        idle: bool,
+        received_s: float | None = None,
+        floor_z_m: float | None = None,
+    ) -> str:
         """Feed a good fix (received at `received_s`, default now); returns a failure reason, or "" while
-        the drone flies as told.
+        the drone flies as told. `floor_z_m`: the APF z of the surface under the drone (module), if known.
 
         Only fixes taken while the drone is idle count: mid-move the residual is the unfinished move.
         """
@@ -77,6 +91,8 @@ class DriftMonitor:
         if self.reckoned is None:
             self.reckoned = np.array(position_m, dtype=float)
             return ""
+        if floor_z_m is not None and np.isfinite(floor_z_m) and self.reckoned[2] > floor_z_m:
+            self.reckoned = np.array([self.reckoned[0], self.reckoned[1], floor_z_m])
         residual = np.asarray(position_m, dtype=float) - self.reckoned
         self.residuals.append((now_s, residual))
         while self.residuals and now_s - self.residuals[0][0] > self.settings.window_s:
@@ -85,3 +101,14 @@ class DriftMonitor:
         if growth > self.settings.limit_m:
             return f"IMU drift: {growth:.2f} m off its commanded moves within {self.settings.window_s:.0f} s"
         return ""
+
+
+def surface_below_m(position_m: np.ndarray, status: DroneStatus | None) -> float | None:
+    """The APF z of what the drone's time-of-flight sensor ranges under it (APF z points down), from its
+    tracked position and its newest state; None before the drone has sent one."""
+    if status is None or status.state_packets == 0 or status.tof_cm <= 0:
+        return None
+    return float(position_m[2]) + status.tof_cm / 100.0
+
+
+__all__ = ["DriftMonitor", "DriftSettings", "surface_below_m"]

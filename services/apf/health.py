@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from schemas.mission import Event
+from services.apf.drift import surface_below_m
 from services.apf.mission import AIRBORNE, ChaserProgress, MissionSettings
 from services.apf.model import TargetModel
 from services.apf.state import Inputs, Mission
@@ -59,7 +60,8 @@ def check_health(
         return progress.fail(now_s, "lost tracking")
     if track is not None and track.usable:
         idle = entry is not None and not entry[0].busy and progress.pending_id is None
-        drifting = mission.drift[cid].observe(track.position, now_s, idle, track.received_s)
+        floor_z = surface_below_m(track.position, entry[0] if entry is not None else None)
+        drifting = mission.drift[cid].observe(track.position, now_s, idle, track.received_s, floor_z)
         if drifting:
             return progress.fail(now_s, explain_drift(model, track.position, drifting))
     return []
