@@ -251,7 +251,7 @@ def motion_case(quick: bool) -> None:
             rate_dps.append(math.degrees(float(np.linalg.norm(est.angular_velocity - w_true))))
         full = costs[len(costs) // 2 :]
         print(
-            f"  {fps:4.0f} FPS: best {fmt(min(full))}   median {fmt(statistics.median(full))}   "
+            f"  {fps:4.0f} FPS: median {fmt(statistics.median(full))}   p95 {fmt(float(np.quantile(full, 0.95)))}   "
             f"(rate error {math.sqrt(np.mean(np.square(rate_dps))):.2f} deg/s RMS, "
             f"attitude error <= {max(attitude_deg):.1f} deg)"
         )
@@ -280,9 +280,13 @@ def growth(quick: bool) -> None:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="shorter timing budgets")
+    parser.add_argument("--motion", action="store_true", help="the motion estimate's case only")
     args = parser.parse_args()
     rng = np.random.default_rng(1)
     print("APF guidance benchmark (numpy", np.__version__, ")")
+    if args.motion:
+        motion_case(args.quick)
+        return 0
     cycle_case(3, 4, rng, args.quick)
     guidance_cycle_case(args.quick)
     motion_case(args.quick)

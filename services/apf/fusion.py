@@ -130,57 +130,63 @@ def collect_points(
     """The fitted parts' valid points of every observation, carried to the newest time when `predict`
     (t_s -> (R, c), the motion estimate) is given. A camera of unknown position looks from far out
     along the line from prior_m through the detection (an orthographic view)."""
-    rows: list[np.ndarray] = []
-    meta: list[tuple[int, np.ndarray, float, int, bool]] = []
-    stamps: list[np.ndarray] = []
-    detections: list[tuple[int, int]] = []
     t_ref = max(times_s) if len(times_s) else 0.0
     reference = predict(t_ref) if predict is not None else None  # type: ignore[operator]
+    tables: list[np.ndarray] = []
+    detections: list[tuple[int, int]] = []
     for i, observation in enumerate(observations):
+        # One flat table per observation: x, y, z, part code, detection index, the valid points only.
+        coded = [(k, PART_CODES.get(d.part), d) for k, d in enumerate(observation.detections)]
+        coded = [(k, code, d) for k, code, d in coded if code is not None]
+        flat = [(p.x_m, p.y_m, p.z_m, code, k) for k, code, d in coded for p in d.points if p.valid]
+        if not flat:
+            continue
+        table = np.array(flat, dtype=np.float64)
+        table = table[(np.abs(table[:, :3]) <= LAB_LIMIT_M).all(axis=1)]
+        if not len(table):
+            continue
+        index = table[:, 4].astype(np.int64)
+        # Detections renumbered in order (the points come detection after detection).
+        local = np.concatenate([[0], np.cumsum(index[1:] != index[:-1])])
+        present = index[np.concatenate([[True], index[1:] != index[:-1]])]
+        counts = np.bincount(local)
+        pts = table[:, :3]
         camera = camera_position(observation, camera_positions_m)
-        carry = None
+        if camera is None:
+            means = np.stack([np.bincount(local, weights=pts[:, a]) for a in range(3)], axis=1) / counts[:, None]
+            outward = means - prior_m
+            norm = np.linalg.norm(outward, axis=1)
+            cams = (prior_m + outward * (_FAR_CAMERA_M / np.maximum(norm, 1e-9))[:, None])[local]
+        else:
+            cams = np.broadcast_to(camera, pts.shape)
         if reference is not None and times_s[i] != t_ref:
             r_j, c_j = predict(times_s[i])  # type: ignore[operator]
             turn = reference[0] @ r_j.T
-            carry = (turn, c_j, reference[1])
-        for k, detection in enumerate(observation.detections):
-            code = PART_CODES.get(detection.part)
-            if code is None:
-                continue
-            pts = np.array([(p.x_m, p.y_m, p.z_m) for p in detection.points if p.valid], dtype=np.float64)
-            pts = pts.reshape(-1, 3)
-            pts = pts[(np.abs(pts) <= LAB_LIMIT_M).all(axis=1)]
-            if len(pts) == 0:
-                continue
-            if camera is None:
-                outward = pts.mean(axis=0) - prior_m
-                norm = float(np.linalg.norm(outward))
-                cam = prior_m + outward * (_FAR_CAMERA_M / max(norm, 1e-9))
-            else:
-                cam = camera
-            if carry is not None:
-                turn, c_j, c_ref = carry
-                pts = c_ref + (pts - c_j) @ turn.T
-                cam = c_ref + turn @ (cam - c_j)
-            rows.append(np.concatenate([pts, np.broadcast_to(cam, pts.shape)], axis=1))
-            meta.append((code, np.full(len(pts), len(detections)), np.sqrt(5.0 / len(pts)), len(pts), bool(new[i])))
-            stamps.append(np.full(len(pts), float(times_s[i])))
-            detections.append((i, k))
-    if not rows:
+            pts = reference[1] + (pts - c_j) @ turn.T
+            cams = reference[1] + (cams - c_j) @ turn.T
+        extra = np.empty((len(pts), 5))
+        extra[:, 0] = table[:, 3]
+        extra[:, 1] = local + len(detections)
+        extra[:, 2] = np.sqrt(5.0 / counts)[local]
+        extra[:, 3] = bool(new[i])
+        extra[:, 4] = float(times_s[i])
+        tables.append(np.concatenate([pts, cams, extra], axis=1))
+        detections.extend((i, int(k)) for k in present)
+    if not tables:
         empty = np.zeros((0, 3))
         z = np.zeros(0)
         return FusedPoints(t_ref, empty, z.astype(int), empty, z, z, z.astype(int), z.astype(bool), z, [], ())
-    table = np.concatenate(rows)
-    points, cams = table[:, :3], table[:, 3:]
-    rays = points - cams
+    table = np.concatenate(tables)
+    points = np.ascontiguousarray(table[:, :3])
+    rays = points - table[:, 3:6]
     ranges = np.linalg.norm(rays, axis=1)
     rays /= np.maximum(ranges, 1e-9)[:, None]
-    part = np.concatenate([np.full(n, code) for code, _, _, n, _ in meta])
-    detection = np.concatenate([d for _, d, _, _, _ in meta])
-    hole = np.concatenate([np.full(n, s) for _, _, s, n, _ in meta])
-    is_new = np.concatenate([np.full(n, f) for _, _, _, n, f in meta])
+    part = table[:, 6].astype(np.int64)
+    detection = table[:, 7].astype(np.int64)
+    hole = np.ascontiguousarray(table[:, 8])
+    is_new = table[:, 9] > 0.5
+    times = np.ascontiguousarray(table[:, 10])
     cameras = tuple(sorted({o.camera_id for o in observations}))
-    times = np.concatenate(stamps)
     return FusedPoints(t_ref, points, part, rays, ranges, hole, detection, is_new, times, detections, cameras)
 
 

@@ -502,6 +502,8 @@ class MotionTracker:
     """Service clock minus the cameras' clock at capture (the newest frame's receipt less its latency)."""
     _last_fused_s: float | None = None
     _flip_checked_s: float = -math.inf
+    _collections: dict[tuple[str, int, bytes], FusedPoints] = field(default_factory=dict)
+    """Observations' points by (camera, capture stamp, prior centroid), newest last."""
 
     MAX_PENDING = 64
     FLIP_CHECK_S = 2.0
@@ -523,6 +525,7 @@ class MotionTracker:
         self.window.reset()
         self._pending, self._last_added, self._bad, self.outliers = [], {}, 0, set()
         self._last_fused_s, self._flip_checked_s = None, -math.inf
+        self._collections = {}
 
     def observe(self, observation: TargetObservation, received_s: float) -> None:
         """A frame guidance kept (the newest of its camera): it joins the window at the next update."""
@@ -557,7 +560,7 @@ class MotionTracker:
             last = self._last_added.get(obs.camera_id)
             if last is not None and t - last < 1.0 / self.MAX_FRAME_RATE_HZ - 1e-9:
                 continue
-            frame = self._near_target(collect_points([obs], [t], [True], self.camera_positions_m, prior), prior)
+            frame = self._near_target(self._collected(obs, prior), prior)
             if len(frame):
                 self._last_added[obs.camera_id] = t
                 frames.append(frame)
@@ -590,6 +593,19 @@ class MotionTracker:
             est = window.estimate  # type: ignore[assignment]
         self.outliers = self._outliers(fresh, prior)
         return est is not None
+
+    def _collected(self, observation: TargetObservation, prior: np.ndarray) -> FusedPoints:
+        """One observation's points (fusion.collect_points, as new), collected once: a camera's newest
+        frame is judged for outliers on every cycle until the next comes."""
+        key = (observation.camera_id, observation.capture_stamp_ns, prior.tobytes())
+        found = self._collections.get(key)
+        if found is None:
+            t = observation.capture_stamp_ns / 1e9
+            found = collect_points([observation], [t], [True], self.camera_positions_m, prior)
+            if len(self._collections) >= self.MAX_PENDING:
+                self._collections.pop(next(iter(self._collections)))
+            self._collections[key] = found
+        return found
 
     def _near_target(self, frame: FusedPoints, prior_centroid: np.ndarray) -> FusedPoints:
         """The frame's points within reach of the mock-up around its predicted centroid: a detection
@@ -672,8 +688,11 @@ class MotionTracker:
         observations = [obs for obs, _ in fresh]
         if est is None or len({o.camera_id for o in observations}) < 2:
             return set()
-        times = [o.capture_stamp_ns / 1e9 for o in observations]
-        pts = collect_points(observations, times, [False] * len(observations), self.camera_positions_m, prior)
+        frames = [self._collected(o, prior) for o in observations]
+        pts = concat(frames)
+        # As one collection of them all: none new, each detection named by its observation's index here.
+        pts.new = np.zeros(len(pts), dtype=bool)
+        pts.detections = [(i, k) for i, f in enumerate(frames) for _, k in f.detections]
         if not len(pts):
             return set()
         d, n, *_ = self.window._residuals(pts, self.window.state)  # type: ignore[arg-type]
