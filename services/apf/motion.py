@@ -135,16 +135,26 @@ class MockupModel:
 
     def distance(self, q: np.ndarray, part: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Signed distances (..., N) of body-frame points q (..., N, 3) to the nearer of their part's
-        boxes, and its outward unit gradient (..., N, 3)."""
-        d, grad = _box_distance(q, self.centres[self.candidates[part, 0]], self.halves[self.candidates[part, 0]])
-        two = self.candidates[part, 0] != self.candidates[part, 1]
+        boxes, and its outward unit gradient (..., N, 3). A part's two boxes are the panels, one the
+        other mirrored about the body's x-z plane: the nearer is the one on the point's side of that
+        plane, the one whose centre is nearer."""
+        box = self.candidates[part, 0]
+        other = self.candidates[part, 1]
+        two = box != other
         if two.any():
-            other = self.candidates[part[two], 1]
-            d2, g2 = _box_distance(q[..., two, :], self.centres[other], self.halves[other])
-            nearer = np.abs(d2) < np.abs(d[..., two])
-            d[..., two] = np.where(nearer, d2, d[..., two])
-            grad[..., two, :] = np.where(nearer[..., None], g2, grad[..., two, :])
-        return d, grad
+            to_first = ((q - self.centres[box]) ** 2).sum(axis=-1)
+            to_other = ((q - self.centres[other]) ** 2).sum(axis=-1)
+            box = np.where(two & (to_other < to_first), other, box)
+        return _box_distance(q, self.centres[box], self.halves[box])
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise a x b of (N, 3) arrays (np.cross's axis handling costs more than the product here)."""
+    out = np.empty_like(a)
+    out[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
+    out[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
+    out[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    return out
 
 
 def _box_distance(q: np.ndarray, centre: np.ndarray, half: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -245,7 +255,7 @@ def _linearise(p, part, r_mat, c, mockup, fused, fusion, gate):  # type: ignore[
     w = np.where(big, w * 1.5 * sigma / np.maximum(np.abs(d), 1e-12), w)
     if (np.abs(d) <= gate).sum() >= 6:
         w = np.where(np.abs(d) > gate, 0.0, w)
-    jac = np.concatenate([np.cross(n, v), -n], axis=1)
+    jac = np.concatenate([_cross(n, v), -n], axis=1)
     return d, n, sigma, w, jac
 
 
@@ -332,6 +342,12 @@ def concat(frames: Sequence[FusedPoints]) -> FusedPoints:
     )
 
 
+def _anonymous(points: FusedPoints) -> FusedPoints:
+    points.detection = np.zeros(len(points), dtype=np.int64)
+    points.detections = []
+    return points
+
+
 class WindowFit:
     """The sliding-window precession fit over every point of the window's frames (module, stage 2)."""
 
@@ -354,27 +370,43 @@ class WindowFit:
         self.estimate: MotionEstimate | None = None
         self.last_residual: tuple[FusedPoints, np.ndarray] | None = None
         """The window's points and their residuals at the last solve."""
+        self._points: FusedPoints | None = None
+        """Every point of the window's frames, in their order (kept as frames join and leave)."""
 
     def reset(self) -> None:
         self.frames.clear()
-        self.state, self.estimate, self.last_residual = None, None, None
+        self.state, self.estimate, self.last_residual, self._points = None, None, None, None
 
     def start(self, frames: Sequence[FusedPoints], attitude: np.ndarray, centroid: np.ndarray) -> None:
         """Begin at a pose found at the newest of `frames`, at rest."""
         self.frames = deque(sorted(frames, key=lambda f: f.t_s))
         self.t_r = self.frames[-1].t_s
         self.state = (attitude.copy(), np.zeros(3), np.zeros(3), centroid.copy(), np.zeros(3))
+        self._points = None
 
     def add(self, frame: FusedPoints) -> None:
         """One camera frame's points (all on its capture time); moves t_r to the newest frame."""
         self.frames.append(frame)
+        if self._points is not None:
+            self._points = _anonymous(concat([self._points, frame]))
         if frame.t_s > self.t_r and self.state is not None:
             r_mat, w_s, w_b, c, v = self.state
             tau = frame.t_s - self.t_r
             self.state = (rotation.exp(w_s * tau) @ r_mat @ rotation.exp(w_b * tau), w_s, w_b, c + v * tau, v)
             self.t_r = frame.t_s
         limit = self.t_r - self.settings.window_s
-        self.frames = deque(f for f in self.frames if f.t_s >= limit)
+        if any(f.t_s < limit for f in self.frames):
+            self.frames = deque(f for f in self.frames if f.t_s >= limit)
+            if self._points is not None:
+                # A point's time is its frame's: the same rows as the frames left.
+                self._points = self._points.subset(self._points.time_s >= limit)
+
+    def points(self) -> FusedPoints:
+        """Every point of the window's frames, in order (`concat`, without the detections: the window
+        fits points, and a list of every detection it ever held would only grow)."""
+        if self._points is None:
+            self._points = _anonymous(concat(list(self.frames)))
+        return self._points
 
     def relabel(self, flip: np.ndarray) -> None:
         """The body's axes turned by `flip` (a symmetry the fit resolved late): R -> R flip."""
@@ -384,7 +416,7 @@ class WindowFit:
 
     def cost(self) -> float:
         """Mean truncated squared residual of the window's points at the current state."""
-        pts = concat(list(self.frames))
+        pts = self.points()
         d = self._residuals(pts, self.state)[0]  # type: ignore[arg-type]
         return float((np.minimum(np.abs(d), self.settings.point_gate_m) ** 2).mean())
 
@@ -409,7 +441,7 @@ class WindowFit:
         """Gauss-Newton from the current state until its step is below 1e-5 (rad, rad/s, m, m/s) or
         after `iterations`: warm from the last cycle's state, one or two steps."""
         s = self.settings
-        pts = concat(list(self.frames))
+        pts = self.points()
         state = self.state
         gate = s.point_gate_m
         prior = np.eye(15) * 1e-6  # keeps a frame that fixes nothing (every point gated) solvable
@@ -428,7 +460,7 @@ class WindowFit:
             r_mat, w_s, w_b, c, v = state  # type: ignore[misc]
             jl = rotation.left_jacobian(w_s * frame_tau[:, None])
             mjr = model @ rotation.left_jacobian(-w_b * frame_tau[:, None])
-            lever = np.cross(n, rel)
+            lever = _cross(n, rel)
             jac = np.empty((len(d), 15))
             jac[:, 0:3] = np.einsum("ni,nij->nj", lever, a[index])
             jac[:, 3:6] = tau[:, None] * np.einsum("ni,nij->nj", lever, jl[index])

@@ -4,6 +4,8 @@ times the angle (rad); matrices act on column vectors."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 _SMALL = 1e-9
@@ -22,6 +24,8 @@ def skew(v: np.ndarray) -> np.ndarray:
 def exp(v: np.ndarray) -> np.ndarray:
     """Rotation vectors (..., 3) -> rotation matrices (..., 3, 3) (Rodrigues)."""
     v = np.asarray(v, dtype=np.float64)
+    if v.shape == (3,):
+        return _exp_one(float(v[0]), float(v[1]), float(v[2]))
     theta = np.linalg.norm(v, axis=-1)[..., None, None]
     k = skew(v)
     small = theta < 1e-6
@@ -29,6 +33,25 @@ def exp(v: np.ndarray) -> np.ndarray:
     a = np.where(small, 1.0 - theta**2 / 6.0, np.sin(safe) / safe)
     b = np.where(small, 0.5 - theta**2 / 24.0, (1.0 - np.cos(safe)) / (safe * safe))
     return np.eye(3) + a * k + b * (k @ k)
+
+
+def _exp_one(x: float, y: float, z: float) -> np.ndarray:
+    """exp of one rotation vector in scalars: the motion estimate turns single vectors many times a
+    cycle, where the batched form's array overhead is most of the cost. The same formulas."""
+    theta2 = x * x + y * y + z * z
+    theta = math.sqrt(theta2)
+    if theta < 1e-6:
+        a, b = 1.0 - theta2 / 6.0, 0.5 - theta2 / 24.0
+    else:
+        a, b = math.sin(theta) / theta, (1.0 - math.cos(theta)) / theta2
+    xx, yy, zz, xy, xz, yz = x * x, y * y, z * z, x * y, x * z, y * z
+    return np.array(
+        [
+            [1.0 - b * (yy + zz), b * xy - a * z, b * xz + a * y],
+            [b * xy + a * z, 1.0 - b * (xx + zz), b * yz - a * x],
+            [b * xz - a * y, b * yz + a * x, 1.0 - b * (xx + yy)],
+        ]
+    )
 
 
 def log(r: np.ndarray) -> np.ndarray:

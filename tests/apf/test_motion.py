@@ -11,7 +11,7 @@ import pytest
 from schemas.frames import WORLD_TO_APF
 from services.apf import rotation
 from services.apf.fusion import FusionSettings, collect_points
-from services.apf.motion import MockupModel, MotionSettings, MotionTracker, acquire
+from services.apf.motion import MockupModel, MotionSettings, MotionTracker, acquire, concat
 from tests.apf.tumble import TumblingScene, cameras_around, track
 
 RATE_BOUND_DPS = 0.8
@@ -71,3 +71,20 @@ def test_without_frames_for_lost_s_the_estimate_is_dropped() -> None:
     for k in range(1, 12):
         tracker.update([], np.zeros(3), 6.0 + 0.25 * k)
     assert tracker.valid_at(9.0) is None and tracker.estimate is None
+
+
+def test_one_rotation_vector_turns_as_a_batch_of_them_does() -> None:
+    rng = np.random.default_rng(0)
+    vectors = np.vstack([rng.normal(0.0, 1.0, (50, 3)), [[0.0, 0.0, 0.0], [1e-7, 0.0, 0.0], [3.1, 0.0, 0.1]]])
+    batch = rotation.exp(vectors)
+    for v, expected in zip(vectors, batch, strict=True):
+        np.testing.assert_allclose(rotation.exp(v), expected, atol=1e-14)
+
+
+def test_the_window_keeps_exactly_the_points_of_its_frames_as_they_join_and_leave() -> None:
+    result = track(TumblingScene(0.0, 5.0, 0.0), cameras_around(3), 2.0, seed=5, duration_s=9.0)
+    window = result.tracker.window  # type: ignore[attr-defined]
+    assert min(f.t_s for f in window.frames) > 9.0 - 0.1 - window.settings.window_s - 1e-9, "old frames left"
+    kept, rebuilt = window.points(), concat(list(window.frames))
+    for name in ("points", "part", "ray", "range_m", "hole_scale", "time_s"):
+        np.testing.assert_array_equal(getattr(kept, name), getattr(rebuilt, name))
