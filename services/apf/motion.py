@@ -360,6 +360,8 @@ class WindowFit:
     """A prior on w_s wide enough to say nothing but keep the first frames' fit well posed."""
     VELOCITY_PRIOR_MPS = 0.2
     """The centroid's velocity prior: the platform holds it; a drift shows within the window."""
+    STEP_TOLERANCE = 2e-3
+    """A Gauss-Newton step below this (rad, rad/s, m, m/s on every axis) ends the fit."""
 
     def __init__(self, settings: MotionSettings, fusion: FusionSettings, mockup: MockupModel) -> None:
         self.settings, self.fusion, self.mockup = settings, fusion, mockup
@@ -460,21 +462,24 @@ class WindowFit:
             r_mat, w_s, w_b, c, v = state  # type: ignore[misc]
             jl = rotation.left_jacobian(w_s * frame_tau[:, None])
             mjr = model @ rotation.left_jacobian(-w_b * frame_tau[:, None])
-            lever = _cross(n, rel)
-            jac = np.empty((len(d), 15))
-            jac[:, 0:3] = np.einsum("ni,nij->nj", lever, a[index])
-            jac[:, 3:6] = tau[:, None] * np.einsum("ni,nij->nj", lever, jl[index])
-            jac[:, 6:9] = tau[:, None] * np.einsum("ni,nij->nj", lever, mjr[index])
-            jac[:, 9:12] = -n
-            jac[:, 12:15] = -tau[:, None] * n
-            h = jac.T @ (w[:, None] * jac) + prior
-            g = jac.T @ (w * d)
+            # Gated points weigh nothing: their rows are left out of the Jacobian.
+            rows = np.flatnonzero(w > 0.0)
+            n_u, tau_u, index_u = n[rows], tau[rows, None], index[rows]
+            lever = _cross(n_u, rel[rows])
+            jac = np.empty((len(rows), 15))
+            jac[:, 0:3] = np.einsum("ni,nij->nj", lever, a[index_u])
+            jac[:, 3:6] = tau_u * np.einsum("ni,nij->nj", lever, jl[index_u])
+            jac[:, 6:9] = tau_u * np.einsum("ni,nij->nj", lever, mjr[index_u])
+            jac[:, 9:12] = -n_u
+            jac[:, 12:15] = -tau_u * n_u
+            h = jac.T @ (w[rows, None] * jac) + prior
+            g = jac.T @ (w[rows] * d[rows])
             g[3:6] += prior[3:6, 3:6] @ w_s
             g[6:9] += prior[6:9, 6:9] @ w_b
             g[12:15] += prior[12:15, 12:15] @ v
             step = -np.linalg.solve(h, g)
             state = (rotation.exp(step[0:3]) @ r_mat, w_s + step[3:6], w_b + step[6:9], c + step[9:12], v + step[12:15])
-            if float(np.abs(step).max()) < 1e-4:
+            if float(np.abs(step).max()) < self.STEP_TOLERANCE:
                 break
         self.state = state
         self.last_residual = (pts, d)
@@ -538,6 +543,8 @@ class MotionTracker:
     """Observations' points by (camera, capture stamp, prior centroid), newest last."""
 
     MAX_PENDING = 64
+    WARM_STEPS = 2
+    """Gauss-Newton steps of the window fit per update once it runs (from the last update's optimum)."""
     FLIP_CHECK_S = 2.0
     """The flipped poses are tried at most this often (each try fits the window twice more)."""
     MAX_FRAME_RATE_HZ = 5.0
@@ -611,8 +618,8 @@ class MotionTracker:
                 for frame in frames:
                     window.add(frame)
             # Warm from the last cycle's optimum, which the new frames move a little: the fit is nearly
-            # linear there and two Gauss-Newton steps land on it; from an acquisition it takes more.
-            est = window.solve(6 if fresh_start else 2)
+            # linear there and WARM_STEPS Gauss-Newton steps land on it; from an acquisition it takes more.
+            est = window.solve(6 if fresh_start else self.WARM_STEPS)
         except np.linalg.LinAlgError:
             # Points that fix no pose at all (a degenerate frame): start again from the next one.
             window.reset()
@@ -707,7 +714,9 @@ class MotionTracker:
         for flip in (_HALF_TURN_X, _HALF_TURN_Y):
             window.state, window.estimate = kept
             window.relabel(flip)
-            window.solve()
+            # The turned pose fits the body and the panels as well as before (the half turn is their
+            # symmetry): only the antenna's and thruster's points move, and warm steps settle them.
+            window.solve(self.WARM_STEPS)
             if window.cost() < 0.6 * best:
                 self.flips += 1
                 return
