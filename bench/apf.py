@@ -18,7 +18,8 @@ import math
 import statistics
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -187,11 +188,37 @@ def guidance_cycle_case(quick: bool) -> None:
     print(f"  best {fmt(best)}   median {fmt(median)}")
 
 
-def motion_case(quick: bool) -> None:
-    """The motion estimate's cost per guidance cycle (fusion of every new frame + the window fit) and its
-    errors, on the simulated lab's calibrated detections (sim.perception: occlusion, the real pipeline's
-    point errors and losses, false positives) of 3 cameras around a mock-up turning at 5 deg/s of yaw and
-    5 of pitch, once the window is full."""
+@dataclass
+class MotionRun:
+    """One run of the motion estimate against the truth: per guidance cycle once `settle_s` has passed."""
+
+    rate_error_dps: list[float]
+    attitude_error_deg: list[float]
+    cost_s: list[float]
+    """Every update's time (the window full or not)."""
+
+    @property
+    def rms_rate_dps(self) -> float:
+        return math.sqrt(float(np.mean(np.square(self.rate_error_dps))))
+
+
+BENCH_EYES = ((-3.0, 0.0, 1.2), (1.5, 2.6, 0.6), (1.5, -2.6, 1.6))
+"""The motion case's three cameras (world, m), looking at the centroid."""
+
+
+def motion_run(
+    rates_dps: tuple[float, float, float],
+    fps: float,
+    seed: int,
+    duration_s: float,
+    eyes: Sequence[Sequence[float]] = BENCH_EYES,
+    settle_s: float = 5.0,
+    settings: object = None,
+) -> MotionRun:
+    """The tracker driven as guidance drives it (a cycle every 0.25 s with every camera's newest frame, 0.1 s
+    after capture, the cameras out of phase) on the simulated lab's calibrated detections (sim.perception:
+    occlusion, the real pipeline's point errors and losses, false positives) of a mock-up turning at
+    (yaw, pitch, roll) deg/s from rest; its errors against the true attitude and angular velocity."""
     from schemas.frames import WORLD_TO_APF
     from services.apf import rotation
     from services.apf.fusion import FusionSettings
@@ -200,61 +227,97 @@ def motion_case(quick: bool) -> None:
     from sim.perception.model import PerceptionModel, scene_of
     from sim.world import Target
 
-    eyes = [(-3.0, 0.0, 1.2), (1.5, 2.6, 0.6), (1.5, -2.6, 1.6)]
-    cameras = [PerceptionModel(pose=CameraPose.look_at(eye)) for eye in eyes]
+    cameras = [PerceptionModel(pose=CameraPose.look_at(tuple(eye))) for eye in eyes]
     where = [tuple(float(v) for v in WORLD_TO_APF @ np.array(eye)) for eye in eyes]
+    rng = np.random.default_rng(seed)
+    tracker = MotionTracker(settings or MotionSettings(), FusionSettings(), (0.5, 0.4, 0.4))  # type: ignore[arg-type]
+    cycle, latency, period = 0.25, 0.1, 1.0 / fps
+
+    def target_at(t: float) -> Target:
+        yaw, pitch, roll = (math.radians(r * t) for r in rates_dps)
+        return Target(
+            yaw_rad=yaw,
+            pitch_rad=pitch,
+            roll_rad=roll,
+            yaw_rate_dps=rates_dps[0],
+            pitch_rate_dps=rates_dps[1],
+            roll_rate_dps=rates_dps[2],
+        )
+
+    next_t = [k * period / len(eyes) for k in range(len(eyes))]
+    newest: dict[int, tuple[TargetObservation, float]] = {}
+    run, now, seq = MotionRun([], [], []), 0.0, 0
+    while now < duration_s:
+        now += cycle
+        for k, camera in enumerate(cameras):
+            while next_t[k] + latency <= now + 1e-9:
+                t = next_t[k]
+                detections = camera.detect(scene_of(target_at(t).parts_world(), []), rng, spin_dps=7.0)
+                header = Header(stamp_mono_ns=0, stamp_wall_ns=0, seq=seq, frame_id="apf", source="bench/0")
+                obs = TargetObservation(
+                    header=header,
+                    camera_id=f"cam{k}",
+                    frame_seq=seq,
+                    capture_stamp_ns=round(t * 1e9),
+                    latency_ns=round(latency * 1e9),
+                    detections=detections,
+                    camera_position_m=where[k],
+                )
+                seq += 1
+                tracker.observe(obs, t + latency)
+                newest[k] = (obs, t + latency)
+                next_t[k] += period
+        started = time.perf_counter()
+        tracker.update(list(newest.values()), np.zeros(3), now)
+        run.cost_s.append(time.perf_counter() - started)
+        est = tracker.estimate
+        if est is None or now < settle_s:
+            continue
+        truth = target_at(est.t_s)
+        run.attitude_error_deg.append(math.degrees(rotation.angle_between(est.attitude, WORLD_TO_APF @ truth.rotation)))
+        w_true = WORLD_TO_APF @ truth.angular_velocity_world()
+        run.rate_error_dps.append(math.degrees(float(np.linalg.norm(est.angular_velocity - w_true))))
+    return run
+
+
+def motion_case(quick: bool) -> None:
+    """The motion estimate's cost per guidance cycle (fusion of every new frame + the window fit) and its
+    errors on the simulated lab's calibrated detections of 3 cameras around a mock-up turning at 5 deg/s
+    of yaw and 5 of pitch, once the window is full."""
     print("\nMotion estimate per cycle (fusion + sliding-window fit), 3 calibrated cameras, window full:")
     for fps in (2.0, 15.0):
-        rng = np.random.default_rng(1)
-        target = Target(yaw_rate_dps=5.0, pitch_rate_dps=5.0)
-        tracker = MotionTracker(MotionSettings(), FusionSettings(), (0.5, 0.4, 0.4))
-        duration, cycle, latency, period = (8.0 if quick else 14.0), 0.25, 0.1, 1.0 / fps
-        next_t = [k * period / 3 for k in range(3)]
-        newest: dict[int, tuple[TargetObservation, float]] = {}
-        costs, attitude_deg, rate_dps, now, seq = [], [], [], 0.0, 0
-        truth: dict[float, np.ndarray] = {}
-        while now < duration:
-            now += cycle
-            for k, camera in enumerate(cameras):
-                while next_t[k] + latency <= now + 1e-9:
-                    t = next_t[k]
-                    target.yaw_rad, target.pitch_rad = np.radians(5.0 * t), np.radians(5.0 * t)
-                    truth[round(t, 6)] = WORLD_TO_APF @ target.rotation
-                    detections = camera.detect(scene_of(target.parts_world(), []), rng, spin_dps=7.0)
-                    header = Header(stamp_mono_ns=0, stamp_wall_ns=0, seq=seq, frame_id="apf", source="bench/0")
-                    obs = TargetObservation(
-                        header=header,
-                        camera_id=f"cam{k}",
-                        frame_seq=seq,
-                        capture_stamp_ns=round(t * 1e9),
-                        latency_ns=round(latency * 1e9),
-                        detections=detections,
-                        camera_position_m=where[k],
-                    )
-                    seq += 1
-                    tracker.observe(obs, t + latency)
-                    newest[k] = (obs, t + latency)
-                    next_t[k] += period
-            started = time.perf_counter()
-            tracker.update(list(newest.values()), np.zeros(3), now)
-            costs.append(time.perf_counter() - started)
-            est = tracker.estimate
-            if est is None or now < 5.0:
-                continue
-            r_true = truth[round(est.t_s, 6)]
-            attitude_deg.append(math.degrees(rotation.angle_between(est.attitude, r_true)))
-            h = 1e-4
-            y, p = np.radians(5.0 * (est.t_s + h)), np.radians(5.0 * (est.t_s + h))
-            target.yaw_rad, target.pitch_rad = y, p
-            ahead = WORLD_TO_APF @ target.rotation
-            w_true = rotation.log(ahead @ r_true.T) / h
-            rate_dps.append(math.degrees(float(np.linalg.norm(est.angular_velocity - w_true))))
-        full = costs[len(costs) // 2 :]
+        run = motion_run((5.0, 5.0, 0.0), fps, seed=1, duration_s=8.0 if quick else 14.0)
+        full = run.cost_s[len(run.cost_s) // 2 :]
         print(
             f"  {fps:4.0f} FPS: median {fmt(statistics.median(full))}   p95 {fmt(float(np.quantile(full, 0.95)))}   "
-            f"(rate error {math.sqrt(np.mean(np.square(rate_dps))):.2f} deg/s RMS, "
-            f"attitude error <= {max(attitude_deg):.1f} deg)"
+            f"(rate error {run.rms_rate_dps:.2f} deg/s RMS, attitude error <= {max(run.attitude_error_deg):.1f} deg)"
         )
+
+
+def motion_suite(seeds: Sequence[int], fps: float, duration_s: float = 20.0) -> None:
+    """The estimate's errors over the tumble suite's 8 rate sets (sim/campaign/scenarios.py TUMBLE) from
+    the campaign's three cameras (sim/camera/geometry.py CAMERA_RING), on the given seeds: the offline
+    figure of docs/decisions/0008 (its tuning and reporting seeds are named there)."""
+    from sim.camera.geometry import ring_poses
+    from sim.campaign.scenarios import TUMBLE
+
+    eyes = [pose.position_m for pose in ring_poses(3)]
+    print(f"\nMotion estimate vs truth, tumble suite rate sets, 3 ring cameras, {fps:g} FPS, seeds {list(seeds)}:")
+    print("  test  yaw pitch roll   rate RMS deg/s   attitude max deg   median / p95 per update")
+    everything: list[float] = []
+    for scenario in TUMBLE:
+        rates = (scenario.yaw_dps, scenario.pitch_dps, scenario.roll_dps)
+        runs = [motion_run(rates, fps, seed, duration_s, eyes) for seed in seeds]
+        errors = [e for r in runs for e in r.rate_error_dps]
+        costs = [c for r in runs for c in r.cost_s[len(r.cost_s) // 2 :]]
+        everything += errors
+        print(
+            f"  {scenario.test:4d} {rates[0]:4.0f} {rates[1]:5.0f} {rates[2]:4.0f}   "
+            f"{math.sqrt(float(np.mean(np.square(errors)))):14.2f}   "
+            f"{max(a for r in runs for a in r.attitude_error_deg):16.1f}   "
+            f"{fmt(statistics.median(costs))} / {fmt(float(np.quantile(costs, 0.95)))}"
+        )
+    print(f"  all: rate error RMS {math.sqrt(float(np.mean(np.square(everything)))):.2f} deg/s")
 
 
 def growth(quick: bool) -> None:
@@ -281,9 +344,19 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="shorter timing budgets")
     parser.add_argument("--motion", action="store_true", help="the motion estimate's case only")
+    parser.add_argument(
+        "--motion-suite",
+        metavar="SEEDS",
+        help="the motion estimate against the truth over the tumble suite's rate sets on these seeds "
+        "(comma list; docs/decisions/0008 names the tuning and the reporting seeds)",
+    )
+    parser.add_argument("--fps", type=float, default=5.0, help="--motion-suite: camera frame rate")
     args = parser.parse_args()
     rng = np.random.default_rng(1)
     print("APF guidance benchmark (numpy", np.__version__, ")")
+    if args.motion_suite:
+        motion_suite([int(v) for v in args.motion_suite.split(",")], args.fps)
+        return 0
     if args.motion:
         motion_case(args.quick)
         return 0
