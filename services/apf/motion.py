@@ -68,10 +68,12 @@ class MotionSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_f
 
     enabled: bool = True
     """Estimate the motion and publish it (TargetMotion); False: neither, and the ports stay fixed."""
-    window_s: Annotated[float, Meta(gt=0.0, le=60.0)] = 6.0
-    """The frames of this long before the newest make the estimate: 12 per camera at the paper's 2 FPS.
-    The rate's noise falls as the window's length to the power 1.5; the precession model follows the
-    axis's turn over it (30 deg at 5 + 5 deg/s)."""
+    window_s: Annotated[float, Meta(gt=0.0, le=60.0)] = 9.0
+    """The frames of this long before the newest make the estimate: 18 per camera at the paper's 2 FPS.
+    The rate's noise falls as the window's length to the power 1.5 and the precession model follows the
+    axis's turn over it (45 deg at 5 + 5 deg/s); the cost grows with it. On the calibrated detections
+    (bench/apf.py --motion-suite, tuning seeds of docs/decisions/0008) 6 s gave 0.91 deg/s RMS over the
+    tumble suite's rates, 9 s 0.78, 12 s 0.72 for a third more points again."""
     min_frames: Annotated[int, Meta(ge=2, le=1000)] = 4
     """Fewer frames in the window: not valid."""
     min_span_s: Annotated[float, Meta(ge=0.0, le=60.0)] = 1.5
