@@ -68,10 +68,12 @@ class MotionSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_f
 
     enabled: bool = True
     """Estimate the motion and publish it (TargetMotion); False: neither, and the ports stay fixed."""
-    window_s: Annotated[float, Meta(gt=0.0, le=60.0)] = 6.0
-    """The frames of this long before the newest make the estimate: 12 per camera at the paper's 2 FPS.
-    The rate's noise falls as the window's length to the power 1.5; the precession model follows the
-    axis's turn over it (30 deg at 5 + 5 deg/s)."""
+    window_s: Annotated[float, Meta(gt=0.0, le=60.0)] = 9.0
+    """The frames of this long before the newest make the estimate: 18 per camera at the paper's 2 FPS.
+    The rate's noise falls as the window's length to the power 1.5 and the precession model follows the
+    axis's turn over it (45 deg at 5 + 5 deg/s); the cost grows with it. On the calibrated detections
+    (bench/apf.py --motion-suite, tuning seeds of docs/decisions/0008) 6 s gave 0.91 deg/s RMS over the
+    tumble suite's rates, 9 s 0.78, 12 s 0.72 for a third more points again."""
     min_frames: Annotated[int, Meta(ge=2, le=1000)] = 4
     """Fewer frames in the window: not valid."""
     min_span_s: Annotated[float, Meta(ge=0.0, le=60.0)] = 1.5
@@ -135,16 +137,26 @@ class MockupModel:
 
     def distance(self, q: np.ndarray, part: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Signed distances (..., N) of body-frame points q (..., N, 3) to the nearer of their part's
-        boxes, and its outward unit gradient (..., N, 3)."""
-        d, grad = _box_distance(q, self.centres[self.candidates[part, 0]], self.halves[self.candidates[part, 0]])
-        two = self.candidates[part, 0] != self.candidates[part, 1]
+        boxes, and its outward unit gradient (..., N, 3). A part's two boxes are the panels, one the
+        other mirrored about the body's x-z plane: the nearer is the one on the point's side of that
+        plane, the one whose centre is nearer."""
+        box = self.candidates[part, 0]
+        other = self.candidates[part, 1]
+        two = box != other
         if two.any():
-            other = self.candidates[part[two], 1]
-            d2, g2 = _box_distance(q[..., two, :], self.centres[other], self.halves[other])
-            nearer = np.abs(d2) < np.abs(d[..., two])
-            d[..., two] = np.where(nearer, d2, d[..., two])
-            grad[..., two, :] = np.where(nearer[..., None], g2, grad[..., two, :])
-        return d, grad
+            to_first = ((q - self.centres[box]) ** 2).sum(axis=-1)
+            to_other = ((q - self.centres[other]) ** 2).sum(axis=-1)
+            box = np.where(two & (to_other < to_first), other, box)
+        return _box_distance(q, self.centres[box], self.halves[box])
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise a x b of (N, 3) arrays (np.cross's axis handling costs more than the product here)."""
+    out = np.empty_like(a)
+    out[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
+    out[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
+    out[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    return out
 
 
 def _box_distance(q: np.ndarray, centre: np.ndarray, half: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -245,7 +257,7 @@ def _linearise(p, part, r_mat, c, mockup, fused, fusion, gate):  # type: ignore[
     w = np.where(big, w * 1.5 * sigma / np.maximum(np.abs(d), 1e-12), w)
     if (np.abs(d) <= gate).sum() >= 6:
         w = np.where(np.abs(d) > gate, 0.0, w)
-    jac = np.concatenate([np.cross(n, v), -n], axis=1)
+    jac = np.concatenate([_cross(n, v), -n], axis=1)
     return d, n, sigma, w, jac
 
 
@@ -332,6 +344,12 @@ def concat(frames: Sequence[FusedPoints]) -> FusedPoints:
     )
 
 
+def _anonymous(points: FusedPoints) -> FusedPoints:
+    points.detection = np.zeros(len(points), dtype=np.int64)
+    points.detections = []
+    return points
+
+
 class WindowFit:
     """The sliding-window precession fit over every point of the window's frames (module, stage 2)."""
 
@@ -344,6 +362,8 @@ class WindowFit:
     """A prior on w_s wide enough to say nothing but keep the first frames' fit well posed."""
     VELOCITY_PRIOR_MPS = 0.2
     """The centroid's velocity prior: the platform holds it; a drift shows within the window."""
+    STEP_TOLERANCE = 2e-3
+    """A Gauss-Newton step below this (rad, rad/s, m, m/s on every axis) ends the fit."""
 
     def __init__(self, settings: MotionSettings, fusion: FusionSettings, mockup: MockupModel) -> None:
         self.settings, self.fusion, self.mockup = settings, fusion, mockup
@@ -354,27 +374,43 @@ class WindowFit:
         self.estimate: MotionEstimate | None = None
         self.last_residual: tuple[FusedPoints, np.ndarray] | None = None
         """The window's points and their residuals at the last solve."""
+        self._points: FusedPoints | None = None
+        """Every point of the window's frames, in their order (kept as frames join and leave)."""
 
     def reset(self) -> None:
         self.frames.clear()
-        self.state, self.estimate, self.last_residual = None, None, None
+        self.state, self.estimate, self.last_residual, self._points = None, None, None, None
 
     def start(self, frames: Sequence[FusedPoints], attitude: np.ndarray, centroid: np.ndarray) -> None:
         """Begin at a pose found at the newest of `frames`, at rest."""
         self.frames = deque(sorted(frames, key=lambda f: f.t_s))
         self.t_r = self.frames[-1].t_s
         self.state = (attitude.copy(), np.zeros(3), np.zeros(3), centroid.copy(), np.zeros(3))
+        self._points = None
 
     def add(self, frame: FusedPoints) -> None:
         """One camera frame's points (all on its capture time); moves t_r to the newest frame."""
         self.frames.append(frame)
+        if self._points is not None:
+            self._points = _anonymous(concat([self._points, frame]))
         if frame.t_s > self.t_r and self.state is not None:
             r_mat, w_s, w_b, c, v = self.state
             tau = frame.t_s - self.t_r
             self.state = (rotation.exp(w_s * tau) @ r_mat @ rotation.exp(w_b * tau), w_s, w_b, c + v * tau, v)
             self.t_r = frame.t_s
         limit = self.t_r - self.settings.window_s
-        self.frames = deque(f for f in self.frames if f.t_s >= limit)
+        if any(f.t_s < limit for f in self.frames):
+            self.frames = deque(f for f in self.frames if f.t_s >= limit)
+            if self._points is not None:
+                # A point's time is its frame's: the same rows as the frames left.
+                self._points = self._points.subset(self._points.time_s >= limit)
+
+    def points(self) -> FusedPoints:
+        """Every point of the window's frames, in order (`concat`, without the detections: the window
+        fits points, and a list of every detection it ever held would only grow)."""
+        if self._points is None:
+            self._points = _anonymous(concat(list(self.frames)))
+        return self._points
 
     def relabel(self, flip: np.ndarray) -> None:
         """The body's axes turned by `flip` (a symmetry the fit resolved late): R -> R flip."""
@@ -384,7 +420,7 @@ class WindowFit:
 
     def cost(self) -> float:
         """Mean truncated squared residual of the window's points at the current state."""
-        pts = concat(list(self.frames))
+        pts = self.points()
         d = self._residuals(pts, self.state)[0]  # type: ignore[arg-type]
         return float((np.minimum(np.abs(d), self.settings.point_gate_m) ** 2).mean())
 
@@ -409,7 +445,7 @@ class WindowFit:
         """Gauss-Newton from the current state until its step is below 1e-5 (rad, rad/s, m, m/s) or
         after `iterations`: warm from the last cycle's state, one or two steps."""
         s = self.settings
-        pts = concat(list(self.frames))
+        pts = self.points()
         state = self.state
         gate = s.point_gate_m
         prior = np.eye(15) * 1e-6  # keeps a frame that fixes nothing (every point gated) solvable
@@ -428,21 +464,24 @@ class WindowFit:
             r_mat, w_s, w_b, c, v = state  # type: ignore[misc]
             jl = rotation.left_jacobian(w_s * frame_tau[:, None])
             mjr = model @ rotation.left_jacobian(-w_b * frame_tau[:, None])
-            lever = np.cross(n, rel)
-            jac = np.empty((len(d), 15))
-            jac[:, 0:3] = np.einsum("ni,nij->nj", lever, a[index])
-            jac[:, 3:6] = tau[:, None] * np.einsum("ni,nij->nj", lever, jl[index])
-            jac[:, 6:9] = tau[:, None] * np.einsum("ni,nij->nj", lever, mjr[index])
-            jac[:, 9:12] = -n
-            jac[:, 12:15] = -tau[:, None] * n
-            h = jac.T @ (w[:, None] * jac) + prior
-            g = jac.T @ (w * d)
+            # Gated points weigh nothing: their rows are left out of the Jacobian.
+            rows = np.flatnonzero(w > 0.0)
+            n_u, tau_u, index_u = n[rows], tau[rows, None], index[rows]
+            lever = _cross(n_u, rel[rows])
+            jac = np.empty((len(rows), 15))
+            jac[:, 0:3] = np.einsum("ni,nij->nj", lever, a[index_u])
+            jac[:, 3:6] = tau_u * np.einsum("ni,nij->nj", lever, jl[index_u])
+            jac[:, 6:9] = tau_u * np.einsum("ni,nij->nj", lever, mjr[index_u])
+            jac[:, 9:12] = -n_u
+            jac[:, 12:15] = -tau_u * n_u
+            h = jac.T @ (w[rows, None] * jac) + prior
+            g = jac.T @ (w[rows] * d[rows])
             g[3:6] += prior[3:6, 3:6] @ w_s
             g[6:9] += prior[6:9, 6:9] @ w_b
             g[12:15] += prior[12:15, 12:15] @ v
             step = -np.linalg.solve(h, g)
             state = (rotation.exp(step[0:3]) @ r_mat, w_s + step[3:6], w_b + step[6:9], c + step[9:12], v + step[12:15])
-            if float(np.abs(step).max()) < 1e-4:
+            if float(np.abs(step).max()) < self.STEP_TOLERANCE:
                 break
         self.state = state
         self.last_residual = (pts, d)
@@ -502,8 +541,12 @@ class MotionTracker:
     """Service clock minus the cameras' clock at capture (the newest frame's receipt less its latency)."""
     _last_fused_s: float | None = None
     _flip_checked_s: float = -math.inf
+    _collections: dict[tuple[str, int, bytes], FusedPoints] = field(default_factory=dict)
+    """Observations' points by (camera, capture stamp, prior centroid), newest last."""
 
     MAX_PENDING = 64
+    WARM_STEPS = 2
+    """Gauss-Newton steps of the window fit per update once it runs (from the last update's optimum)."""
     FLIP_CHECK_S = 2.0
     """The flipped poses are tried at most this often (each try fits the window twice more)."""
     MAX_FRAME_RATE_HZ = 5.0
@@ -523,6 +566,7 @@ class MotionTracker:
         self.window.reset()
         self._pending, self._last_added, self._bad, self.outliers = [], {}, 0, set()
         self._last_fused_s, self._flip_checked_s = None, -math.inf
+        self._collections = {}
 
     def observe(self, observation: TargetObservation, received_s: float) -> None:
         """A frame guidance kept (the newest of its camera): it joins the window at the next update."""
@@ -557,7 +601,7 @@ class MotionTracker:
             last = self._last_added.get(obs.camera_id)
             if last is not None and t - last < 1.0 / self.MAX_FRAME_RATE_HZ - 1e-9:
                 continue
-            frame = self._near_target(collect_points([obs], [t], [True], self.camera_positions_m, prior), prior)
+            frame = self._near_target(self._collected(obs, prior), prior)
             if len(frame):
                 self._last_added[obs.camera_id] = t
                 frames.append(frame)
@@ -576,8 +620,8 @@ class MotionTracker:
                 for frame in frames:
                     window.add(frame)
             # Warm from the last cycle's optimum, which the new frames move a little: the fit is nearly
-            # linear there and two Gauss-Newton steps land on it; from an acquisition it takes more.
-            est = window.solve(6 if fresh_start else 2)
+            # linear there and WARM_STEPS Gauss-Newton steps land on it; from an acquisition it takes more.
+            est = window.solve(6 if fresh_start else self.WARM_STEPS)
         except np.linalg.LinAlgError:
             # Points that fix no pose at all (a degenerate frame): start again from the next one.
             window.reset()
@@ -590,6 +634,19 @@ class MotionTracker:
             est = window.estimate  # type: ignore[assignment]
         self.outliers = self._outliers(fresh, prior)
         return est is not None
+
+    def _collected(self, observation: TargetObservation, prior: np.ndarray) -> FusedPoints:
+        """One observation's points (fusion.collect_points, as new), collected once: a camera's newest
+        frame is judged for outliers on every cycle until the next comes."""
+        key = (observation.camera_id, observation.capture_stamp_ns, prior.tobytes())
+        found = self._collections.get(key)
+        if found is None:
+            t = observation.capture_stamp_ns / 1e9
+            found = collect_points([observation], [t], [True], self.camera_positions_m, prior)
+            if len(self._collections) >= self.MAX_PENDING:
+                self._collections.pop(next(iter(self._collections)))
+            self._collections[key] = found
+        return found
 
     def _near_target(self, frame: FusedPoints, prior_centroid: np.ndarray) -> FusedPoints:
         """The frame's points within reach of the mock-up around its predicted centroid: a detection
@@ -659,7 +716,9 @@ class MotionTracker:
         for flip in (_HALF_TURN_X, _HALF_TURN_Y):
             window.state, window.estimate = kept
             window.relabel(flip)
-            window.solve()
+            # The turned pose fits the body and the panels as well as before (the half turn is their
+            # symmetry): only the antenna's and thruster's points move, and warm steps settle them.
+            window.solve(self.WARM_STEPS)
             if window.cost() < 0.6 * best:
                 self.flips += 1
                 return
@@ -672,8 +731,11 @@ class MotionTracker:
         observations = [obs for obs, _ in fresh]
         if est is None or len({o.camera_id for o in observations}) < 2:
             return set()
-        times = [o.capture_stamp_ns / 1e9 for o in observations]
-        pts = collect_points(observations, times, [False] * len(observations), self.camera_positions_m, prior)
+        frames = [self._collected(o, prior) for o in observations]
+        pts = concat(frames)
+        # As one collection of them all: none new, each detection named by its observation's index here.
+        pts.new = np.zeros(len(pts), dtype=bool)
+        pts.detections = [(i, k) for i, f in enumerate(frames) for _, k in f.detections]
         if not len(pts):
             return set()
         d, n, *_ = self.window._residuals(pts, self.window.state)  # type: ignore[arg-type]
