@@ -34,8 +34,10 @@ class DriftSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fi
 
     enabled: bool = True
     """Off under `guidance = "paper"` whatever it says."""
-    limit_m: Annotated[float, Meta(gt=0.0, le=100.0)] = 0.5
-    """Growth of the residual (tracked - dead-reckoned position) within window_s that fails the chaser."""
+    limit_m: Annotated[float, Meta(gt=0.0, le=100.0)] = 0.7
+    """Growth of the residual (tracked - dead-reckoned position) within window_s that fails the chaser.
+    Above what a healthy Tello does: its data sheet gives a hover accuracy of +-0.3 m horizontally, so two
+    fixes of a drone holding still may lie 0.6 m apart, and each move adds a few per cent of scale error."""
     window_s: Annotated[float, Meta(gt=0.0, le=3600.0)] = 8.0
     """The time over which the residual's growth is measured."""
 
