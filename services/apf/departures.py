@@ -206,9 +206,9 @@ def landing_move(
             move = np.array([step[0], step[1], 0.0])
             if not free_spot(position + move):
                 continue
-            if len(near) and (_segment_distances(position, move, near) < keep_near - 1e-9).any():
+            if len(near) and (segment_distances(position, move, near) < keep_near - 1e-9).any():
                 continue
-            if (_segment_distances(position, move, keepout) < keep_off - 1e-9).any():
+            if (segment_distances(position, move, keepout) < keep_off - 1e-9).any():
                 continue
             return WayOut(move)
     return NoWayOut()
@@ -219,7 +219,7 @@ def _finite_rows(points: np.ndarray | None) -> np.ndarray:
     return rows[np.isfinite(rows).all(axis=1)]
 
 
-def _segment_distances(start: np.ndarray, move: np.ndarray, points: np.ndarray) -> np.ndarray:
+def segment_distances(start: np.ndarray, move: np.ndarray, points: np.ndarray) -> np.ndarray:
     """(K,) distance from each of `points` (K, 3) to the segment start -> start + move."""
     t = np.clip((points - start) @ move / float(move @ move), 0.0, 1.0)
     return np.linalg.norm(start + t[:, None] * move[None, :] - points, axis=1)
@@ -238,5 +238,6 @@ __all__ = [
     "landing_move",
     "next_step",
     "others_for_landing",
+    "segment_distances",
     "take_step",
 ]

@@ -29,6 +29,7 @@ import numpy as np
 from msgspec import Meta
 
 from schemas.tello import GO_MIN_MOVE_CM
+from services.apf.departures import segment_distances
 from services.apf.integrate import go_axes_cm
 
 
@@ -71,6 +72,10 @@ class FinalApproachSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_un
     front of the face, between it and the camera, the chaser covers part of the body and the panels'
     roots in the image, and detections there carry its depth, so their faces put keep-out points on it,
     which the guard would then flee. The guarded Tello's half-diagonal (0.13 m) and the depth error."""
+    separation_m: Annotated[float, Meta(ge=0.0, le=5.0)] = 0.5
+    """A leg passing nearer than this to another flying chaser is not flown (the field, which pushes
+    chasers apart, flies that cycle): the legs ignore the other chasers, the field does not. Twice the
+    25 cm at which two guarded Tellos' rotors meet."""
     speed_cmps: Annotated[int, Meta(ge=10, le=100)] = 40
     """The speed of the leg to the approach point."""
     last_leg_speed_cmps: Annotated[int, Meta(ge=10, le=100)] = 15
@@ -108,9 +113,11 @@ def plan_leg(
     normals: np.ndarray,
     free: list[bool],
     settings: FinalApproachSettings,
+    others_m: np.ndarray | None = None,
 ) -> Leg | None:
     """The final-approach leg of a chaser at `position_m` (APF) with heading `yaw_rad`, towards the nearest
-    free port whose approach region it is in; None: it is in none, and the field flies it."""
+    free port whose approach region it is in; None: it is in none, or its leg would pass within
+    separation_m of another flying chaser (`others_m` (K, 3)), and the field flies it."""
     position = np.asarray(position_m, dtype=np.float64).reshape(3)
     if not np.isfinite(position).all() or not math.isfinite(yaw_rad):
         return None
@@ -141,6 +148,10 @@ def plan_leg(
     near = GO_MIN_MOVE_CM / 100.0 <= short_m <= settings.last_leg_m
     goal = docked_at if near else approach_at
     move = goal - position
+    others = np.zeros((0, 3)) if others_m is None else np.asarray(others_m, dtype=np.float64).reshape(-1, 3)
+    others = others[np.isfinite(others).all(axis=1)]
+    if len(others) and float(segment_distances(position, move, others).min()) < settings.separation_m:
+        return None
     x, y, z = go_axes_cm(yaw_rad, move)
     return Leg(port, goal, (x, y, z, settings.last_leg_speed_cmps if near else settings.speed_cmps))
 

@@ -409,28 +409,36 @@ class Guidance:
         self, model: TargetModel, snapshot: Snapshot, commandable: np.ndarray, yaw: np.ndarray, plan: FieldPlan
     ) -> tuple[np.ndarray, np.ndarray]:
         """Replace the field's move of each commandable chaser near a free fixed port by its final-approach
-        leg (final_approach.plan_leg), before the guard judges the moves; ((N,) where it holds, (N,) where
-        the outward normal of the port each chaser on its final approach or docking flies to, NaN rows for the
+        leg (final_approach.plan_leg), before the guard judges the moves; ((N,) where it holds, (N, 3) the
+        outward normal of the port each chaser on its final approach or docking flies to, NaN rows for the
         others)."""
         n = len(snapshot.ids)
         holding, normals = np.zeros(n, dtype=bool), np.full((n, 3), np.nan)
         if not self.settings.final.enabled or model.moving_ports:
             return holding, normals
         free = [port not in self._mission.occupied for port in range(len(model.dock_ports))]
-        for k, cid in enumerate(snapshot.ids):
+        flying = np.array([self._inputs.flying(cid) for cid in snapshot.ids], dtype=bool)
+        positions = snapshot.positions
+        # Nearest to a port first: one chaser a port, so two never converge on the same approach point.
+        reach = np.linalg.norm(positions[:, None, :] - model.dock_ports[None, :, :], axis=2).min(axis=1, initial=np.inf)
+        for k in np.argsort(np.where(np.isfinite(reach), reach, np.inf), kind="stable"):
+            cid = snapshot.ids[k]
             phase = self._mission.chasers[cid].phase
             port = self._mission.chasers[cid].dock_port
             if phase == "docking" and port is not None and port < len(model.port_normals):
                 # Held at its stand-off while the check counts: the guard judges it as on the way in.
                 normals[k] = model.port_normals[port]
+                free[port] = False
                 continue
             if not commandable[k] or phase not in ("approaching", "inspection_orbit"):
                 continue
+            others = positions[flying & (np.arange(len(positions)) != k)]
             leg = plan_leg(
-                snapshot.positions[k], float(yaw[k]), model.dock_ports, model.port_normals, free, self.settings.final
+                positions[k], float(yaw[k]), model.dock_ports, model.port_normals, free, self.settings.final, others
             )
             if leg is None:
                 continue
+            free[leg.port] = False
             normals[k] = model.port_normals[leg.port]
             if leg.go is None:
                 holding[k] = True
