@@ -49,6 +49,15 @@ from services.apf.target_input import TargetInput
 
 GuidanceMode = Literal["full", "paper"]
 
+FLOWN_SHARE = 0.5
+"""A timed-out Go counts as flown when the mocap shows the drone moved along it by at least this share of
+the move since it was sent: a Go is 20 cm at least, the mocap's noise a few mm and a Tello's hover drift
+(+-0.1 m horizontally by its data sheet) is not along the move by chance for long; a drone that did not
+fly it moved by none of it."""
+MOVES_KEPT = 4
+"""Gos remembered per chaser for that check: the gateway flies one at a time and answers each before the
+next leaves, so a reply is to one of the last few."""
+
 
 class GuidanceSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fields=True):
     """Everything one mission's guidance core reads; the APF service assembles it from its config sections."""
@@ -69,21 +78,29 @@ class GuidanceSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown
     ports: PortSettings = PortSettings()
     guidance: GuidanceMode = "full"
     """`full`: MARVIN-Z. `paper`: the paper's algorithm alone, as a baseline: Eq. 1-3, the target model,
-    the docking checker with its freeze, landing and the inspection orbit; the panel guard, the chaser
-    filter, the drift monitor, the way out before landing, the fusion of several cameras beyond
-    concatenation and the moving ports are off whatever `guard`, `model`, `drift` and `ports` say
-    (applied here, once; the motion estimate still runs and is published, for the figures). Both turn
-    each Go into the drone's body frame by its mocap heading: that is the Tello's command interface, not
-    part of the algorithm."""
+    the docking checker with its freeze, landing and the inspection orbit. Its field has the classes the
+    paper's had and no others: "the APF algorithm updates its repulsive points (solar panels) and
+    attractive points (bodies)"; antennas and thrusters the detector "can be used for ... but these
+    components are not used in the current article". Off whatever `guard`, `model`, `centroid`, `drift`,
+    `ports` and `mission` say (applied here, once): the panel guard and the way out before landing, the
+    chaser filter, antennas and thrusters as repulsive nodes, the gated centroid filter (the paper
+    rebuilds the target every cycle), the drift monitor, the fusion of several cameras beyond
+    concatenation, the moving ports, and "a reversal is stuck". The motion estimate still runs and is
+    published, for the figures. What stays on in both, because a real lab needs it (`PAPER_KEEPS`): each
+    Go turned into the drone's body frame by its mocap heading (the Tello's command interface), one
+    command in flight per drone, the failure rules that land a chaser, and the hover keep-alive of
+    chasers held by the freeze (a Tello lands itself after 15 s without a command)."""
 
     def __post_init__(self) -> None:
         if self.guidance == "paper":
             # The one place `paper` overrides MARVIN-Z's additions; everything downstream reads the result.
             replace, force = msgspec.structs.replace, msgspec.structs.force_setattr
             force(self, "guard", replace(self.guard, enabled=False, clear_before_landing=False))
-            force(self, "model", replace(self.model, chaser_exclusion_m=0.0))
+            force(self, "model", replace(self.model, chaser_exclusion_m=0.0, fragile_repulsive=False))
+            force(self, "centroid", replace(self.centroid, filtered=False))
             force(self, "drift", replace(self.drift, enabled=False))
             force(self, "ports", replace(self.ports, moving=False))
+            force(self, "mission", replace(self.mission, reversal_is_stuck=False))
         elif self.guidance != "full":
             raise ValueError(f"Expected guidance 'full' or 'paper', got {self.guidance!r} - at GuidanceSettings")
 
@@ -93,16 +110,35 @@ class GuidanceSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown
         return self.centroid.position_m
 
     def features(self) -> dict[str, bool]:
-        """The effective switches of what MARVIN-Z adds to the paper (after `guidance`), for logs and health."""
+        """The effective switches of what MARVIN-Z adds to the paper (after `guidance`), for logs and health;
+        those in PAPER_KEEPS are on in both modes."""
         return {
             "panel_guard": self.guard.enabled,
             "clear_before_landing": self.guard.enabled and self.guard.clear_before_landing,
             "chaser_filter": self.model.chaser_exclusion_m > 0,
+            "fragile_repulsive": self.model.fragile_repulsive,
+            "centroid_filter": self.centroid.filtered,
             "drift_check": self.drift.enabled,
             "camera_fusion": self.guidance == "full",
             "moving_ports": self.ports.moving and self.motion.enabled,
-            "heading_compensation": True,
+            "reversal_is_stuck": self.mission.reversal_is_stuck,
+            **dict.fromkeys(PAPER_KEEPS, True),
         }
+
+
+PAPER_KEEPS: dict[str, str] = {
+    "heading_compensation": "a Tello flies `go` in its body frame and its heading drifts (no compass): turning "
+    "each move by the mocap heading is the command interface, not part of the algorithm",
+    "one_command_in_flight": "a Tello ignores commands while it moves: the next Go waits for the last one's "
+    "reply (or pending_timeout_s)",
+    "failure_rules": "lost link, tracking, battery, command errors and a drone down on its own land a chaser "
+    "or close its record; they steer nothing, and a real lab cannot fly without them",
+    "timeout_needs_stillness": "a timed-out Go counts as a drone error only when the mocap shows the drone did "
+    "not fly it: a lost `ok` on a lossy link is the radio's fault, not the drone's",
+    "hover_keepalive": "a chaser held by the freeze gets a keep-alive before a Tello's 15 s auto-land: the "
+    "paper's freeze assumes the held drones stay in the air",
+}
+"""MARVIN-Z additions on in `paper` mode too, each with why a real lab needs it (README, docs/decisions/0010)."""
 
 
 @dataclass(frozen=True)
@@ -135,6 +171,9 @@ class Guidance:
         self._mission = Mission()
         self._guard_interventions = {SLIDE: 0, RETREAT: 0, HOLD: 0}
         self._last_issued_id = -1
+        self._moves: dict[str, dict[int, tuple[np.ndarray, np.ndarray]]] = {}
+        """Per chaser, its newest Gos: command id -> (its mocap position when sent, the APF move asked for)."""
+        self._timeouts_flown = 0
 
     # ---- read by the service, its health report and tests ------------------------------------
 
@@ -215,6 +254,11 @@ class Guidance:
         return self._guard_interventions
 
     @property
+    def timeouts_flown(self) -> int:
+        """Timed-out Gos the mocap showed flown (a lost `ok`), not counted as drone errors, over the service's life."""
+        return self._timeouts_flown
+
+    @property
     def last_issued_id(self) -> int:
         """The newest command id this guidance sent."""
         return self._last_issued_id
@@ -253,15 +297,32 @@ class Guidance:
         # A reply to the pending command or a later one ends the wait; one to an id never issued does not.
         if progress.pending_id is not None and progress.pending_id <= reply.command_id <= self._last_issued_id:
             progress.pending_id = None
+        flown = reply.outcome == "ok" or (reply.outcome == "timeout" and self._flown(reply, now_s))
+        if flown and reply.outcome == "timeout":
+            self._timeouts_flown += 1
         monitor = self._mission.drift.get(reply.drone_id)
         if monitor is not None:
-            monitor.confirmed(reply.command_id, reply.outcome == "ok", now_s)
-        if reply.outcome == "ok":
+            monitor.confirmed(reply.command_id, flown, now_s)
+        if flown:
             progress.command_errors = 0
         elif reply.outcome in ("error", "timeout"):
             progress.command_errors += 1
             progress.last_error = f"{reply.outcome}: {reply.detail}".strip()
         return []
+
+    def _flown(self, reply: CommandReply, now_s: float) -> bool:
+        """The mocap shows this Go flown: the drone moved along it by FLOWN_SHARE of it since it was sent.
+        False without a fresh fix, for any other command, or for a Go sent without a fix."""
+        move = self._moves.get(reply.drone_id, {}).pop(reply.command_id, None)
+        track = self._inputs.tracks.get(reply.drone_id)
+        if move is None or track is None or not track.usable:
+            return False
+        if now_s - track.received_s > self.settings.mission.t_stale_s:
+            return False
+        sent_from, asked = move
+        length = float(np.linalg.norm(asked))
+        along = float(np.dot(track.position - sent_from, asked)) / length if length > 0 else 0.0
+        return along >= FLOWN_SHARE * length
 
     # ---- mission control ----------------------------------------------------------------------
 
@@ -269,6 +330,7 @@ class Guidance:
         """Reset and take off every chaser; guidance cycles follow once their status shows flying."""
         s = self.settings
         self._mission = Mission.begin(mission_id, chaser_ids, now_s, s.mission.cycle_s, s.drift)
+        self._moves = {}
         self._target.reset()
         self._ports.reset()
         out = CycleOutput(commands=[self._send(p, Takeoff(), now_s) for p in self._mission.chasers.values()])
@@ -309,6 +371,12 @@ class Guidance:
             # Every Go is built with the same heading (Inputs.heading): this is the APF move it asks for.
             move = apf_move_m(self._inputs.heading(progress.chaser_id), [action.x_cm, action.y_cm, action.z_cm])
             self._mission.drift[progress.chaser_id].sent(command.command_id, move)
+            track = self._inputs.tracks.get(progress.chaser_id)
+            moves = self._moves.setdefault(progress.chaser_id, {})
+            if track is not None and track.usable:
+                moves[command.command_id] = (track.position.copy(), move)
+            while len(moves) > MOVES_KEPT:
+                del moves[min(moves)]
         return command
 
     def _land(self, progress: ChaserProgress, now_s: float, out: CycleOutput) -> None:
@@ -510,6 +578,7 @@ class Guidance:
 
 
 __all__ = [
+    "PAPER_KEEPS",
     "CycleOutput",
     "Guidance",
     "GuidanceMode",

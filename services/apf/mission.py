@@ -41,9 +41,6 @@ the Tello's minimum move, not to a lab."""
 MAX_DT_DOUBLINGS = 3
 """How often a stuck chaser's dt doubles (the paper's boost out of a weak field): 8 x cycle_s at most, a
 longer step than the tracker's gate would believe. Part of the algorithm, not of a lab."""
-REVERSAL_IS_STUCK = True
-"""A command that exactly undoes the previous one (the chaser rocks between two points, the discrete
-field's version of the paper's mock Lagrange point) counts as a stuck cycle."""
 
 Seconds = Annotated[float, Meta(gt=0.0, le=1e5)]
 
@@ -84,6 +81,10 @@ class MissionSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_
     """The mission ends (every chaser still flying lands) after this long."""
     land_at_end: bool = True
     """Land every chaser still flying when the mission ends."""
+    reversal_is_stuck: bool = True
+    """A command that exactly undoes the previous one (the chaser rocks between two points, the discrete
+    field's version of the paper's mock Lagrange point) counts as a stuck cycle. MARVIN-Z's: the paper
+    counts only a field too weak for a minimum move; off under `guidance = "paper"`."""
 
     def __post_init__(self) -> None:
         for name in (
@@ -111,10 +112,6 @@ class MissionSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_
     @property
     def n_dock(self) -> int:
         return DOCKING_PRESETS[self.preset][1]
-
-    @property
-    def reversal_is_stuck(self) -> bool:
-        return REVERSAL_IS_STUCK
 
 
 TERMINAL: frozenset[str] = frozenset({"docked", "failed"})

@@ -60,7 +60,9 @@ class ModelSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fi
     adjacent_nodes: bool = True
     """Add the two attractive nodes on the unseen adjacent faces when mirroring."""
     fragile_repulsive: bool = True
-    """Antenna and thruster points are repulsive; False ignores them."""
+    """Antenna and thruster points are repulsive; False ignores them. MARVIN-Z's: the paper's field used
+    solar panels and bodies only ("these components are not used in the current article"); off under
+    `guidance = "paper"`."""
     arm_root_ports: bool = False
     """Two more docking ports at the solar-array arm roots (body faces on +-y)."""
     chaser_exclusion_m: Annotated[float, Meta(ge=0.0, le=5.0)] = 0.2
@@ -367,6 +369,10 @@ class CentroidSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown
     body_size_m: tuple[Size, Size, Size] = NOMINAL_BODY_SIZE_M
     """Nominal body box (extent along APF x, y, z): used along every axis whose two opposite faces are not
     both seen (one camera sees one face of each axis at most)."""
+    filtered: bool = True
+    """Smooth the vision centroid over frames behind a gate (CentroidFilter); False: each frame's own
+    estimate, as the paper rebuilds the target "by calculating the target's centroid" every cycle.
+    MARVIN-Z's; off under `guidance = "paper"`."""
     camera_positions_m: dict[CameraId, Metres3] = {}
     """Each camera's optical centre in the APF frame (the translation of vision's camera->APF extrinsics),
     e.g. `{"cam0": [-3, 0, -1.2]}`: the rays along which vision measured the body points' depth. An
@@ -519,6 +525,7 @@ class CentroidFilter:
     the plain mean of the first frames, then a fading memory of about tau_s. A frame beyond gate_m moves it
     not at all, so one bad frame shifts it by at most that gain times the gate. max_rejects frames in a row
     beyond the gate restart it at their median. Half extents are smoothed alike, along the measured axes.
+    With `filtered` off every frame restarts it at that frame's own estimate: no memory, no gate.
     """
 
     def __init__(self, settings: CentroidSettings) -> None:
@@ -540,7 +547,7 @@ class CentroidFilter:
 
     def update(self, estimate: BodyEstimate, now_s: float) -> bool:
         """Take one frame's estimate; False when it was ignored as an outlier."""
-        if self.centroid is None:
+        if self.centroid is None or not self.settings.filtered:
             self._restart([estimate], now_s)
             return True
         if float(np.linalg.norm(estimate.centroid - self.centroid)) > self.settings.gate_m:

@@ -48,17 +48,40 @@ TRACKER_TRACK = TrackSettings(
     max_jump_m=0.3,
 )
 """The lab's tracker track section over its defaults (the campaign's service and the Monte Carlo's core)."""
+PAPER_TRACKER_TRACK = TrackSettings(
+    # The paper's guidance took OptiTrack's ROS 2 broadcast as it came: no jump gate, no confirmation.
+    v_max_mps=1e6,
+    max_jump_m=100.0,
+    confirm_frames=1,
+    acquire_frames=1,
+)
+"""The tracker track section of a `--guidance paper` run: every sample Motive sends is believed, as the
+paper's were; the lab's gate and its 10 s confirmation (TRACKER_TRACK) are MARVIN-Z's."""
 TRACKER_DECIMATION = 2
 """The lab's tracker publishes every second mocap frame."""
-TRACKER_SETTINGS: dict[str, object] = {
-    "decimation": TRACKER_DECIMATION,
-    "track": {
-        name: getattr(TRACKER_TRACK, name)
-        for name in TRACKER_TRACK.__struct_fields__
-        if getattr(TRACKER_TRACK, name) != getattr(TrackSettings(), name)
-    },
-}
-"""The same as settings (TOML shape), for the campaign's tracker service: `env_for(TrackerConfig, ...)`."""
+
+
+def tracker_track(guidance: str) -> TrackSettings:
+    """The tracker's track section for a campaign run under this guidance (`full` or `paper`)."""
+    return PAPER_TRACKER_TRACK if guidance == "paper" else TRACKER_TRACK
+
+
+def tracker_settings(guidance: str) -> dict[str, object]:
+    """The same as settings (TOML shape), for the campaign's tracker service: `env_for(TrackerConfig, ...)`."""
+    track = tracker_track(guidance)
+    defaults = TrackSettings()
+    return {
+        "decimation": TRACKER_DECIMATION,
+        "track": {
+            name: getattr(track, name)
+            for name in track.__struct_fields__
+            if getattr(track, name) != getattr(defaults, name)
+        },
+    }
+
+
+TRACKER_SETTINGS: dict[str, object] = tracker_settings("full")
+"""The full stack's tracker settings (TOML shape)."""
 
 IMU_DRIFT_MPS = 0.05
 # The paper's "RealSense error" (test 5): depth noise 8x the D435i's, 30 % extra holes, a 10 cm bias.

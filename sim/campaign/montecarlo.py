@@ -36,9 +36,9 @@ from sim.campaign.labsetup import (
     LINK_LOSS_START_S,
     NATNET_RATE_HZ,
     TRACKER_DECIMATION,
-    TRACKER_TRACK,
     LabWorld,
     build_world,
+    tracker_track,
 )
 from sim.campaign.radio import Radio
 from sim.campaign.runner import LANDING_WAIT_S, TestResult, build_result
@@ -190,14 +190,15 @@ class LabMocap:
     occlusion by the target, flickering foil ghosts, the ghost fault) through the tracker bridge's own
     core with the campaign's settings (jump gate, confirmation), frame counts scaled to this rate."""
 
-    def __init__(self, seed: int, ghost_drone: str, rate_hz: float) -> None:
+    def __init__(self, seed: int, ghost_drone: str, rate_hz: float, guidance: str = "full") -> None:
         self.faults = NatNetFaults(ghost_drone=ghost_drone)
         self.builder = FrameBuilder(self.faults, seed, realism=lab_mocap_realism(seed), rate_hz=rate_hz)
         per_frame = rate_hz / (NATNET_RATE_HZ / float(TRACKER_DECIMATION))
+        lab_track = tracker_track(guidance)
         track = msgspec.structs.replace(
-            TRACKER_TRACK,
-            confirm_frames=max(1, round(TRACKER_TRACK.confirm_frames * per_frame)),
-            acquire_frames=max(1, round(TRACKER_TRACK.acquire_frames * per_frame)),
+            lab_track,
+            confirm_frames=max(1, round(lab_track.confirm_frames * per_frame)),
+            acquire_frames=max(1, round(lab_track.acquire_frames * per_frame)),
         )
         self.core = TrackerCore(
             CoreSettings(bodies={d: d for d in DRONE_IDS}, rotation=tuple(DEFAULT_MOTIVE_TO_APF), track=track)
@@ -272,7 +273,9 @@ def run_closed_loop(
     vision_poses = lab_world.camera_poses_for_vision() if lab_world.lab else [None] * len(camera_ids)
     perceptions = [perception] + [None if perception is None else perception.at(pose) for pose in true_poses[1:]]
     mocap = (
-        LabMocap(scenario.seed, faults.get("ghost", ""), 1.0 / (STEP_S * MOCAP_EVERY_STEPS)) if lab_world.lab else None
+        LabMocap(scenario.seed, faults.get("ghost", ""), 1.0 / (STEP_S * MOCAP_EVERY_STEPS), guidance_mode)
+        if lab_world.lab
+        else None
     )
     steps = 0
     radio = Radio(drones)

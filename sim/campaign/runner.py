@@ -25,7 +25,7 @@ from schemas.vision import TargetObservation
 from services.common.config import RuntimeConfig, env_for, replace_config
 from services.tracker_bridge.config import TrackerConfig
 from sim.camera.frontend import SyntheticCamera
-from sim.campaign.labsetup import TRACKER_SETTINGS, LabWorld, addresses, build_lab, lab_cameras
+from sim.campaign.labsetup import LabWorld, addresses, build_lab, lab_cameras, tracker_settings
 from sim.campaign.motion import MotionRecorder, TargetTruth
 from sim.campaign.processes import ServiceProcess, ServiceSet
 from sim.campaign.recorder import McapRecorder
@@ -264,7 +264,7 @@ def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions, *
             "MARVIN_COMMAND_PORT": str(where.natnet_command_port),
             "MARVIN_LOCAL_ADDRESS": "127.0.0.1",
             "MARVIN_MULTICAST": "false",
-            **env_for(TrackerConfig, TRACKER_SETTINGS),
+            **env_for(TrackerConfig, tracker_settings(options.guidance)),
         },
         "vision": {
             "MARVIN_SOURCE": "synthetic",

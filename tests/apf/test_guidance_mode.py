@@ -5,42 +5,74 @@ from __future__ import annotations
 import itertools
 import logging
 import threading
+from pathlib import Path
 
+import msgspec
 import numpy as np
 import pytest
 
 from schemas.keys import Keys
 from schemas.mission import Failed
 from schemas.tello import Go, Land
+from schemas.vision import TargetObservation, TargetPoint
 from services.apf.config import ApfConfig, guidance_settings
 from services.apf.drift import DriftSettings
+from services.apf.field_step import field_move
 from services.apf.guard import GuardSettings
-from services.apf.guidance import Guidance, GuidanceSettings
+from services.apf.guidance import PAPER_KEEPS, Guidance, GuidanceSettings
+from services.apf.mission import ChaserProgress
 from services.apf.model import ModelSettings
 from services.apf.service import ApfService
 from services.common.clock import ManualClock
 from services.common.config import ConfigError, build_parser, load_config
 from services.common.health import Health
+from sim.campaign.labsetup import PAPER_TRACKER_TRACK, TRACKER_TRACK, tracker_settings
+from sim.campaign.montecarlo import LabMocap
+from sim.campaign.runner import CampaignOptions, service_env
+from sim.scene import mockup_observation
+from sim.world import MockupGeometry
 from tests.apf.scene import flown_apf_m, status
 from tests.apf.test_guard import _moving, _seen_with_phantom, frozen_next_to_a_panel
 from tests.apf.test_mission import PORT, Script, goes
 
 pytestmark = pytest.mark.integration
 
-FEATURES = ("panel_guard", "clear_before_landing", "chaser_filter", "drift_check", "camera_fusion", "moving_ports")
+_CENTROID = np.zeros(3)
+"""The mock-up's centroid in the APF frame as sim.scene builds it: the lab's origin."""
+
+FEATURES = (
+    "panel_guard",
+    "clear_before_landing",
+    "chaser_filter",
+    "fragile_repulsive",
+    "centroid_filter",
+    "drift_check",
+    "camera_fusion",
+    "moving_ports",
+    "reversal_is_stuck",
+)
+KEPT = dict.fromkeys(PAPER_KEEPS, True)
 
 
 def test_the_setting_is_read_from_env_and_flags_and_paper_turns_the_additions_off_in_one_place() -> None:
     assert ApfConfig().guidance == "full"
     full = guidance_settings(ApfConfig())
-    assert full.features() == {**dict.fromkeys(FEATURES, True), "heading_compensation": True}
+    assert full.features() == {**dict.fromkeys(FEATURES, True), **KEPT}
     paper = guidance_settings(load_config(ApfConfig, [], env={"MARVIN_GUIDANCE": "paper"}))
     assert paper.guidance == "paper"
-    assert paper.features() == {**dict.fromkeys(FEATURES, False), "heading_compensation": True}
+    assert paper.features() == {**dict.fromkeys(FEATURES, False), **KEPT}
+    assert "heading_compensation" in KEPT and "hover_keepalive" in KEPT
     # The additions' own settings say on; `paper` wins over them.
-    flag = guidance_settings(load_config(ApfConfig, ["--guidance", "paper", "--guard.enabled", "true"]))
+    flag = guidance_settings(
+        load_config(
+            ApfConfig,
+            ["--guidance", "paper", "--guard.enabled", "true", "--model.fragile-repulsive", "true"],
+        )
+    )
     assert not flag.guard.enabled and flag.model.chaser_exclusion_m == 0.0 and not flag.drift.enabled
-    assert flag.mission == full.mission and flag.gains == full.gains, "the algorithm itself is untouched"
+    assert not flag.model.fragile_repulsive and not flag.centroid.filtered and not flag.mission.reversal_is_stuck
+    assert msgspec.structs.replace(flag.mission, reversal_is_stuck=True) == full.mission
+    assert flag.gains == full.gains, "the algorithm itself is untouched"
     assert "MARVIN_GUIDANCE" in build_parser(ApfConfig).format_help()
     with pytest.raises(ConfigError, match="guidance"):
         load_config(ApfConfig, ["--guidance", "half"])
@@ -69,7 +101,10 @@ def test_no_chaser_points_are_filtered() -> None:
         guidance = Guidance(GuidanceSettings(guidance=mode), itertools.count(1))
         guidance.start("m", ["d1"], 0.0)
         guidance.on_status(status("d1", flying=True, last_command_id=guidance.last_issued_id), 1.0)
-        guidance.on_observation(_seen_with_phantom(position, 0.05), 1.0)
+        # The drone read as a panel: the paper's field takes panels, and without the filter keeps this one.
+        seen = _seen_with_phantom(position, 0.05)
+        phantom = msgspec.structs.replace(seen.detections[-1], part="solar_panel")
+        guidance.on_observation(msgspec.structs.replace(seen, detections=[*seen.detections[:-1], phantom]), 1.0)
         guidance.on_chasers(_moving("d1", position, np.zeros(3)), 1.0)
         out = guidance.cycle(1.0)
         counts[mode] = guidance.chaser_points
@@ -144,4 +179,79 @@ def test_the_service_reports_which_additions_run(caplog: pytest.LogCaptureFixtur
 def test_model_settings_other_than_the_chaser_filter_are_the_paper_s_own() -> None:
     custom = ModelSettings(inflation=1.5, mirror="always", chaser_exclusion_m=0.3)
     paper = GuidanceSettings(model=custom, guidance="paper")
-    assert paper.model == ModelSettings(inflation=1.5, mirror="always", chaser_exclusion_m=0.0)
+    assert paper.model == ModelSettings(inflation=1.5, mirror="always", chaser_exclusion_m=0.0, fragile_repulsive=False)
+
+
+def _repulsive(mode: str, geometry: MockupGeometry) -> np.ndarray:
+    """The repulsive nodes of one cycle's model of the mock-up as `geometry` builds it."""
+    guidance = Guidance(GuidanceSettings(guidance=mode), itertools.count(1))
+    guidance.start("m", ["d1"], 0.0)
+    guidance.on_observation(mockup_observation(geometry), 1.0)
+    out = guidance.cycle(1.0)
+    assert out.model is not None
+    return out.model.repulsive
+
+
+def test_only_solar_panels_are_repulsive_nodes() -> None:
+    # The paper's field: panels repulsive, bodies attractive; antennas and thrusters "not used".
+    bare = MockupGeometry(with_antenna=False, with_thruster=False)
+    dressed = MockupGeometry(with_antenna=True, with_thruster=True)
+    assert len(_repulsive("full", dressed)) > len(_repulsive("full", bare)) > 0
+    assert len(_repulsive("paper", dressed)) == len(_repulsive("paper", bare)) > 0
+    np.testing.assert_allclose(_repulsive("paper", dressed), _repulsive("paper", bare))
+
+
+def _shifted(observation: TargetObservation, dx_m: float) -> TargetObservation:
+    """The observation with every point moved dx_m along APF x."""
+    detections = [
+        msgspec.structs.replace(d, points=[TargetPoint(p.x_m + dx_m, p.y_m, p.z_m, p.valid) for p in d.points])
+        for d in observation.detections
+    ]
+    return msgspec.structs.replace(observation, detections=detections)
+
+
+def _centroid_after_a_far_frame(mode: str) -> np.ndarray:
+    """The centroid guidance flies on after one frame of the body 0.6 m away from the frames before it."""
+    guidance = Guidance(GuidanceSettings(guidance=mode), itertools.count(1))
+    guidance.start("m", ["d1"], 0.0)
+    for k in range(4):
+        guidance.on_observation(mockup_observation(seq=k, stamp_ns=k), 0.5 * k)
+        guidance.cycle(0.5 * k)
+    guidance.on_observation(_shifted(mockup_observation(seq=9, stamp_ns=9), 0.6), 2.0)
+    out = guidance.cycle(2.0)
+    assert out.model is not None
+    return out.model.centroid - _CENTROID
+
+
+def test_the_centroid_is_each_frame_s_own() -> None:
+    # MARVIN-Z's gate ignores a frame 0.6 m off (a box on a drone); the paper rebuilds the target each cycle.
+    assert np.linalg.norm(_centroid_after_a_far_frame("full")) < 0.05
+    np.testing.assert_allclose(_centroid_after_a_far_frame("paper"), [0.6, 0.0, 0.0], atol=0.05)
+
+
+def test_a_reversal_is_not_a_stuck_cycle() -> None:
+    # The paper's stuck chaser is one whose field is too weak for a minimum move, not one that rocks.
+    counts = {}
+    for mode in ("full", "paper"):
+        settings = GuidanceSettings(guidance=mode).mission
+        chaser = ChaserProgress(chaser_id="d1", dt_s=0.25, phase="approaching")
+        for sign in (1, -1, 1, -1):
+            go, _ = field_move(chaser, np.array([20 * sign, 0, 0, 100]), True, np.zeros(3), 0.0, settings)
+            assert go is not None and go.x_cm == 20 * sign
+        counts[mode] = chaser.stuck_cycles
+    assert counts == {"full": 3, "paper": 0}
+
+
+def test_paper_runs_believe_every_mocap_sample() -> None:
+    # The paper took OptiTrack's broadcast as it came; the lab's jump gate and 10 s confirmation are MARVIN-Z's.
+    assert tracker_settings("full")["track"] == {"confirm_frames": 600, "v_max_mps": 1.5, "max_jump_m": 0.3}
+    paper = tracker_settings("paper")["track"]
+    assert paper == {"confirm_frames": 1, "acquire_frames": 1, "v_max_mps": 1e6, "max_jump_m": 100.0}
+    env = {
+        mode: service_env("tracker_bridge", "lab", Path("."), CampaignOptions(out_dir=Path("."), guidance=mode))
+        for mode in ("full", "paper")
+    }
+    assert env["full"]["MARVIN_TRACK_CONFIRM_FRAMES"] == "600"
+    assert env["paper"]["MARVIN_TRACK_CONFIRM_FRAMES"] == "1"
+    assert LabMocap(1, "", 12.5, "paper").core.settings.track.v_max_mps == PAPER_TRACKER_TRACK.v_max_mps
+    assert LabMocap(1, "", 12.5).core.settings.track.v_max_mps == TRACKER_TRACK.v_max_mps
