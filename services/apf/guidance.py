@@ -19,7 +19,7 @@ import msgspec
 import numpy as np
 
 from schemas.mission import ChaserGuidance, Event, MissionSummary
-from schemas.tello import Action, CommandReply, DroneStatus, Go, Land, Takeoff
+from schemas.tello import Action, CommandReply, DroneStatus, Go, Land, Stop, Takeoff
 from schemas.tracker import ChaserStates
 from schemas.vision import TargetObservation
 from services.apf.departures import (
@@ -54,6 +54,12 @@ FLOWN_SHARE = 0.5
 the move since it was sent: a Go is 20 cm at least, the mocap's noise a few mm and a Tello's hover drift
 (+-0.1 m horizontally by its data sheet) is not along the move by chance for long; a drone that did not
 fly it moved by none of it."""
+HELD_KEEPALIVE_S = 10.0
+"""An airborne chaser guidance has sent nothing for this long (held by the freeze, stuck in an inspection
+orbit) gets a `stop`: hover where it is, which is what holding it asks. A Tello lands itself 15 s after
+the last command it heard. The gateway's own keep-alive is held back while a timed-out move is in
+quarantine (the drone's state never reads at rest), but a `stop` is sent at once. 10 s after the last
+command leaves 5 s for a lost `stop` to be sent again (1 s command timeout) before the drone comes down."""
 MOVES_KEPT = 4
 """Gos remembered per chaser for that check: the gateway flies one at a time and answers each before the
 next leaves, so a reply is to one of the last few."""
@@ -174,6 +180,9 @@ class Guidance:
         self._moves: dict[str, dict[int, tuple[np.ndarray, np.ndarray]]] = {}
         """Per chaser, its newest Gos: command id -> (its mocap position when sent, the APF move asked for)."""
         self._timeouts_flown = 0
+        self._last_sent_s: dict[str, float] = {}
+        """Per chaser, when guidance last sent it a command (the Tello's auto-land counts from the last one)."""
+        self._keepalives = 0
 
     # ---- read by the service, its health report and tests ------------------------------------
 
@@ -259,6 +268,11 @@ class Guidance:
         return self._timeouts_flown
 
     @property
+    def keepalives(self) -> int:
+        """`stop`s sent to chasers guidance held for HELD_KEEPALIVE_S, over the service's life."""
+        return self._keepalives
+
+    @property
     def last_issued_id(self) -> int:
         """The newest command id this guidance sent."""
         return self._last_issued_id
@@ -330,7 +344,7 @@ class Guidance:
         """Reset and take off every chaser; guidance cycles follow once their status shows flying."""
         s = self.settings
         self._mission = Mission.begin(mission_id, chaser_ids, now_s, s.mission.cycle_s, s.drift)
-        self._moves = {}
+        self._moves, self._last_sent_s = {}, {}
         self._target.reset()
         self._ports.reset()
         out = CycleOutput(commands=[self._send(p, Takeoff(), now_s) for p in self._mission.chasers.values()])
@@ -365,6 +379,7 @@ class Guidance:
     def _send(self, progress: ChaserProgress, action: Action, now_s: float) -> OutgoingCommand:
         command = OutgoingCommand(progress.chaser_id, int(self._next_id()), action)
         self._last_issued_id = command.command_id
+        self._last_sent_s[progress.chaser_id] = now_s
         if isinstance(action, Go | Takeoff):
             progress.pending_id, progress.pending_since_s = command.command_id, now_s
         if isinstance(action, Go):
@@ -403,12 +418,27 @@ class Guidance:
         if model is not None:
             self._guide(model, now_s, out)
         self._depart(model or self._target.last_model, now_s, out)
+        self._keep_alive(now_s, out)
         self._record_separation(now_s)
         if all(p.finished and not self._departing(p) for p in mission.chasers.values()):
             self._end(now_s, out, "")
         elif now_s - mission.started_s >= self.settings.mission.mission_timeout_s:
             self._end(now_s, out, "mission timeout")
         return out
+
+    def _keep_alive(self, now_s: float, out: CycleOutput) -> None:
+        """A `stop` to every airborne chaser guidance has sent nothing for HELD_KEEPALIVE_S and no command
+        of its is pending: busy or not, since a gateway quarantine reads busy and is what the `stop` ends."""
+        for progress in self._mission.chasers.values():
+            if (
+                progress.landing_sent
+                or progress.phase not in AIRBORNE
+                or not self._idle(progress, now_s, even_busy=True)
+            ):
+                continue
+            if now_s - self._last_sent_s.setdefault(progress.chaser_id, now_s) >= HELD_KEEPALIVE_S:
+                self._keepalives += 1
+                out.commands.append(self._send(progress, Stop(), now_s))
 
     def _end(self, now_s: float, out: CycleOutput, reason: str) -> None:
         if self.settings.mission.land_at_end:
@@ -567,9 +597,10 @@ class Guidance:
             return False
         return self._idle(progress, now_s)
 
-    def _idle(self, progress: ChaserProgress, now_s: float) -> bool:
+    def _idle(self, progress: ChaserProgress, now_s: float, *, even_busy: bool = False) -> bool:
+        """Flying, its gateway heard lately, no command of guidance's pending, and not busy (unless `even_busy`)."""
         entry = self._inputs.statuses.get(progress.chaser_id)
-        if entry is None or not entry[0].flying or entry[0].busy:
+        if entry is None or not entry[0].flying or (entry[0].busy and not even_busy):
             return False
         if not self._inputs.status_fresh(progress.chaser_id, now_s, self.settings.mission.t_stale_s):
             return False  # its gateway is silent (restarting): a command now would be lost
