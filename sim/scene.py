@@ -88,7 +88,9 @@ def status(
     battery: int = 90,
     link_up: bool = True,
     last_command_id: int = -1,
+    height_cm: int = 80,
 ) -> DroneStatus:
+    """A gateway's status of a drone; height_cm: its state's `h` (80: a Tello's takeoff height)."""
     return DroneStatus(
         header=header(),
         drone_id=drone_id,
@@ -99,4 +101,5 @@ def status(
         battery_pct=battery,
         state_packets=10,
         last_command_id=last_command_id,
+        height_cm=height_cm if flying else 0,
     )

@@ -10,7 +10,7 @@ import numpy as np
 from schemas.mission import Event
 from schemas.tello import Go
 from services.apf.field import field_acceleration, hill_acceleration
-from services.apf.integrate import apf_move_m, displacement, go_commands
+from services.apf.integrate import above_floor, apf_move_m, displacement, go_commands
 from services.apf.mission import ChaserProgress, MissionSettings, note_moved, note_stuck
 from services.apf.model import TargetModel
 from services.apf.state import Snapshot
@@ -76,11 +76,16 @@ def plan_field(
     commandable: np.ndarray,
     settings: GuidanceSettings,
     nodes: np.ndarray | None = None,
+    heights_cm: np.ndarray | None = None,
 ) -> FieldPlan:
+    """The field's move for every chaser; heights_cm (N,): each drone's height above the floor (NaN:
+    unknown), which no move takes below MIN_HEIGHT_CM (integrate.above_floor)."""
     positions, velocities = snapshot.positions, snapshot.velocities
     accel, commands, has_command = compute_commands(
         model, positions, velocities, snapshot.obstacle, dt_s, settings, yaw_rad, nodes
     )
+    if heights_cm is not None:
+        commands, has_command = above_floor(commands, has_command, heights_cm)
     planned = np.where((commandable & has_command)[:, None], apf_move_m(yaw_rad, commands[:, :3]), 0.0)
     return FieldPlan(accel, commands, has_command, planned)
 

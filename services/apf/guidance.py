@@ -39,7 +39,7 @@ from services.apf.fusion import FusionSettings
 from services.apf.guard import HOLD, NONE, RETREAT, SLIDE, GuardSettings
 from services.apf.guard_step import guard_move, keepout_of, plan_guard
 from services.apf.health import check_health
-from services.apf.integrate import CommandSettings, apf_move_m
+from services.apf.integrate import CommandSettings, above_floor, apf_move_m
 from services.apf.mission import AIRBORNE, ChaserProgress, MissionSettings, check_orbit_exit
 from services.apf.model import CentroidFilter, CentroidSettings, ModelSettings, TargetModel
 from services.apf.motion import MotionEstimate, MotionSettings
@@ -141,6 +141,8 @@ PAPER_KEEPS: dict[str, str] = {
     "or close its record; they steer nothing, and a real lab cannot fly without them",
     "timeout_needs_stillness": "a timed-out Go counts as a drone error only when the mocap shows the drone did "
     "not fly it: a lost `ok` on a lossy link is the radio's fault, not the drone's",
+    "floor_clearance": "no move takes a drone below 0.3 m (integrate.MIN_HEIGHT_CM): the field knows no floor, "
+    "a Tello's downward positioning works from 0.3 m up, and one flown into the floor is down",
     "hover_keepalive": "a chaser held by the freeze gets a keep-alive before a Tello's 15 s auto-land: the "
     "paper's freeze assumes the held drones stay in the air",
 }
@@ -163,6 +165,19 @@ class CycleOutput:
     cycle: int = 0
     """1 for a mission's first guidance cycle; 0 for outputs that are not a cycle (start, abort)."""
     finished: bool = False
+
+
+def _above_floor(go: Go | None, height_cm: float) -> Go | None:
+    """One Go under integrate.above_floor (None: nothing left of it)."""
+    if go is None:
+        return None
+    command = np.array([[go.x_cm, go.y_cm, go.z_cm, go.speed_cmps]])
+    kept, moving = above_floor(command, np.array([True]), np.array([height_cm]))
+    return (
+        Go(x_cm=int(kept[0, 0]), y_cm=int(kept[0, 1]), z_cm=int(kept[0, 2]), speed_cmps=go.speed_cmps)
+        if moving[0]
+        else None
+    )
 
 
 class Guidance:
@@ -470,7 +485,8 @@ class Guidance:
             [bool(usable[k]) and self._commandable(mission.chasers[c], now_s) for k, c in enumerate(ids)]
         )
         nodes = self._port_nodes(model, snapshot)
-        plan = plan_field(model, snapshot, dt, yaw, commandable, self.settings, nodes)
+        heights = np.array([self._inputs.height_cm(cid) for cid in ids])
+        plan = plan_field(model, snapshot, dt, yaw, commandable, self.settings, nodes, heights)
         verdict, instead = plan_guard(model, positions, plan.planned, yaw, self.settings.guard)
         for k, cid in enumerate(ids):
             progress = mission.chasers[cid]
@@ -479,6 +495,7 @@ class Guidance:
             if verdict[k] != NONE and usable[k] and (commandable[k] or self._guardable(progress, now_s)):
                 self._guard_interventions[int(verdict[k])] += 1
                 go, events = guard_move(progress, int(verdict[k]), instead[k], yaw[k], positions[k], now_s, s)
+                go = _above_floor(go, heights[k])
             elif commandable[k]:
                 go, events = field_move(progress, plan.commands[k], bool(plan.has_command[k]), positions[k], now_s, s)
             if go is not None:

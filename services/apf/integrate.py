@@ -57,6 +57,11 @@ PAPER_SPEED_CMPS = GO_SPEED_MAX_CMPS
 MAX_SPEED_CMPS = GO_SPEED_MAX_CMPS
 """Ceiling of a proportional `go`'s speed: the Tello's own limit, nothing a lab chooses."""
 
+MIN_HEIGHT_CM = 30
+"""No Go takes a drone lower than this above the floor: a Tello's downward vision positioning works from
+0.3 m up (its data sheet), and a drone flown into the floor reads height 0 and is down. The field knows no
+floor: below a target 1 m up it flies chasers down 20 cm a move until they sit on it."""
+
 
 class CommandSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fields=True):
     """How a planned displacement becomes a Tello `go`."""
@@ -121,9 +126,27 @@ def go_commands(
     return out, has_command
 
 
+def above_floor(commands: np.ndarray, has_command: np.ndarray, heights_cm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The Gos (N, 4) with every downward part that would end below MIN_HEIGHT_CM dropped, and which still
+    move (a Go left with no axis is none: the chaser is stuck there). heights_cm (N,): each drone's own
+    height above the floor (its state's `h`), NaN where unknown (left as it is). A Go's z is up whatever
+    the heading."""
+    out = np.array(commands, dtype=np.int64, copy=True).reshape(-1, 4)
+    moving = np.asarray(has_command, dtype=bool).copy()
+    heights = np.asarray(heights_cm, dtype=np.float64).reshape(-1)
+    with np.errstate(invalid="ignore"):
+        low = moving & (out[:, 2] < 0) & (heights + out[:, 2] < MIN_HEIGHT_CM)
+    out[low, 2] = 0
+    moving &= (out[:, :3] != 0).any(axis=1)
+    out[~moving] = 0
+    return out, moving
+
+
 __all__ = [
+    "MIN_HEIGHT_CM",
     "CommandMode",
     "CommandSettings",
+    "above_floor",
     "apf_move_m",
     "displacement",
     "go_axes_cm",

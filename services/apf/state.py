@@ -93,6 +93,14 @@ class Inputs:
         entry = self.statuses.get(chaser_id)
         return entry is not None and now_s - entry[1] <= t_stale_s
 
+    def height_cm(self, chaser_id: str) -> float:
+        """Its drone's own height above the floor (the Tello state's `h`) by its last status; NaN before a
+        status that carried a state packet."""
+        entry = self.statuses.get(chaser_id)
+        if entry is None or entry[0].state_packets == 0:
+            return float("nan")
+        return float(entry[0].height_cm)
+
     def flying(self, chaser_id: str) -> bool:
         """Flying by its last status; a drone never heard from counts as flying (an obstacle)."""
         entry = self.statuses.get(chaser_id)
