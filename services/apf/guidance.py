@@ -51,9 +51,8 @@ GuidanceMode = Literal["full", "paper"]
 
 FLOWN_SHARE = 0.5
 """A timed-out Go counts as flown when the mocap shows the drone moved along it by at least this share of
-the move since it was sent: a Go is 20 cm at least, the mocap's noise a few mm and a Tello's hover drift
-(+-0.1 m horizontally by its data sheet) is not along the move by chance for long; a drone that did not
-fly it moved by none of it."""
+the move since it was sent. A Go is 20 cm at least and the mocap's noise a few mm. A drone that did not fly
+the Go moved along it only by what its hover drift gave it in those few seconds, a few cm in the lab world."""
 HELD_KEEPALIVE_S = 10.0
 """An airborne chaser guidance has sent nothing for this long (held by the freeze, stuck in an inspection
 orbit) gets a `stop`: hover where it is, which is what holding it asks. A Tello lands itself 15 s after
@@ -139,7 +138,7 @@ PAPER_KEEPS: dict[str, str] = {
     "reply (or pending_timeout_s)",
     "failure_rules": "lost link, tracking, battery, command errors and a drone down on its own land a chaser "
     "or close its record; they steer nothing, and a real lab cannot fly without them",
-    "timeout_needs_stillness": "a timed-out Go counts as a drone error only when the mocap shows the drone did "
+    "timeout_judged_by_mocap": "a timed-out Go counts as a drone error only when the mocap shows the drone did "
     "not fly it: a lost `ok` on a lossy link is the radio's fault, not the drone's",
     "floor_clearance": "no move takes a drone below 0.3 m (integrate.MIN_HEIGHT_CM): the field knows no floor, "
     "a Tello's downward positioning works from 0.3 m up, and one flown into the floor is down",
