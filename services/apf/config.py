@@ -33,10 +33,11 @@ class ApfConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     guidance: GuidanceMode = "full"
     """`paper`: the paper's algorithm alone as a baseline (Eq. 1-3, the target model, the docking checker
     with its freeze, landing, the inspection orbit); guard.enabled, guard.clear_before_landing,
-    drift.enabled, the chaser filter (model.chaser_exclusion_m), ports.moving and the fusion of several
-    cameras beyond concatenation are then off whatever they say. `full`:
-    MARVIN-Z. Both turn every Go into the drone's body frame by its mocap heading (the Tello's interface,
-    not the algorithm)."""
+    drift.enabled, the chaser filter (model.chaser_exclusion_m), antennas and thrusters as repulsive
+    nodes (model.fragile_repulsive), the gated centroid filter (centroid.filtered), ports.moving,
+    mission.reversal_is_stuck and the fusion of several cameras beyond concatenation are then off whatever
+    they say. `full`: MARVIN-Z. What stays on in both is `guidance.PAPER_KEEPS`, each with why (the
+    first: every Go turned into the drone's body frame by its mocap heading, the Tello's interface)."""
     chaser_ids: list[ChaserId] = msgspec.field(default_factory=lambda: ["d1", "d2", "d3"])
     """Used when a MissionControl start names no chasers, and by auto_start."""
     auto_start: bool = False

@@ -93,8 +93,9 @@ class GuidanceSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown
     concatenation, the moving ports, and "a reversal is stuck". The motion estimate still runs and is
     published, for the figures. What stays on in both, because a real lab needs it (`PAPER_KEEPS`): each
     Go turned into the drone's body frame by its mocap heading (the Tello's command interface), one
-    command in flight per drone, the failure rules that land a chaser, and the hover keep-alive of
-    chasers held by the freeze (a Tello lands itself after 15 s without a command)."""
+    command in flight per drone, the failure rules that land a chaser, a timed-out Go judged by the
+    mocap, no move below the floor margin, and the keep-alive of held chasers (a Tello lands itself
+    after 15 s without a command)."""
 
     def __post_init__(self) -> None:
         if self.guidance == "paper":
