@@ -394,6 +394,7 @@ class ApfService:
                 active = sum(1 for p in self.guidance.chasers.values() if not p.finished)
                 late = self.guidance.late_observations
                 chaser_points = self.guidance.chaser_points
+                timeouts_flown, keepalives = self.guidance.timeouts_flown, self.guidance.keepalives
                 mission_id = self.guidance.mission_id
                 motion = self.guidance.motion
             self._publish(out, mission_id, ages)
@@ -405,6 +406,8 @@ class ApfService:
         self.ctx.health.gauge("chasers_active", float(active))
         self.ctx.health.gauge("late_observations", float(late))
         self.ctx.health.gauge("chaser_points", float(chaser_points))
+        self.ctx.health.gauge("timeouts_flown", float(timeouts_flown))
+        self.ctx.health.gauge("keepalives", float(keepalives))
 
 
 def _points(array: object) -> list[tuple[float, float, float]]:
