@@ -27,8 +27,9 @@ from services.common.clock import ManualClock
 from services.common.config import ConfigError, build_parser, load_config
 from services.common.health import Health
 from sim.campaign.labsetup import PAPER_TRACKER_TRACK, TRACKER_TRACK, tracker_settings
-from sim.campaign.montecarlo import LabMocap
+from sim.campaign.montecarlo import LabMocap, run_closed_loop
 from sim.campaign.runner import CampaignOptions, service_env
+from sim.campaign.scenarios import scenario_for
 from sim.scene import mockup_observation
 from sim.world import MockupGeometry
 from tests.apf.scene import flown_apf_m, status
@@ -255,3 +256,10 @@ def test_paper_runs_believe_every_mocap_sample() -> None:
     assert env["paper"]["MARVIN_TRACK_CONFIRM_FRAMES"] == "1"
     assert LabMocap(1, "", 12.5, "paper").core.settings.track.v_max_mps == PAPER_TRACKER_TRACK.v_max_mps
     assert LabMocap(1, "", 12.5).core.settings.track.v_max_mps == TRACKER_TRACK.v_max_mps
+
+
+def test_the_paper_mode_monte_carlo_flies_a_test_to_its_end() -> None:
+    result = run_closed_loop(scenario_for(1, faults="none"), guidance_mode="paper", max_s=120.0)
+    assert result.error == ""
+    assert {d.outcome for d in result.drones} <= {"docked", "failed", "inspection_orbit"}
+    assert any(d.outcome == "docked" for d in result.drones)
