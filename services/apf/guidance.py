@@ -19,7 +19,7 @@ import msgspec
 import numpy as np
 
 from schemas.mission import ChaserGuidance, Event, MissionSummary
-from schemas.tello import Action, CommandReply, DroneStatus, Go, Land, Takeoff
+from schemas.tello import Action, CommandReply, DroneStatus, Go, Land, Stop, Takeoff
 from schemas.tracker import ChaserStates
 from schemas.vision import TargetObservation
 from services.apf.departures import (
@@ -40,7 +40,7 @@ from services.apf.fusion import FusionSettings
 from services.apf.guard import HOLD, NONE, RETREAT, SLIDE, GuardSettings
 from services.apf.guard_step import guard_move, keepout_of, plan_guard
 from services.apf.health import check_health
-from services.apf.integrate import CommandSettings, apf_move_m
+from services.apf.integrate import CommandSettings, above_floor, apf_move_m
 from services.apf.mission import AIRBORNE, ChaserProgress, MissionSettings, check_orbit_exit
 from services.apf.model import CentroidFilter, CentroidSettings, ModelSettings, TargetModel
 from services.apf.motion import MotionEstimate, MotionSettings
@@ -49,6 +49,20 @@ from services.apf.state import Inputs, Mission, Snapshot, Track
 from services.apf.target_input import TargetInput
 
 GuidanceMode = Literal["full", "paper"]
+
+FLOWN_SHARE = 0.5
+"""A timed-out Go counts as flown when the mocap shows the drone moved along it by at least this share of
+the move since it was sent. A Go is 20 cm at least and the mocap's noise a few mm. A drone that did not fly
+the Go moved along it only by what its hover drift gave it in those few seconds, a few cm in the lab world."""
+HELD_KEEPALIVE_S = 10.0
+"""An airborne chaser guidance has sent nothing for this long (held by the freeze, stuck in an inspection
+orbit) gets a `stop`: hover where it is, which is what holding it asks. A Tello lands itself 15 s after
+the last command it heard. The gateway's own keep-alive is held back while a timed-out move is in
+quarantine (the drone's state never reads at rest), but a `stop` is sent at once. 10 s after the last
+command leaves 5 s for a lost `stop` to be sent again (1 s command timeout) before the drone comes down."""
+MOVES_KEPT = 4
+"""Gos remembered per chaser for that check: the gateway flies one at a time and answers each before the
+next leaves, so a reply is to one of the last few."""
 
 
 class GuidanceSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fields=True):
@@ -71,23 +85,34 @@ class GuidanceSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown
     final: FinalApproachSettings = FinalApproachSettings()
     guidance: GuidanceMode = "full"
     """`full`: MARVIN-Z. `paper`: the paper's algorithm alone, as a baseline: Eq. 1-3, the target model,
-    the docking checker with its freeze, landing and the inspection orbit; the panel guard, the chaser
-    filter, the drift monitor, the way out before landing, the final approach and the docking check at
-    the face, the fusion of several cameras beyond
-    concatenation and the moving ports are off whatever `guard`, `model`, `drift` and `ports` say
-    (applied here, once; the motion estimate still runs and is published, for the figures). Both turn
-    each Go into the drone's body frame by its mocap heading: that is the Tello's command interface, not
-    part of the algorithm."""
+    the docking checker with its freeze, landing and the inspection orbit. Its field has the classes the
+    paper's had and no others: "the APF algorithm updates its repulsive points (solar panels) and
+    attractive points (bodies)"; antennas and thrusters the detector "can be used for ... but these
+    components are not used in the current article". Off whatever `guard`, `model`, `centroid`, `drift`,
+    `ports` and `mission` say (applied here, once): the panel guard and the way out before landing, the
+    chaser filter, antennas and thrusters as repulsive nodes, the gated centroid filter (the paper
+    rebuilds the target every cycle), the drift monitor, the fusion of several cameras beyond
+    concatenation, the moving ports, the final approach and the docking check at the face (the paper's checker
+    measures at its inflated nodes), and "a reversal is stuck". The motion estimate still runs and is
+    published, for the figures. What stays on in both, because a real lab needs it (`PAPER_KEEPS`): each
+    Go turned into the drone's body frame by its mocap heading (the Tello's command interface), one
+    command in flight per drone, the failure rules that land a chaser, a timed-out Go judged by the
+    mocap, no move below the floor margin, and the keep-alive of held chasers (a Tello lands itself
+    after 15 s without a command)."""
 
     def __post_init__(self) -> None:
         if self.guidance == "paper":
             # The one place `paper` overrides MARVIN-Z's additions; everything downstream reads the result.
             replace, force = msgspec.structs.replace, msgspec.structs.force_setattr
             force(self, "guard", replace(self.guard, enabled=False, clear_before_landing=False))
-            force(self, "model", replace(self.model, chaser_exclusion_m=0.0, check_at_face=False))
+            force(
+                self, "model", replace(self.model, chaser_exclusion_m=0.0, fragile_repulsive=False, check_at_face=False)
+            )
+            force(self, "centroid", replace(self.centroid, filtered=False))
             force(self, "drift", replace(self.drift, enabled=False))
             force(self, "ports", replace(self.ports, moving=False))
             force(self, "final", replace(self.final, enabled=False))
+            force(self, "mission", replace(self.mission, reversal_is_stuck=False))
         elif self.guidance != "full":
             raise ValueError(f"Expected guidance 'full' or 'paper', got {self.guidance!r} - at GuidanceSettings")
 
@@ -97,18 +122,39 @@ class GuidanceSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown
         return self.centroid.position_m
 
     def features(self) -> dict[str, bool]:
-        """The effective switches of what MARVIN-Z adds to the paper (after `guidance`), for logs and health."""
+        """The effective switches of what MARVIN-Z adds to the paper (after `guidance`), for logs and health;
+        those in PAPER_KEEPS are on in both modes."""
         return {
             "panel_guard": self.guard.enabled,
             "clear_before_landing": self.guard.enabled and self.guard.clear_before_landing,
             "chaser_filter": self.model.chaser_exclusion_m > 0,
+            "fragile_repulsive": self.model.fragile_repulsive,
+            "centroid_filter": self.centroid.filtered,
             "dock_check_at_face": self.model.check_at_face,
             "drift_check": self.drift.enabled,
             "camera_fusion": self.guidance == "full",
             "moving_ports": self.ports.moving and self.motion.enabled,
             "final_approach": self.final.enabled,
-            "heading_compensation": True,
+            "reversal_is_stuck": self.mission.reversal_is_stuck,
+            **dict.fromkeys(PAPER_KEEPS, True),
         }
+
+
+PAPER_KEEPS: dict[str, str] = {
+    "heading_compensation": "a Tello flies `go` in its body frame and its heading drifts (no compass): turning "
+    "each move by the mocap heading is the command interface, not part of the algorithm",
+    "one_command_in_flight": "a Tello ignores commands while it moves: the next Go waits for the last one's "
+    "reply (or pending_timeout_s)",
+    "failure_rules": "lost link, tracking, battery, command errors and a drone down on its own land a chaser "
+    "or close its record; they steer nothing, and a real lab cannot fly without them",
+    "timeout_judged_by_mocap": "a timed-out Go counts as a drone error only when the mocap shows the drone did "
+    "not fly it: a lost `ok` on a lossy link is the radio's fault, not the drone's",
+    "floor_clearance": "no move takes a drone below 0.3 m (integrate.MIN_HEIGHT_CM): the field knows no floor, "
+    "a Tello's downward positioning works from 0.3 m up, and one flown into the floor is down",
+    "hover_keepalive": "a chaser held by the freeze gets a keep-alive before a Tello's 15 s auto-land: the "
+    "paper's freeze assumes the held drones stay in the air",
+}
+"""MARVIN-Z additions on in `paper` mode too, each with why a real lab needs it (README, docs/decisions/0010)."""
 
 
 @dataclass(frozen=True)
@@ -129,6 +175,19 @@ class CycleOutput:
     finished: bool = False
 
 
+def _above_floor(go: Go | None, height_cm: float) -> Go | None:
+    """One Go under integrate.above_floor (None: nothing left of it)."""
+    if go is None:
+        return None
+    command = np.array([[go.x_cm, go.y_cm, go.z_cm, go.speed_cmps]])
+    kept, moving = above_floor(command, np.array([True]), np.array([height_cm]))
+    return (
+        Go(x_cm=int(kept[0, 0]), y_cm=int(kept[0, 1]), z_cm=int(kept[0, 2]), speed_cmps=go.speed_cmps)
+        if moving[0]
+        else None
+    )
+
+
 class Guidance:
     """One mission at a time over the latest observations, tracks and drone statuses."""
 
@@ -141,6 +200,12 @@ class Guidance:
         self._mission = Mission()
         self._guard_interventions = {SLIDE: 0, RETREAT: 0, HOLD: 0}
         self._last_issued_id = -1
+        self._moves: dict[str, dict[int, tuple[np.ndarray, np.ndarray]]] = {}
+        """Per chaser, its newest Gos: command id -> (its mocap position when sent, the APF move asked for)."""
+        self._timeouts_flown = 0
+        self._last_sent_s: dict[str, float] = {}
+        """Per chaser, when guidance last sent it a command (the Tello's auto-land counts from the last one)."""
+        self._keepalives = 0
 
     # ---- read by the service, its health report and tests ------------------------------------
 
@@ -221,6 +286,16 @@ class Guidance:
         return self._guard_interventions
 
     @property
+    def timeouts_flown(self) -> int:
+        """Timed-out Gos the mocap showed flown (a lost `ok`), not counted as drone errors, over the service's life."""
+        return self._timeouts_flown
+
+    @property
+    def keepalives(self) -> int:
+        """`stop`s sent to chasers guidance held for HELD_KEEPALIVE_S, over the service's life."""
+        return self._keepalives
+
+    @property
     def last_issued_id(self) -> int:
         """The newest command id this guidance sent."""
         return self._last_issued_id
@@ -259,15 +334,32 @@ class Guidance:
         # A reply to the pending command or a later one ends the wait; one to an id never issued does not.
         if progress.pending_id is not None and progress.pending_id <= reply.command_id <= self._last_issued_id:
             progress.pending_id = None
+        flown = reply.outcome == "ok" or (reply.outcome == "timeout" and self._flown(reply, now_s))
+        if flown and reply.outcome == "timeout":
+            self._timeouts_flown += 1
         monitor = self._mission.drift.get(reply.drone_id)
         if monitor is not None:
-            monitor.confirmed(reply.command_id, reply.outcome == "ok", now_s)
-        if reply.outcome == "ok":
+            monitor.confirmed(reply.command_id, flown, now_s)
+        if flown:
             progress.command_errors = 0
         elif reply.outcome in ("error", "timeout"):
             progress.command_errors += 1
             progress.last_error = f"{reply.outcome}: {reply.detail}".strip()
         return []
+
+    def _flown(self, reply: CommandReply, now_s: float) -> bool:
+        """The mocap shows this Go flown: the drone moved along it by FLOWN_SHARE of it since it was sent.
+        False without a fresh fix, for any other command, or for a Go sent without a fix."""
+        move = self._moves.get(reply.drone_id, {}).pop(reply.command_id, None)
+        track = self._inputs.tracks.get(reply.drone_id)
+        if move is None or track is None or not track.usable:
+            return False
+        if now_s - track.received_s > self.settings.mission.t_stale_s:
+            return False
+        sent_from, asked = move
+        length = float(np.linalg.norm(asked))
+        along = float(np.dot(track.position - sent_from, asked)) / length if length > 0 else 0.0
+        return along >= FLOWN_SHARE * length
 
     # ---- mission control ----------------------------------------------------------------------
 
@@ -275,6 +367,7 @@ class Guidance:
         """Reset and take off every chaser; guidance cycles follow once their status shows flying."""
         s = self.settings
         self._mission = Mission.begin(mission_id, chaser_ids, now_s, s.mission.cycle_s, s.drift)
+        self._moves, self._last_sent_s = {}, {}
         self._target.reset()
         self._ports.reset()
         out = CycleOutput(commands=[self._send(p, Takeoff(), now_s) for p in self._mission.chasers.values()])
@@ -309,12 +402,19 @@ class Guidance:
     def _send(self, progress: ChaserProgress, action: Action, now_s: float) -> OutgoingCommand:
         command = OutgoingCommand(progress.chaser_id, int(self._next_id()), action)
         self._last_issued_id = command.command_id
+        self._last_sent_s[progress.chaser_id] = now_s
         if isinstance(action, Go | Takeoff):
             progress.pending_id, progress.pending_since_s = command.command_id, now_s
         if isinstance(action, Go):
             # Every Go is built with the same heading (Inputs.heading): this is the APF move it asks for.
             move = apf_move_m(self._inputs.heading(progress.chaser_id), [action.x_cm, action.y_cm, action.z_cm])
             self._mission.drift[progress.chaser_id].sent(command.command_id, move)
+            track = self._inputs.tracks.get(progress.chaser_id)
+            moves = self._moves.setdefault(progress.chaser_id, {})
+            if track is not None and track.usable:
+                moves[command.command_id] = (track.position.copy(), move)
+            while len(moves) > MOVES_KEPT:
+                del moves[min(moves)]
         return command
 
     def _land(self, progress: ChaserProgress, now_s: float, out: CycleOutput) -> None:
@@ -341,12 +441,27 @@ class Guidance:
         if model is not None:
             self._guide(model, now_s, out)
         self._depart(model or self._target.last_model, now_s, out)
+        self._keep_alive(now_s, out)
         self._record_separation(now_s)
         if all(p.finished and not self._departing(p) for p in mission.chasers.values()):
             self._end(now_s, out, "")
         elif now_s - mission.started_s >= self.settings.mission.mission_timeout_s:
             self._end(now_s, out, "mission timeout")
         return out
+
+    def _keep_alive(self, now_s: float, out: CycleOutput) -> None:
+        """A `stop` to every airborne chaser guidance has sent nothing for HELD_KEEPALIVE_S and no command
+        of its is pending: busy or not, since a gateway quarantine reads busy and is what the `stop` ends."""
+        for progress in self._mission.chasers.values():
+            if (
+                progress.landing_sent
+                or progress.phase not in AIRBORNE
+                or not self._idle(progress, now_s, even_busy=True)
+            ):
+                continue
+            if now_s - self._last_sent_s.setdefault(progress.chaser_id, now_s) >= HELD_KEEPALIVE_S:
+                self._keepalives += 1
+                out.commands.append(self._send(progress, Stop(), now_s))
 
     def _end(self, now_s: float, out: CycleOutput, reason: str) -> None:
         if self.settings.mission.land_at_end:
@@ -378,7 +493,8 @@ class Guidance:
             [bool(usable[k]) and self._commandable(mission.chasers[c], now_s) for k, c in enumerate(ids)]
         )
         nodes = self._port_nodes(model, snapshot)
-        plan = plan_field(model, snapshot, dt, yaw, commandable, self.settings, nodes)
+        heights = np.array([self._inputs.height_cm(cid) for cid in ids])
+        plan = plan_field(model, snapshot, dt, yaw, commandable, self.settings, nodes, heights)
         holding, final_normals = self._final_approach(model, snapshot, commandable, yaw, plan)
         final = self.settings.final
         verdict, instead = plan_guard(
@@ -397,6 +513,7 @@ class Guidance:
             if verdict[k] != NONE and usable[k] and (commandable[k] or self._guardable(progress, now_s)):
                 self._guard_interventions[int(verdict[k])] += 1
                 go, events = guard_move(progress, int(verdict[k]), instead[k], yaw[k], positions[k], now_s, s)
+                go = _above_floor(go, heights[k])
             elif commandable[k] and not holding[k]:
                 go, events = field_move(progress, plan.commands[k], bool(plan.has_command[k]), positions[k], now_s, s)
             if go is not None:
@@ -560,9 +677,10 @@ class Guidance:
             return False
         return self._idle(progress, now_s)
 
-    def _idle(self, progress: ChaserProgress, now_s: float) -> bool:
+    def _idle(self, progress: ChaserProgress, now_s: float, *, even_busy: bool = False) -> bool:
+        """Flying, its gateway heard lately, no command of guidance's pending, and not busy (unless `even_busy`)."""
         entry = self._inputs.statuses.get(progress.chaser_id)
-        if entry is None or not entry[0].flying or entry[0].busy:
+        if entry is None or not entry[0].flying or (entry[0].busy and not even_busy):
             return False
         if not self._inputs.status_fresh(progress.chaser_id, now_s, self.settings.mission.t_stale_s):
             return False  # its gateway is silent (restarting): a command now would be lost
@@ -571,6 +689,7 @@ class Guidance:
 
 
 __all__ = [
+    "PAPER_KEEPS",
     "CycleOutput",
     "Guidance",
     "GuidanceMode",

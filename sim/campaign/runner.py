@@ -27,7 +27,7 @@ from services.common.config import RuntimeConfig, env_for, replace_config
 from services.tracker_bridge.config import TrackerConfig
 from sim.camera.frontend import SyntheticCamera
 from sim.campaign.judge import CrashRecord, DockingJudge, DockTruth, first_crashes, judged_outcome
-from sim.campaign.labsetup import TRACKER_SETTINGS, LabWorld, addresses, build_lab, lab_cameras
+from sim.campaign.labsetup import LabWorld, addresses, build_lab, lab_cameras, tracker_settings
 from sim.campaign.motion import MotionRecorder, TargetTruth
 from sim.campaign.processes import ServiceProcess, ServiceSet
 from sim.campaign.recorder import McapRecorder
@@ -292,7 +292,7 @@ def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions, *
             "MARVIN_COMMAND_PORT": str(where.natnet_command_port),
             "MARVIN_LOCAL_ADDRESS": "127.0.0.1",
             "MARVIN_MULTICAST": "false",
-            **env_for(TrackerConfig, TRACKER_SETTINGS),
+            **env_for(TrackerConfig, tracker_settings(options.guidance)),
         },
         "vision": {
             "MARVIN_SOURCE": "synthetic",
@@ -609,9 +609,9 @@ def build_result(
     crashes: Iterable[CrashRecord] | None = None,
 ) -> TestResult:
     """A test's result judged by the truth: what the APF's summary says is kept as guidance's word, the
-    outcome is the judge's (a dock the world does not confirm, or any crash before it, fails the chaser);
-    separations and contacts are the truth recorder's. `crashes`: crash records (None: the truth recorder's
-world's, `World.crashes`)."""
+        outcome is the judge's (a dock the world does not confirm, or any crash before it, fails the chaser);
+        separations and contacts are the truth recorder's. `crashes`: crash records (None: the truth recorder's
+    world's, `World.crashes`)."""
     outcomes = {c.chaser_id: c for c in summary.chasers} if summary else {}
     crashed = first_crashes(truth.crashes if crashes is None else crashes)
     drones = []
