@@ -130,12 +130,13 @@ def test_a_chaser_docked_above_the_target_flies_out_of_its_way_before_it_lands()
     from sim.campaign.montecarlo import run_closed_loop
     from sim.campaign.scenarios import random_scenario
 
-    # Run 101 of the Monte Carlo's seed 0 (ideal world): d3, landing straight down from where it docked,
-    # passes 6 cm from a panel of the spinning target. The truth watches every landing to the floor.
+    # Run 69 of the tumbling Monte Carlo's seed 0 (ideal world): d1, landing straight down from where it
+    # docked, meets a panel of the target turning under it. The truth watches every landing to the floor.
     rng = np.random.default_rng(0)
-    scenario = [random_scenario(i + 1, rng, with_faults=False) for i in range(101)][-1]
+    scenario = [random_scenario(i + 1, rng, with_faults=False, tumble=True) for i in range(69)][-1]
     straight_down = run_closed_loop(scenario, guard=GuardSettings(clear_before_landing=False))
-    assert any(c.startswith("d3-solar_panel") for c in straight_down.contacts)
+    assert any(c.startswith("d1-solar_panel") for c in straight_down.contacts)
+    assert straight_down.drones[0].crash == "solar_panel" and straight_down.drones[0].guidance_outcome == "docked"
     cleared = run_closed_loop(scenario)
     assert cleared.contacts == [] and {d.guidance_outcome for d in cleared.drones} == {"docked"}
 

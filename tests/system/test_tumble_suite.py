@@ -156,8 +156,8 @@ def test_the_monte_carlo_observes_from_every_camera_and_repeats_itself(monkeypat
     lab = LabWorld(cameras=3)
     scenario = scenario_for(1, faults="none", suite="tumble")
     perception = PerceptionModel()
-    first = run_closed_loop(scenario, perception=perception, lab_world=lab, max_s=40.0)
-    again = run_closed_loop(scenario, perception=perception, lab_world=lab, max_s=40.0)
+    first = run_closed_loop(scenario, perception=perception, lab_world=lab, max_s=60.0)
+    again = run_closed_loop(scenario, perception=perception, lab_world=lab, max_s=60.0)
     assert first.to_json() == again.to_json()
     assert {cid for cid, _ in seen} == {"cam0", "cam1", "cam2"}
     told = {f"cam{k}": p.camera_to_apf_matrix()[:3, 3] for k, p in enumerate(lab.camera_poses_for_vision())}
