@@ -11,11 +11,13 @@ out along the port's normal, then, once the stand-off point (`standoff_m` off th
 r_dock of the face port) freezes every chaser and counts while it hovers.
 
 The last leg is short because a Tello overshoots a move by 10-30 % of its length (the paper's "Drone
-Overshoot"): 0.35 m in ends at most 0.1 m past the stand-off point, which for a 0.2 m stand-off leaves
-the guarded 18 cm frame (half 9 cm) short of the face. Inside the cone the straight way to the stand-off
-point stays in front of the docking face; the solar arrays stand beside it, behind its plane. The panel
-guard judges these moves as it judges the field's. Fixed ports only: with moving ports,
-ports.PortPlanner already flies each chaser in along its port's normal.
+Overshoot"): 0.45 m in ends at most 0.14 m past the stand-off point, which for a 0.28 m stand-off leaves
+the guarded 18 cm frame (half 9 cm) short of the face even where the estimate puts the face a few cm
+off. Inside the cone the straight way to the stand-off point stays in front of the docking face; the
+solar arrays stand beside it, behind its plane. The panel guard judges these moves as it judges the
+field's, with the body's clearance at `body_clearance_m` and keep-out points on the chaser itself
+(`own_image_m`) ignored. Fixed ports only: with moving ports, ports.PortPlanner already flies each chaser
+in along its port's normal.
 """
 
 from __future__ import annotations
@@ -44,15 +46,18 @@ class FinalApproachSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_un
     cone_deg: Annotated[float, Meta(gt=0.0, lt=90.0)] = 45.0
     """...and within this angle of the port's outward normal: wider than this, the way in would pass the
     solar arrays, which stand beside the docking faces."""
-    approach_m: Annotated[float, Meta(gt=0.0, le=2.0)] = 0.5
-    """The approach point stands this far out from the face along the port's normal."""
-    standoff_m: Annotated[float, Meta(gt=0.0, le=1.0)] = 0.2
-    """The chaser's centre stops this far off the face: the guarded Tello's half length (9 cm) plus the
-    worst overshoot of the last leg (30 % of `last_leg_m`)."""
-    last_leg_m: Annotated[float, Meta(gt=0.0, le=1.0)] = 0.35
+    approach_m: Annotated[float, Meta(gt=0.0, le=2.0)] = 0.6
+    """The approach point stands this far out from the face along the port's normal: beyond the paper's
+    0.5 m docking range, so the check does not freeze a chaser on its way there, short of its stand-off."""
+    standoff_m: Annotated[float, Meta(gt=0.0, le=1.0)] = 0.28
+    """The chaser's centre stops this far off the face as guidance estimates it: the guarded Tello's half
+    length (9 cm), the worst overshoot of the last leg (30 % of `last_leg_m`) and the estimate's own
+    error (the lab's centroid sits up to 5 cm off, towards the camera)."""
+    last_leg_m: Annotated[float, Meta(gt=0.0, le=1.0)] = 0.45
     """A chaser this close to its stand-off point flies there in one move; farther out it first flies to
-    the approach point. A Tello overshoots by up to 30 % of a move: 0.35 m in ends at most 0.1 m past the
-    stand-off point, still clear of the face by the frame's half length."""
+    the approach point (0.32 m out from the stand-off point; the rest is room for the approach leg's miss,
+    a minimum move scaled up from a shorter one among it). Its worst overshoot, 30 % of 0.45 m, still leaves
+    the frame 5 cm off the face at the stand-off."""
     hold_m: Annotated[float, Meta(gt=0.0, le=1.0)] = 0.05
     """This close to its stand-off point a chaser holds (no command). Farther, but nearer than a Tello's
     20 cm minimum move, it backs out to the approach point and comes in again: the minimum move itself
@@ -60,13 +65,6 @@ class FinalApproachSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_un
     body_clearance_m: Annotated[float, Meta(ge=0.0, le=1.0)] = 0.12
     """The panel guard's clearance to the body for a chaser on its final approach or docking (its own
     `body_clearance_m` for every other): the guarded Tello's half length (9 cm) and 3 cm."""
-    panel_clearance_m: Annotated[float, Meta(ge=0.0, le=1.0)] = 0.25
-    """The guard's clearance to the panels for a chaser on its final approach or docking (its own
-    `clearance_m` for every other). The stand-off point of a 0.5 m body's port lies 0.38 m from the
-    nearest panel corner, within reach of the guard's 0.35 m once the detections' noise and a Tello's
-    ringing are added, and the guard would push a docking chaser back out; 0.25 m is the half-diagonal
-    (0.13 m) and the 7 cm a panel tip of the paper's fastest spin (5 deg/s) sweeps in the second a
-    retreat takes."""
     own_image_m: Annotated[float, Meta(ge=0.0, le=1.0)] = 0.15
     """Keep-out points this close to a chaser on its final approach are taken for the chaser itself: in
     front of the face, between it and the camera, the chaser covers part of the body and the panels'

@@ -28,16 +28,16 @@ def plan_guard(
     yaw_rad: np.ndarray,
     guard: GuardSettings,
     final_normals: np.ndarray | None = None,
-    final_clearance_m: tuple[float, float, float] = (0.0, 0.0, 0.0),
+    final_clearance_m: tuple[float, float] = (0.0, 0.0),
 ) -> tuple[np.ndarray, np.ndarray]:
     """(verdict (N,), displacement (N, 3) to fly instead) for the planned moves (guard_commands).
 
     final_normals (N, 3): for each chaser on its final approach or docking (final_approach.plan_leg) the
     outward normal of its port, NaN rows for the others. Those chasers are judged with final_clearance_m,
-    (panels, body, own), the first two at most the guard's own: their moves are measured legs to a
-    stand-off in front of a docking face, not the field's pull towards the body's centre that the guard's
-    clearances stand against; keep-out points within `own` of such a chaser are taken for the chaser
-    itself. One of them that must step away backs out along its port's normal, the way it came in: in front
+    (body, own): the body's clearance at `body` (at most the guard's own), as their moves are measured legs
+    to a stand-off in front of a docking face, not the field's pull towards the body's centre that the
+    guard's body clearance stands against; keep-out points within `own` of such a chaser are taken for the
+    chaser itself. One of them that must step away backs out along its port's normal, the way it came in: in front
     of the face the nearest keep-out point may lie between it and the camera (a detection's corner on the
     chaser's own image), and stepping away from that point would take it into the body."""
     keepout, clearance = keepout_of(model, guard)
@@ -52,9 +52,8 @@ def plan_guard(
         np.zeros(len(positions), dtype=bool) if final_normals is None else np.isfinite(final_normals).all(axis=1)
     )
     if final_rows.any():
-        panels_m, body_m, own_m = final_clearance_m
+        body_m, own_m = final_clearance_m
         docking = clearance.copy()
-        docking[: len(model.keepout)] = min(panels_m, guard.clearance_m)
         docking[len(model.keepout) :] = min(body_m, guard.body_clearance_m)
         for k in np.flatnonzero(final_rows):
             # Close to the body the camera sees the chaser over the face it docks at: detections' boxes

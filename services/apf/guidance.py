@@ -504,7 +504,7 @@ class Guidance:
             yaw,
             self.settings.guard,
             final_normals,
-            (final.panel_clearance_m, final.body_clearance_m, final.own_image_m),
+            (final.body_clearance_m, final.own_image_m),
         )
         for k, cid in enumerate(ids):
             progress = mission.chasers[cid]

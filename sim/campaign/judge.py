@@ -23,7 +23,7 @@ from sim.world import World
 HISTORY_S = 5.0
 """Simulated seconds of the world the judge keeps: twice the longest hold (newer: 10 cycles of 0.25 s)."""
 SAMPLE_PERIOD_S = 0.05
-"""The judge samples the world this often (simulated): ten samples over the paper's 0.5 s hold."""
+"""The judge samples the world this often (simulated): five samples over the paper's 0.25 s hold."""
 FACES = ("+x", "-x")
 """The docking ports: the centres of the body's +x and -x faces (the paper's docking faces)."""
 
@@ -62,7 +62,8 @@ class DockTruth:
     range_m: float
     """The preset's docking range."""
     hold_s: float
-    """The preset's hold: its cycles times the mission's cycle."""
+    """The preset's hold: the span of its checks, (cycles - 1) times the mission's cycle (paper 0.25 s,
+    newer 2.25 s)."""
     hold_max_distance_m: float
     """The farthest the chaser stood from the same port over the hold and at the event."""
 
@@ -153,7 +154,9 @@ class DockingJudge:
         """The truth of guidance's `Docked` for `drone_id` now, judged at `preset`'s range and hold; the
         first per chaser is kept in `docks`."""
         range_m, cycles = DOCKING_PRESETS[preset]
-        hold_s = cycles * self.cycle_s
+        # n checks of the checker, one a cycle, span n - 1 cycles: from the first that found it in range to
+        # the event. Before that nothing was claimed; over it the truth holds continuously, not at the checks.
+        hold_s = (cycles - 1) * self.cycle_s
         drone = self.world.drones[drone_id]
         position = np.array(drone.position_m, dtype=float)
         velocity = np.array(drone.velocity_mps, dtype=float)

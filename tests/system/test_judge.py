@@ -85,23 +85,24 @@ def test_a_chaser_0_2_m_from_a_turned_target_s_face_and_held_there_is_docked() -
     judge = DockingJudge(world)
     _fly(world, judge, 3.0)
     dock = judge.on_docked("d1", "newer")
-    assert dock.face == "+x" and dock.standoff_m == pytest.approx(0.2) and dock.hold_s == pytest.approx(2.5)
+    assert dock.face == "+x" and dock.standoff_m == pytest.approx(0.2) and dock.hold_s == pytest.approx(2.25)
     assert dock.docked and dock.reason() == "" and dock.hold_max_distance_m == pytest.approx(0.2)
     assert judge.docks["d1"] is dock
 
 
 def test_a_chaser_that_was_out_of_range_during_the_hold_is_not_docked() -> None:
-    # Closing on the -x face at 0.2 m/s: 0.1 m from it at the event, 0.6 m at the start of newer's 2.5 s hold.
+    # Closing on the -x face at 0.2 m/s: 0.1 m from it at the event, 0.55 m at the start of newer's 2.25 s
+    # hold (its ten checks span nine cycles).
     world = _world(d1=(-FACE_X_M - 0.7, 0.0, 0.0))
     world.drones["d1"].velocity = np.array([0.2, 0.0, 0.0])  # type: ignore[attr-defined]
     judge = DockingJudge(world)
     _fly(world, judge, 3.0)
     newer = judge.on_docked("d1", "newer")
     assert newer.face == "-x" and newer.in_range and not newer.held and not newer.docked
-    assert newer.hold_max_distance_m == pytest.approx(0.6, abs=0.06)
-    assert newer.reason().startswith("truth: 0.6") and "during the 2.5 s hold (range 0.3 m)" in newer.reason()
+    assert newer.hold_max_distance_m == pytest.approx(0.55, abs=0.06)
+    assert newer.reason().startswith("truth: 0.5") and "during the 2.25 s hold (range 0.3 m)" in newer.reason()
     assert newer.closing_speed_mps == pytest.approx(0.2) and newer.speed_mps == pytest.approx(0.2)
-    # The paper's 0.5 s hold began 0.2 m from the face: that one holds.
+    # The paper's 0.25 s hold began 0.15 m from the face: that one holds.
     assert judge.on_docked("d1", "paper").docked
 
 
