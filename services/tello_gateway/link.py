@@ -389,6 +389,10 @@ class DroneLink:
             return False
         # Every state packet since it was sent showed the drone still, and none went missing on the way.
         watched = self.state_gap_at_s <= flight.last_sent_s and self.link_up
+        if flight.verb == "takeoff" and not watched:
+            # A gap (a burst of lost packets) may hide a `go`, not a takeoff: NOT_STARTED_S after a takeoff it
+            # heard, a Tello is well off the floor. One still resting on it since the gap never heard it.
+            watched = self.link_up and self.state.h < ON_FLOOR_CM and self._at_rest(now_s)
         fresh = self.last_state_s is not None and now_s - self.last_state_s <= STATE_GAP_S
         never_moved = self.last_motion_s <= flight.last_sent_s
         return watched and fresh and never_moved and now_s - flight.last_sent_s >= NOT_STARTED_S[flight.verb]

@@ -388,6 +388,26 @@ def test_a_takeoff_whose_ok_is_lost_ends_when_the_state_shows_it_up_and_at_rest(
     assert go_reply.command_id == 2
 
 
+def test_a_takeoff_lost_in_a_burst_is_sent_again_once_the_drone_is_seen_resting_on_the_floor() -> None:
+    # The takeoff and the state packets after it are lost in one burst of the Wi-Fi: a gap hides a `go`,
+    # not a takeoff, and a drone still on the floor 3 s after it never heard one.
+    core = ready_core()
+    stream(core, 0.0, 0.5, h=0)
+    assert sends(core.submit(cmd(1, Takeoff()), 0.5)) == ["takeoff"]
+    assert sends(stream(core, 1.2, 3.0, h=0)) == []  # 0.7 s of packets lost, then on the floor: too soon
+    assert sends(stream(core, 3.0, 3.7, h=0)) == ["takeoff"]
+    # Once sent again it is watched as before: a drone that then climbs is not sent it a third time.
+    assert sends(stream(core, 3.7, 8.0, h=40, vgz=-3)) == []
+
+
+def test_a_takeoff_is_not_sent_again_across_a_gap_while_the_drone_is_off_the_floor() -> None:
+    core = ready_core()
+    stream(core, 0.0, 0.5, h=0)
+    core.submit(cmd(1, Takeoff()), 0.5)
+    # Lost packets, then the drone seen 40 cm up and still (spun up and climbed, its `ok` lost): never again.
+    assert "takeoff" not in sends(stream(core, 1.5, 6.0, h=40))
+
+
 def test_a_takeoff_is_not_taken_as_done_mid_climb_across_a_gap_in_the_state() -> None:
     core = ready_core()
     stream(core, 0.0, 0.5, h=0)
