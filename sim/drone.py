@@ -558,6 +558,9 @@ class TelloDrone:
             self._step_hold(dt_s)
         if self._wanders and self.mode in ("hovering", "moving"):
             self._step_wander(dt_s)
+        else:
+            # Landing, on the floor or falling the drone no longer wanders: its velocity has none of it.
+            self._wander_velocity = np.zeros(3)
         if self.mode in BUSY_MODES:
             self._follow_segments(dt_s)
         elif self.mode == "hovering":

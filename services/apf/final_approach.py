@@ -48,7 +48,9 @@ class FinalApproachSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_un
     solar arrays, which stand beside the docking faces."""
     approach_m: Annotated[float, Meta(gt=0.0, le=2.0)] = 0.6
     """The approach point stands this far out from the face along the port's normal: beyond the paper's
-    0.5 m docking range, so the check does not freeze a chaser on its way there, short of its stand-off."""
+    0.5 m docking range, so the check does not freeze a chaser on its way there. The last leg in still
+    crosses that range, and under the paper preset the check may dock a chaser during it, short of its
+    stand-off (the newer preset's 0.3 m lies inside the stand-off's reach)."""
     standoff_m: Annotated[float, Meta(gt=0.0, le=1.0)] = 0.28
     """The chaser's centre stops this far off the face as guidance estimates it: the guarded Tello's half
     length (9 cm), the worst overshoot of the last leg (30 % of `last_leg_m`) and the estimate's own
@@ -112,10 +114,12 @@ def plan_leg(
     free: list[bool],
     settings: FinalApproachSettings,
     others_m: np.ndarray | None = None,
+    hold_within_m: float = float("inf"),
 ) -> Leg | None:
     """The final-approach leg of a chaser at `position_m` (APF) with heading `yaw_rad`, towards the nearest
     free port whose approach region it is in; None: it is in none, or its leg would pass within
-    separation_m of another flying chaser (`others_m` (K, 3)), and the field flies it."""
+    separation_m of another flying chaser (`others_m` (K, 3)), and the field flies it. It holds only within
+    `hold_within_m` of the port (the docking check's range): held beyond it, nothing would ever dock it."""
     position = np.asarray(position_m, dtype=np.float64).reshape(3)
     if not np.isfinite(position).all() or not math.isfinite(yaw_rad):
         return None
@@ -139,10 +143,10 @@ def plan_leg(
     docked_at = center + normal * settings.standoff_m
     approach_at = center + normal * settings.approach_m
     short_m = float(np.linalg.norm(docked_at - position))
-    if short_m < settings.hold_m:
+    if short_m < settings.hold_m and float(np.linalg.norm(position - center)) < hold_within_m:
         return Leg(port, docked_at, None)
-    # Short of the stand-off point by less than a Tello's minimum move: that move, scaled up, would end
-    # past the point towards the face, so back out to the approach point and come in again.
+    # Short of the stand-off point by less than a Tello's minimum move (or held out of the check's range):
+    # that move, scaled up, would end past the point towards the face, so back out and come in again.
     near = GO_MIN_MOVE_CM / 100.0 <= short_m <= settings.last_leg_m
     goal = docked_at if near else approach_at
     move = goal - position

@@ -36,10 +36,10 @@ def plan_guard(
     outward normal of its port, NaN rows for the others. Those chasers are judged with final_clearance_m,
     (body, own): the body's clearance at `body` (at most the guard's own), as their moves are measured legs
     to a stand-off in front of a docking face, not the field's pull towards the body's centre that the
-    guard's body clearance stands against; keep-out points within `own` of such a chaser are taken for the
-    chaser itself. One of them that must step away backs out along its port's normal, the way it came in: in front
-    of the face the nearest keep-out point may lie between it and the camera (a detection's corner on the
-    chaser's own image), and stepping away from that point would take it into the body."""
+    guard's body clearance stands against; body keep-out points within `own` of such a chaser are taken
+    for the chaser itself. One of them that must step away backs out along its port's normal, the way it
+    came in: in front of the face the nearest keep-out point may lie between it and the camera (a
+    detection's corner on the chaser's own image), and stepping away from it would take it into the body."""
     keepout, clearance = keepout_of(model, guard)
     # Near the target the port is the goal: a diverted chaser slides round the body towards it.
     goals = positions + planned_m
@@ -56,9 +56,11 @@ def plan_guard(
         docking = clearance.copy()
         docking[len(model.keepout) :] = min(body_m, guard.body_clearance_m)
         for k in np.flatnonzero(final_rows):
-            # Close to the body the camera sees the chaser over the face it docks at: detections' boxes
-            # take its pixels, and their faces put keep-out points on the chaser itself.
+            # Close to the body the camera sees the chaser over the face it docks at: body detections' boxes
+            # take its pixels, and their faces put keep-out points on the chaser itself. Panel points are
+            # always kept: a panel that close is the danger the guard is for.
             not_itself = np.linalg.norm(keepout - positions[k], axis=1) >= own_m
+            not_itself[: len(model.keepout)] = True
             end = positions[k : k + 1] + planned_m[k : k + 1]
             v, i = guard_commands(
                 positions[k : k + 1],

@@ -495,7 +495,7 @@ class Guidance:
         nodes = self._port_nodes(model, snapshot)
         heights = np.array([self._inputs.height_cm(cid) for cid in ids])
         plan = plan_field(model, snapshot, dt, yaw, commandable, self.settings, nodes, heights)
-        holding, final_normals = self._final_approach(model, snapshot, commandable, yaw, plan)
+        holding, final_normals = self._final_approach(model, snapshot, commandable, yaw, heights, plan)
         final = self.settings.final
         verdict, instead = plan_guard(
             model,
@@ -523,7 +523,13 @@ class Guidance:
                 out.chasers.append(self._record(progress, positions[k], plan.accel[k], go))
 
     def _final_approach(
-        self, model: TargetModel, snapshot: Snapshot, commandable: np.ndarray, yaw: np.ndarray, plan: FieldPlan
+        self,
+        model: TargetModel,
+        snapshot: Snapshot,
+        commandable: np.ndarray,
+        yaw: np.ndarray,
+        heights_cm: np.ndarray,
+        plan: FieldPlan,
     ) -> tuple[np.ndarray, np.ndarray]:
         """Replace the field's move of each commandable chaser near a free fixed port by its final-approach
         leg (final_approach.plan_leg), before the guard judges the moves; ((N,) where it holds, (N, 3) the
@@ -551,7 +557,14 @@ class Guidance:
                 continue
             others = positions[flying & (np.arange(len(positions)) != k)]
             leg = plan_leg(
-                positions[k], float(yaw[k]), model.dock_ports, model.port_normals, free, self.settings.final, others
+                positions[k],
+                float(yaw[k]),
+                model.dock_ports,
+                model.port_normals,
+                free,
+                self.settings.final,
+                others,
+                hold_within_m=self.settings.mission.r_dock_m,
             )
             if leg is None:
                 continue
@@ -562,9 +575,11 @@ class Guidance:
                 plan.has_command[k] = False
                 plan.planned[k] = 0.0
                 continue
-            plan.commands[k] = leg.go
-            plan.has_command[k] = True
-            plan.planned[k] = apf_move_m(float(yaw[k]), np.asarray(leg.go[:3], dtype=np.float64))
+            # The floor rule holds for the legs as for the field's moves.
+            kept, moving = above_floor(np.array([leg.go]), np.array([True]), heights_cm[k : k + 1])
+            plan.commands[k] = kept[0]
+            plan.has_command[k] = bool(moving[0])
+            plan.planned[k] = apf_move_m(float(yaw[k]), kept[0, :3].astype(np.float64))
         return holding, normals
 
     def _port_nodes(self, model: TargetModel, snapshot: Snapshot) -> np.ndarray | None:

@@ -128,16 +128,17 @@ def go_commands(
 
 def above_floor(commands: np.ndarray, has_command: np.ndarray, heights_cm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The Gos (N, 4) with every downward part that would end below MIN_HEIGHT_CM dropped, and which still
-    move (a Go left with no axis is none: the chaser is stuck there). heights_cm (N,): each drone's own
-    height above the floor (its state's `h`), NaN where unknown (left as it is). A Go's z is up whatever
-    the heading."""
+    move (a Go left with no axis of the minimum move is none: the chaser is stuck there). heights_cm (N,):
+    each drone's own height above the floor (its state's `h`), NaN where unknown (left as it is). A Go's z
+    is up whatever the heading."""
     out = np.array(commands, dtype=np.int64, copy=True).reshape(-1, 4)
     moving = np.asarray(has_command, dtype=bool).copy()
     heights = np.asarray(heights_cm, dtype=np.float64).reshape(-1)
     with np.errstate(invalid="ignore"):
         low = moving & (out[:, 2] < 0) & (heights + out[:, 2] < MIN_HEIGHT_CM)
     out[low, 2] = 0
-    moving &= (out[:, :3] != 0).any(axis=1)
+    # What is left must still be a Go a Tello accepts: one axis at least the minimum move.
+    moving &= (np.abs(out[:, :3]) >= GO_MIN_MOVE_CM).any(axis=1)
     out[~moving] = 0
     return out, moving
 

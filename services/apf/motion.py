@@ -442,7 +442,7 @@ class WindowFit:
         return d, n, rel, tau, frame_tau, index, a, model
 
     def solve(self, iterations: int = 4) -> MotionEstimate:
-        """Gauss-Newton from the current state until its step is below 1e-5 (rad, rad/s, m, m/s) or
+        """Gauss-Newton from the current state until its step is below STEP_TOLERANCE (rad, rad/s, m, m/s) or
         after `iterations`: warm from the last cycle's state, one or two steps."""
         s = self.settings
         pts = self.points()

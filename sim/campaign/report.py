@@ -88,7 +88,7 @@ def truth_summary(results: Sequence[TestResult]) -> dict:
         "crashes": sum(bool(d.crash) for d in drones),
         "standoff_m": percentiles(t.standoff_m for t in docks),
         "distance_to_port_m": percentiles(t.distance_m for t in docks),
-        "approach_speed_mps": percentiles(t.speed_mps for t in docks),
+        "approach_speed_mps": percentiles(t.closing_speed_mps for t in docks),
     }
 
 

@@ -84,8 +84,9 @@ class DroneResult:
 
     @property
     def disagrees(self) -> bool:
-        """Guidance says docked, the truth does not."""
-        return self.guidance_outcome == "docked" and self.outcome != "docked"
+        """The truth's word differs from guidance's: a dock it does not confirm, or a crash guidance called
+        something else (an inspection orbit, "down on its own", unfinished)."""
+        return (self.guidance_outcome, self.guidance_reason) != (self.outcome, self.reason)
 
     def to_json(self) -> dict:
         out = {k: v for k, v in vars(self).items() if k != "truth"}
@@ -609,8 +610,8 @@ def build_result(
     crashes: Iterable[CrashRecord] | None = None,
 ) -> TestResult:
     """A test's result judged by the truth: what the APF's summary says is kept as guidance's word, the
-        outcome is the judge's (a dock the world does not confirm, or any crash before it, fails the chaser);
-        separations and contacts are the truth recorder's. `crashes`: crash records (None: the truth recorder's
+    outcome is the judge's (a dock the world does not confirm, or any crash before it, fails the chaser);
+    separations and contacts are the truth recorder's. `crashes`: crash records (None: the truth recorder's
     world's, `World.crashes`)."""
     outcomes = {c.chaser_id: c for c in summary.chasers} if summary else {}
     crashed = first_crashes(truth.crashes if crashes is None else crashes)

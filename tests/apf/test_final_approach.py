@@ -88,3 +88,57 @@ def test_under_the_newer_checker_every_chaser_docks_at_the_face_without_touching
 def test_paper_guidance_flies_the_field_all_the_way() -> None:
     paper = GuidanceSettings(guidance="paper", final=FinalApproachSettings(enabled=True))
     assert not paper.final.enabled and paper.features()["final_approach"] is False
+
+
+def test_it_holds_only_where_the_check_can_count_it() -> None:
+    # At the stand-off point but 0.33 m from the face centre (the estimate a few cm off): beyond the newer
+    # checker's 0.3 m it must not hold for ever, it backs out and comes in again.
+    standoff = PORTS[0] + np.array([SETTINGS.standoff_m + 0.045, 0.0, 0.0])
+    held = plan_leg(standoff, 0.0, PORTS, NORMALS, FREE, SETTINGS, hold_within_m=0.5)
+    assert held is not None and held.go is None
+    moved = plan_leg(standoff, 0.0, PORTS, NORMALS, FREE, SETTINGS, hold_within_m=0.3)
+    assert moved is not None and moved.go is not None
+    np.testing.assert_allclose(moved.goal_m, PORTS[0] + NORMALS[0] * SETTINGS.approach_m)
+
+
+def test_a_leg_near_another_chaser_is_left_to_the_field() -> None:
+    start = np.array([1.1, 0.0, 0.0])
+    assert plan_leg(start, 0.0, PORTS, NORMALS, FREE, SETTINGS, np.array([[0.95, 0.1, 0.0]])) is None
+    assert plan_leg(start, 0.0, PORTS, NORMALS, FREE, SETTINGS, np.array([[0.95, 1.0, 0.0]])) is not None
+
+
+def test_the_guard_ignores_the_chaser_s_own_image_on_the_body_never_a_panel_near_it() -> None:
+    from services.apf.guard import NONE, RETREAT, GuardSettings
+    from services.apf.guard_step import plan_guard
+    from services.apf.model import TargetModel
+
+    chaser = np.array([[0.53, 0.0, 0.0]])  # 0.28 m off the +x face, docking
+    normals = np.array([[1.0, 0.0, 0.0]])
+
+    def model(panel: np.ndarray, body: np.ndarray) -> TargetModel:
+        empty = np.zeros((0, 3))
+        return TargetModel(empty, empty, PORTS, np.zeros(3), np.array([0.25, 0.2, 0.2]), ("cam0",), panel, body)
+
+    phantom_body = np.array([[0.45, 0.05, 0.0]])  # a body detection's corner on the chaser itself
+    verdict, _ = plan_guard(
+        model(np.zeros((0, 3)), phantom_body),
+        chaser,
+        np.zeros((1, 3)),
+        np.zeros(1),
+        GuardSettings(),
+        normals,
+        (0.12, 0.15),
+    )
+    assert verdict[0] == NONE
+    panel_near = np.array([[0.5, 0.1, 0.0]])  # a panel tip swept 0.1 m from it
+    verdict, instead = plan_guard(
+        model(panel_near, np.zeros((0, 3))),
+        chaser,
+        np.zeros((1, 3)),
+        np.zeros(1),
+        GuardSettings(),
+        normals,
+        (0.12, 0.15),
+    )
+    assert verdict[0] == RETREAT
+    np.testing.assert_allclose(instead[0], [0.2, 0.0, 0.0]), "it backs out along its port's normal"

@@ -42,3 +42,9 @@ def test_guidance_never_flies_a_low_chaser_into_the_floor() -> None:
         assert _first_go(150, mode).z_cm == -20, "high enough: the field's move down as it is"
         low = _first_go(MIN_HEIGHT_CM + 10, mode)
         assert low.z_cm == 0 and (low.x_cm, low.y_cm) != (0, 0)
+
+
+def test_a_go_left_under_the_minimum_move_by_the_floor_rule_is_no_go() -> None:
+    # A scaled-up diagonal (7, 7, -20) near the floor: without its z it is no move a Tello accepts.
+    kept, moving = above_floor(np.array([[7, 7, -20, 100]]), np.array([True]), np.array([35.0]))
+    assert not moving[0] and (kept[0] == 0).all()

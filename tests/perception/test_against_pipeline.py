@@ -87,8 +87,7 @@ def test_the_model_s_point_errors_match_the_pipeline_s(fresh, component: int, re
     if component == 2 and "tumbling" in request.node.callspec.id:
         # Across the ray in v, a tilted part's box errs more than the tables (per class, point kind and
         # range, not attitude) draw: 41 % of the pipeline's errors fall below the model's median (tolerance
-        # 50 +- 7 %), 36 % before the fit had tumbling renders. Error tables binned by view angle would be
-        # the next step.
+        # 50 +- 7 %). Error tables binned by view angle would be the next step.
         request.applymarker(pytest.mark.xfail(strict=True, reason="across-v error under-drawn at tilted attitudes"))
     cal = model.calibration
     rng = np.random.default_rng(0)

@@ -161,7 +161,8 @@ def test_a_crash_fails_a_chaser_guidance_never_docked_and_one_without_a_dock_rec
         ("failed", "crash: thruster"),
         ("failed", "IMU drift: 0.6 m"),
     ]
-    assert [d["drone"] for d in result.disagreements()] == ["d1"]
+    # Both are disagreements: a dock the truth has no record of, and a crash guidance took for an orbit.
+    assert [d["drone"] for d in result.disagreements()] == ["d1", "d2"]
 
 
 def test_the_summary_s_truth_block_counts_guidance_against_the_truth(tmp_path: Path) -> None:
