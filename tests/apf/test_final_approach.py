@@ -119,26 +119,15 @@ def test_the_guard_ignores_the_chaser_s_own_image_on_the_body_never_a_panel_near
         empty = np.zeros((0, 3))
         return TargetModel(empty, empty, PORTS, np.zeros(3), np.array([0.25, 0.2, 0.2]), ("cam0",), panel, body)
 
+    def judged(panel: np.ndarray, body: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        no_move = np.zeros((1, 3))
+        return plan_guard(model(panel, body), chaser, no_move, np.zeros(1), GuardSettings(), normals, (0.12, 0.15))
+
     phantom_body = np.array([[0.45, 0.05, 0.0]])  # a body detection's corner on the chaser itself
-    verdict, _ = plan_guard(
-        model(np.zeros((0, 3)), phantom_body),
-        chaser,
-        np.zeros((1, 3)),
-        np.zeros(1),
-        GuardSettings(),
-        normals,
-        (0.12, 0.15),
-    )
+    verdict, _ = judged(np.zeros((0, 3)), phantom_body)
     assert verdict[0] == NONE
     panel_near = np.array([[0.5, 0.1, 0.0]])  # a panel tip swept 0.1 m from it
-    verdict, instead = plan_guard(
-        model(panel_near, np.zeros((0, 3))),
-        chaser,
-        np.zeros((1, 3)),
-        np.zeros(1),
-        GuardSettings(),
-        normals,
-        (0.12, 0.15),
-    )
+    verdict, instead = judged(panel_near, np.zeros((0, 3)))
     assert verdict[0] == RETREAT
-    np.testing.assert_allclose(instead[0], [0.2, 0.0, 0.0]), "it backs out along its port's normal"
+    # It backs out along its port's normal.
+    np.testing.assert_allclose(instead[0], [0.2, 0.0, 0.0])
