@@ -119,12 +119,23 @@ def make_source(ctx: ServiceContext[VisionConfig]) -> FrameSource:
 
 
 def run_frames(ctx: ServiceContext[VisionConfig], source: FrameSource, pipeline: AsyncPipeline) -> None:
-    """Feed the pipeline until stop; report source trouble and retry a live source."""
+    """Feed the pipeline until stop; report source trouble and retry a live source.
+
+    An outage (from the first failure to the next successful open) counts once in `source_outages`, its
+    length so far is the `source_outage_s` gauge, and its end counts in `source_reopens`, so a camera that
+    reset and came back shows in the health record after it is over."""
     wall: Clock = WallClock()  # reconnect pacing is about the real device, not simulated time
     stop: threading.Event = ctx.stop
+    outage_since_ns: int | None = None
     while not stop.is_set():
         try:
             source.open()
+            if outage_since_ns is not None:
+                outage_s = (wall.now_ns() - outage_since_ns) * 1e-9
+                ctx.log.info("%s open again after %.1f s", source.name, outage_s)
+                ctx.health.incr("source_reopens")
+                ctx.health.gauge("source_outage_s", 0.0)
+                outage_since_ns = None
             ctx.health.set_state("running", f"reading {source.name}")
             for frame in source.frames(stop):
                 ctx.health.incr("frames")
@@ -142,6 +153,10 @@ def run_frames(ctx: ServiceContext[VisionConfig], source: FrameSource, pipeline:
             ctx.log.warning("source trouble: %s; retrying in %.1f s", exc, RECONNECT_S)
             ctx.health.set_state("degraded", str(exc))
             ctx.health.incr("source_errors")
+            if outage_since_ns is None:
+                outage_since_ns = wall.now_ns()
+                ctx.health.incr("source_outages")
+            ctx.health.gauge("source_outage_s", (wall.now_ns() - outage_since_ns) * 1e-9)
             source.close()
             if not source.live:
                 ctx.wait()

@@ -1,4 +1,5 @@
-"""Synthetic RealSense recordings, written through librealsense's own recorder, for the playback tests.
+"""Synthetic RealSense recordings, written through librealsense's own recorder, for the playback tests;
+and a USB bus of such recordings, on which a "camera" is plugged in and pulled out for the live source.
 
 Imports pyrealsense2: a test imports this after skipping where `services.vision.sources.realsense` cannot.
 """
@@ -46,14 +47,22 @@ def write_recording(
     depth_units_m: float = 0.001,
     fps: int = 30,
     color_format: str = "bgr8",
+    serial: str = "",
+    usb_port: str = "",
 ) -> Path:
     """Record synthetic frames through a pyrealsense2 software device (a D435-shaped pair of
     sensors, unaligned depth with its own intrinsics) into a `.db3` that playback reads like a camera's;
     the file goes through librealsense's own recorder.
-    `colors_bgr` hold pixels in `color_format` (a librealsense format name; yuyv: H x W x 2 bytes)."""
+    `colors_bgr` hold pixels in `color_format` (a librealsense format name; yuyv: H x W x 2 bytes).
+    `serial` and `usb_port`: the camera info a device loaded from the file reports (serial number,
+    physical port), as a D435i reports its own."""
     color_fmt = getattr(rs.format, color_format)
     color_bpp = int(np.asarray(colors_bgr[0]).shape[2]) if np.ndim(colors_bgr[0]) == 3 else 1
     device = rs.software_device()
+    device.register_info(rs.camera_info.name, "Intel RealSense D435I")
+    for field, value in ((rs.camera_info.serial_number, serial), (rs.camera_info.physical_port, usb_port)):
+        if value:
+            device.register_info(field, value)
     depth_sensor, color_sensor = device.add_sensor("Stereo Module"), device.add_sensor("RGB Camera")
     depth_profile = depth_sensor.add_video_stream(
         _video_stream(rs.stream.depth, rs.format.z16, 0, 2, depth_intrinsics, fps)
@@ -91,3 +100,25 @@ def write_recording(
         sensor.close()
     del recorder  # the recorder writes and closes the file when released
     return Path(path)
+
+
+class UsbBus:
+    """The cameras librealsense can see, as its own device list: a recording `plug`ged in is a device in
+    `context` (serial and port as recorded) that streams its frames once and then falls silent, as a
+    camera does when it resets; `unplug` takes it off the list. A live source given
+    `context_factory=bus.context_factory` finds, opens and loses cameras through librealsense itself."""
+
+    def __init__(self) -> None:
+        self.context = rs.context()
+        self._plugged: dict[str, Any] = {}
+        """The loaded devices: the context lists a loaded device only while something holds it."""
+
+    def context_factory(self) -> Any:
+        return self.context
+
+    def plug(self, recording: Path) -> None:
+        self._plugged[str(recording)] = self.context.load_device(str(recording))
+
+    def unplug(self, recording: Path) -> None:
+        self.context.unload_device(str(recording))
+        del self._plugged[str(recording)]

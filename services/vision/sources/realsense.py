@@ -14,6 +14,9 @@ format, or a frame librealsense cannot process, is a SourceError, never a crash.
 A frame's capture stamp is taken when librealsense hands the frameset over, before filtering and
 alignment; live, less the age the camera's own clock gives it (global or system time domain).
 A reopened live camera records to a new file (`name-1.db3`, ...), never over the last one.
+Every live open looks the camera up afresh (a new librealsense context, the device by serial): after a
+reset or a replug the D435i re-enumerates at a new USB path, and a camera that is not back yet is a
+SourceError naming what is connected, so the service keeps retrying until it is.
 """
 
 from __future__ import annotations
@@ -21,7 +24,7 @@ from __future__ import annotations
 import logging
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -90,8 +93,35 @@ def _depth_filters(settings: RealSenseSettings) -> list[Any]:
     return chain
 
 
+def _info(device: Any, field: Any) -> str:
+    return str(device.get_info(field)) if device.supports(field) else ""
+
+
+def find_camera(context: Any, serial: str) -> Any:
+    """The connected device with `serial` (empty: the first one) in `context`'s current device list."""
+    devices = list(context.query_devices())
+    for device in devices:
+        if not serial or _info(device, rs.camera_info.serial_number) == serial:
+            return device
+    seen = ", ".join(_info(d, rs.camera_info.serial_number) or "?" for d in devices) or "none"
+    wanted = f" with serial {serial}" if serial else ""
+    raise SourceError(
+        f"no RealSense camera{wanted} connected (connected: {seen}); unplugged, re-enumerating after a reset,"
+        " or its USB device not readable by this user (docs/lab.md: the udev rules)"
+    )
+
+
 class RealSenseSource:
-    def __init__(self, settings: RealSenseSettings, camera_id: str, clock: Clock) -> None:
+    def __init__(
+        self,
+        settings: RealSenseSettings,
+        camera_id: str,
+        clock: Clock,
+        *,
+        context_factory: Callable[[], Any] | None = None,
+    ) -> None:
+        """`context_factory`: the librealsense context a live open looks the camera up in, made anew for
+        each open so its device list is the one after any re-enumeration (default `rs.context`)."""
         self.settings = settings
         self.camera_id = camera_id
         self.live = not settings.playback_path
@@ -103,12 +133,15 @@ class RealSenseSource:
         self._seq = 0
         self._intrinsics: CameraIntrinsics | None = None
         self._playback: Any = None
+        self._context_factory: Callable[[], Any] = context_factory or rs.context
+        self.usb_port = ""
+        """Where the live camera was last opened (librealsense's physical port: the USB device path)."""
 
-    def _live_config(self) -> Any:
+    def _live_config(self, serial: str) -> Any:
         config = rs.config()
         s = self.settings
-        if s.serial:
-            config.enable_device(s.serial)
+        if serial:
+            config.enable_device(serial)
         config.enable_stream(rs.stream.color, s.width, s.height, rs.format.bgr8, s.fps)
         config.enable_stream(rs.stream.depth, s.width, s.height, rs.format.z16, s.fps)
         if s.record_path:
@@ -127,9 +160,17 @@ class RealSenseSource:
         log.info("opened %s: colour %s", self.name, self._intrinsics)
 
     def _open_live(self) -> None:
-        pipeline = rs.pipeline()
-        profile = pipeline.start(self._live_config())
+        context = self._context_factory()
+        device = find_camera(context, self.settings.serial)
+        serial, port = _info(device, rs.camera_info.serial_number), _info(device, rs.camera_info.physical_port)
+        if self.usb_port and port != self.usb_port:
+            log.info("camera %s re-enumerated: now at %s (was %s)", serial, port, self.usb_port)
+        pipeline = rs.pipeline(context)
+        # The pipeline is pinned to the device just found, so a second camera plugged in meanwhile is not
+        # opened in its place.
+        profile = pipeline.start(self._live_config(serial))
         self._pipeline = pipeline
+        self.usb_port = port
         color = profile.get_stream(rs.stream.color).as_video_stream_profile()
         self._intrinsics = intrinsics_from_rs(color.get_intrinsics())
 
