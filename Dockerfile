@@ -22,7 +22,9 @@ COPY services ./services
 COPY sim ./sim
 RUN pip install --only-binary=:all: ".[${EXTRA}]"
 
-RUN useradd --create-home --uid 1000 marvin
+# plugdev (gid 46, as on the Debian and Ubuntu hosts): the group the host's udev rule gives the RealSense
+# camera's USB node (deploy/udev/), so the vision service opens it without root or `privileged`.
+RUN useradd --create-home --uid 1000 --groups plugdev marvin
 # compose mounts its named volumes here; made and owned now, or Docker creates them root-owned and the
 # service (not root) cannot write its plots or campaign runs.
 RUN mkdir -p /var/lib/marvin/plots /var/lib/marvin/state /var/lib/marvin/runs && chown -R marvin:marvin /var/lib/marvin

@@ -50,11 +50,20 @@ services:
       MARVIN_ZENOH_CONFIG: ${ZENOH_CONFIG:-}
       MARVIN_INSTANCE: cam0
       MARVIN_CAMERA_ID: cam0
-    # The RealSense camera is a USB device of the vision board.
-    privileged: true
-    devices:
-      - /dev/bus/usb:/dev/bus/usb
+    # The RealSense camera is a USB device of the vision board, reached without `privileged`. The host's
+    # /dev/bus/usb is bind-mounted, not listed under `devices:`, which copies the device nodes present at
+    # start: a D435i re-enumerates after a reset at a new bus path that only the live host directory shows.
+    # The cgroup rule lets the container open any USB device node (char major 189) there; the host's udev
+    # rule (deploy/udev/99-marvin-realsense.rules) gives the camera's node to group plugdev, which the
+    # service user joins by number (CAMERA_GID: the host's plugdev, 46 on Debian and Ubuntu). Read-only
+    # still lets libusb write to a device node (Linux checks a mount's write access for regular files
+    # only); it keeps the container from adding anything to the host's directory.
+    device_cgroup_rules:
+      - "c 189:* rmw"
+    group_add:
+      - "${CAMERA_GID:-46}"
     volumes:
+      - /dev/bus/usb:/dev/bus/usb:ro
       # The secure profile (docs/lab.md): every role's Zenoh file, and this board's certificates (the
       # role's ROLE.pem, ROLE-key.pem and ca.pem from `marvin certs`); read only with ZENOH_CONFIG set.
       - ../zenoh:/etc/marvin/zenoh:ro
