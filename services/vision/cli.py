@@ -1,4 +1,6 @@
-"""`marvin vision detect IMAGE [--depth DEPTH.png] [--model PATH] [--json]`: check a model on image files."""
+"""`marvin vision detect IMAGE [--depth DEPTH.png] [--model PATH] [--json]`: check a model on image files.
+`marvin vision calibrate PAIRS.csv [--check MATRIX]`: the camera -> APF transform from point pairs, or a
+configured one checked against them (services.vision.calibration)."""
 
 from __future__ import annotations
 
@@ -16,6 +18,7 @@ import openvino as ov
 
 from schemas.vision import CameraIntrinsics
 from services.common.config import ConfigError
+from services.vision import calibration
 from services.vision.config import VisionConfig, resolve_model_path
 from services.vision.detector import CompiledDetector, ModelError, OvSettings, load_model
 from services.vision.frames import Frame
@@ -61,6 +64,81 @@ def register(parser: argparse.ArgumentParser) -> None:
     )
     detect.add_argument("--json", action="store_true", help="one JSON object per image")
     detect.set_defaults(func=run_detect)
+    calibrate = commands.add_parser(
+        "calibrate",
+        help="fit the camera -> APF transform to point pairs, or --check a configured one against them",
+        description="PAIRS.csv: a header, then one spot a line, seen by the camera (x_cam,y_cam,z_cam in metres,"
+        " camera axes x right, y down, z forward; or u,v,depth_m: a colour pixel and its aligned depth, with"
+        " --fx --fy --ppx --ppy) and by Motive in the APF frame (x_apf,y_apf,z_apf). Exit 0: the fit is"
+        " printed (or the checked transform is within tolerance); 1: outside it; 2: unreadable input.",
+    )
+    calibrate.add_argument("pairs", metavar="PAIRS.csv")
+    calibrate.add_argument(
+        "--check", metavar="MATRIX", help="the configured 4x4 camera -> APF matrix (CAMERA_EXTRINSICS) to check"
+    )
+    calibrate.add_argument(
+        "--max-position-error-m",
+        type=_number(0, 10, low_open=True),
+        default=calibration.MAX_POSITION_ERROR_M,
+        help=f"the camera position tolerance (default {calibration.MAX_POSITION_ERROR_M})",
+    )
+    calibrate.add_argument(
+        "--max-angle-error-deg",
+        type=_number(0, 180, low_open=True),
+        default=calibration.MAX_ANGLE_ERROR_DEG,
+        help=f"the camera orientation tolerance (default {calibration.MAX_ANGLE_ERROR_DEG})",
+    )
+    for name, focal in (("fx", True), ("fy", True), ("ppx", False), ("ppy", False)):
+        calibrate.add_argument(
+            f"--{name}", type=_number(0, 1e5, low_open=focal), help="colour intrinsics, pixels (u,v,depth_m pairs)"
+        )
+    calibrate.set_defaults(func=run_calibrate)
+
+
+def run_calibrate(args: argparse.Namespace) -> int:
+    try:
+        intrinsics = _calibration_intrinsics(args)
+        camera_m, apf_m = calibration.read_pairs(Path(args.pairs), intrinsics)
+        if not args.check:
+            fit = calibration.fit_extrinsics(camera_m, apf_m)
+        else:
+            configured = Extrinsics.from_matrix(json.loads(args.check))
+            check = calibration.check_extrinsics(
+                configured,
+                camera_m,
+                apf_m,
+                max_position_error_m=args.max_position_error_m,
+                max_angle_error_deg=args.max_angle_error_deg,
+            )
+            fit = check.fit
+    except (OSError, ValueError) as exc:  # json.JSONDecodeError is a ValueError
+        print(f"marvin vision calibrate: {exc}", file=sys.stderr)
+        return 2
+    agree = fit.rms_m <= args.max_position_error_m
+    print(f"fit of {len(camera_m)} pairs: RMS residual {fit.rms_m:.3f} m, worst {fit.residuals_m.max():.3f} m")
+    if not agree:
+        print(f"  the pairs disagree by more than {args.max_position_error_m} m: re-measure the worst ones")
+    if not args.check:
+        print(json.dumps(calibration.matrix_of(fit.extrinsics), separators=(",", ":")))
+        return 0 if agree else 1
+    verdict = "PASS" if check.passed else "FAIL"
+    print(
+        f"{verdict}: camera {check.position_error_m:.3f} m (max {check.max_position_error_m}) and"
+        f" {check.angle_error_deg:.2f} deg (max {check.max_angle_error_deg}) from the fit;"
+        f" pairs {check.residuals_m.max():.3f} m off at worst with the checked matrix"
+    )
+    return 0 if check.passed else 1
+
+
+def _calibration_intrinsics(args: argparse.Namespace) -> CameraIntrinsics | None:
+    given = [getattr(args, name) for name in ("fx", "fy", "ppx", "ppy")]
+    if all(v is None for v in given):
+        return None
+    if any(v is None for v in given):
+        raise ValueError("Expected all of --fx --fy --ppx --ppy, or none")
+    fx, fy, ppx, ppy = given
+    # Width and height only bound the pixels; the pairs' pixels need not be checked against them.
+    return CameraIntrinsics(width=1, height=1, fx=fx, fy=fy, ppx=ppx, ppy=ppy)
 
 
 def _intrinsics(width: int, height: int, fx: float | None) -> CameraIntrinsics:
