@@ -10,16 +10,11 @@ from typing import Any
 import pytest
 
 from tests.deploy.compose import BOARD_DIR, BOARD_FILES, DEV_STACK, NO_COMPOSE, ROOT, compose_binary, resolve
+from tests.deploy.test_compose_file import BOARD_VARIABLES
 
 if compose_binary() is None:
     pytest.skip(NO_COMPOSE, allow_module_level=True)
 
-BOARD_VARIABLES = {
-    "ROUTER_ENDPOINT": "tcp/10.9.8.7:7447",
-    "CAMERA_EXTRINSICS": "[[1,0,0,0.5],[0,1,0,0],[0,0,1,0.25],[0,0,0,1]]",
-    "MOTIVE_ADDRESS": "10.9.8.2",
-    "TELLO_DRONES": "d1=10.9.8.11,d2=10.9.8.12",
-}
 UDEV_RULES = ROOT / "deploy" / "udev" / "99-marvin-realsense.rules"
 D435I_USB_ID = ("8086", "0b3a")
 USB_CHAR_MAJOR = 189
