@@ -134,3 +134,17 @@ def test_the_command_refuses_pixels_without_intrinsics_and_a_file_without_the_co
     (tmp_path / "bad.csv").write_text("a,b,c\n1,2,3\n")
     assert main(["vision", "calibrate", str(tmp_path / "bad.csv")]) == 2
     assert "Expected columns x_apf,y_apf,z_apf" in capsys.readouterr().err
+
+
+def test_pairs_read_from_camera_frame_columns_skip_comments_and_name_a_bad_line(tmp_path: Path) -> None:
+    camera_m = spots(5)
+    apf_m = seen_by_motive(camera_m)
+    rows = [",".join(f"{x:.5f}" for x in (*c, *a)) for c, a in zip(camera_m, apf_m, strict=True)]
+    good = tmp_path / "cam.csv"
+    good.write_text("# measured 2026-12-24\nx_cam,y_cam,z_cam,x_apf,y_apf,z_apf\n" + "\n".join(rows) + "\n")
+    read_cam, read_apf = calibration.read_pairs(good)
+    assert np.allclose(read_cam, camera_m, atol=1e-5) and np.allclose(read_apf, apf_m, atol=1e-5)
+    bad = tmp_path / "bad.csv"
+    bad.write_text("x_cam,y_cam,z_cam,x_apf,y_apf,z_apf\n" + rows[0] + "\n1,2,three,4,5,6\n")
+    with pytest.raises(ValueError, match="three"):
+        calibration.read_pairs(bad)
