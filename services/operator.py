@@ -44,7 +44,7 @@ SECURE_CONFIG = Path(__file__).resolve().parents[1] / "deploy" / "zenoh" / "rout
 """The secure profile's router config in a source checkout (an installed image passes --config)."""
 # transport/link/tls/<field> -> the file of a `marvin certs` folder that replaces the config's path.
 _SECURE_FILES = {
-    "root_ca_certificate": "ca.pem",
+    "root_ca_certificate": "trusted.pem",
     "listen_certificate": "router.pem",
     "listen_private_key": "router-key.pem",
     "connect_certificate": "router.pem",
@@ -61,7 +61,7 @@ def register_router(parser: argparse.ArgumentParser) -> None:
         type=Path,
         default=None,
         metavar="DIR",
-        help="mutual TLS and access control: the router's certificates from DIR (`marvin certs --out DIR`)",
+        help="mutual TLS and access control: the router's files from DIR (`marvin certs export router --out DIR`)",
     )
     parser.add_argument(
         "--config",
@@ -80,7 +80,9 @@ def secure_router_config(certs: Path, config: Path, listen: list[str]) -> zenoh.
         raise ConfigError(f"--config {config}: no such file (the secure profile's is deploy/zenoh/router.json5)")
     missing = [name for name in dict.fromkeys(_SECURE_FILES.values()) if not (certs / name).is_file()]
     if missing:
-        raise ConfigError(f"--secure {certs}: missing {', '.join(missing)} (write them with `marvin certs --out`)")
+        raise ConfigError(
+            f"--secure {certs}: missing {', '.join(missing)} (write them with `marvin certs export router --out`)"
+        )
     plain = [endpoint for endpoint in listen if not endpoint.startswith("tls/")]
     if plain:
         raise ConfigError(f"--listen {','.join(plain)}: the secure router listens on tls/ endpoints only")

@@ -3,11 +3,11 @@ into a folder, deploy/zenoh's files with that folder in place of /etc/marvin/cer
 gives), `marvin router --secure` on its own host, and peers on other hosts that open their session the way
 every service does (the zenoh_* settings through services.common.bus).
 
-What must hold: a peer without a lab certificate delivers nothing; a vision peer can neither command a
-drone, nor e-stop, nor pose as the guidance; an operator's e-stop and its release reach the gateway; the
-apf's commands and its liveliness token do. Absence is shown by order, not by waiting: each peer puts its
-forbidden messages first and then one it may put, on the same link; once the observer has that last one,
-anything the router let through before it would have arrived.
+What must hold: a peer without a lab certificate, or with a revoked one, delivers nothing; a vision peer
+can neither command a drone, nor e-stop, nor pose as the guidance; an operator's e-stop and its release
+reach the gateway; the apf's commands and its liveliness token do. Absence is shown by order, not by
+waiting: each peer puts its forbidden messages first and then one it may put, on the same link; once the
+observer has that last one, anything the router let through before it would have arrived.
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ import pytest
 
 pytest.importorskip("cryptography", reason="the secure profile's certificates need the `certs` extra")
 
-from services.certs import LabCA, lab_files, write_files
+from services.certs import ROLES, SIM_ROLES, CertificateAuthority, LabCA, write_files
 from tests.deploy.compose import ROOT
 from tools.netns import NetLab, unavailable
 
@@ -40,15 +40,27 @@ def _pythonpath() -> str:
     return os.pathsep.join([str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])])
 
 
-def make_certs(out: Path, router_hosts: list[str]) -> Path:
-    write_files(out, lab_files(datetime.datetime.now(datetime.UTC), router_hosts), force=False)
+def make_certs(out: Path, router_hosts: list[str], sim: bool = False) -> Path:
+    """`marvin certs init` into `out`: the CA folder holds every board's files (the router's trusted.pem,
+    every client's ca.pem), so one folder serves every host of a test."""
+    roles = ROLES + (SIM_ROLES if sim else ())
+    CertificateAuthority.init(out, datetime.datetime.now(datetime.UTC), router_hosts, roles)
+    return out
+
+
+def keep_files(out: Path, certs: Path, role: str) -> Path:
+    """A copy of the role's client files as they are now: what a board (or a thief) still holds after
+    the CA re-issues or revokes its certificate."""
+    files = {name: ((certs / name).read_bytes(), 0o600) for name in ("ca.pem", f"{role}.pem", f"{role}-key.pem")}
+    write_files(out, {Path(name): content for name, content in files.items()}, force=False)
     return out
 
 
 def rogue_certs(out: Path, lab: Path, role: str) -> Path:
     """A certificate whose CN is `role` from a CA of its own, beside the lab's (public) ca.pem: what anyone
     on the network can make. The router must refuse it."""
-    issued = LabCA(datetime.datetime.now(datetime.UTC)).issue(role)
+    now = datetime.datetime.now(datetime.UTC)
+    issued = LabCA.create(now).issue(role, now)
     files = {
         Path("ca.pem"): ((lab / "ca.pem").read_bytes(), 0o644),
         Path(f"{role}.pem"): (issued.certificate, 0o644),
@@ -187,11 +199,14 @@ class Peer:
         self._log.close()
 
 
-def start_router(argv_prefix: list[str], certs: Path, listen: str, log: Path) -> subprocess.Popen[bytes]:
-    """`marvin router --secure`, returned once it says it listens."""
+def start_router(
+    argv_prefix: list[str], certs: Path, listen: str, log: Path, config: Path = DEPLOY / "router.json5"
+) -> subprocess.Popen[bytes]:
+    """`marvin router --secure` with `config` (the lab's router by default), returned once it says it listens."""
+    command = ["router", "--secure", str(certs), "--listen", listen, "--config", str(config)]
     with open(log, "wb") as handle:
         router = subprocess.Popen(
-            [*argv_prefix, sys.executable, "-m", "services.cli", "router", "--secure", str(certs), "--listen", listen],
+            [*argv_prefix, sys.executable, "-m", "services.cli", *command],
             env={**os.environ, "PYTHONPATH": _pythonpath(), "PYTHONUNBUFFERED": "1"},
             stdout=handle,
             stderr=subprocess.STDOUT,
@@ -230,7 +245,7 @@ class SecureLab:
     certs: Path
     configs: Path
     logs: Path
-    everything: Peer  # the sim role: may read every key of its lab, so it sees whatever the router lets through
+    everything: Peer  # the recorder role: reads every key of its lab, so it sees whatever the router lets through
     gateway: Peer  # the gateway role, subscribed as the gateway service is
     peers: list[Peer] = field(default_factory=list)
 
@@ -249,13 +264,22 @@ def lab(tmp_path_factory: pytest.TempPathFactory) -> Iterator[SecureLab]:
         pytest.skip(reason)
     root = tmp_path_factory.mktemp("secure")
     certs = make_certs(root / "certs", [f"{NET}.10"])
+    # A vision board's files before the CA revokes them (a stolen board), and a gateway's before its role is
+    # re-issued: the router, started after, trusts neither.
+    authority = CertificateAuthority.open(certs)
+    now = datetime.datetime.now(datetime.UTC)
+    keep_files(root / "stolen-vision", certs, "vision")
+    authority.revoke("vision", now)
+    authority.issue("vision", now)
+    keep_files(root / "superseded-gateway", certs, "gateway")
+    authority.issue("gateway", now)
     with NetLab(HOSTS) as net:
         router = start_router(net.exec_prefix("router"), certs, ROUTER, root / "router.log")
         lab = None
         try:
             configs = root / "zenoh"
             lab = SecureLab(net, certs, configs, root, None, None)  # type: ignore[arg-type]
-            lab.everything = lab.peer("sim", "sim", {"subscribe": [f"{LAB}/**"], "watch": [f"{LAB}/alive/**"]})
+            lab.everything = lab.peer("sim", "recorder", {"subscribe": [f"{LAB}/**"], "watch": [f"{LAB}/alive/**"]})
             lab.gateway = lab.peer(
                 "gateway",
                 "gateway",
@@ -298,6 +322,20 @@ def test_a_peer_without_a_lab_certificate_delivers_nothing(lab: SecureLab, tmp_p
     operator.close()
     assert "intruder" not in lab.everything.payloads()
     assert "intruder" not in lab.gateway.payloads()
+
+
+def test_a_revoked_or_superseded_certificate_is_refused_and_its_successor_is_not(lab: SecureLab) -> None:
+    forbidden = {"stolen-vision": "vision", "superseded-gateway": "gateway"}
+    for folder, role in forbidden.items():
+        old = client_file(role, lab.logs / folder, lab.logs / folder / "zenoh")
+        peer = lab.peer("desk", None, {"puts": [(f"{LAB}/health/{role}/old", "revoked")]}, client_env(old, ROUTER))
+        opened = peer.wait_for(lambda e: "open" in e)
+        assert opened["open"] == "failed", f"{folder}'s certificate opened a session: {peer.events}"
+    successor = lab.peer("desk", "vision", {"puts": [(f"{LAB}/vision/cam0/observation", "vision-reissued")]})
+    assert successor.wait_for(lambda e: "open" in e)["open"] == "ok", successor.events
+    _marker(lab, "vision-reissued")
+    assert "revoked" not in lab.everything.payloads()
+    successor.close()
 
 
 def test_a_vision_peer_cannot_command_a_drone_estop_or_pose_as_the_guidance(lab: SecureLab) -> None:
@@ -429,13 +467,14 @@ def test_a_campaign_test_flies_end_to_end_on_the_secure_profile(tmp_path: Path) 
     reason = unavailable()
     if reason is not None:
         pytest.skip(reason)
-    certs = make_certs(tmp_path / "certs", [f"{CAMPAIGN_NET}.10"])
+    certs = make_certs(tmp_path / "certs", [f"{CAMPAIGN_NET}.10"], sim=True)
     router_endpoint = f"tls/{CAMPAIGN_NET}.10:7447"
     shared = {"MARVIN_LAB": "orion", "MARVIN_LOG_FORMAT": "json", "MARVIN_CLOCK": "bus", "MARVIN_INSTANCE": "0"}
     bin_dir = Path(sys.executable).parent
     processes: dict[str, subprocess.Popen[bytes]] = {}
     with NetLab(CAMPAIGN_HOSTS) as net:
-        router = start_router(net.exec_prefix("router"), certs, router_endpoint, tmp_path / "router.log")
+        sim_router = DEPLOY / "sim-router.json5"
+        router = start_router(net.exec_prefix("router"), certs, router_endpoint, tmp_path / "router.log", sim_router)
         try:
             for host, (command, settings) in _campaign_plan(tmp_path / "runs").items():
                 config = client_file(host, certs, tmp_path / "zenoh")

@@ -1,11 +1,11 @@
-"""The secure profile's files, without a network: `marvin certs` output, the router's access control read
-against schemas/keys.py (every service can do what it does, the guarded keys belong to their roles only),
-and `marvin router --secure` refusing what would open the bus."""
+"""The secure profile's files, without a network: the router's access control read against schemas/keys.py
+(every service can do what it does, the guarded keys belong to their roles only, the `sim` role only on
+the simulated lab's router), the TLS settings of every file, and `marvin router --secure` refusing what
+would open the bus. `marvin certs` itself is tests/deploy/test_secure_certs.py's."""
 
 from __future__ import annotations
 
 import json
-import stat
 from pathlib import Path
 
 import pytest
@@ -13,11 +13,8 @@ import zenoh
 
 pytest.importorskip("cryptography", reason="the secure profile's certificates need the `certs` extra")
 
-from cryptography import x509
-from cryptography.x509.oid import NameOID
-
 from schemas.keys import Keys
-from services.certs import CA_KEY, ROLES
+from services.certs import ALL_ROLES, ROLES, SIM_ROLES
 from services.cli import main
 from services.operator import SECURE_CONFIG
 
@@ -25,50 +22,12 @@ DEPLOY = SECURE_CONFIG.parent
 K = Keys("orion")
 
 
-def _certificate(path: Path) -> x509.Certificate:
-    return x509.load_pem_x509_certificate(path.read_bytes())
+LAB_ROUTER = DEPLOY / "router.json5"
+SIM_ROUTER = DEPLOY / "sim-router.json5"
 
 
-def _common_name(cert: x509.Certificate) -> str:
-    return str(cert.subject.get_attributes_for_oid(NameOID.COMMON_NAME)[0].value)
-
-
-def test_certs_issues_one_certificate_per_role_from_the_lab_ca(tmp_path: Path) -> None:
-    out = tmp_path / "certs"
-    assert main(["certs", "--out", str(out), "--router-host", "10.0.0.5", "--router-host", "router.lab"]) == 0
-    ca = _certificate(out / "ca.pem")
-    for role in ROLES:
-        cert = _certificate(out / f"{role}.pem")
-        assert _common_name(cert) == role
-        cert.verify_directly_issued_by(ca)
-        assert stat.S_IMODE((out / f"{role}-key.pem").stat().st_mode) == 0o600
-    names = _certificate(out / "router.pem").extensions.get_extension_for_class(x509.SubjectAlternativeName).value
-    assert "router.lab" in names.get_values_for_type(x509.DNSName)
-    assert [str(a) for a in names.get_values_for_type(x509.IPAddress)] == ["10.0.0.5"]
-    # The CA's key lies apart from every file a board is given.
-    assert not list(out.glob("ca-key*")) and (out / CA_KEY).is_file()
-    assert stat.S_IMODE((out / CA_KEY).stat().st_mode) == 0o600
-
-
-def test_certs_default_router_names_are_the_loopback_ones(tmp_path: Path) -> None:
-    assert main(["certs", "--out", str(tmp_path)]) == 0
-    names = _certificate(tmp_path / "router.pem").extensions.get_extension_for_class(x509.SubjectAlternativeName).value
-    assert "localhost" in names.get_values_for_type(x509.DNSName)
-    assert [str(a) for a in names.get_values_for_type(x509.IPAddress)] == ["127.0.0.1"]
-
-
-def test_certs_refuses_to_overwrite_unless_forced(tmp_path: Path) -> None:
-    assert main(["certs", "--out", str(tmp_path)]) == 0
-    before = (tmp_path / "ca.pem").read_bytes()
-    (tmp_path / "apf-key.pem").unlink()  # one file gone: the others still stop it, and nothing is written
-    assert main(["certs", "--out", str(tmp_path)]) == 1
-    assert (tmp_path / "ca.pem").read_bytes() == before and not (tmp_path / "apf-key.pem").exists()
-    assert main(["certs", "--out", str(tmp_path), "--force"]) == 0
-    assert (tmp_path / "ca.pem").read_bytes() != before and (tmp_path / "apf-key.pem").exists()
-
-
-def _acl() -> dict:
-    return json.loads(zenoh.Config.from_file(str(DEPLOY / "router.json5")).get_json("access_control"))
+def _acl(router: Path = LAB_ROUTER) -> dict:
+    return json.loads(zenoh.Config.from_file(str(router)).get_json("access_control"))
 
 
 def _allowed(acl: dict, message: str, flow: str, key: str) -> set[str]:
@@ -93,23 +52,61 @@ GUARDED = {
     K.guidance(): {"apf"},
     K.estop(): {"apf", "operator"},
     f"{K.estop()}/release": {"operator"},
-    K.mission_control(): {"apf", "operator", "sim"},  # sim: the simulated lab's campaign is its own operator
+    K.mission_control(): {"apf", "operator"},
     K.chasers(): {"tracker"},
     K.observation("cam0"): {"vision"},
     K.status("d1"): {"gateway"},
     K.reply("d1"): {"gateway"},
-    K.clock(): {"sim"},
-    K.camera_frame("cam0"): {"sim"},
+    K.estop_ack("0"): {"gateway"},
+    K.clock(): set(),  # the simulated lab's: no role of a real lab drives the clock or the camera's frames
+    K.camera_frame("cam0"): set(),
 }
+SIM_GUARDED = {K.mission_control(): {"sim"}, K.clock(): {"sim"}, K.camera_frame("cam0"): {"sim"}}
+"""What the simulated lab's router adds: its campaign is its own operator, and it drives clock and camera."""
 
 
 @pytest.mark.parametrize("key", sorted(GUARDED))
 def test_only_its_roles_put_on_a_guarded_key(key: str) -> None:
     assert _allowed(_acl(), "put", "ingress", key) == GUARDED[key]
+    assert _allowed(_acl(SIM_ROUTER), "put", "ingress", key) == GUARDED[key] | SIM_GUARDED.get(key, set())
 
 
 def test_only_the_apf_holds_the_guidance_token() -> None:
     assert _allowed(_acl(), "liveliness_token", "ingress", K.alive("apf", "0")) == {"apf"}
+    assert _allowed(_acl(SIM_ROUTER), "liveliness_token", "ingress", K.alive("apf", "0")) == {"apf"}
+
+
+def test_the_recorder_reads_everything_and_puts_nothing_but_its_own_health() -> None:
+    acl = _acl()
+    for key in [*GUARDED, K.everything(), K.health("apf", "0")]:
+        assert "recorder" in _allowed(acl, "declare_subscriber", "ingress", key)
+        assert "recorder" in _allowed(acl, "put", "egress", key)
+        assert "recorder" not in _allowed(acl, "put", "ingress", key)
+    for service in ("recorder", "view"):
+        assert "recorder" in _allowed(acl, "put", "ingress", K.health(service, "0"))
+        assert "recorder" in _allowed(acl, "liveliness_token", "ingress", K.alive(service, "0"))
+    assert "recorder" not in _allowed(acl, "liveliness_token", "ingress", K.alive("apf", "0"))
+
+
+def test_the_sim_role_is_only_on_the_simulated_labs_router() -> None:
+    lab, sim = _acl(), _acl(SIM_ROUTER)
+    assert not [s for s in lab["subjects"] if set(s["cert_common_names"]) & set(SIM_ROLES)]
+    assert {cn for s in sim["subjects"] for cn in s["cert_common_names"]} == set(ALL_ROLES) - {"router"}
+    assert {cn for s in lab["subjects"] for cn in s["cert_common_names"]} == set(ROLES) - {"router"}
+
+    # Beside the sim role's own entries the two routers are one: nothing else may drift apart.
+    def without_sim(acl: dict) -> dict:
+        policies = [p for p in acl["policies"] if not set(p["subjects"]) & set(SIM_ROLES)]
+        sim_rules = {r for p in acl["policies"] if set(p["subjects"]) & set(SIM_ROLES) for r in p["rules"]}
+        kept = {r for p in policies for r in p["rules"]}
+        rules = [r for r in acl["rules"] if r["id"] in kept or r["id"] not in sim_rules]
+        subjects = [s for s in acl["subjects"] if s["id"] not in SIM_ROLES]
+        return {**acl, "rules": rules, "subjects": subjects, "policies": policies}
+
+    assert without_sim(sim) == lab
+    lab_conf = json.loads(str(zenoh.Config.from_file(str(LAB_ROUTER))))
+    sim_conf = json.loads(str(zenoh.Config.from_file(str(SIM_ROUTER))))
+    assert {**sim_conf, "access_control": None} == {**lab_conf, "access_control": None}
 
 
 # What each role's service does today (names as in the services: tracker_bridge, tello_gateway).
@@ -123,14 +120,21 @@ SERVICES = {
         [],
     ),
     "gateway": ("tello_gateway", [K.status("d1"), K.reply("d1")], [K.command("*"), K.estop(), K.clock()], ["apf"]),
-    "operator": ("operator", [K.mission_control(), K.estop()], [K.events()], ["tello_gateway"]),
+    # The operator's pre-flight checks read the drones' and the tracker's state.
+    "operator": (
+        "operator",
+        [K.mission_control(), K.estop(), K.estop_release()],
+        [K.events(), K.estop_ack("*"), K.status("*"), K.reply("*"), K.chasers()],
+        ["tello_gateway", "*"],
+    ),
+    "recorder": ("recorder", [], [K.everything()], ["*"]),
     "sim": ("sim", [K.clock(), K.camera_frame("cam0"), K.mission_control()], [K.everything()], ["*"]),
 }
 
 
 @pytest.mark.parametrize("role", sorted(SERVICES))
 def test_every_role_can_do_what_its_service_does(role: str) -> None:
-    acl = _acl()
+    acl = _acl(SIM_ROUTER if role in SIM_ROLES else LAB_ROUTER)
     service, puts, reads, watches = SERVICES[role]
     for key in [*puts, K.health(service, "0")]:
         assert role in _allowed(acl, "put", "ingress", key), f"{role} cannot put {key}"
@@ -155,19 +159,24 @@ def test_each_client_file_presents_its_own_role_over_mutual_tls(role: str) -> No
     assert tls["connect_certificate"] == f"/etc/marvin/certs/{role}.pem"
     assert tls["connect_private_key"] == f"/etc/marvin/certs/{role}-key.pem"
     assert tls["root_ca_certificate"] == "/etc/marvin/certs/ca.pem"
+    assert tls["close_link_on_expiration"] is True
 
 
-def test_the_secure_router_listens_on_tls_only() -> None:
-    conf = zenoh.Config.from_file(str(DEPLOY / "router.json5"))
+@pytest.mark.parametrize("router", [LAB_ROUTER, SIM_ROUTER], ids=lambda p: p.stem)
+def test_the_secure_router_listens_on_tls_only_and_trusts_the_live_certificates_only(router: Path) -> None:
+    conf = zenoh.Config.from_file(str(router))
     assert all(e.startswith("tls/") for e in json.loads(conf.get_json("listen/endpoints")))
-    assert json.loads(conf.get_json("transport/link/tls/enable_mtls")) is True
+    tls = json.loads(conf.get_json("transport/link/tls"))
+    assert tls["enable_mtls"] is True and tls["close_link_on_expiration"] is True
+    # `marvin certs`' trusted.pem: the issuers of the certificates neither revoked nor expired, not the CA.
+    assert tls["root_ca_certificate"] == "/etc/marvin/certs/trusted.pem"
 
 
 def test_router_secure_refuses_a_plain_listener_and_missing_certificates(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     assert main(["router", "--secure", str(tmp_path)]) == 2
-    assert "missing ca.pem, router.pem, router-key.pem" in capsys.readouterr().err
-    assert main(["certs", "--out", str(tmp_path)]) == 0
+    assert "missing trusted.pem, router.pem, router-key.pem" in capsys.readouterr().err
+    assert main(["certs", "init", "--ca", str(tmp_path)]) == 0
     assert main(["router", "--secure", str(tmp_path), "--listen", "tls/127.0.0.1:7447,tcp/127.0.0.1:7448"]) == 2
     assert "tls/ endpoints only" in capsys.readouterr().err
