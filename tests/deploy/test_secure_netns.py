@@ -136,14 +136,16 @@ session.close()
 
 
 class Peer:
-    """One peer process; `events` fills as it prints."""
+    """One peer process (PEER, or another `script` that prints JSON lines); `events` fills as it prints."""
 
-    def __init__(self, argv_prefix: list[str], env: dict[str, str], plan: dict[str, Any], log: Path) -> None:
+    def __init__(
+        self, argv_prefix: list[str], env: dict[str, str], plan: dict[str, Any], log: Path, script: str = PEER
+    ) -> None:
         self.events: list[dict[str, Any]] = []
         self._changed = threading.Condition()
         self._log = open(log, "wb")  # noqa: SIM115 - closed in close()
         self.process = subprocess.Popen(
-            [*argv_prefix, sys.executable, "-c", PEER, json.dumps(plan)],
+            [*argv_prefix, sys.executable, "-c", script, json.dumps(plan)],
             env={**os.environ, **env, "PYTHONPATH": _pythonpath(), "PYTHONUNBUFFERED": "1"},
             stdin=subprocess.PIPE,
             stdout=subprocess.PIPE,
