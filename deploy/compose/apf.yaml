@@ -8,7 +8,11 @@ services:
   apf:
     extends: {file: base.yaml, service: apf}
     environment:
-      MARVIN_ZENOH_CONNECT: ${ROUTER_ENDPOINT:?set ROUTER_ENDPOINT to the router board, e.g. tcp/10.0.0.10:7447}
+      MARVIN_ZENOH_CONNECT: ${ROUTER_ENDPOINT:?set ROUTER_ENDPOINT to the router board, e.g. tls/10.0.0.10:7447}
+      # The secure profile unless the lab opts out (INSECURE_BUS_REASON, boards.env): then this file is
+      # ignored, the bus is plain TCP and the service logs a warning with the reason at every start.
+      MARVIN_ZENOH_CONFIG: /etc/marvin/zenoh/apf.json5
+      MARVIN_ZENOH_INSECURE_REASON: ${INSECURE_BUS_REASON:-}
       MARVIN_CLOCK: ${MARVIN_CLOCK:-wall}
 
 volumes:

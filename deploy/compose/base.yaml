@@ -31,8 +31,8 @@ x-service: &service
 services:
   router:
     image: eclipse/zenoh:1.10.2
-    # Plain TCP, for a closed lab network; secure-router.yaml is the same router with mutual TLS and
-    # access control.
+    # Plain TCP: the development stack's (compose.yaml), on one host. The lab's router board runs
+    # secure-router below (deploy/compose/router.yaml).
     command: ["--cfg", "scouting/multicast/enabled:false"]
     ports:
       - "7447:7447"  # Zenoh, the only port anything uses
@@ -47,7 +47,6 @@ services:
       <<: *healthcheck
       test: ["CMD", "marvin", "health", "vision", "--timeout", "5"]
     environment:
-      MARVIN_ZENOH_CONFIG: ${ZENOH_CONFIG:-}
       MARVIN_INSTANCE: cam0
       MARVIN_CAMERA_ID: cam0
     # The RealSense camera is a USB device of the vision board.
@@ -55,8 +54,8 @@ services:
     devices:
       - /dev/bus/usb:/dev/bus/usb
     volumes:
-      # The secure profile (docs/lab.md): every role's Zenoh file, and this board's certificates (the
-      # role's ROLE.pem, ROLE-key.pem and ca.pem from `marvin certs`); read only with ZENOH_CONFIG set.
+      # The secure profile (docs/lab.md), which the board files select: every role's Zenoh file, and this
+      # board's three files from `marvin certs export ROLE` (ca.pem, ROLE.pem, ROLE-key.pem).
       - ../zenoh:/etc/marvin/zenoh:ro
       - ${MARVIN_CERTS_DIR:-/etc/marvin/certs}:/etc/marvin/certs:ro
 
@@ -68,7 +67,6 @@ services:
       <<: *healthcheck
       test: ["CMD", "marvin", "health", "tracker_bridge", "--timeout", "5"]
     environment:
-      MARVIN_ZENOH_CONFIG: ${ZENOH_CONFIG:-}
       MARVIN_INSTANCE: "0"
       MARVIN_DECIMATION: "2"
       MARVIN_TRACK_CONFIRM_FRAMES: "600"
@@ -78,8 +76,8 @@ services:
     # router is reached by address.
     network_mode: host
     volumes:
-      # The secure profile (docs/lab.md): every role's Zenoh file, and this board's certificates (the
-      # role's ROLE.pem, ROLE-key.pem and ca.pem from `marvin certs`); read only with ZENOH_CONFIG set.
+      # The secure profile (docs/lab.md), which the board files select: every role's Zenoh file, and this
+      # board's three files from `marvin certs export ROLE` (ca.pem, ROLE.pem, ROLE-key.pem).
       - ../zenoh:/etc/marvin/zenoh:ro
       - ${MARVIN_CERTS_DIR:-/etc/marvin/certs}:/etc/marvin/certs:ro
 
@@ -91,7 +89,6 @@ services:
       <<: *healthcheck
       test: ["CMD", "marvin", "health", "apf", "--timeout", "5"]
     environment:
-      MARVIN_ZENOH_CONFIG: ${ZENOH_CONFIG:-}
       MARVIN_INSTANCE: "0"
       MARVIN_CHASER_IDS: d1,d2,d3
       MARVIN_PLOT_DIR: /var/lib/marvin/plots
@@ -99,8 +96,8 @@ services:
       # so it outlives the container compose replaces.
       MARVIN_CHECKPOINT_DIR: /var/lib/marvin/state
     volumes:
-      # The secure profile (docs/lab.md): every role's Zenoh file, and this board's certificates (the
-      # role's ROLE.pem, ROLE-key.pem and ca.pem from `marvin certs`); read only with ZENOH_CONFIG set.
+      # The secure profile (docs/lab.md), which the board files select: every role's Zenoh file, and this
+      # board's three files from `marvin certs export ROLE` (ca.pem, ROLE.pem, ROLE-key.pem).
       - ../zenoh:/etc/marvin/zenoh:ro
       - ${MARVIN_CERTS_DIR:-/etc/marvin/certs}:/etc/marvin/certs:ro
       - plots:/var/lib/marvin/plots
@@ -114,7 +111,6 @@ services:
       <<: *healthcheck
       test: ["CMD", "marvin", "health", "tello_gateway", "--timeout", "5"]
     environment:
-      MARVIN_ZENOH_CONFIG: ${ZENOH_CONFIG:-}
       MARVIN_INSTANCE: "0"
     # The drones answer on UDP 8889 and push state to port 8890 of the sender's address.
     network_mode: host
@@ -123,8 +119,8 @@ services:
   # of the hardware: only the development stack runs it (compose.yaml gives its command), on the host's
   # network beside the gateway and the bridge. A campaign run ends; nothing restarts it.
     volumes:
-      # The secure profile (docs/lab.md): every role's Zenoh file, and this board's certificates (the
-      # role's ROLE.pem, ROLE-key.pem and ca.pem from `marvin certs`); read only with ZENOH_CONFIG set.
+      # The secure profile (docs/lab.md), which the board files select: every role's Zenoh file, and this
+      # board's three files from `marvin certs export ROLE` (ca.pem, ROLE.pem, ROLE-key.pem).
       - ../zenoh:/etc/marvin/zenoh:ro
       - ${MARVIN_CERTS_DIR:-/etc/marvin/certs}:/etc/marvin/certs:ro
 
@@ -139,6 +135,8 @@ services:
       - runs:/var/lib/marvin/runs
 
   secure-router:
+    # Mutual TLS and access control by certificate (deploy/zenoh/router.json5), with the router board's
+    # trusted.pem, router.pem and router-key.pem from `marvin certs export router`.
     image: eclipse/zenoh:1.10.2
     command: ["-c", "/etc/marvin/zenoh/router.json5"]
     ports:

@@ -7,7 +7,11 @@ services:
   tello-gateway:
     extends: {file: base.yaml, service: tello-gateway}
     environment:
-      MARVIN_ZENOH_CONNECT: ${ROUTER_ENDPOINT:?set ROUTER_ENDPOINT to the router board, e.g. tcp/10.0.0.10:7447}
+      MARVIN_ZENOH_CONNECT: ${ROUTER_ENDPOINT:?set ROUTER_ENDPOINT to the router board, e.g. tls/10.0.0.10:7447}
+      # The secure profile unless the lab opts out (INSECURE_BUS_REASON, boards.env): then this file is
+      # ignored, the bus is plain TCP and the service logs a warning with the reason at every start.
+      MARVIN_ZENOH_CONFIG: /etc/marvin/zenoh/gateway.json5
+      MARVIN_ZENOH_INSECURE_REASON: ${INSECURE_BUS_REASON:-}
       MARVIN_CLOCK: ${MARVIN_CLOCK:-wall}
       MARVIN_DRONES: ${TELLO_DRONES:?set TELLO_DRONES to id=address for each drone, e.g. d1=192.168.10.11,d2=192.168.10.12}
       MARVIN_LISTEN_HOST: ${TELLO_LISTEN_HOST:-0.0.0.0}

@@ -7,7 +7,11 @@ services:
   tracker-bridge:
     extends: {file: base.yaml, service: tracker-bridge}
     environment:
-      MARVIN_ZENOH_CONNECT: ${ROUTER_ENDPOINT:?set ROUTER_ENDPOINT to the router board, e.g. tcp/10.0.0.10:7447}
+      MARVIN_ZENOH_CONNECT: ${ROUTER_ENDPOINT:?set ROUTER_ENDPOINT to the router board, e.g. tls/10.0.0.10:7447}
+      # The secure profile unless the lab opts out (INSECURE_BUS_REASON, boards.env): then this file is
+      # ignored, the bus is plain TCP and the service logs a warning with the reason at every start.
+      MARVIN_ZENOH_CONFIG: /etc/marvin/zenoh/tracker.json5
+      MARVIN_ZENOH_INSECURE_REASON: ${INSECURE_BUS_REASON:-}
       MARVIN_CLOCK: ${MARVIN_CLOCK:-wall}
       MARVIN_SERVER_ADDRESS: ${MOTIVE_ADDRESS:?set MOTIVE_ADDRESS to the Motive PC's address on the lab LAN}
       MARVIN_LOCAL_ADDRESS: ${MOTIVE_LOCAL_ADDRESS:-0.0.0.0}

@@ -41,7 +41,12 @@ def zenoh_config(config: RuntimeConfig) -> zenoh.Config:
     top of it only the settings given explicitly (TOML, env, flag) or changed in code, so a TLS client file
     saying `mode: "client"` stays a client whatever the defaults say."""
     settings = config.zenoh
-    if not settings.config:
+    if settings.insecure_reason:
+        log.warning(
+            "plain bus, not the secure profile: any host on the lab network can command the drones (opted out: %s)",
+            settings.insecure_reason,
+        )
+    if not settings.config or settings.insecure_reason:
         conf = zenoh.Config()
         chosen = {"mode", "connect", "listen", "multicast_scouting", "lease_ms"}
     else:

@@ -62,6 +62,9 @@ class ZenohSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fi
     """Find peers and routers by UDP multicast; off behind a router on a lab network."""
     config: str = ""
     """Optional Zenoh JSON5 config file (TLS, access control, ...); the base the other settings override."""
+    insecure_reason: str = ""
+    """Why a lab board opted out of the secure profile (deploy/compose: INSECURE_BUS_REASON); set, the
+    session ignores `config` and speaks plain TCP, and every start logs a warning naming the reason."""
     lease_ms: Annotated[int, Meta(ge=200, le=60000)] = 2000
     """Liveliness lease: a frozen board is noticed within about this long."""
 

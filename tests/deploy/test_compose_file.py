@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import zenoh
 
 from services.cli import SUBCOMMANDS
 from sim.camera.geometry import recommended_pose
@@ -38,14 +39,13 @@ if compose_binary() is None:
 
 # Test values for the board files' variables; none is the simulator's.
 BOARD_VARIABLES = {
-    "ROUTER_ENDPOINT": "tcp/10.9.8.7:7447",
+    "ROUTER_ENDPOINT": "tls/10.9.8.7:7447",
     "CAMERA_EXTRINSICS": "[[1,0,0,0.5],[0,1,0,0],[0,0,1,0.25],[0,0,0,1]]",
     "MOTIVE_ADDRESS": "10.9.8.2",
     "TELLO_DRONES": "d1=10.9.8.11,d2=10.9.8.12",
 }
 REQUIRED = {
     "router": set(),
-    "secure-router": set(),
     "vision": {"ROUTER_ENDPOINT", "CAMERA_EXTRINSICS"},
     "tracker": {"ROUTER_ENDPOINT", "MOTIVE_ADDRESS"},
     "apf": {"ROUTER_ENDPOINT"},
@@ -128,10 +128,10 @@ def test_router_and_the_four_services_are_there() -> None:
     assert four <= {s.command[0] for s in dev.values() if s.command}
     assert sorted(s.command[0] for stack in BOARDS for s in _project(stack)) == sorted(four)
     routers = [s.name for stack in BOARDS for s in stack.services() if s not in _project(stack)]
-    assert sorted(routers) == ["router", "secure-router"]
+    assert sorted(routers) == ["router"]
 
 
-ROUTER_BOARDS = ("router", "secure-router")
+ROUTER_BOARDS = ("router",)
 
 
 @pytest.mark.parametrize("stack", [s for s in BOARDS if s.path.stem not in ROUTER_BOARDS], ids=lambda s: s.name)
@@ -203,7 +203,8 @@ def test_services_use_the_router_without_scouting(stack: Stack, service: Compose
     env = service.environment
     assert env.get("MARVIN_ZENOH_MODE") == "client"
     assert env.get("MARVIN_ZENOH_MULTICAST_SCOUTING") == "false"
-    assert env.get("MARVIN_ZENOH_CONNECT", "").startswith("tcp/")
+    # The development stack dials its router in plain TCP on one host; a lab's boards over TLS.
+    assert env.get("MARVIN_ZENOH_CONNECT", "").startswith("tls/" if stack.board else "tcp/")
 
 
 @pytest.mark.parametrize("service", [s for s in _project(STACKS[1]) if s.build_extra], ids=lambda s: s.name)
@@ -265,7 +266,7 @@ def test_every_service_limits_its_logs(stack: Stack, service: ComposeService) ->
 @pytest.mark.parametrize("stack", STACKS, ids=[s.name for s in STACKS])
 def test_only_the_router_publishes_a_port_and_only_zenohs(stack: Stack) -> None:
     published = {s.name: s.published_ports for s in stack.services() if s.published_ports}
-    assert published in ({}, {"router": ["7447"]}, {"secure-router": ["7447"]}), f"{stack.name} publishes {published}"
+    assert published in ({}, {"router": ["7447"]}), f"{stack.name} publishes {published}"
 
 
 def test_the_example_lists_every_variable_the_board_files_read() -> None:
@@ -298,18 +299,34 @@ def test_the_image_makes_every_volume_path_and_gives_it_to_its_user_before_switc
             assert path in made.split(), f"{service.name}: {path} would be a root-owned volume"
 
 
-def test_the_secure_router_runs_the_shipped_config_and_each_board_can_name_its_role_file() -> None:
-    """The secure profile in compose: the router board serves deploy/zenoh/router.json5 (mutual TLS, access
-    control) with the certificates mounted where that file names them; every other board passes its role's
-    client file through `zenoh.config` when ZENOH_CONFIG is set, and none when it is not."""
-    (router,) = Stack("secure-router", BOARD_DIR / "secure-router.yaml").services()
+BOARD_ROLES = {"vision": "vision", "tracker": "tracker", "apf": "apf", "gateway": "gateway"}
+"""Board file -> the role whose certificate and Zenoh client file it uses."""
+
+
+def test_every_lab_board_is_on_the_secure_profile_by_default() -> None:
+    """The router board serves deploy/zenoh/router.json5 (mutual TLS, access control) with the certificates
+    mounted where that file names them; every other board passes its role's client file through
+    `zenoh.config` with no reason to ignore it. The development stack stays plain."""
+    (router,) = Stack("router", BOARD_DIR / "router.yaml").services()
     assert router.command == ["-c", "/etc/marvin/zenoh/router.json5"]
     shipped = (ROOT / "deploy" / "zenoh" / "router.json5").read_text()
     assert "/etc/marvin/certs/router.pem" in shipped and "enable_mtls" in shipped
-    for stem, role in (("vision", "vision"), ("tracker", "tracker"), ("apf", "apf"), ("gateway", "gateway")):
-        plain = _board(stem, **BOARD_VARIABLES)
-        assert plain.environment.get("MARVIN_ZENOH_CONFIG", "") == ""
-        role_file = f"/etc/marvin/zenoh/{role}.json5"
-        secure = _board(stem, **BOARD_VARIABLES, ZENOH_CONFIG=role_file)
-        assert secure.environment["MARVIN_ZENOH_CONFIG"] == role_file
+    for stem, role in BOARD_ROLES.items():
+        board = _board(stem, **BOARD_VARIABLES)
+        assert board.environment["MARVIN_ZENOH_CONFIG"] == f"/etc/marvin/zenoh/{role}.json5"
+        assert board.environment["MARVIN_ZENOH_INSECURE_REASON"] == ""
         assert (ROOT / "deploy" / "zenoh" / f"{role}.json5").is_file()
+    for service in _project(STACKS[1]):
+        assert not service.environment.get("MARVIN_ZENOH_CONFIG"), f"dev {service.name} is not plain"
+
+
+def test_opting_out_of_the_secure_profile_takes_a_reason_that_every_board_gets() -> None:
+    reason = "closed lab network, no guests"
+    (router,) = Stack("router", BOARD_DIR / "router.yaml", variables={"INSECURE_BUS_REASON": reason}).services()
+    assert router.command == ["-c", "/etc/marvin/zenoh/plain-router.json5"]
+    plain = zenoh.Config.from_file(str(ROOT / "deploy" / "zenoh" / "plain-router.json5"))
+    assert json.loads(plain.get_json("listen/endpoints")) == ["tcp/0.0.0.0:7447"]
+    for stem in BOARD_ROLES:
+        plain_lab = {**BOARD_VARIABLES, "ROUTER_ENDPOINT": "tcp/10.9.8.7:7447", "INSECURE_BUS_REASON": reason}
+        board = _board(stem, **plain_lab)
+        assert board.environment["MARVIN_ZENOH_INSECURE_REASON"] == reason

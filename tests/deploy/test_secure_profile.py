@@ -180,3 +180,24 @@ def test_router_secure_refuses_a_plain_listener_and_missing_certificates(
     assert main(["certs", "init", "--ca", str(tmp_path)]) == 0
     assert main(["router", "--secure", str(tmp_path), "--listen", "tls/127.0.0.1:7447,tcp/127.0.0.1:7448"]) == 2
     assert "tls/ endpoints only" in capsys.readouterr().err
+
+
+def test_a_board_that_opts_out_of_the_secure_profile_is_plain_and_says_why_at_every_start(
+    caplog: pytest.LogCaptureFixture,
+) -> None:
+    from services.common.bus import zenoh_config
+    from services.common.config import RuntimeConfig, load_config
+
+    board = {"MARVIN_ZENOH_CONFIG": str(DEPLOY / "apf.json5"), "MARVIN_ZENOH_CONNECT": "tls/10.0.0.10:7447"}
+    with caplog.at_level("WARNING", logger="marvin.bus"):
+        secure = zenoh_config(load_config(RuntimeConfig, [], board))
+    assert json.loads(secure.get_json("transport/link/tls/enable_mtls")) is True
+    assert not caplog.records
+    opted_out = {**board, "MARVIN_ZENOH_CONNECT": "tcp/10.0.0.10:7447", "MARVIN_ZENOH_INSECURE_REASON": "closed lab"}
+    for _start in range(2):
+        with caplog.at_level("WARNING", logger="marvin.bus"):
+            plain = zenoh_config(load_config(RuntimeConfig, [], opted_out))
+        assert json.loads(plain.get_json("transport/link/tls/enable_mtls")) is None
+        assert json.loads(plain.get_json("connect/endpoints")) == ["tcp/10.0.0.10:7447"]
+    warnings = [r.getMessage() for r in caplog.records if r.levelname == "WARNING"]
+    assert len(warnings) == 2 and all("plain bus" in w and "closed lab" in w for w in warnings)
