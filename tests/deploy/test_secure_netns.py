@@ -28,7 +28,9 @@ import pytest
 
 pytest.importorskip("cryptography", reason="the secure profile's certificates need the `certs` extra")
 
-from services.certs import ROLES, SIM_ROLES, CertificateAuthority, LabCA, write_files
+from cryptography import x509
+
+from services.certs import CERTIFICATE_VALIDITY, ROLES, SIM_ROLES, CertificateAuthority, LabCA, write_files
 from tests.deploy.compose import ROOT
 from tools.netns import NetLab, unavailable
 
@@ -409,6 +411,53 @@ def test_a_subscriber_that_comes_later_gets_the_apf_commands(lab: SecureLab) -> 
     assert late.wait_for(lambda e: e.get("payload") == "apf-stream")["key"] == f"{LAB}/apf/cmd/d2"
     late.close()
     apf.close()
+
+
+EXPIRY_NET = "10.77.47"
+EXPIRY_LIFE = datetime.timedelta(seconds=30)
+"""How long the short-lived certificate has left when it is issued: time to start a router and open a link."""
+
+
+@pytest.mark.slow
+def test_a_link_ends_when_its_certificate_expires(tmp_path: Path) -> None:
+    """close_link_on_expiration, as every file of the profile sets it: a link open when its certificate
+    expires is closed then, and the expired certificate opens no new one."""
+    reason = unavailable()
+    if reason is not None:
+        pytest.skip(reason)
+    certs = make_certs(tmp_path / "certs", [f"{EXPIRY_NET}.10"])
+    # Issued as if 90 days ago, less EXPIRY_LIFE: valid from then until EXPIRY_LIFE from now.
+    ends = datetime.datetime.now(datetime.UTC) + EXPIRY_LIFE
+    CertificateAuthority.open(certs).issue("tracker", ends - CERTIFICATE_VALIDITY)
+    expires = x509.load_pem_x509_certificates((certs / "tracker.pem").read_bytes())[0].not_valid_after_utc
+    endpoint = f"tls/{EXPIRY_NET}.10:7447"
+    hosts = {"router": [f"{EXPIRY_NET}.10"], "desk": [f"{EXPIRY_NET}.40"]}
+    with NetLab(hosts) as net:
+        router = start_router(net.exec_prefix("router"), certs, endpoint, tmp_path / "router.log")
+        peers: list[Peer] = []
+        try:
+
+            def peer(role: str, plan: dict[str, Any]) -> Peer:
+                config = client_file(role, certs, tmp_path / "zenoh")
+                made = Peer(net.exec_prefix("desk"), client_env(config, endpoint), plan, tmp_path / f"{role}.log")
+                peers.append(made)
+                return made
+
+            watcher = peer("recorder", {"watch": [f"{LAB}/alive/**"]})
+            tracker = peer("tracker", {"tokens": [f"{LAB}/alive/tracker_bridge/0"]})
+            assert tracker.wait_for(lambda e: "open" in e)["open"] == "ok", tracker.events
+            token = f"{LAB}/alive/tracker_bridge/0"
+            watcher.wait_for(lambda e: e.get("alive") == token and e["put"])
+            assert datetime.datetime.now(datetime.UTC) < expires, "the link opened too late to see it expire"
+            left_s = (expires - datetime.datetime.now(datetime.UTC)).total_seconds()
+            watcher.wait_for(lambda e: e.get("alive") == token and not e["put"], timeout_s=left_s + 20)
+            assert datetime.datetime.now(datetime.UTC) >= expires, "the link ended before its certificate expired"
+            late = peer("tracker", {"tokens": [token]})
+            assert late.wait_for(lambda e: "open" in e)["open"] == "failed", late.events
+        finally:
+            for made in peers:
+                made.close()
+            stop(router)
 
 
 CAMPAIGN_NET = "10.77.44"
