@@ -1,8 +1,9 @@
 """The fuzz goal on the secure profile, in network namespaces: from a client of each role, FUZZ_PUTS malformed
 puts on every key the role may put (tools/bus_fuzz.py; every payload refused by its key's schema), while the
 four services run on their boards against simulated drones. What must hold: every service alive and its
-liveliness token never dropped, each service counting the malformed messages it was given as bad, and
-not one `takeoff` or `emergency` reaching a drone.
+liveliness token never dropped, each service accounting for every malformed message it was given (refused
+as bad, or evicted unread from a full queue; none reaching a handler), and not one `takeoff` or
+`emergency` reaching a drone, none of them flying.
 
 The drones are the simulated lab's Tello simulator on their own host, recording every SDK verb that reaches
 them; the services run as their boards run them (the console scripts, deploy/zenoh's client files)."""
