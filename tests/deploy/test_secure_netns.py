@@ -3,11 +3,11 @@ into a folder, deploy/zenoh's files with that folder in place of /etc/marvin/cer
 gives), `marvin router --secure` on its own host, and peers on other hosts that open their session the way
 every service does (the zenoh_* settings through services.common.bus).
 
-What must hold: a peer without a lab certificate delivers nothing; a vision peer can neither command a
-drone, nor e-stop, nor pose as the guidance; an operator's e-stop and its release reach the gateway; the
-apf's commands and its liveliness token do. Absence is shown by order, not by waiting: each peer puts its
-forbidden messages first and then one it may put, on the same link; once the observer has that last one,
-anything the router let through before it would have arrived.
+What must hold: a peer without a lab certificate, or with a revoked one, delivers nothing; a vision peer
+can neither command a drone, nor e-stop, nor pose as the guidance; an operator's e-stop and its release
+reach the gateway; the apf's commands and its liveliness token do. Absence is shown by order, not by
+waiting: each peer puts its forbidden messages first and then one it may put, on the same link; once the
+observer has that last one, anything the router let through before it would have arrived.
 """
 
 from __future__ import annotations
@@ -28,7 +28,9 @@ import pytest
 
 pytest.importorskip("cryptography", reason="the secure profile's certificates need the `certs` extra")
 
-from services.certs import LabCA, lab_files, write_files
+from cryptography import x509
+
+from services.certs import CERTIFICATE_VALIDITY, ROLES, SIM_ROLES, CertificateAuthority, LabCA, write_files
 from tests.deploy.compose import ROOT
 from tools.netns import NetLab, unavailable
 
@@ -40,15 +42,27 @@ def _pythonpath() -> str:
     return os.pathsep.join([str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])])
 
 
-def make_certs(out: Path, router_hosts: list[str]) -> Path:
-    write_files(out, lab_files(datetime.datetime.now(datetime.UTC), router_hosts), force=False)
+def make_certs(out: Path, router_hosts: list[str], sim: bool = False) -> Path:
+    """`marvin certs init` into `out`: the CA folder holds every board's files (the router's trusted.pem,
+    every client's ca.pem), so one folder serves every host of a test."""
+    roles = ROLES + (SIM_ROLES if sim else ())
+    CertificateAuthority.init(out, datetime.datetime.now(datetime.UTC), router_hosts, roles)
+    return out
+
+
+def keep_files(out: Path, certs: Path, role: str) -> Path:
+    """A copy of the role's client files as they are now: what a board (or a thief) still holds after
+    the CA re-issues or revokes its certificate."""
+    files = {name: ((certs / name).read_bytes(), 0o600) for name in ("ca.pem", f"{role}.pem", f"{role}-key.pem")}
+    write_files(out, {Path(name): content for name, content in files.items()}, force=False)
     return out
 
 
 def rogue_certs(out: Path, lab: Path, role: str) -> Path:
     """A certificate whose CN is `role` from a CA of its own, beside the lab's (public) ca.pem: what anyone
     on the network can make. The router must refuse it."""
-    issued = LabCA(datetime.datetime.now(datetime.UTC)).issue(role)
+    now = datetime.datetime.now(datetime.UTC)
+    issued = LabCA.create(now).issue(role, now)
     files = {
         Path("ca.pem"): ((lab / "ca.pem").read_bytes(), 0o644),
         Path(f"{role}.pem"): (issued.certificate, 0o644),
@@ -124,14 +138,16 @@ session.close()
 
 
 class Peer:
-    """One peer process; `events` fills as it prints."""
+    """One peer process (PEER, or another `script` that prints JSON lines); `events` fills as it prints."""
 
-    def __init__(self, argv_prefix: list[str], env: dict[str, str], plan: dict[str, Any], log: Path) -> None:
+    def __init__(
+        self, argv_prefix: list[str], env: dict[str, str], plan: dict[str, Any], log: Path, script: str = PEER
+    ) -> None:
         self.events: list[dict[str, Any]] = []
         self._changed = threading.Condition()
         self._log = open(log, "wb")  # noqa: SIM115 - closed in close()
         self.process = subprocess.Popen(
-            [*argv_prefix, sys.executable, "-c", PEER, json.dumps(plan)],
+            [*argv_prefix, sys.executable, "-c", script, json.dumps(plan)],
             env={**os.environ, **env, "PYTHONPATH": _pythonpath(), "PYTHONUNBUFFERED": "1"},
             stdin=subprocess.PIPE,
             stdout=subprocess.PIPE,
@@ -187,11 +203,14 @@ class Peer:
         self._log.close()
 
 
-def start_router(argv_prefix: list[str], certs: Path, listen: str, log: Path) -> subprocess.Popen[bytes]:
-    """`marvin router --secure`, returned once it says it listens."""
+def start_router(
+    argv_prefix: list[str], certs: Path, listen: str, log: Path, config: Path = DEPLOY / "router.json5"
+) -> subprocess.Popen[bytes]:
+    """`marvin router --secure` with `config` (the lab's router by default), returned once it says it listens."""
+    command = ["router", "--secure", str(certs), "--listen", listen, "--config", str(config)]
     with open(log, "wb") as handle:
         router = subprocess.Popen(
-            [*argv_prefix, sys.executable, "-m", "services.cli", "router", "--secure", str(certs), "--listen", listen],
+            [*argv_prefix, sys.executable, "-m", "services.cli", *command],
             env={**os.environ, "PYTHONPATH": _pythonpath(), "PYTHONUNBUFFERED": "1"},
             stdout=handle,
             stderr=subprocess.STDOUT,
@@ -230,7 +249,7 @@ class SecureLab:
     certs: Path
     configs: Path
     logs: Path
-    everything: Peer  # the sim role: may read every key of its lab, so it sees whatever the router lets through
+    everything: Peer  # the recorder role: reads every key of its lab, so it sees whatever the router lets through
     gateway: Peer  # the gateway role, subscribed as the gateway service is
     peers: list[Peer] = field(default_factory=list)
 
@@ -249,13 +268,22 @@ def lab(tmp_path_factory: pytest.TempPathFactory) -> Iterator[SecureLab]:
         pytest.skip(reason)
     root = tmp_path_factory.mktemp("secure")
     certs = make_certs(root / "certs", [f"{NET}.10"])
+    # A vision board's files before the CA revokes them (a stolen board), and a gateway's before its role is
+    # re-issued: the router, started after, trusts neither.
+    authority = CertificateAuthority.open(certs)
+    now = datetime.datetime.now(datetime.UTC)
+    keep_files(root / "stolen-vision", certs, "vision")
+    authority.revoke("vision", now)
+    authority.issue("vision", now)
+    keep_files(root / "superseded-gateway", certs, "gateway")
+    authority.issue("gateway", now)
     with NetLab(HOSTS) as net:
         router = start_router(net.exec_prefix("router"), certs, ROUTER, root / "router.log")
         lab = None
         try:
             configs = root / "zenoh"
             lab = SecureLab(net, certs, configs, root, None, None)  # type: ignore[arg-type]
-            lab.everything = lab.peer("sim", "sim", {"subscribe": [f"{LAB}/**"], "watch": [f"{LAB}/alive/**"]})
+            lab.everything = lab.peer("sim", "recorder", {"subscribe": [f"{LAB}/**"], "watch": [f"{LAB}/alive/**"]})
             lab.gateway = lab.peer(
                 "gateway",
                 "gateway",
@@ -298,6 +326,20 @@ def test_a_peer_without_a_lab_certificate_delivers_nothing(lab: SecureLab, tmp_p
     operator.close()
     assert "intruder" not in lab.everything.payloads()
     assert "intruder" not in lab.gateway.payloads()
+
+
+def test_a_revoked_or_superseded_certificate_is_refused_and_its_successor_is_not(lab: SecureLab) -> None:
+    forbidden = {"stolen-vision": "vision", "superseded-gateway": "gateway"}
+    for folder, role in forbidden.items():
+        old = client_file(role, lab.logs / folder, lab.logs / folder / "zenoh")
+        peer = lab.peer("desk", None, {"puts": [(f"{LAB}/health/{role}/old", "revoked")]}, client_env(old, ROUTER))
+        opened = peer.wait_for(lambda e: "open" in e)
+        assert opened["open"] == "failed", f"{folder}'s certificate opened a session: {peer.events}"
+    successor = lab.peer("desk", "vision", {"puts": [(f"{LAB}/vision/cam0/observation", "vision-reissued")]})
+    assert successor.wait_for(lambda e: "open" in e)["open"] == "ok", successor.events
+    _marker(lab, "vision-reissued")
+    assert "revoked" not in lab.everything.payloads()
+    successor.close()
 
 
 def test_a_vision_peer_cannot_command_a_drone_estop_or_pose_as_the_guidance(lab: SecureLab) -> None:
@@ -371,6 +413,53 @@ def test_a_subscriber_that_comes_later_gets_the_apf_commands(lab: SecureLab) -> 
     apf.close()
 
 
+EXPIRY_NET = "10.77.47"
+EXPIRY_LIFE = datetime.timedelta(seconds=30)
+"""How long the short-lived certificate has left when it is issued: time to start a router and open a link."""
+
+
+@pytest.mark.slow
+def test_a_link_ends_when_its_certificate_expires(tmp_path: Path) -> None:
+    """close_link_on_expiration, as every file of the profile sets it: a link open when its certificate
+    expires is closed then, and the expired certificate opens no new one."""
+    reason = unavailable()
+    if reason is not None:
+        pytest.skip(reason)
+    certs = make_certs(tmp_path / "certs", [f"{EXPIRY_NET}.10"])
+    # Issued as if 90 days ago, less EXPIRY_LIFE: valid from then until EXPIRY_LIFE from now.
+    ends = datetime.datetime.now(datetime.UTC) + EXPIRY_LIFE
+    CertificateAuthority.open(certs).issue("tracker", ends - CERTIFICATE_VALIDITY)
+    expires = x509.load_pem_x509_certificates((certs / "tracker.pem").read_bytes())[0].not_valid_after_utc
+    endpoint = f"tls/{EXPIRY_NET}.10:7447"
+    hosts = {"router": [f"{EXPIRY_NET}.10"], "desk": [f"{EXPIRY_NET}.40"]}
+    with NetLab(hosts) as net:
+        router = start_router(net.exec_prefix("router"), certs, endpoint, tmp_path / "router.log")
+        peers: list[Peer] = []
+        try:
+
+            def peer(role: str, plan: dict[str, Any]) -> Peer:
+                config = client_file(role, certs, tmp_path / "zenoh")
+                made = Peer(net.exec_prefix("desk"), client_env(config, endpoint), plan, tmp_path / f"{role}.log")
+                peers.append(made)
+                return made
+
+            watcher = peer("recorder", {"watch": [f"{LAB}/alive/**"]})
+            tracker = peer("tracker", {"tokens": [f"{LAB}/alive/tracker_bridge/0"]})
+            assert tracker.wait_for(lambda e: "open" in e)["open"] == "ok", tracker.events
+            token = f"{LAB}/alive/tracker_bridge/0"
+            watcher.wait_for(lambda e: e.get("alive") == token and e["put"])
+            assert datetime.datetime.now(datetime.UTC) < expires, "the link opened too late to see it expire"
+            left_s = (expires - datetime.datetime.now(datetime.UTC)).total_seconds()
+            watcher.wait_for(lambda e: e.get("alive") == token and not e["put"], timeout_s=left_s + 20)
+            assert datetime.datetime.now(datetime.UTC) >= expires, "the link ended before its certificate expired"
+            late = peer("tracker", {"tokens": [token]})
+            assert late.wait_for(lambda e: "open" in e)["open"] == "failed", late.events
+        finally:
+            for made in peers:
+                made.close()
+            stop(router)
+
+
 CAMPAIGN_NET = "10.77.44"
 CAMPAIGN_HOSTS = {
     "router": [f"{CAMPAIGN_NET}.10"],
@@ -429,13 +518,14 @@ def test_a_campaign_test_flies_end_to_end_on_the_secure_profile(tmp_path: Path) 
     reason = unavailable()
     if reason is not None:
         pytest.skip(reason)
-    certs = make_certs(tmp_path / "certs", [f"{CAMPAIGN_NET}.10"])
+    certs = make_certs(tmp_path / "certs", [f"{CAMPAIGN_NET}.10"], sim=True)
     router_endpoint = f"tls/{CAMPAIGN_NET}.10:7447"
     shared = {"MARVIN_LAB": "orion", "MARVIN_LOG_FORMAT": "json", "MARVIN_CLOCK": "bus", "MARVIN_INSTANCE": "0"}
     bin_dir = Path(sys.executable).parent
     processes: dict[str, subprocess.Popen[bytes]] = {}
     with NetLab(CAMPAIGN_HOSTS) as net:
-        router = start_router(net.exec_prefix("router"), certs, router_endpoint, tmp_path / "router.log")
+        sim_router = DEPLOY / "sim-router.json5"
+        router = start_router(net.exec_prefix("router"), certs, router_endpoint, tmp_path / "router.log", sim_router)
         try:
             for host, (command, settings) in _campaign_plan(tmp_path / "runs").items():
                 config = client_file(host, certs, tmp_path / "zenoh")
