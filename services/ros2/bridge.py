@@ -28,25 +28,37 @@ from schemas.vision import RgbdFrame
 from services.common.bus import zenoh_config
 from services.common.config import ConfigError, RuntimeConfig, load_config
 from services.common.service import install_signal_handlers
-from services.ros2.convert import TF_TOPIC, Converter, JpegEncoder, RosMessage
+from services.ros2.convert import Converter, JpegEncoder, RosMessage, offered_qos
 from services.ros2.rihs import rihs01
-from services.ros2.rmw_zenoh import NodeName, Qos, attachment, gid, topic_keyexpr
+from services.ros2.rmw_zenoh import (
+    BEST_EFFORT,
+    KEEP_ALL,
+    RELIABLE,
+    VOLATILE,
+    NodeName,
+    Qos,
+    attachment,
+    gid,
+    topic_keyexpr,
+)
 from services.ros2.typestore import typestore
 
 log = logging.getLogger("marvin.ros2")
 
 NODE_NAME = "marvin_bridge"
-TF_DEPTH = 100
-"""tf2's own publishers keep 100 transforms; every other topic keeps rclcpp's usual 10."""
-TOPIC_DEPTH = 10
 JPEG_QUALITY = 70
 """Colour frames are JPEG-encoded at this quality, as the campaign's recordings are."""
 
 
 @dataclass
-class _Publisher:
+class BridgePublisher:
+    """One topic's publisher as the ROS graph sees it: its Zenoh publisher, its liveliness token (key and
+    handle), the QoS that token offers and the GID every sample's attachment carries."""
+
     publisher: zenoh.Publisher
+    token_key: str
     token: zenoh.LivelinessToken
+    qos: Qos
     gid: bytes
     sequence: int = 0
 
@@ -63,15 +75,17 @@ class Ros2Bridge:
         namespace: str = "/",
         wall_ns: Callable[[], int] = time.time_ns,
         encode_jpeg: JpegEncoder | None = None,
+        qos_for: Callable[[str], Qos] = offered_qos,
     ) -> None:
         self._session = ros_session
         self._domain_id = domain_id
         self._store = typestore()
         self._converter = Converter(self._store, encode_jpeg)
         self._wall_ns = wall_ns
+        self._qos_for = qos_for
         self.node = NodeName(domain_id=domain_id, zid=str(ros_session.zid()), name=node_name, namespace=namespace)
         self._lock = threading.Lock()
-        self._publishers: dict[str, _Publisher] = {}
+        self._publishers: dict[str, BridgePublisher] = {}
         self._hashes: dict[str, str] = {}
         self._next_entity_id = self.node.node_id + 1
         self._node_token = ros_session.liveliness().declare_token(self.node.node_token())
@@ -97,6 +111,11 @@ class Ros2Bridge:
         except Exception:
             log.exception("bridging %s failed", sample.key_expr)
 
+    def publisher(self, topic: str) -> BridgePublisher | None:
+        """The publisher declared for `topic`, None before the topic's first message."""
+        with self._lock:
+            return self._publishers.get(topic)
+
     def publish(self, ros: RosMessage) -> None:
         payload = bytes(self._store.serialize_cdr(ros.message, ros.msgtype))
         with self._lock:
@@ -110,19 +129,21 @@ class Ros2Bridge:
             entry.publisher.put(payload, attachment=meta)
             self.published += 1
 
-    def _declare(self, ros: RosMessage) -> _Publisher:
+    def _declare(self, ros: RosMessage) -> BridgePublisher:
         type_hash = self.type_hash(ros.msgtype)
-        qos = Qos(depth=TF_DEPTH if ros.topic == TF_TOPIC else TOPIC_DEPTH)
+        qos = self._qos_for(ros.topic)
+        reliability, congestion_control = publisher_options(qos)
         entity_id = self._next_entity_id
         self._next_entity_id += 1
         token_key = self.node.publisher_token(entity_id, ros.topic, ros.msgtype, type_hash, qos)
         publisher = self._session.declare_publisher(
             topic_keyexpr(self._domain_id, ros.topic, ros.msgtype, type_hash),
-            congestion_control=zenoh.CongestionControl.DROP,
+            reliability=reliability,
+            congestion_control=congestion_control,
         )
         token = self._session.liveliness().declare_token(token_key)
         log.info("publishing %s (%s)", ros.topic, ros.msgtype)
-        return _Publisher(publisher, token, gid(token_key))
+        return BridgePublisher(publisher, token_key, token, qos, gid(token_key))
 
     def close(self) -> None:
         with self._lock:
@@ -133,6 +154,21 @@ class Ros2Bridge:
             entry.token.undeclare()
             entry.publisher.undeclare()
         self._node_token.undeclare()
+
+
+def publisher_options(qos: Qos) -> tuple[zenoh.Reliability, zenoh.CongestionControl]:
+    """The Zenoh reliability and congestion control rmw_zenoh declares a publisher of `qos` with: reliable
+    where the token says reliable, best-effort where it says best-effort; a reliable keep-all publisher
+    blocks on congestion, every other one drops. ValueError for a QoS the bridge cannot honour."""
+    if qos.durability != VOLATILE:
+        # rmw_zenoh serves transient-local from an advanced publisher's cache, which the bridge has not.
+        raise ValueError(f"Expected a volatile QoS, got durability {qos.durability}")
+    if qos.reliability == RELIABLE:
+        block = qos.history == KEEP_ALL
+        return zenoh.Reliability.RELIABLE, zenoh.CongestionControl.BLOCK if block else zenoh.CongestionControl.DROP
+    if qos.reliability == BEST_EFFORT:
+        return zenoh.Reliability.BEST_EFFORT, zenoh.CongestionControl.DROP
+    raise ValueError(f"Expected a reliable or best-effort QoS, got reliability {qos.reliability}")
 
 
 def jpeg_encoder(quality: int = JPEG_QUALITY) -> JpegEncoder | None:

@@ -39,6 +39,7 @@ from schemas.frames import WORLD_TO_APF, quaternion_xyzw
 from schemas.mission import GuidanceRecord, MissionEvent
 from schemas.tracker import ChaserStates, RigidBodyState
 from schemas.vision import Detection, RgbdFrame, TargetObservation
+from services.ros2.rmw_zenoh import Qos
 
 ROOT = "/marvin"
 TF_TOPIC = "/tf"
@@ -61,6 +62,17 @@ _MARKER_COLOURS = {  # namespace -> RGBA
     "ports": (0.2, 0.4, 1.0, 1.0),
     "centroid": (1.0, 1.0, 1.0, 1.0),
 }
+
+TF_DEPTH = 100
+"""tf2's own broadcasters keep 100 transforms; every other topic keeps rclcpp's usual 10."""
+TOPIC_DEPTH = 10
+
+
+def offered_qos(topic: str) -> Qos:
+    """The QoS a topic is offered with, live (the bridge's publishers and their tokens) and in exported bags:
+    reliable and volatile, as rclcpp's default publisher and tf2's broadcaster offer theirs."""
+    return Qos(depth=TF_DEPTH if topic == TF_TOPIC else TOPIC_DEPTH)
+
 
 JpegEncoder = Callable[[RgbdFrame], bytes | None]
 """Colour of a raw frame -> JPEG bytes (None: not encodable)."""

@@ -13,9 +13,20 @@ import zenoh
 
 from schemas.registry import encode
 from schemas.tracker import ChaserStates
-from services.ros2.bridge import Ros2Bridge, jpeg_encoder
+from services.ros2.bridge import Ros2Bridge, jpeg_encoder, publisher_options
+from services.ros2.convert import offered_qos
 from services.ros2.rihs import rihs01
-from services.ros2.rmw_zenoh import parse_attachment, topic_keyexpr
+from services.ros2.rmw_zenoh import (
+    BEST_EFFORT,
+    KEEP_ALL,
+    TRANSIENT_LOCAL,
+    Qos,
+    gid,
+    parse_attachment,
+    parse_qos_keyexpr,
+    qos_keyexpr,
+    topic_keyexpr,
+)
 from services.ros2.typestore import typestore
 from tests.ros2.messages import stream, wall_of
 from tests.waiting import wait_until
@@ -76,16 +87,27 @@ def test_bridge_puts_cdr_on_rmw_zenoh_keys_with_attachments_and_tokens(session: 
             stamp = array.header.stamp.sec * 1_000_000_000 + array.header.stamp.nanosec
             assert stamp == wall_of(state.header, max(b.mocap_stamp_ns for b in bodies))
             assert meta is not None
-            sequence, timestamp, gid = parse_attachment(meta)
-            assert (sequence, timestamp, len(gid)) == (number, WALL_NS, 16)
+            sequence, timestamp, _gid = parse_attachment(meta)
+            assert (sequence, timestamp) == (number, WALL_NS)
         zid = str(session.zid())
         assert f"@ros2_lv/{DOMAIN}/{zid}/0/0/NN/%/%/marvin_test" in tokens
         publisher = next(t for t in tokens if "/%marvin%chasers/" in t)
         assert publisher.startswith(f"@ros2_lv/{DOMAIN}/{zid}/0/")
         assert publisher.endswith(
             "/MP/%/%/marvin_test/%marvin%chasers/geometry_msgs::msg::dds_::PoseArray_/"
-            f"{rihs01(store, 'geometry_msgs/msg/PoseArray')}/::,10:,:,:,,"
+            f"{rihs01(store, 'geometry_msgs/msg/PoseArray')}/"
+            "1:2:1,10:9223372036,854775807:9223372036,854775807:1,9223372036,854775807"
         )
+        # The GID on every sample is the one rmw_zenoh derives from the token the graph holds for it, so
+        # `message_info.publisher_gid` names the publisher `ros2 topic info -v` lists.
+        assert {parse_attachment(m)[2] for _k, _p, m in arrays.items if m is not None} == {gid(publisher)}
+        for topic in ("/marvin/chasers", "/tf", "/marvin/events"):
+            declared = bridge.publisher(topic)
+            assert declared is not None and declared.token_key in tokens
+            assert declared.qos == offered_qos(topic) == parse_qos_keyexpr(declared.token_key.rsplit("/", 1)[1])
+            assert declared.publisher.reliability == zenoh.Reliability.RELIABLE  # as the token says
+            assert declared.publisher.congestion_control == zenoh.CongestionControl.DROP
+        assert offered_qos("/tf").depth == 100 and offered_qos("/marvin/chasers").depth == 10
         # Every ROS key the bridge put on carries the type hash its token names, and decodes as that type.
         assert wait_until(lambda: any("/marvin/events/" in k for k, _p, _m in everything.items))
         with everything.lock:
@@ -111,3 +133,36 @@ def test_bridge_puts_cdr_on_rmw_zenoh_keys_with_attachments_and_tokens(session: 
             sub.undeclare()
         bridge.close()
     assert bridge.bad_messages == 0
+
+
+def test_a_best_effort_token_gets_a_best_effort_publisher(session: zenoh.Session) -> None:
+    lab = f"t{uuid.uuid4().hex[:8]}"
+    sensor_data = Qos(reliability=BEST_EFFORT, depth=5)
+    bridge = Ros2Bridge(session, DOMAIN, wall_ns=lambda: WALL_NS, qos_for=lambda _topic: sensor_data)
+    tokens: list[str] = []
+    watch = session.liveliness().declare_subscriber(f"@ros2_lv/{DOMAIN}/**", lambda s: tokens.append(str(s.key_expr)))
+    bus = session.declare_subscriber(f"marvin/{lab}/**", bridge.on_sample)
+    try:
+        states = next((k, m) for k, m in stream(lab) if isinstance(m, ChaserStates))
+        session.put(states[0], encode(states[1]))
+        assert wait_until(lambda: bridge.publisher("/marvin/chasers") is not None)
+        declared = bridge.publisher("/marvin/chasers")
+        assert declared is not None
+        assert declared.token_key.endswith("/" + qos_keyexpr(sensor_data)) and qos_keyexpr(sensor_data).startswith("2:")
+        assert wait_until(lambda: declared.token_key in tokens)
+        assert declared.publisher.reliability == zenoh.Reliability.BEST_EFFORT
+    finally:
+        watch.undeclare()
+        bus.undeclare()
+        bridge.close()
+
+
+def test_publisher_options_follow_rmw_zenoh() -> None:
+    reliable, drop, block = zenoh.Reliability.RELIABLE, zenoh.CongestionControl.DROP, zenoh.CongestionControl.BLOCK
+    assert publisher_options(Qos()) == (reliable, drop)
+    assert publisher_options(Qos(history=KEEP_ALL)) == (reliable, block)  # reliable keep-all blocks
+    assert publisher_options(Qos(reliability=BEST_EFFORT, history=KEEP_ALL)) == (zenoh.Reliability.BEST_EFFORT, drop)
+    with pytest.raises(ValueError, match="volatile"):
+        publisher_options(Qos(durability=TRANSIENT_LOCAL))  # no publication cache to serve late joiners from
+    with pytest.raises(ValueError, match="reliable or best-effort"):
+        publisher_options(Qos(reliability=0))
