@@ -1,9 +1,13 @@
 """`marvin export ros2bag RUN.mcap --out DIR`: a recording of the bus -> a ROS 2 bag of standard types.
 
 The bag is what `ros2 bag record` writes: a folder with metadata.yaml and one MCAP file, CDR payloads,
-`ros2msg` schemas and each topic's RIHS01 type hash, so `ros2 bag info|play` and Foxglove open it. It is
+`ros2msg` schemas, and for each topic its RIHS01 type hash and the QoS its publisher offers (the ones
+services/ros2/convert.py's `offered_qos` gives the live bridge's publishers), in metadata.yaml and on its
+MCAP channel as rosbag2's MCAP storage plugin keeps them (`offered_qos_profiles`, `topic_type_hash`), so
+`ros2 bag info|play` and Foxglove open it and `ros2 bag play` republishes with the recorded QoS. It is
 written with rosbags' Writer, which writes that whole layout (metadata.yaml included; mcap-ros2-support
-writes an MCAP file only). Messages keep the recording's log time; the ROS stamps inside follow
+writes an MCAP file only) but leaves the channel's type hash out; its MCAP storage is extended here to
+write it. Messages keep the recording's log time; the ROS stamps inside follow
 services/ros2/convert.py.
 
 Input: a recording as sim/campaign/recorder.py writes it, one channel per bus key (JSON, the key's
@@ -18,23 +22,77 @@ import json
 from collections import Counter
 from collections.abc import Iterator
 from dataclasses import dataclass, field
+from io import BytesIO
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import msgspec
 from mcap.reader import make_reader
+from rosbags.interfaces import (
+    Connection,
+    ConnectionExtRosbag2,
+    QosDurability,
+    QosHistory,
+    QosLiveliness,
+    QosReliability,
+    QosTime,
+)
+from rosbags.interfaces import Qos as Rosbag2Qos
 from rosbags.rosbag2 import StoragePlugin, Writer
+from rosbags.rosbag2.storage_mcap import Channel, McapWriter, write_channel, write_string
 
 from schemas.common import Message
 from schemas.registry import schema_for_key
 from services.common.config import ConfigError
 from services.replay import recording_parts
-from services.ros2.convert import Converter, RosMessage
+from services.ros2.convert import Converter, RosMessage, offered_qos
 from services.ros2.rihs import rihs01
+from services.ros2.rmw_zenoh import Qos
 from services.ros2.typestore import typestore
 
 COLOR_SUFFIX = "/color"
 """The recorder's channel for a frame key's colour image (foxglove.CompressedImage JSON)."""
+
+
+OFFERED_QOS_KEY = "offered_qos_profiles"
+"""The MCAP channel metadata key rosbag2's MCAP storage plugin keeps a topic's offered QoS (YAML) under."""
+TYPE_HASH_KEY = "topic_type_hash"
+"""The MCAP channel metadata key rosbag2's MCAP storage plugin keeps a topic's RIHS01 type hash under."""
+
+
+class _McapStorage(McapWriter):
+    """rosbags' MCAP storage, each channel's metadata as rosbag2 writes it: the offered QoS profiles and the
+    RIHS01 type hash."""
+
+    def add_connection(self, connection: Connection, offered_qos_profiles: str) -> None:
+        metadata = BytesIO()
+        for key, value in ((OFFERED_QOS_KEY, offered_qos_profiles), (TYPE_HASH_KEY, connection.digest)):
+            write_string(metadata, key)
+            write_string(metadata, value)
+        encoding = cast("ConnectionExtRosbag2", connection.ext).serialization_format
+        channel = Channel(connection.id, connection.msgtype, connection.topic, encoding, metadata.getvalue())
+        self.channels.append(channel)
+        self.channel_stats[connection.id] = 0
+        write_channel(self.chunk.bio, channel, self.schemas)
+
+
+class _BagWriter(Writer):
+    STORAGE_PLUGINS = {**Writer.STORAGE_PLUGINS, StoragePlugin.MCAP: _McapStorage}
+
+
+def rosbag2_qos(qos: Qos) -> Rosbag2Qos:
+    """An offered QoS as rosbag2 records it (ROS's enums, durations as sec/nsec)."""
+    return Rosbag2Qos(
+        history=QosHistory(qos.history),
+        depth=qos.depth,
+        reliability=QosReliability(qos.reliability),
+        durability=QosDurability(qos.durability),
+        deadline=QosTime(*qos.deadline),
+        lifespan=QosTime(*qos.lifespan),
+        liveliness=QosLiveliness(qos.liveliness),
+        liveliness_lease_duration=QosTime(*qos.liveliness_lease_duration),
+        avoid_ros_namespace_conventions=False,
+    )
 
 
 @dataclass
@@ -114,7 +172,7 @@ def export_ros2bag(source: Path, out: Path) -> ExportSummary:
     store = typestore()
     converter = Converter(store)
     summary = ExportSummary()
-    writer = Writer(out, version=Writer.VERSION_LATEST, storage_plugin=StoragePlugin.MCAP)
+    writer = _BagWriter(out, version=Writer.VERSION_LATEST, storage_plugin=StoragePlugin.MCAP)
     connections = {}
     with writer:
         for log_time, ros in recorded_messages(source, converter, summary):
@@ -122,7 +180,11 @@ def export_ros2bag(source: Path, out: Path) -> ExportSummary:
             if connection is None:
                 msgdef, _ = store.generate_msgdef(ros.msgtype, ros_version=2)
                 connection = connections[ros.topic] = writer.add_connection(
-                    ros.topic, ros.msgtype, msgdef=msgdef, rihs01=rihs01(store, ros.msgtype)
+                    ros.topic,
+                    ros.msgtype,
+                    msgdef=msgdef,
+                    rihs01=rihs01(store, ros.msgtype),
+                    offered_qos_profiles=[rosbag2_qos(offered_qos(ros.topic))],
                 )
             writer.write(connection, log_time, store.serialize_cdr(ros.message, ros.msgtype))
     return summary

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 import zenoh
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
@@ -29,6 +30,9 @@ from services.common.clock import WallClock
 from services.common.health import Health
 from services.record import McapRecorder
 from services.ros2.bag import export_ros2bag
+from services.ros2.convert import offered_qos
+from services.ros2.rihs import rihs01
+from services.ros2.typestore import typestore
 from tests.ros2.messages import stream, wall_of
 from tests.waiting import wait_until
 
@@ -242,3 +246,51 @@ def test_a_rotated_recording_is_exported_part_after_part(
     both = export_ros2bag(tmp_path / "run.mcap", tmp_path / "both")
     assert sum(both.written.values()) == 2 * sum(one.written.values()) > 0
     assert main(["export", "ros2bag", str(tmp_path / "none.mcap"), "--out", str(tmp_path / "x")]) == 2
+
+
+STRING_HASH = "RIHS01_df668c740482bbd48fb39d76a70dfd4bd59db1288021743503259e948f6b1a18"
+"""std_msgs/msg/String's type hash, as rmw_zenoh's design document gives it for `chatter`."""
+INFINITE = {"sec": 9223372036, "nsec": 854775807}
+
+
+def test_each_channel_carries_its_offered_qos_and_type_hash_as_rosbag2_writes_them(bag: Path) -> None:
+    store = typestore()
+    (mcap_file,) = bag.glob("*.mcap")
+    with mcap_file.open("rb") as handle:
+        summary = make_reader(handle).get_summary()
+    assert summary is not None
+    channels = {c.topic: (c, summary.schemas[c.schema_id].name) for c in summary.channels.values()}
+    assert len(channels) == 10
+    for topic, (channel, msgtype) in channels.items():
+        assert set(channel.metadata) == {"offered_qos_profiles", "topic_type_hash"}  # rosbag2's MCAP keys
+        assert channel.metadata["topic_type_hash"] == rihs01(store, msgtype)
+        (profile,) = yaml.safe_load(channel.metadata["offered_qos_profiles"])
+        assert profile == {
+            "history": "keep_last",
+            "depth": 100 if topic == "/tf" else 10,
+            "reliability": "reliable",
+            "durability": "volatile",
+            "deadline": INFINITE,
+            "lifespan": INFINITE,
+            "liveliness": "automatic",
+            "liveliness_lease_duration": INFINITE,
+            "avoid_ros_namespace_conventions": False,
+        }
+        assert offered_qos(topic).depth == profile["depth"]  # the profile the live bridge offers
+    assert channels["/marvin/events"][0].metadata["topic_type_hash"] == STRING_HASH
+    # rosbags' reader takes both back, from the channels and from metadata.yaml.
+    with AnyReader([bag]) as reader:
+        for connection in reader.connections:
+            assert connection.digest == channels[connection.topic][0].metadata["topic_type_hash"]
+            (qos,) = connection.ext.offered_qos_profiles  # type: ignore[union-attr]
+            assert (qos.reliability.name, qos.durability.name, qos.depth) == (
+                "RELIABLE",
+                "VOLATILE",
+                100 if connection.topic == "/tf" else 10,
+            )
+    metadata = yaml.safe_load((bag / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    assert metadata["version"] == 9
+    for entry in metadata["topics_with_message_count"]:
+        topic = entry["topic_metadata"]
+        assert topic["type_description_hash"] == channels[topic["name"]][0].metadata["topic_type_hash"]
+        assert topic["offered_qos_profiles"][0]["reliability"] == "reliable"
