@@ -46,6 +46,8 @@ from services.ros2.typestore import typestore
 log = logging.getLogger("marvin.ros2")
 
 NODE_NAME = "marvin_bridge"
+ROS_MODES = ("peer", "client")
+"""The Zenoh modes the ROS-side session may take (rmw_zenoh's nodes are peers of the router)."""
 JPEG_QUALITY = 70
 """Colour frames are JPEG-encoded at this quality, as the campaign's recordings are."""
 
@@ -204,6 +206,14 @@ def register(parser: argparse.ArgumentParser) -> None:
         help="publish on a second Zenoh session connected to these endpoints (comma separated, e.g. "
         "tcp/localhost:7447 for rmw_zenohd) instead of on the bus's own session",
     )
+    parser.add_argument(
+        "--ros-mode",
+        choices=ROS_MODES,
+        default="peer",
+        help="the --ros-connect session's Zenoh mode: peer (default), as rmw_zenoh's own nodes, with direct "
+        "links to the ROS nodes the router introduces; client, everything through the router (where the "
+        "ROS nodes cannot reach the bridge's host directly)",
+    )
     parser.set_defaults(func=_run, runtime_flags=True)
 
 
@@ -221,10 +231,15 @@ def _domain_id(args: argparse.Namespace) -> int:
     return value
 
 
-def _ros_config(endpoints: list[str]) -> zenoh.Config:
-    """A peer session as rmw_zenoh's nodes open one: connected to the router, no multicast scouting."""
+def ros_config(endpoints: list[str], mode: str = "peer") -> zenoh.Config:
+    """The ROS side's session as rmw_zenoh's nodes open theirs: connected to the router, no multicast
+    scouting (the router's gossip introduces the peers), in `mode` (peer or client)."""
+    if mode not in ROS_MODES:
+        raise ConfigError(f"--ros-mode: Expected one of {', '.join(ROS_MODES)}, got {mode!r}")
+    if not endpoints:
+        raise ConfigError("--ros-connect: Expected at least one endpoint, e.g. tcp/localhost:7447")
     conf = zenoh.Config()
-    conf.insert_json5("mode", json.dumps("peer"))
+    conf.insert_json5("mode", json.dumps(mode))
     conf.insert_json5("connect/endpoints", json.dumps(endpoints))
     conf.insert_json5("scouting/multicast/enabled", "false")
     return conf
@@ -243,7 +258,10 @@ def _run(args: argparse.Namespace) -> int:
     ros = bus
     try:
         if args.ros_connect:
-            ros = zenoh.open(_ros_config([e for e in args.ros_connect.split(",") if e]))
+            try:
+                ros = zenoh.open(ros_config([e for e in args.ros_connect.split(",") if e], args.ros_mode))
+            except zenoh.ZError as exc:
+                raise ConfigError(f"--ros-connect: Zenoh cannot open a session with it: {exc}") from None
         bridge = Ros2Bridge(ros, domain_id, node_name=args.node_name, encode_jpeg=jpeg_encoder())
         subscriber = bus.declare_subscriber(Keys(config.lab).everything(), bridge.on_sample)
         print(

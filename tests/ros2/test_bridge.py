@@ -4,6 +4,7 @@ deserialiser, their attachments, and the node's and publishers' liveliness token
 
 from __future__ import annotations
 
+import json
 import threading
 import uuid
 from collections.abc import Iterator
@@ -13,7 +14,8 @@ import zenoh
 
 from schemas.registry import encode
 from schemas.tracker import ChaserStates
-from services.ros2.bridge import Ros2Bridge, jpeg_encoder, publisher_options
+from services.common.config import ConfigError
+from services.ros2.bridge import Ros2Bridge, jpeg_encoder, publisher_options, ros_config
 from services.ros2.convert import offered_qos
 from services.ros2.rihs import rihs01
 from services.ros2.rmw_zenoh import (
@@ -166,3 +168,15 @@ def test_publisher_options_follow_rmw_zenoh() -> None:
         publisher_options(Qos(durability=TRANSIENT_LOCAL))  # no publication cache to serve late joiners from
     with pytest.raises(ValueError, match="reliable or best-effort"):
         publisher_options(Qos(reliability=0))
+
+
+def test_the_ros_session_is_a_peer_or_a_client_of_the_router_without_multicast() -> None:
+    for mode in ("peer", "client"):
+        conf = ros_config(["tcp/localhost:7447"], mode)
+        assert json.loads(conf.get_json("mode")) == mode
+        assert json.loads(conf.get_json("connect/endpoints")) == ["tcp/localhost:7447"]
+        assert json.loads(conf.get_json("scouting/multicast/enabled")) is False
+    with pytest.raises(ConfigError, match="--ros-mode"):
+        ros_config(["tcp/localhost:7447"], "router")
+    with pytest.raises(ConfigError, match="--ros-connect"):
+        ros_config([])
