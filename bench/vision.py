@@ -32,14 +32,16 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from schemas.vision import CameraIntrinsics, TargetObservation
 from services.common.config import RuntimeConfig
 from services.common.service import ServiceContext
+from services.vision.boxes import Boxes
 from services.vision.config import shipped_model
-from services.vision.detector import CompiledDetector, OvSettings, load_model
+from services.vision.detector import CompiledDetector, load_model
 from services.vision.frames import Frame
 from services.vision.governor import ROOM_SHARE
 from services.vision.localise import DepthPolicy, Extrinsics, localise
 from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline, StageTimes
-from services.vision.postprocess import Boxes, Letterbox, decode, nms_opencv, nms_reference
+from services.vision.postprocess import Letterbox, decode, nms_opencv, nms_reference
 from services.vision.service import ObservationSink
+from services.vision.settings import OvSettings
 
 K = CameraIntrinsics(width=848, height=480, fx=615.0, fy=615.0, ppx=424.0, ppy=240.0)
 

@@ -28,10 +28,11 @@ from vision import make_frames, resolve_model, run_async
 from schemas.vision import TargetObservation
 from services.common.config import RuntimeConfig
 from services.common.service import ServiceContext
-from services.vision.detector import CompiledDetector, OvSettings, load_model
+from services.vision.detector import CompiledDetector, load_model
 from services.vision.localise import DepthPolicy, Extrinsics
 from services.vision.pipeline import Pipeline
 from services.vision.service import ObservationSink
+from services.vision.settings import OvSettings
 
 
 def main() -> int:

@@ -17,11 +17,11 @@ import openvino as ov
 from schemas.vision import CameraIntrinsics
 from services.common.config import ConfigError
 from services.vision.config import VisionConfig, resolve_model_path
-from services.vision.detector import CompiledDetector, ModelError, OvSettings, load_model
+from services.vision.detector import CompiledDetector, ModelError, load_model
 from services.vision.frames import Frame
 from services.vision.localise import DepthPolicy, Extrinsics
 from services.vision.pipeline import Pipeline
-from services.vision.postprocess import Thresholds
+from services.vision.settings import OvSettings, Thresholds
 
 D435I_COLOR_HFOV_DEG = 69.0
 

@@ -10,9 +10,8 @@ from msgspec import Meta
 
 from schemas.keys import CHUNK_PATTERN
 from services.common.config import ConfigError, RuntimeConfig
-from services.vision.detector import OvSettings
 from services.vision.localise import CameraPose, DepthPolicy, Extrinsics
-from services.vision.postprocess import Thresholds
+from services.vision.settings import OvSettings, Thresholds
 from services.vision.sources.settings import RealSenseSettings
 
 MODELS_DIR = Path(__file__).resolve().parent / "models"

@@ -23,8 +23,8 @@ from msgspec import Meta
 
 from schemas.common import LAB_LIMIT_M
 from schemas.vision import CORNER_INSET, PART_CLASSES, CameraIntrinsics, Detection, TargetPoint
+from services.vision.boxes import Boxes
 from services.vision.deproject import deproject
-from services.vision.postprocess import Boxes
 
 SPREAD_FACTOR = 1.0
 """A point whose depth differs from its part's reference by more than this many times the box's larger side

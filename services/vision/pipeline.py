@@ -32,11 +32,12 @@ import numpy as np
 import openvino as ov
 
 from schemas.vision import Detection
+from services.vision.boxes import Boxes
 from services.vision.detector import CompiledDetector
 from services.vision.frames import Frame
 from services.vision.governor import JobsGovernor
 from services.vision.localise import DepthPolicy, Extrinsics, localise
-from services.vision.postprocess import Boxes, Letterbox
+from services.vision.postprocess import Letterbox
 
 log = logging.getLogger("marvin.vision.pipeline")
 

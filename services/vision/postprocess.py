@@ -8,33 +8,17 @@ in the letterboxed model input's pixels.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Annotated
 
 import cv2
-import msgspec
 import numpy as np
-from msgspec import Meta
 
 from schemas.vision import PART_CLASSES
+from services.vision.boxes import Boxes
 
 PAD_VALUE = 114
 """YOLOv5's letterbox grey, in 0..255 units: the service's graph and the training tools pad with it."""
 NUM_CLASSES = len(PART_CLASSES)
 ROW_WIDTH = 5 + NUM_CLASSES
-
-
-Fraction = Annotated[float, Meta(ge=0.0, le=1.0)]
-
-
-class Thresholds(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
-    """Which of the detector's boxes are kept."""
-
-    conf: Fraction = 0.25
-    """Least confidence of a detection."""
-    iou: Fraction = 0.45
-    """Non-maximum suppression: of two boxes of one class overlapping more than this, the weaker goes."""
-    max_detections: Annotated[int, Meta(ge=1, le=300)] = 100
-    """At most this many detections per frame."""
 
 
 def _aspect_keeping_ratio(source_wh: tuple[int, int], model_wh: tuple[int, int]) -> float:
@@ -96,22 +80,6 @@ class Letterbox:
     @property
     def _source_xyxy(self) -> tuple[int, int, int, int]:
         return (self.source_wh[0], self.source_wh[1], self.source_wh[0], self.source_wh[1])
-
-
-@dataclass(frozen=True)
-class Boxes:
-    """Detections of one frame, best first: xyxy (N, 4) pixels, scores (N,), classes (N,) int."""
-
-    xyxy: np.ndarray
-    scores: np.ndarray
-    classes: np.ndarray
-
-    def __len__(self) -> int:
-        return int(self.scores.shape[0])
-
-    @classmethod
-    def empty(cls) -> Boxes:
-        return cls(np.zeros((0, 4)), np.zeros(0), np.zeros(0, dtype=np.int64))
 
 
 def from_selected(selected: np.ndarray) -> Boxes:

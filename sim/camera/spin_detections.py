@@ -29,11 +29,11 @@ def measure(spins: list[float], seconds: float, fps: float = 2.0, seed: int = 0)
     import openvino as ov
 
     from services.vision.config import shipped_model
-    from services.vision.detector import CompiledDetector, OvSettings, load_model
+    from services.vision.detector import CompiledDetector, load_model
     from services.vision.frames import Frame
     from services.vision.localise import DepthPolicy, Extrinsics
     from services.vision.pipeline import Pipeline
-    from services.vision.postprocess import Thresholds
+    from services.vision.settings import OvSettings, Thresholds
 
     model = shipped_model()
     if model is None:

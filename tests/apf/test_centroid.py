@@ -27,8 +27,8 @@ from services.apf.model import (
     estimate_body,
 )
 from services.common.config import config_from_mapping
+from services.vision.boxes import Boxes
 from services.vision.localise import DepthPolicy, Extrinsics, localise
-from services.vision.postprocess import Boxes
 from sim.camera.geometry import D435I_COLOR_848X480, RECOMMENDED_CAMERA_POSITION_M, CameraPose, scaled_intrinsics
 from sim.camera.rig import LabCameraRig
 from sim.world import MockupGeometry, Target

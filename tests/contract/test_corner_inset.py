@@ -11,9 +11,9 @@ from schemas.common import Header
 from schemas.vision import CORNER_INSET, CameraIntrinsics, TargetObservation
 from services.apf.guard import keepout_points
 from services.apf.model import ModelSettings, build_target_model
+from services.vision.boxes import Boxes
 from services.vision.deproject import deproject
 from services.vision.localise import DepthPolicy, Extrinsics, image_points, localise
-from services.vision.postprocess import Boxes
 
 K = CameraIntrinsics(width=640, height=480, fx=500.0, fy=500.0, ppx=320.0, ppy=240.0)
 DEPTH_M = 2.0

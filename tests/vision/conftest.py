@@ -5,7 +5,8 @@ from pathlib import Path
 import openvino as ov
 import pytest
 
-from services.vision.detector import CompiledDetector, OvSettings, load_model
+from services.vision.detector import CompiledDetector, load_model
+from services.vision.settings import OvSettings
 from tests.vision.grid_model import write_grid_model
 
 

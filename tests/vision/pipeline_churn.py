@@ -16,10 +16,11 @@ import numpy as np
 import openvino as ov
 
 from schemas.vision import CameraIntrinsics
-from services.vision.detector import CompiledDetector, OvSettings, load_model
+from services.vision.detector import CompiledDetector, load_model
 from services.vision.frames import Frame
 from services.vision.localise import DepthPolicy, Extrinsics
 from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline
+from services.vision.settings import OvSettings
 from tests.vision.grid_model import write_grid_model
 
 K = CameraIntrinsics(width=848, height=480, fx=615.0, fy=615.0, ppx=424.0, ppy=240.0)

@@ -14,11 +14,12 @@ import pytest
 
 from schemas.vision import CameraIntrinsics
 from services.common.clock import ManualClock
-from services.vision.detector import CompiledDetector, ModelError, OvSettings, append_nms, load_model
+from services.vision.detector import CompiledDetector, ModelError, append_nms, load_model
 from services.vision.frames import Frame
 from services.vision.localise import DepthPolicy, Extrinsics
 from services.vision.pipeline import AsyncPipeline, FrameResult, Pipeline, StageTimes
-from services.vision.postprocess import Letterbox, Thresholds, decode, from_selected, nms_reference
+from services.vision.postprocess import Letterbox, decode, from_selected, nms_reference
+from services.vision.settings import OvSettings, Thresholds
 from tests.vision.grid_model import write_grid_model
 
 pytestmark = pytest.mark.integration

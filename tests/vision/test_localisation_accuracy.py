@@ -10,11 +10,11 @@ import pytest
 
 from schemas.frames import WORLD_TO_APF
 from schemas.vision import Detection
-from services.vision.detector import CompiledDetector, OvSettings, load_model
+from services.vision.detector import CompiledDetector, load_model
 from services.vision.frames import Frame
 from services.vision.localise import DepthPolicy, Extrinsics
 from services.vision.pipeline import Pipeline
-from services.vision.postprocess import Thresholds
+from services.vision.settings import OvSettings, Thresholds
 from sim.camera.geometry import D435I_COLOR_848X480, CameraPose
 from sim.camera.rig import LabCameraRig
 from sim.world import MockupGeometry, Target

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from schemas.vision import CameraIntrinsics
+from services.vision.boxes import Boxes
 from services.vision.deproject import deproject
 from services.vision.localise import DepthPolicy, Extrinsics, image_points, localise, window_depth_m
-from services.vision.postprocess import Boxes
 
 K = CameraIntrinsics(width=848, height=480, fx=615.0, fy=615.0, ppx=424.0, ppy=240.0)
 POLICY = DepthPolicy()

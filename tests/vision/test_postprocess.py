@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from services.vision.postprocess import Boxes, Letterbox, decode, nms_opencv, nms_reference, postprocess
+from services.vision.boxes import Boxes
+from services.vision.postprocess import Letterbox, decode, nms_opencv, nms_reference, postprocess
 
 
 def random_boxes(rng: np.random.Generator, n: int, classes: int = 4) -> Boxes:

@@ -17,13 +17,13 @@ from services.common.clock import WallClock
 from services.common.config import ConfigError, RuntimeConfig
 from services.common.health import Health
 from services.common.service import ServiceContext
+from services.vision.boxes import Boxes
 from services.vision.config import MODELS_DIR, VisionConfig, resolve_model_path
-from services.vision.detector import OvSettings
 from services.vision.frames import Frame
 from services.vision.localise import CameraPose
 from services.vision.pipeline import FrameResult, StageTimes
-from services.vision.postprocess import Boxes
 from services.vision.service import ObservationSink, body, build_pipeline
+from services.vision.settings import OvSettings
 from tests.vision.grid_model import write_grid_model
 
 pytestmark = pytest.mark.integration
