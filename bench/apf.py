@@ -30,8 +30,9 @@ from schemas.common import Header
 from schemas.vision import Detection, TargetObservation, TargetPoint
 from services.apf import field
 from services.apf.field import Gains, chaser_acceleration, field_acceleration
-from services.apf.guidance import Guidance, GuidanceSettings, compute_commands
+from services.apf.guidance import Guidance, compute_commands
 from services.apf.model import build_target_model, estimate_body
+from services.apf.settings import GuidanceSettings
 
 GAINS = Gains()
 SETTINGS = GuidanceSettings()

@@ -11,7 +11,7 @@ DEVICES: dict[str, tuple[str, str]] = {
     "tello": ("sim.tello.cli", "Tello SDK drones over UDP"),
     "natnet": ("sim.natnet.cli", "OptiTrack Motive NatNet stream"),
     "camera": ("sim.camera.cli", "synthetic RealSense RGB-D camera"),
-    "lab": ("sim.lab", "the whole simulated lab: world, drones, mocap, camera, clock"),
+    "lab": ("sim.campaign.lab_cli", "the whole simulated lab: world, drones, mocap, camera, clock"),
 }
 
 

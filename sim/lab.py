@@ -20,16 +20,11 @@ measured this way.
 
 from __future__ import annotations
 
-import argparse
 import logging
-import signal
-import sys
 import threading
 import time
 from collections.abc import Callable
 from typing import Protocol
-
-import msgspec
 
 from schemas.system import ClockTick
 from services.common.clock import ManualClock
@@ -270,63 +265,3 @@ def serve(
     finally:
         stop.set()
         stepper.join(timeout=2.0)
-
-
-def register(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--lab", default="lab", help="key-expression prefix (MARVIN_LAB of the services)")
-    parser.add_argument("--rate", type=float, default=1.0, help="simulated seconds per real second")
-    parser.add_argument("--test", type=int, default=1, help="the suite's test whose layout and spin to set up")
-    parser.add_argument("--suite", choices=("table2", "tumble"), default="table2", help="see marvin campaign --suite")
-    parser.add_argument("--bind-base", default="127.0.0.2", help="first drone's address (one per drone)")
-    parser.add_argument("--natnet-address", default="127.0.0.1", help="NatNet server address (ports 1510/1511)")
-    parser.add_argument("--faults", default="none", help="paper | none | comma list (see marvin campaign)")
-    parser.add_argument("--seed", type=int, default=0)
-    from sim.campaign.cli import add_world_arguments
-
-    add_world_arguments(parser)
-    parser.set_defaults(func=_run_cli)
-
-
-def _run_cli(args: argparse.Namespace) -> int:
-    from sim.campaign.cli import lab_world_from
-    from sim.campaign.labsetup import build_lab
-    from sim.campaign.scenarios import scenario_for
-
-    try:
-        scenario = scenario_for(args.test, faults=args.faults, seed=args.seed, suite=args.suite)
-        config = msgspec.convert({"lab": args.lab, "instance": "lab"}, RuntimeConfig)
-        lab = build_lab(
-            scenario,
-            config,
-            rate=args.rate,
-            drone_base=args.bind_base,
-            natnet_address=args.natnet_address,
-            lab_world=lab_world_from(args),
-        )
-    except (ValueError, msgspec.ValidationError) as exc:
-        print(f"marvin sim lab: {exc}", file=sys.stderr)
-        return 2
-    try:
-        lab.start()
-    except OSError as exc:  # an address in use or not on this host
-        lab.close()
-        print(f"marvin sim lab: cannot start the lab's sockets: {exc}", file=sys.stderr)
-        return 2
-    # Ctrl-C stops the lab even when this process was started with SIGINT ignored (a background job of a
-    # non-interactive shell, a supervisor): SIGINT and SIGTERM both end the loop below.
-    signal.signal(signal.SIGINT, signal.default_int_handler)
-    signal.signal(signal.SIGTERM, signal.default_int_handler)
-    try:
-        lab.resume()
-        print(
-            f"simulated lab running {args.suite} test {args.test} ({scenario.layout}, yaw/pitch/roll "
-            f"{scenario.rates_label()} deg/s); Ctrl-C stops",
-            flush=True,
-        )
-        while True:
-            time.sleep(1.0)
-    except KeyboardInterrupt:
-        pass
-    finally:
-        lab.close()
-    return 0

@@ -45,10 +45,9 @@ from pathlib import Path
 import numpy as np
 
 from schemas.vision import PART_CLASSES
-from sim.camera.geometry import recommended_pose
+from sim.camera.geometry import CAMERA_INTRINSICS, recommended_pose
 from sim.camera.optics import lab_camera_realism
 from sim.camera.rig import LabCameraRig
-from sim.campaign.labsetup import CAMERA_INTRINSICS
 from sim.campaign.scenarios import FLOOR_DEPTH_M
 from sim.perception.model import CALIBRATION_PATH, COMPONENTS, PerceptionModel, scene_of
 from sim.world import Target

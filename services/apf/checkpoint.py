@@ -19,8 +19,8 @@ from msgspec import Meta
 
 from schemas.mission import Phase
 from services.apf.drift import DriftMonitor
-from services.apf.guidance import GuidanceSettings
 from services.apf.mission import ChaserProgress
+from services.apf.settings import GuidanceSettings
 from services.apf.state import Mission
 
 FORMAT_VERSION = 1

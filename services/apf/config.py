@@ -17,12 +17,12 @@ from services.apf.field import Gains
 from services.apf.final_approach import FinalApproachSettings
 from services.apf.fusion import FusionSettings
 from services.apf.guard import GuardSettings
-from services.apf.guidance import GuidanceMode, GuidanceSettings
 from services.apf.integrate import CommandSettings
 from services.apf.mission import MissionSettings
 from services.apf.model import CentroidSettings, ModelSettings
 from services.apf.motion import MotionSettings
 from services.apf.ports import PortSettings
+from services.apf.settings import GuidanceMode, GuidanceSettings
 from services.common.config import ConfigError, RuntimeConfig
 
 ChaserId = Annotated[str, Meta(pattern=CHUNK_PATTERN, min_length=1, max_length=64)]

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -13,10 +12,8 @@ from services.apf.field import field_acceleration, hill_acceleration
 from services.apf.integrate import above_floor, apf_move_m, displacement, go_commands
 from services.apf.mission import ChaserProgress, MissionSettings, note_moved, note_stuck
 from services.apf.model import TargetModel
+from services.apf.settings import GuidanceSettings
 from services.apf.state import Snapshot
-
-if TYPE_CHECKING:
-    from services.apf.guidance import GuidanceSettings
 
 
 def compute_commands(

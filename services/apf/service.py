@@ -36,10 +36,11 @@ from schemas.tracker import ChaserStates
 from schemas.vision import TargetObservation
 from services.apf import checkpoint
 from services.apf.config import ApfConfig, guidance_settings
-from services.apf.guidance import CycleOutput, Guidance, GuidanceSettings
+from services.apf.guidance import CycleOutput, Guidance
 from services.apf.model import TargetModel
 from services.apf.motion import MotionEstimate
 from services.apf.plot import write_mission_plot
+from services.apf.settings import GuidanceSettings
 from services.common.bus import TypedPublisher
 from services.common.clock import BusClock, WallClock
 from services.common.config import ConfigError

@@ -14,7 +14,6 @@ One camera, or `paper` (concatenation only), builds the model exactly as the pap
 from __future__ import annotations
 
 import dataclasses
-from typing import TYPE_CHECKING
 
 import msgspec
 import numpy as np
@@ -33,10 +32,8 @@ from services.apf.model import (
 )
 from services.apf.motion import MotionEstimate, MotionSettings, MotionTracker
 from services.apf.ports import BodyPose, body_pose
+from services.apf.settings import GuidanceSettings
 from services.apf.state import Inputs, Track
-
-if TYPE_CHECKING:
-    from services.apf.guidance import GuidanceSettings
 
 MAX_CAPTURE_LAG_S = 0.5
 """Move a track back by at most this to its frame's capture: beyond it the velocity says little."""

@@ -153,6 +153,11 @@ def scaled_intrinsics(intrinsics: CameraIntrinsics, width: int, height: int) -> 
     )
 
 
+CAMERA_INTRINSICS = scaled_intrinsics(D435I_COLOR_848X480, 424, 240)
+"""The simulated lab's camera: the D435i's colour field of view at 424x240, what the campaign's synthetic
+cameras render and the Monte Carlo's camera model projects with."""
+
+
 def box_corners(center: np.ndarray, rotation: np.ndarray, half_extents: np.ndarray) -> np.ndarray:
     """The 8 corners (8, 3) of an oriented box."""
     signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], dtype=float)

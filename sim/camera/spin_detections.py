@@ -16,13 +16,10 @@ from collections import Counter
 import numpy as np
 
 from schemas.vision import PART_CLASSES
-from sim.camera.geometry import D435I_COLOR_848X480, calibrated_pose, recommended_pose, scaled_intrinsics
+from sim.camera.geometry import CAMERA_INTRINSICS, calibrated_pose, recommended_pose
 from sim.camera.optics import lab_camera_realism
 from sim.camera.rig import LabCameraRig
 from sim.world import Target
-
-INTRINSICS = scaled_intrinsics(D435I_COLOR_848X480, 424, 240)
-"""sim/campaign/labsetup.py's CAMERA_INTRINSICS."""
 
 
 def measure(spins: list[float], seconds: float, fps: float = 2.0, seed: int = 0) -> list[dict]:
@@ -47,7 +44,7 @@ def measure(spins: list[float], seconds: float, fps: float = 2.0, seed: int = 0)
         pose = calibrated_pose(true_pose, np.random.default_rng(seed)) if realism else true_pose
         pipeline = Pipeline(detector, DepthPolicy(), Extrinsics.from_matrix(pose.camera_to_apf_matrix()))
         for spin in spins:
-            rig = LabCameraRig(INTRINSICS, true_pose, 1.0, seed=seed, realism=realism)
+            rig = LabCameraRig(CAMERA_INTRINSICS, true_pose, 1.0, seed=seed, realism=realism)
             target = Target(yaw_rate_dps=spin)
             counts: Counter[str] = Counter()
             frames_with: Counter[str] = Counter()
@@ -58,7 +55,7 @@ def measure(spins: list[float], seconds: float, fps: float = 2.0, seed: int = 0)
                 moment.step(k / fps)
                 shot = rig.capture(moment, [], k / fps)
                 saturated += int((shot.color_bgr8.max(axis=2) >= 250).sum())
-                frame = Frame("cam0", k, 0, shot.color_bgr8, shot.depth_u16, 0.001, INTRINSICS)
+                frame = Frame("cam0", k, 0, shot.color_bgr8, shot.depth_u16, 0.001, CAMERA_INTRINSICS)
                 found = Counter(d.part for d in pipeline.process(frame).detections if d.points[0].valid)
                 counts.update(found)
                 frames_with.update(found.keys())

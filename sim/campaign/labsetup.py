@@ -13,14 +13,7 @@ import numpy as np
 from services.common.config import RuntimeConfig
 from services.tracker_bridge.core import TrackSettings
 from sim.camera.frontend import SyntheticCamera
-from sim.camera.geometry import (
-    CAMERA_RING,
-    D435I_COLOR_848X480,
-    CameraPose,
-    calibrated_pose,
-    ring_poses,
-    scaled_intrinsics,
-)
+from sim.camera.geometry import CAMERA_INTRINSICS, CAMERA_RING, CameraPose, calibrated_pose, ring_poses
 from sim.camera.optics import lab_camera_realism
 from sim.campaign.scenarios import DRONE_IDS, FLOOR_DEPTH_M, Scenario
 from sim.drone import Downwash, DroneParams, TelloDrone, lab_drone_params, lab_link_params
@@ -37,7 +30,6 @@ MAX_CAMERAS = len(CAMERA_RING) + 1
 CAMERA_RATE_HZ = 5.0
 """Simulated frames per second by default: above the 4 Hz guidance cycle, cheap enough for a 2-core
 machine. The paper's camera ran at 2 FPS (`LabWorld.camera_fps`)."""
-CAMERA_INTRINSICS = scaled_intrinsics(D435I_COLOR_848X480, 424, 240)
 NATNET_RATE_HZ = 60.0
 
 TRACKER_TRACK = TrackSettings(

@@ -27,8 +27,9 @@ from schemas.tello import DroneCommand, Go
 from schemas.tracker import ChaserStates, RigidBodyState
 from schemas.vision import Detection, TargetObservation, TargetPoint
 from services.apf.guard import GuardSettings
-from services.apf.guidance import Guidance, GuidanceSettings
+from services.apf.guidance import Guidance
 from services.apf.mission import MissionSettings
+from services.apf.settings import GuidanceSettings
 from services.tracker_bridge.config import DEFAULT_MOTIVE_TO_APF
 from services.tracker_bridge.core import CoreSettings, TrackerCore
 from services.tracker_bridge.natnet.frame import FrameOfData, FrameSuffix

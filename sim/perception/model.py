@@ -34,7 +34,7 @@ import numpy as np
 from schemas.vision import CORNER_INSET, PART_CLASSES, CameraIntrinsics, Detection, TargetPoint
 from services.vision.localise import DepthPolicy, Extrinsics, image_points, reject_background
 from sim.camera.depth_model import DepthModelConfig
-from sim.camera.geometry import CameraPose, recommended_pose
+from sim.camera.geometry import CAMERA_INTRINSICS, CameraPose, recommended_pose
 from sim.camera.render import drone_box
 from sim.perception.geometry import SceneBoxes, Visibility, surface_depth, visibility
 
@@ -196,8 +196,6 @@ class PerceptionModel:
         floor_z_m: float | None = -1.0,
         policy: DepthPolicy | None = None,
     ) -> None:
-        from sim.campaign.labsetup import CAMERA_INTRINSICS
-
         self.calibration = calibration or Calibration.load()
         self.pose = pose or recommended_pose()
         self.intrinsics = intrinsics or CAMERA_INTRINSICS

@@ -13,7 +13,8 @@ import numpy as np
 from schemas.frames import WORLD_TO_APF, quaternion_xyzw
 from schemas.tello import CommandReply, Go, Land, Takeoff
 from schemas.vision import CORNER_INSET
-from services.apf.guidance import Guidance, GuidanceSettings
+from services.apf.guidance import Guidance
+from services.apf.settings import GuidanceSettings
 from services.tracker_bridge.config import DEFAULT_MOTIVE_TO_APF
 from services.tracker_bridge.core import CoreSettings, TrackerCore
 from sim.natnet.frames import to_motive_quaternion

@@ -17,7 +17,7 @@ from schemas.frames import WORLD_TO_APF
 from schemas.tracker import ChaserStates, RigidBodyState
 from schemas.vision import TargetObservation, TargetPoint
 from services.apf.config import ApfConfig, guidance_settings
-from services.apf.guidance import Guidance, GuidanceSettings
+from services.apf.guidance import Guidance
 from services.apf.model import (
     BodyEstimate,
     CentroidFilter,
@@ -26,6 +26,7 @@ from services.apf.model import (
     build_target_model,
     estimate_body,
 )
+from services.apf.settings import GuidanceSettings
 from services.common.config import config_from_mapping
 from services.vision.boxes import Boxes
 from services.vision.localise import DepthPolicy, Extrinsics, localise

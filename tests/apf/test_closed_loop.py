@@ -13,9 +13,9 @@ import itertools
 import numpy as np
 import pytest
 
-from services.apf.guidance import GuidanceSettings
 from services.apf.mission import MissionSettings
 from services.apf.model import build_target_model
+from services.apf.settings import GuidanceSettings
 from tests.apf.scene import PointMassLab, mockup_observation
 
 LAYOUTS = {

@@ -9,9 +9,9 @@ import pytest
 from schemas.frames import WORLD_TO_APF
 from schemas.mission import Docked
 from services.apf.final_approach import FinalApproachSettings, plan_leg
-from services.apf.guidance import GuidanceSettings
 from services.apf.integrate import apf_move_m
 from services.apf.mission import MissionSettings
+from services.apf.settings import GuidanceSettings
 from tests.apf.scene import PointMassLab, box_distance
 from tests.apf.test_closed_loop import LAYOUTS
 

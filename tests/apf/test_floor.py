@@ -8,8 +8,9 @@ import itertools
 import numpy as np
 
 from schemas.tello import Go
-from services.apf.guidance import Guidance, GuidanceSettings
+from services.apf.guidance import Guidance
 from services.apf.integrate import MIN_HEIGHT_CM, above_floor
+from services.apf.settings import GuidanceSettings
 from sim.scene import chaser_states, mockup_observation, status
 
 ABOVE_THE_PORT = np.array([1.0, 0.0, -0.8])

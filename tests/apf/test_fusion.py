@@ -10,8 +10,9 @@ import numpy as np
 
 from schemas.vision import TargetPoint
 from services.apf.fusion import FusionSettings, collect_points, mirror_mask, normal_sigma
-from services.apf.guidance import Guidance, GuidanceSettings
+from services.apf.guidance import Guidance
 from services.apf.model import ModelSettings, build_target_model
+from services.apf.settings import GuidanceSettings
 from services.apf.target_input import TargetInput
 from tests.apf.scene import mockup_observation
 from tests.apf.tumble import TumblingScene, cameras_around, track

@@ -13,8 +13,9 @@ from schemas.tello import go_refusal
 from schemas.tracker import ChaserStates, RigidBodyState
 from schemas.vision import Detection, TargetObservation, TargetPoint
 from services.apf.guard import HOLD, NONE, RETREAT, SLIDE, GuardSettings, guard_commands, keepout_points
-from services.apf.guidance import CycleOutput, Guidance, GuidanceSettings
+from services.apf.guidance import CycleOutput, Guidance
 from services.apf.model import build_target_model
+from services.apf.settings import GuidanceSettings
 from sim.world import MockupGeometry
 from tests.apf.scene import chaser_states, mockup_observation, status
 

@@ -19,10 +19,11 @@ from services.apf.config import ApfConfig, guidance_settings
 from services.apf.drift import DriftSettings
 from services.apf.field_step import field_move
 from services.apf.guard import GuardSettings
-from services.apf.guidance import PAPER_KEEPS, Guidance, GuidanceSettings
+from services.apf.guidance import Guidance
 from services.apf.mission import ChaserProgress
 from services.apf.model import ModelSettings
 from services.apf.service import ApfService
+from services.apf.settings import PAPER_KEEPS, GuidanceSettings
 from services.common.clock import ManualClock
 from services.common.config import ConfigError, build_parser, load_config
 from services.common.health import Health

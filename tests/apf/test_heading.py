@@ -23,9 +23,10 @@ from schemas.tello import Go, go_refusal
 from services.apf.departures import WayOut, landing_move
 from services.apf.drift import DriftSettings
 from services.apf.guard import RETREAT, GuardSettings, guard_commands, minimum_moves
-from services.apf.guidance import Guidance, GuidanceSettings
+from services.apf.guidance import Guidance
 from services.apf.integrate import CommandSettings, apf_move_m, go_axes_cm, go_commands
 from services.apf.mission import MissionSettings
+from services.apf.settings import GuidanceSettings
 from tests.apf.scene import PointMassLab, chaser_states, flown_apf_m, mocap_orientation, mockup_observation, status
 from tests.apf.test_mission import PORT, Script, goes
 

@@ -9,9 +9,10 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
 from schemas.tello import Go, go_refusal
-from services.apf.guidance import GuidanceSettings, compute_commands
+from services.apf.guidance import compute_commands
 from services.apf.integrate import CommandSettings, displacement, go_commands
 from services.apf.model import build_target_model
+from services.apf.settings import GuidanceSettings
 from tests.apf.scene import mockup_observation
 
 PAPER = CommandSettings()

@@ -12,9 +12,10 @@ from schemas.mission import Docked, Failed, Frozen, Hold, InspectionOrbit, Missi
 from schemas.tello import CommandReply, Go, Land, Takeoff
 from schemas.vision import TargetObservation
 from services.apf.drift import DriftSettings
-from services.apf.guidance import CycleOutput, Guidance, GuidanceSettings
+from services.apf.guidance import CycleOutput, Guidance
 from services.apf.integrate import CommandSettings
 from services.apf.mission import MissionSettings
+from services.apf.settings import GuidanceSettings
 from tests.apf.scene import chaser_states, header, mockup_observation, status
 
 PORT = np.array([0.25, 0.0, 0.0])

@@ -11,11 +11,12 @@ from services.apf import rotation
 from services.apf.docking import dock
 from services.apf.drift import DriftSettings
 from services.apf.field_step import compute_commands
-from services.apf.guidance import Guidance, GuidanceSettings
+from services.apf.guidance import Guidance
 from services.apf.mission import MissionSettings
 from services.apf.model import ModelSettings, build_target_model
 from services.apf.motion import REST_ATTITUDE, MotionEstimate
 from services.apf.ports import PortPlanner, PortSettings, approach_node, body_pose
+from services.apf.settings import GuidanceSettings
 from services.apf.state import Mission, Snapshot
 from tests.apf.scene import chaser_states, mockup_observation, status
 from tests.apf.tumble import TumblingScene, cameras_around
