@@ -5,12 +5,8 @@ object its core reads (`[mission]`, `[gains]`, `[model]`, `[command]`, `[centroi
 
 from __future__ import annotations
 
-from typing import Annotated
-
 import msgspec
-from msgspec import Meta
 
-from schemas.keys import CHUNK_PATTERN
 from services.apf.checkpoint import CheckpointSettings
 from services.apf.drift import DriftSettings
 from services.apf.field import Gains
@@ -23,9 +19,7 @@ from services.apf.model import CentroidSettings, ModelSettings
 from services.apf.motion import MotionSettings
 from services.apf.ports import PortSettings
 from services.apf.settings import GuidanceMode, GuidanceSettings
-from services.common.config import ConfigError, RuntimeConfig
-
-ChaserId = Annotated[str, Meta(pattern=CHUNK_PATTERN, min_length=1, max_length=64)]
+from services.common.config import ChunkId, ConfigError, RuntimeConfig
 
 
 class ApfConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
@@ -38,9 +32,9 @@ class ApfConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     nodes (model.fragile_repulsive), the gated centroid filter (centroid.filtered), ports.moving,
     mission.reversal_is_stuck, the final approach (final.enabled), the docking check at the face
     (model.check_at_face) and the fusion of several cameras beyond concatenation are then off whatever
-    they say. `full`: MARVIN-Z. What stays on in both is `guidance.PAPER_KEEPS`, each with why (the
+    they say. `full`: MARVIN-Z. What stays on in both is `settings.PAPER_KEEPS`, each with why (the
     first: every Go turned into the drone's body frame by its mocap heading, the Tello's interface)."""
-    chaser_ids: list[ChaserId] = msgspec.field(default_factory=lambda: ["d1", "d2", "d3"])
+    chaser_ids: list[ChunkId] = msgspec.field(default_factory=lambda: ["d1", "d2", "d3"])
     """Used when a MissionControl start names no chasers, and by auto_start."""
     auto_start: bool = False
     """Start a mission at once (deployments without an orchestrator)."""

@@ -30,11 +30,11 @@ import numpy as np
 from msgspec import Meta
 
 from schemas.common import LAB_LIMIT_M
-from schemas.keys import CHUNK_PATTERN
 from schemas.vision import CORNER_INSET, TargetObservation
 from services.apf.fusion import mirror_mask
 from services.apf.guard import body_box_points, box_lattice, keepout_points
 from services.apf.ports import BodyPose, port_frame
+from services.common.config import ChunkId
 
 MirrorRule = Literal["single_view", "always", "never"]
 CentroidSource = Literal["vision", "tracker", "fixed"]
@@ -360,7 +360,6 @@ filter restarts at their median."""
 
 Metres = Annotated[float, Meta(ge=-1e4, le=1e4)]
 Metres3 = tuple[Metres, Metres, Metres]
-CameraId = Annotated[str, Meta(pattern=CHUNK_PATTERN, min_length=1, max_length=64)]
 Size = Annotated[float, Meta(gt=0.0, le=100.0)]
 
 
@@ -380,7 +379,7 @@ class CentroidSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown
     """Smooth the vision centroid over frames behind a gate (CentroidFilter); False: each frame's own
     estimate, as the paper rebuilds the target "by calculating the target's centroid" every cycle.
     MARVIN-Z's; off under `guidance = "paper"`."""
-    camera_positions_m: dict[CameraId, Metres3] = {}
+    camera_positions_m: dict[ChunkId, Metres3] = {}
     """Each camera's optical centre in the APF frame (the translation of vision's camera->APF extrinsics),
     e.g. `{"cam0": [-3, 0, -1.2]}`: the rays along which vision measured the body points' depth. An
     observation's own `camera_position_m` comes first. A camera known neither way is assumed to look at

@@ -36,6 +36,12 @@ from msgspec import Meta
 
 from schemas.keys import CHUNK_PATTERN
 
+ChunkId = Annotated[str, Meta(pattern=CHUNK_PATTERN, max_length=64)]
+"""A setting naming one thing in the bus's keys (a lab, instance, camera, drone or service): one key chunk
+(schemas.keys.CHUNK_PATTERN, never empty), at most 64 characters as the messages' ids (schemas.common.Id)."""
+Port = Annotated[int, Meta(ge=0, le=65535)]
+"""A UDP or TCP port number."""
+
 ENV_PREFIX = "MARVIN_"
 CONFIG_ENV = ENV_PREFIX + "CONFIG"
 """The TOML file, when `--config` names none."""
@@ -78,9 +84,9 @@ class LogSettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_fiel
 class RuntimeConfig(msgspec.Struct, kw_only=True, forbid_unknown_fields=True, dict=True):
     """Settings every service shares."""
 
-    lab: Annotated[str, Meta(pattern=CHUNK_PATTERN, max_length=64)] = "lab"
+    lab: ChunkId = "lab"
     """Key-expression prefix `marvin/<lab>/`, so two labs can share a router."""
-    instance: Annotated[str, Meta(pattern=CHUNK_PATTERN, max_length=64)] = "0"
+    instance: ChunkId = "0"
     """This process among several of one service; at most 64 characters: it travels in every message's
     `header.source` and in `ServiceHealth`."""
     clock: Literal["wall", "bus"] = "wall"
@@ -209,26 +215,31 @@ def env_names(cls: type[RuntimeConfig]) -> list[str]:
 
 def env_for(cls: type[RuntimeConfig], values: Mapping[str, Any]) -> dict[str, str]:
     """A nested mapping of settings (as in TOML) -> the MARVIN_* environment that sets them, e.g.
-    `{"track": {"v_max_mps": 1.5}}` -> `{"MARVIN_TRACK_V_MAX_MPS": "1.5"}`; ConfigError for an unknown one."""
+    `{"track": {"v_max_mps": 1.5}}` -> `{"MARVIN_TRACK_V_MAX_MPS": "1.5"}`, a table-valued setting
+    (`{"drones": {"d1": "10.0.0.11"}}`) as JSON; ConfigError for an unknown one."""
     env: dict[str, str] = {}
+    known = {leaf.path for leaf in leaves(cls)}
     for leaf in leaves(cls):
         found, value = _lookup(values, leaf.path)
         if found:
             env[leaf.env] = value if isinstance(value, str) else json.dumps(value)
-    unknown = _paths(values) - {leaf.path for leaf in leaves(cls)}
+    unknown = _paths(values, known) - known
     if unknown:
         raise ConfigError(f"setting `{'.'.join(min(unknown))}`: Expected one of {cls.__name__}'s settings")
     return env
 
 
-def _paths(values: Mapping[str, Any], prefix: tuple[str, ...] = ()) -> set[tuple[str, ...]]:
+def _paths(
+    values: Mapping[str, Any], known: set[tuple[str, ...]], prefix: tuple[str, ...] = ()
+) -> set[tuple[str, ...]]:
+    """The settings' paths in `values`: a table is a section unless its path is a known setting."""
     out: set[tuple[str, ...]] = set()
     for key, value in values.items():
-        if isinstance(value, Mapping) and value and all(isinstance(k, str) for k in value):
-            nested = _paths(value, (*prefix, key))
-            out |= nested
+        path = (*prefix, key)
+        if path not in known and isinstance(value, Mapping) and value and all(isinstance(k, str) for k in value):
+            out |= _paths(value, known, path)
         else:
-            out.add((*prefix, key))
+            out.add(path)
     return out
 
 

@@ -8,13 +8,10 @@ from typing import Annotated
 
 from msgspec import Meta
 
-from schemas.keys import CHUNK_PATTERN, concrete_chunk
-from services.common.config import ConfigError, RuntimeConfig
+from schemas.keys import concrete_chunk
+from services.common.config import ChunkId, ConfigError, Port, RuntimeConfig
 from services.tello_gateway.core import SafetySettings
 from services.tello_gateway.link import LinkSettings
-
-Port = Annotated[int, Meta(ge=0, le=65535)]
-
 
 TICK_S = 0.01
 """The gateway's timer loop runs this often (timeouts, keep-alives, the watchdog): far finer than any
@@ -34,7 +31,7 @@ class GatewayConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     """Local address of the command sockets and the state socket."""
     status_rate_hz: Annotated[float, Meta(ge=5.0, le=100.0)] = 10.0
     """DroneStatus messages per second per drone."""
-    guidance_service: Annotated[str, Meta(pattern=CHUNK_PATTERN, max_length=64)] = "apf"
+    guidance_service: ChunkId = "apf"
     """Its liveliness tokens `marvin/<lab>/alive/<guidance_service>/*`: seen, then all gone -> land."""
     link: LinkSettings = LinkSettings()
     safety: SafetySettings = SafetySettings()

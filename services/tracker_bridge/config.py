@@ -10,7 +10,7 @@ import numpy as np
 from msgspec import Meta
 
 from schemas.frames import WORLD_TO_APF, WORLD_TO_MOTIVE
-from services.common.config import ConfigError, RuntimeConfig
+from services.common.config import ConfigError, Port, RuntimeConfig
 from services.tracker_bridge.core import CoreSettings, TrackSettings
 
 # Default: Motive's Y-up frame of the simulated lab (world -> Motive is WORLD_TO_MOTIVE), so the
@@ -21,8 +21,6 @@ MODEL_REQUEST_INTERVAL_S = 1.0
 """Least time between model-definition requests triggered by unknown rigid body ids: one a second keeps a
 renamed body from flooding Motive and is found within a second; NatNet pacing, not a lab's choice. (The
 client's CONNECT retry and unicast keep-alive, once a second each, are its defaults for the same reason.)"""
-
-Port = Annotated[int, Meta(ge=0, le=65535)]
 
 
 class TrackerConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):

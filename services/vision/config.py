@@ -8,8 +8,7 @@ from typing import Annotated, Literal
 
 from msgspec import Meta
 
-from schemas.keys import CHUNK_PATTERN
-from services.common.config import ConfigError, RuntimeConfig
+from services.common.config import ChunkId, ConfigError, RuntimeConfig
 from services.vision.localise import CameraPose, DepthPolicy, Extrinsics
 from services.vision.settings import OvSettings, Thresholds
 from services.vision.sources.settings import RealSenseSettings
@@ -23,7 +22,7 @@ class VisionConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
 
     source: Literal["synthetic", "realsense", "playback"] = "synthetic"
     """synthetic: the simulated lab's camera topic; realsense: a live D435i; playback: a recording."""
-    camera_id: Annotated[str, Meta(pattern=CHUNK_PATTERN, max_length=64)] = "cam0"
+    camera_id: ChunkId = "cam0"
     """Reads marvin/<lab>/sim/camera/<id>/frame (synthetic); publishes marvin/<lab>/vision/<id>/observation."""
     model_path: str = ""
     """YOLOv5-format .onnx or OpenVINO .xml; empty: the shipped model in services/vision/models/."""

@@ -18,13 +18,14 @@ import uuid
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from schemas.mission import Docked, Failed, MissionControl, MissionEvent, MissionSummary, PhaseChanged, TargetMotion
 from schemas.tello import CommandReply, DroneStatus
 from schemas.tracker import ChaserStates
 from schemas.vision import TargetObservation
 from services.common.config import RuntimeConfig, env_for, replace_config
-from services.tracker_bridge.config import TrackerConfig
+from services.settings import config_class
 from sim.camera.frontend import SyntheticCamera
 from sim.campaign.judge import CrashRecord, DockingJudge, DockTruth, first_crashes, judged_outcome
 from sim.campaign.labsetup import LabWorld, addresses, build_lab, lab_cameras, tracker_settings
@@ -58,8 +59,9 @@ class CampaignOptions:
     """The services run elsewhere (compose, network namespaces): wait for them instead of starting them."""
     runtime: RuntimeConfig | None = None
     """Bus settings of the lab's own session; with external services its `lab` names the lab."""
-    service_env: dict[str, dict[str, str]] = field(default_factory=dict)
-    """Extra settings per service (name -> MARVIN_* variables), applied over the campaign's own."""
+    service_settings: dict[str, dict[str, Any]] = field(default_factory=dict)
+    """Extra settings per service or per process (`vision-cam1`), as in TOML (`{"apf": {"guard":
+    {"clearance_m": 0.4}}}`), applied over the campaign's own."""
     lab_world: LabWorld = field(default_factory=LabWorld)
     guidance: str = "full"
     """The APF's `guidance` setting: full (MARVIN-Z) or paper (the paper's algorithm alone)."""
@@ -271,49 +273,61 @@ def expected_tokens(options: CampaignOptions) -> set[tuple[str, str]]:
     return tokens | {(VISION, camera) for camera in options.lab_world.camera_ids()}
 
 
-def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions, *, camera: int = 0) -> dict[str, str]:
-    """A service's MARVIN_* settings; `camera` picks the vision service's camera (its own board: its own
-    instance, camera id and calibrated extrinsics)."""
-    where = addresses(options.drone_base, options.natnet_address)
-    common = {
-        "MARVIN_LAB": lab,
-        "MARVIN_INSTANCE": options.lab_world.camera_ids()[camera] if name == VISION else "0",
-        "MARVIN_CLOCK": "bus",
-        "MARVIN_LOG_LEVEL": "INFO",
-    }
+def service_settings(
+    name: str, lab: str, test_dir: Path, options: CampaignOptions, *, camera: int = 0
+) -> dict[str, Any]:
+    """The settings (as in TOML) the campaign gives a service; `camera` picks the vision service's camera
+    (its own board: its own instance, camera id and calibrated extrinsics)."""
     if name == VISION and not 0 <= camera < options.lab_world.cameras:
         raise ValueError(f"Expected a camera in 0..{options.lab_world.cameras - 1}, got {camera}")
-    specific: dict[str, dict[str, str]] = {
-        "tello_gateway": {
-            "MARVIN_DRONES": ",".join(f"{k}={h}:{p}" for k, (h, p) in where.drones.items()),
-            "MARVIN_LISTEN_HOST": options.gateway_address,
-        },
-        "tracker_bridge": {
-            "MARVIN_SERVER_ADDRESS": where.natnet_host,
-            "MARVIN_COMMAND_PORT": str(where.natnet_command_port),
-            "MARVIN_LOCAL_ADDRESS": "127.0.0.1",
-            "MARVIN_MULTICAST": "false",
-            **env_for(TrackerConfig, tracker_settings(options.guidance)),
-        },
-        "vision": {
-            "MARVIN_SOURCE": "synthetic",
-            "MARVIN_CAMERA_ID": options.lab_world.camera_ids()[camera],
-            "MARVIN_EXTRINSICS_MATRIX": json.dumps(
-                options.lab_world.camera_poses_for_vision()[camera].camera_to_apf_matrix().round(6).tolist()
-            ),
-        },
-        "apf": {
-            "MARVIN_MISSION_PRESET": options.preset,
-            "MARVIN_GUIDANCE": options.guidance,
-            "MARVIN_PLOT_DIR": str(test_dir),
-            "MARVIN_CHASER_IDS": ",".join(DRONE_IDS),
-        },
-    }
-    # Extra settings: the service's own, then those of its process (`vision-cam1`) over them.
-    extra = {**options.service_env.get(name, {})}
+    where = addresses(options.drone_base, options.natnet_address)
+    camera_id = options.lab_world.camera_ids()[camera]
+    shared = {"lab": lab, "instance": camera_id if name == VISION else "0", "clock": "bus", "log": {"level": "INFO"}}
+    own: dict[str, Any]
+    if name == "tello_gateway":
+        own = {
+            "drones": {drone: f"{host}:{port}" for drone, (host, port) in where.drones.items()},
+            "listen_host": options.gateway_address,
+        }
+    elif name == "tracker_bridge":
+        own = {
+            "server_address": where.natnet_host,
+            "command_port": where.natnet_command_port,
+            "local_address": "127.0.0.1",
+            "multicast": False,
+            **tracker_settings(options.guidance),
+        }
+    elif name == VISION:
+        pose = options.lab_world.camera_poses_for_vision()[camera]
+        own = {
+            "source": "synthetic",
+            "camera_id": camera_id,
+            "extrinsics": {"matrix": pose.camera_to_apf_matrix().round(6).tolist()},
+        }
+    elif name == "apf":
+        own = {
+            "mission": {"preset": options.preset},
+            "guidance": options.guidance,
+            "plot_dir": str(test_dir),
+            "chaser_ids": list(DRONE_IDS),
+        }
+    else:
+        raise ValueError(f"Expected one of {SERVICES}, got {name!r}")
+    return shared | own
+
+
+def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions, *, camera: int = 0) -> dict[str, str]:
+    """A service's MARVIN_* environment: its settings through `env_for`, so every variable is one its config
+    declares (ConfigError otherwise); the extra settings of the service, then of its process (`vision-cam1`),
+    over the campaign's."""
+    config = config_class(name)
+    extra = [options.service_settings.get(name, {})]
     if name == VISION and camera:
-        extra.update(options.service_env.get(vision_name(camera), {}))
-    return {**common, **specific[name], **extra}
+        extra.append(options.service_settings.get(vision_name(camera), {}))
+    env = env_for(config, service_settings(name, lab, test_dir, options, camera=camera))
+    for settings in extra:
+        env |= env_for(config, settings)
+    return env
 
 
 class TestRun:
