@@ -88,8 +88,7 @@ def register(parser: argparse.ArgumentParser) -> None:
         "--chaos", default="", help="reliability drill: kill:<service>@<t>[+<down>],... (simulated seconds)"
     )
     parser.add_argument("--flood", type=float, default=0.0, metavar="HZ", help="malformed payloads per second")
-    parser.add_argument("--drone-base", default="127.0.0.2", help="first simulated drone's address (one each)")
-    parser.add_argument("--natnet-address", default="127.0.0.1", help="simulated Motive's address")
+    add_address_arguments(parser)
     parser.add_argument(
         "--gateway-address",
         default="127.0.0.1",
@@ -134,6 +133,16 @@ def add_world_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="N",
         help=f"synthetic D435i cameras around the target, each with its own vision service (1..{MAX_CAMERAS}; "
         "3: 120 deg apart at three heights, sim/camera/geometry.py CAMERA_RING)",
+    )
+
+
+def add_address_arguments(parser: argparse.ArgumentParser) -> None:
+    """Where the simulated lab's devices listen, flags `marvin campaign` and `marvin sim lab` share."""
+    parser.add_argument(
+        "--drone-base", default="127.0.0.2", help="first simulated drone's address (one each, counting up)"
+    )
+    parser.add_argument(
+        "--natnet-address", default="127.0.0.1", help="simulated Motive's address (NatNet ports 1510/1511)"
     )
 
 

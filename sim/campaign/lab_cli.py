@@ -11,7 +11,7 @@ import time
 import msgspec
 
 from services.common.config import RuntimeConfig
-from sim.campaign.cli import add_world_arguments, lab_world_from
+from sim.campaign.cli import add_address_arguments, add_world_arguments, lab_world_from
 from sim.campaign.labsetup import build_lab
 from sim.campaign.scenarios import scenario_for
 
@@ -21,10 +21,9 @@ def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--rate", type=float, default=1.0, help="simulated seconds per real second")
     parser.add_argument("--test", type=int, default=1, help="the suite's test whose layout and spin to set up")
     parser.add_argument("--suite", choices=("table2", "tumble"), default="table2", help="see marvin campaign --suite")
-    parser.add_argument("--bind-base", default="127.0.0.2", help="first drone's address (one per drone)")
-    parser.add_argument("--natnet-address", default="127.0.0.1", help="NatNet server address (ports 1510/1511)")
     parser.add_argument("--faults", default="none", help="paper | none | comma list (see marvin campaign)")
     parser.add_argument("--seed", type=int, default=0)
+    add_address_arguments(parser)
     add_world_arguments(parser)
     parser.set_defaults(func=_run)
 
@@ -37,7 +36,7 @@ def _run(args: argparse.Namespace) -> int:
             scenario,
             config,
             rate=args.rate,
-            drone_base=args.bind_base,
+            drone_base=args.drone_base,
             natnet_address=args.natnet_address,
             lab_world=lab_world_from(args),
         )

@@ -1,7 +1,7 @@
 """`marvin sim tello`: simulated Tello drones on their own loopback addresses, in a world of their own.
 
     marvin sim tello --bind 127.0.0.2            # one drone `d1` on 127.0.0.2:8889
-    marvin sim tello --drones 3 --bind-base 127.0.0.2 --rate 4
+    marvin sim tello --drones 3 --drone-base 127.0.0.2 --rate 4
 
 The world is stepped here at `--dt` simulated seconds, `--rate` times faster than real time, and a
 ManualClock follows it, exactly as the simulated lab does with its shared world.
@@ -49,8 +49,8 @@ def drone_addresses(count: int, base: str, port: int = DEFAULT_PORT, prefix: str
 def register(parser: argparse.ArgumentParser) -> None:
     where = parser.add_mutually_exclusive_group()
     where.add_argument("--bind", metavar="ADDR[:PORT]", help="one drone on this address (default 127.0.0.2:8889)")
-    where.add_argument("--bind-base", metavar="ADDR", help="first address of --drones N consecutive ones")
-    parser.add_argument("--drones", type=int, default=1, metavar="N", help="how many drones (with --bind-base)")
+    where.add_argument("--drone-base", metavar="ADDR", help="first address of --drones N consecutive ones")
+    parser.add_argument("--drones", type=int, default=1, metavar="N", help="how many drones (with --drone-base)")
     parser.add_argument("--port", type=int, default=DEFAULT_PORT, help="command port of each drone")
     parser.add_argument("--state-port", type=int, default=8890, help="client port the state string goes to")
     parser.add_argument("--rate", type=float, default=1.0, help="simulated seconds per real second")
@@ -62,8 +62,8 @@ def register(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     try:
-        if args.bind_base:
-            drones = drone_addresses(args.drones, args.bind_base, args.port)
+        if args.drone_base:
+            drones = drone_addresses(args.drones, args.drone_base, args.port)
         else:
             drones = {"d1": parse_bind(args.bind or "127.0.0.2", args.port)}
         if not (args.rate > 0 and args.dt > 0):

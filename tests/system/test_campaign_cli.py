@@ -113,7 +113,7 @@ def test_marvin_sim_lab_runs_a_table_2_layout_until_ctrl_c() -> None:
             f"t{os.getpid()}",
             "--test",
             "5",
-            "--bind-base",
+            "--drone-base",
             "127.0.5.2",
             "--natnet-address",
             "127.0.5.1",
