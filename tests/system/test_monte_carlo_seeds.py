@@ -20,7 +20,8 @@ def test_the_two_seed_ranges_are_disjoint() -> None:
 
 
 def test_every_readme_monte_carlo_row_names_reporting_seeds_only() -> None:
-    rows = [line for line in (ROOT / "README.md").read_text().splitlines() if line.startswith("| Monte Carlo")]
+    pages = [ROOT / "README.md", ROOT / "docs" / "results.md"]
+    rows = [line for page in pages for line in page.read_text().splitlines() if line.startswith("| Monte Carlo")]
     assert rows
     for row in rows:
         command = row.split("|")[2]
