@@ -13,7 +13,7 @@ from msgspec import Meta
 
 SCHEMA_MAJOR = 1
 """Bumped only for a wire-incompatible change; a consumer rejects any other major."""
-SCHEMA_MINOR = 3
+SCHEMA_MINOR = 4
 """Bumped when optional fields are appended (older consumers ignore them), or when one message is made
 stricter and its older form must be refused (schemas/README.md, "Evolution rules")."""
 

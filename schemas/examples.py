@@ -31,7 +31,7 @@ from schemas import (
     TargetPoint,
 )
 from schemas.mission import ChaserOutcome, MissionSummary
-from schemas.system import EStopAck, EStopFailure, EStopRelease
+from schemas.system import EStopAck, EStopDrone, EStopFailure, EStopRelease
 
 HEADER = Header(
     stamp_mono_ns=1_500_000_000, stamp_wall_ns=1_797_000_000_000_000_000, seq=42, frame_id="apf", source="vision/0"
@@ -174,6 +174,14 @@ EXAMPLES: dict[type[Message], Message] = {
         failed=[EStopFailure(drone_id="d3", detail="[Errno 101] Network is unreachable")],
         sent_mono_ns=1_500_000_000,
         sent_wall_ns=1_797_000_000_000_000_000,
+        drones=[
+            EStopDrone(drone_id="d1", down="confirmed down", detail="on the floor 0.6 s after the e-stop"),
+            EStopDrone(drone_id="d2", down="unconfirmed", detail="still airborne after 1.0 s (h 80 cm)"),
+            EStopDrone(drone_id="d3", down="unconfirmed", detail="link down: no state for 3.2 s"),
+        ],
+        answers_wall_ns=1_796_999_999_000_000_000,
+        sender="alice@ground-station",
+        reason="operator",
     ),
     ServiceHealth: ServiceHealth(
         header=HEADER,

@@ -44,11 +44,26 @@ class EStopFailure(msgspec.Struct, kw_only=True, frozen=True):
     detail: Text
 
 
-class EStopAck(Message, kw_only=True, frozen=True):
-    """A gateway's answer to one EStop or EStopRelease, published once it has acted on every drone.
+DroneDown = Literal["confirmed down", "unconfirmed"]
+"""`confirmed down`: the drone's own state, heard since the e-stop, shows it on the floor; `unconfirmed`:
+anything else (the detail says why: link down, still airborne after N s, no state since the e-stop)."""
 
-    A repeat of the same message (same source and seq) is answered again with the same ack and acts
-    on no drone twice."""
+
+class EStopDrone(msgspec.Struct, kw_only=True, frozen=True):
+    """Where one drone of the answering gateway stands under the e-stop."""
+
+    drone_id: Id
+    down: DroneDown
+    detail: Text = ""
+
+
+class EStopAck(Message, kw_only=True, frozen=True):
+    """A gateway's answer to one EStop or EStopRelease, published once it has acted on every drone, and
+    again (the same message answered) each time one of its drones' `drones` entry changes.
+
+    A repeat of the same message (same source and seq) acts on no drone twice and is answered with the
+    drones as they stand now. On its own key the gateway also answers a query with its latest ack: what it
+    latched (a restarted gateway asks its peers)."""
 
     answers_source: SourceId
     """`header.source` of the EStop / EStopRelease answered."""
@@ -63,6 +78,16 @@ class EStopAck(Message, kw_only=True, frozen=True):
     """When it acted, on the gateway's clock (as `header.stamp_mono_ns`)."""
     sent_wall_ns: Stamp
     """When it acted, on the gateway's wall clock."""
+    drones: list[EStopDrone] = []
+    """Engaged: every drone this gateway owns, confirmed down or not and why (minor 4; empty from an older
+    gateway, which confirms nothing)."""
+    answers_wall_ns: Stamp = 0
+    """`header.stamp_wall_ns` of the message answered: the newest e-stop or release wins when a restarted
+    gateway reconciles what it kept with what its peers latched (minor 4)."""
+    sender: Annotated[str, Meta(max_length=64)] = ""
+    """`sender` of the message answered (minor 4)."""
+    reason: Text = ""
+    """`reason` of the message answered (minor 4)."""
 
 
 class ServiceHealth(Message, kw_only=True, frozen=True):

@@ -329,3 +329,14 @@ def test_release_and_acks_have_keys_of_their_own() -> None:
         decode_for_key(keys.estop_release(), msgspec.msgpack.encode({"header": _VALID_HEADER, "engaged": False}))
     with pytest.raises(ValueError, match="gateway instance"):
         keys.estop_ack("gw/0")
+
+
+def test_a_minor_3_ack_is_still_understood_and_confirms_no_drone() -> None:
+    """Minor 4 added each drone's `confirmed down` to EStopAck: an older gateway's ack still decodes, with no
+    drone in it, so an operator can never read it as every drone confirmed down."""
+    from schemas.system import EStopAck
+
+    old = decode_checked((golden_path(EStopAck).parent / "minor3" / "EStopAck.msgpack").read_bytes(), EStopAck)
+    assert old.header.minor == 3
+    assert old.drones == [] and old.answers_wall_ns == 0 and EXAMPLES[EStopAck].drones
+    assert old.sent_to == EXAMPLES[EStopAck].sent_to
