@@ -8,8 +8,9 @@ Safety, on top of each `DroneLink`'s command rules:
   within `guidance_grace_s` (a restarted APF resumes its mission within that time);
 - no guidance at all: a drone found flying with no guidance token present and no command from the bus
   for `orphan_land_s` is landed (the gateway restarted mid-flight while guidance was down too);
-- e-stop: `emergency` to every drone at once, bypassing every queue; commands are refused until the
-  e-stop is released;
+- e-stop: `emergency` to every drone at once, bypassing every queue, repeated every `estop_repeat_s` to
+  each drone until its own state shows it on the floor, and nothing else sent to it (no keep-alive: a
+  drone out of reach lands itself); commands are refused until the e-stop is released;
 - battery below `battery_land_pct`: the drone is landed and further moves refused, and its status says why.
 
 Datagrams from addresses that are not a configured drone are counted (`unknown_sources`) and ignored.
@@ -20,7 +21,7 @@ from __future__ import annotations
 import msgspec
 
 from schemas.tello import DroneCommand
-from services.tello_gateway.link import DroneLink, Effect, LinkSettings, OptionalSeconds, Report
+from services.tello_gateway.link import DroneLink, Effect, LinkSettings, OptionalSeconds, Seconds
 
 _TEXT_MAX = 1024
 
@@ -39,6 +40,11 @@ class SafetySettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_f
     drones must still be in the air. The gateway's keep-alive stops a hovering Tello landing itself
     (15 s without a command), so the limit is how long a drone may hover unguided: 10 s, as long as the
     APF waits out a silent gateway (`mission.t_outage_s`)."""
+    estop_repeat_s: Seconds = 0.1
+    """E-stopped, a drone whose state does not show it on the floor gets `emergency` again this often. A fall
+    from hover (80 cm) and the state packet that shows it take about 0.5 s, leaving 1.5 s of the 2 s an
+    e-stop may take: 15 tries, so with half the datagrams lost one chance in 30 000 that none arrived (at
+    0.2 s, one in 250). A Tello takes a datagram every 0.1 s easily: its state streams at that rate."""
 
 
 class GatewayCore:
@@ -80,8 +86,10 @@ class GatewayCore:
     def submit(self, command: DroneCommand, now_s: float) -> list[Effect]:
         link = self.links.get(command.drone_id)
         if link is None:
+            # Another gateway's drone, maybe: its own gateway answers it, and two answers on one reply key
+            # would contradict each other.
             self.counters["unknown_drones"] += 1
-            return [Report(command.drone_id, command.command_id, "rejected", f"unknown drone {command.drone_id!r}")]
+            return []
         self.last_guidance_s[command.drone_id] = now_s
         self.watchdog_fired[command.drone_id] = False
         return link.submit(command, now_s)
@@ -90,11 +98,20 @@ class GatewayCore:
         effects: list[Effect] = []
         for link in self.links.values():
             if engaged:
-                effects += link.emergency(now_s, reason or "e-stop")
-            link.estopped = engaged
+                effects += link.engage_estop(now_s, reason or "e-stop")
+            else:
+                link.release_estop(now_s)
         if engaged:
             self.counters["estops"] += 1
         return effects
+
+    @property
+    def estopped(self) -> bool:
+        return any(link.estopped for link in self.links.values())
+
+    def estop_standing(self, now_s: float) -> dict[str, tuple[str, str]]:
+        """Drone -> (`confirmed down` | `unconfirmed`, why), while e-stopped."""
+        return {drone_id: link.estop_standing(now_s) for drone_id, link in self.links.items()}
 
     def guidance_liveliness(self, key: str, alive: bool, now_s: float) -> list[Effect]:
         if alive:
@@ -143,6 +160,7 @@ class GatewayCore:
         effects: list[Effect] = []
         for drone_id, link in self.links.items():
             effects += link.tick(now_s)
+            effects += link.estop_tick(now_s, self.safety.estop_repeat_s)
             effects += self._battery(link, now_s)
             effects += self._watchdog(drone_id, link, now_s)
             effects += self._orphaned(drone_id, link, now_s, self._started_s)

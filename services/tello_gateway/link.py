@@ -21,6 +21,9 @@ Rules (the Tello's own behaviour dictates them):
   reported `ok`, saying so, and its `ok` is owed as a stray.
 - `stop` and `emergency` act mid-move: they are sent at once, and the command they interrupt is
   reported `dropped`.
+- E-stopped (`engage_estop`), the drone gets nothing but `emergency`, repeated (`estop_tick`) until a state
+  packet heard since shows it on the floor: no handshake, no keep-alive, so a drone out of reach lands
+  itself after the Tello's 15 s without a command. Only `release_estop` ends it.
 """
 
 from __future__ import annotations
@@ -180,6 +183,13 @@ class DroneLink:
         self.forced_reason = ""
         """Set while the gateway lands the drone on its own (battery, guidance gone): bus moves are refused."""
         self.estopped = False
+        self.estop_since_s: float | None = None
+        """When the e-stop engaged (None: not e-stopped)."""
+        self.down_seen_s: float | None = None
+        """E-stopped: when a state packet first showed the drone on the floor since (None: not seen down)."""
+        self.last_emergency_s = -1e18
+        self.emergencies_sent = 0
+        """`emergency` datagrams sent since the e-stop engaged."""
         self.quarantine_since_s: float | None = None
         self.strays_owed = 0
         """Replies still owed by commands already answered, re-sent or interrupted (see `stray_wait_s`)."""
@@ -324,6 +334,12 @@ class DroneLink:
             self.still_since_s = None
         elif self.still_since_s is None or gap:
             self.still_since_s = now_s
+        if self.estop_since_s is not None:
+            # Only the drone's own state confirms it down: an `emergency` lost on the way leaves it flying.
+            if state.h > 0:
+                self.down_seen_s = None
+            elif self.down_seen_s is None:
+                self.down_seen_s = now_s
         if state.h > 0:
             self.flying = True
         elif previous is not None and previous.h > 0 and (self.in_flight is None or self.in_flight.verb != "takeoff"):
@@ -344,6 +360,8 @@ class DroneLink:
     # --- timers -----------------------------------------------------------------------------------
     def tick(self, now_s: float) -> list[Effect]:
         effects = self._check_link(now_s)
+        if self.estopped:
+            return effects  # nothing but `emergency` (`estop_tick`) goes to an e-stopped drone
         flight = self.in_flight
         if flight is not None and self._finished_unheard(flight, now_s):
             effects += self._finished(flight, now_s)
@@ -429,7 +447,7 @@ class DroneLink:
 
     def _keepalive_due(self, now_s: float) -> bool:
         period = self.settings.keepalive_s
-        return self.sdk_mode and period > 0 and now_s - self.last_sent_s >= period
+        return not self.estopped and self.sdk_mode and period > 0 and now_s - self.last_sent_s >= period
 
     def _check_link(self, now_s: float) -> list[Effect]:
         silent_since = self.last_rx_s
@@ -484,6 +502,8 @@ class DroneLink:
 
     # --- sending ----------------------------------------------------------------------------------
     def _send_next(self, now_s: float) -> list[Effect]:
+        if self.estopped:
+            return []  # a handshake would reset the auto-land that backs the e-stop up
         if self.in_flight is not None or self.quarantine_since_s is not None or self._waiting_for_strays(now_s):
             return []
         if not self.sdk_mode:
@@ -551,6 +571,57 @@ class DroneLink:
     def emergency(self, now_s: float, reason: str) -> list[Effect]:
         self.last_error = f"emergency: {reason}"
         return self._preempt("emergency", None, now_s, reason)
+
+    def engage_estop(self, now_s: float, reason: str) -> list[Effect]:
+        """`emergency` now; from here on the drone gets nothing else until `release_estop`. A second e-stop
+        while engaged sends it again and keeps what the state has confirmed."""
+        if not self.estopped:
+            self.estopped = True
+            self.estop_since_s = now_s
+            self.down_seen_s = None
+            self.emergencies_sent = 0
+        self.last_emergency_s = now_s
+        self.emergencies_sent += 1
+        return self.emergency(now_s, reason)
+
+    def estop_tick(self, now_s: float, repeat_s: float) -> list[Effect]:
+        """E-stopped and not yet seen on the floor: `emergency` again every `repeat_s`, whether or not the
+        last one was answered (its datagram or its reply may be the one lost)."""
+        if not self.estopped or self.down_seen_s is not None or now_s - self.last_emergency_s < repeat_s:
+            return []
+        self.last_emergency_s = now_s
+        self.last_sent_s = now_s
+        self.emergencies_sent += 1
+        self.strays_owed += 1  # its `ok` answers nothing in flight
+        return [Send(self.drone_id, "emergency")]
+
+    def release_estop(self, now_s: float) -> None:
+        """Commands are taken again; replies the e-stop's datagrams still owe are waited out first."""
+        if not self.estopped:
+            return
+        self.estopped = False
+        self.estop_since_s = None
+        self.down_seen_s = None
+        if self.in_flight is not None:
+            self.strays_owed += self.in_flight.attempts
+            self.in_flight = None
+        self._owe_strays(0, now_s)
+
+    def estop_standing(self, now_s: float) -> tuple[str, str]:
+        """(`confirmed down` | `unconfirmed`, why) under the e-stop, as EStopAck says it."""
+        since = self.estop_since_s if self.estop_since_s is not None else now_s
+        if self.down_seen_s is not None:
+            return (
+                "confirmed down",
+                f"state shows it on the floor {max(0.0, self.down_seen_s - since):.1f} s after the e-stop",
+            )
+        sent = f"emergency sent {self.emergencies_sent} time(s)"
+        if not self.link_up:
+            heard = "never heard from" if self.last_rx_s is None else f"no state for {now_s - self.last_rx_s:.1f} s"
+            return "unconfirmed", f"link down: {heard}; {sent}, no keep-alive, so its own auto-land is the backup"
+        if self.last_state_s is None or self.last_state_s < since or self.state is None:
+            return "unconfirmed", f"no state since the e-stop {now_s - since:.1f} s ago; {sent}"
+        return "unconfirmed", f"still airborne after {now_s - since:.1f} s (h {self.state.h} cm); {sent}"
 
     def drop_pending(self, reason: str) -> list[Effect]:
         """Forget the queued bus command (its sender is gone), reported `dropped`."""

@@ -137,7 +137,10 @@ def serial_number(drone_id: str) -> str:
 
 
 def _height_cm(drone: TelloDrone) -> int:
-    return max(0, round(drone.height_m * 100)) if drone.flying else 0
+    # A falling drone (emergency, crash) still reads its height on the way down: only the floor reads 0, and
+    # the gateway's e-stop takes a 0 for the drone confirmed down.
+    airborne = drone.flying or drone.mode == "falling"
+    return max(0, round(drone.height_m * 100)) if airborne else 0
 
 
 def _tof_cm(drone: TelloDrone) -> int:

@@ -107,7 +107,7 @@ def test_replies_from_other_addresses_and_garbage_are_counted_and_ignored() -> N
 
 def test_unknown_drone_and_link_state_rejections() -> None:
     core = ready_core(link_timeout_s=3.0)
-    assert core.submit(cmd(1, Takeoff(), drone_id="d9"), 0.0)[0].outcome == "rejected"  # type: ignore[union-attr]
+    assert core.submit(cmd(1, Takeoff(), drone_id="d9"), 0.0) == []  # another gateway's to answer
     core.tick(10.0)  # nothing heard for 10 s: link lost
     assert not core.links["d1"].link_up
     assert core.submit(cmd(2, Takeoff()), 10.1) == [Report("d1", 2, "rejected", "link lost")]
