@@ -2,10 +2,12 @@
 eclipse/zenoh image) and `marvin mission start|abort|estop|release`.
 
 `marvin mission estop` knows whether it worked: it waits until a gateway subscribes to the e-stop key,
-puts the e-stop (the same message again every `_RESEND_S` against loss) until every live gateway has
-acknowledged it on `estop/ack/<gateway>`, prints who did and which drones got `emergency`, and exits 1
-when none did within `--timeout`, when a live gateway stayed silent, or when a drone could not be sent to.
-`marvin mission release` (or `estop --release`) does the same for the release.
+puts the e-stop (the same message again every `_RESEND_S` against loss) until every gateway, those the
+lab's settings expect (`gateways`) and any other seen alive, has acknowledged it on `estop/ack/<gateway>`
+with each of its drones `confirmed down` by the drone's own state, or `estop_wait_s` has passed. It prints
+who acknowledged, which drones got `emergency` and are confirmed down, and names every drone that is not
+and every gateway that stayed silent; it exits 0 only when every drone of every gateway is confirmed down.
+`marvin mission release` (or `estop --release`) waits for every gateway's acknowledgement of the release.
 """
 
 from __future__ import annotations
@@ -23,10 +25,13 @@ import time
 import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Annotated
 
 import msgspec
 import zenoh
+from msgspec import Meta
 
+from schemas.keys import CHUNK_PATTERN
 from schemas.mission import MissionControl, MissionEvent, MissionSummary
 from schemas.system import EStop, EStopAck, EStopRelease
 from services.common.config import ConfigError, RuntimeConfig, load_config, replace_config
@@ -38,6 +43,18 @@ log = logging.getLogger("marvin.operator")
 def _runtime_config(args: argparse.Namespace, **overrides: object) -> RuntimeConfig:
     config = load_config(RuntimeConfig, getattr(args, "settings", []), os.environ, prog="marvin")
     return replace_config(config, **overrides)
+
+
+class OperatorConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
+    """`marvin mission estop|release`: which gateways the lab has and how long to wait for them."""
+
+    gateways: dict[Annotated[str, Meta(pattern=CHUNK_PATTERN, max_length=64)], list[str]] = {}
+    """The lab's gateway boards: instance (each board's MARVIN_INSTANCE) -> its drones, as JSON, e.g.
+    `{"gw-a": ["d1", "d2"], "gw-b": ["d3"]}` (or a TOML table). The e-stop waits for every one of them and
+    every drone listed, and names the silent; empty: only the gateways seen alive are waited for."""
+    estop_wait_s: Annotated[float, Meta(gt=0.0, le=120.0)] = 3.0
+    """How long the e-stop waits for every drone to be confirmed down (the release: for every gateway's
+    acknowledgement) before it gives up and exits 1 naming who is not; `--timeout` overrides it."""
 
 
 SECURE_CONFIG = Path(__file__).resolve().parents[1] / "deploy" / "zenoh" / "router.json5"
@@ -146,9 +163,9 @@ def register_mission(parser: argparse.ArgumentParser) -> None:
         parser_.add_argument(
             "--timeout",
             type=float,
-            default=3.0,
+            default=None,
             metavar="S",
-            help="give up (exit 1) when no gateway has acknowledged within S seconds",
+            help="give up (exit 1) after S seconds (default: the setting estop_wait_s, 3 s)",
         )
     # Each also takes the runtime's flags (--lab, --zenoh.mode, --zenoh.connect, ...), as a service does.
     start.set_defaults(func=_start, runtime_flags=True)
@@ -220,27 +237,50 @@ def _who() -> str:
 
 @dataclass
 class EStopOutcome:
-    """What one e-stop (or release) got: whether a gateway subscribed, each gateway's ack with when it was
-    heard (monotonic s), the gateways seen alive, and when the first put went out (monotonic ns)."""
+    """What one e-stop (or release) got: whether a gateway subscribed, each gateway's latest ack with when
+    its first was heard (monotonic s), when each gateway had every drone confirmed down (monotonic s), the
+    gateways seen alive, the gateways expected (instance -> drones), and when the first put went out
+    (monotonic ns)."""
 
     matched: bool
     acks: dict[str, tuple[EStopAck, float]] = field(default_factory=dict)
     alive: set[str] = field(default_factory=set)
     first_put_ns: int = 0
+    confirmed: dict[str, float] = field(default_factory=dict)
+    expected: dict[str, list[str]] = field(default_factory=dict)
+
+    def unconfirmed(self, instance: str) -> dict[str, str]:
+        """Drones of this gateway not confirmed down, each with why (engaged acks only)."""
+        ack = self.acks.get(instance)
+        listed = self.expected.get(instance, [])
+        if ack is None:
+            return dict.fromkeys(listed, "no acknowledgement")
+        if ack[0].action != "engaged":
+            return {}
+        drones = {d.drone_id: d for d in ack[0].drones}
+        missing = {d: "not reported by its gateway" for d in listed if d not in drones}
+        if not drones:  # an older gateway's ack: it says nothing of where the drones are
+            return missing or {"(every drone)": "the gateway reports no drone's standing (schema minor < 4)"}
+        return missing | {d: f"{s.down}: {s.detail}" for d, s in drones.items() if s.down != "confirmed down"}
+
+    def waiting_for(self) -> set[str]:
+        """Every gateway the e-stop waits for: the expected and any other seen alive."""
+        return set(self.expected) | self.alive
 
 
 class EStopSender:
     """E-stops and releases from one open context, each waited for until acknowledged (`send`). The
     publishers live as long as the sender, so every message has a seq of its own and an ack answers one."""
 
-    def __init__(self, ctx: ServiceContext[RuntimeConfig]) -> None:
+    def __init__(self, ctx: ServiceContext[RuntimeConfig], expected: dict[str, list[str]] | None = None) -> None:
+        self.expected = dict(expected or {})
         self._publishers = {
             False: ctx.bus.publisher(ctx.keys.estop(), EStop, block=True, express=True),
             True: ctx.bus.publisher(ctx.keys.estop_release(), EStopRelease, block=True, express=True),
         }
         self.keys = {False: ctx.keys.estop(), True: ctx.keys.estop_release()}
         self._cond = threading.Condition()
-        self._acks: dict[tuple[str, int, str], dict[str, tuple[EStopAck, float]]] = {}
+        self._acks: dict[tuple[str, int, str], EStopOutcome] = {}
         self._alive: set[str] = set()
         self._session = ctx.session
         self._alive_key = ctx.keys.alive(GATEWAY_SERVICE, "*")
@@ -251,7 +291,11 @@ class EStopSender:
         with self._cond:
             waiting = self._acks.get((ack.answers_source, ack.answers_seq, ack.action))
             if waiting is not None:  # else another operator's e-stop, or one this sender stopped waiting for
-                waiting.setdefault(key.rsplit("/", 1)[-1], (ack, time.monotonic()))
+                instance, now = key.rsplit("/", 1)[-1], time.monotonic()
+                first_heard = waiting.acks.get(instance, (ack, now))[1]
+                waiting.acks[instance] = (ack, first_heard)  # the latest says where the drones are now
+                if instance not in waiting.confirmed and not waiting.unconfirmed(instance):
+                    waiting.confirmed[instance] = now
                 self._cond.notify_all()
 
     def _on_alive(self, key: str, alive: bool) -> None:
@@ -275,7 +319,8 @@ class EStopSender:
 
     def send(self, *, release: bool, sender: str, reason: str, timeout_s: float) -> EStopOutcome:
         """Wait until a gateway subscribes, then put the message every `_RESEND_S` until every gateway
-        known alive (at least one) has acknowledged it, or `timeout_s` has passed."""
+        expected or known alive (at least one) has acknowledged it with every drone confirmed down (a
+        release: acknowledged), or `timeout_s` has passed."""
         deadline = time.monotonic() + timeout_s
         listed = threading.Event()  # set once the gateways alive now are known (the e-stop does not wait on it)
         threading.Thread(target=self._list_alive, args=(deadline, listed), name="estop-gateways", daemon=True).start()
@@ -287,22 +332,43 @@ class EStopSender:
             else EStop(header=header, engaged=True, sender=sender, reason=reason)
         )
         answer = (header.source, header.seq, "released" if release else "engaged")
+        outcome = EStopOutcome(matched=True, expected=dict(self.expected))
         with self._cond:
-            acks = self._acks.setdefault(answer, {})
+            self._acks[answer] = outcome
         try:
             if not _wait_matching(publisher.zenoh_publisher, deadline):
-                return EStopOutcome(matched=False)
-            first_put_ns = time.monotonic_ns()
+                return EStopOutcome(matched=False, expected=dict(self.expected))
+            outcome.first_put_ns = time.monotonic_ns()
+
+            def complete() -> bool:
+                outcome.alive = set(self._alive)
+                gateways = outcome.waiting_for()
+                if not listed.is_set() or not outcome.acks or not gateways <= outcome.acks.keys():
+                    return False
+                return release or all(g in outcome.confirmed for g in gateways)
+
             while True:
                 publisher.put(message)  # not under `_cond`: the ack callback must never wait on a blocked put
                 left = deadline - time.monotonic()
                 with self._cond:
-                    complete = lambda: listed.is_set() and bool(acks) and self._alive <= acks.keys()  # noqa: E731
                     if self._cond.wait_for(complete, timeout=max(0.0, min(_RESEND_S, left))) or left <= 0:
-                        return EStopOutcome(True, dict(acks), set(self._alive), first_put_ns)
+                        outcome.alive = set(self._alive)
+                        return _copy(outcome)
         finally:
             with self._cond:
                 self._acks.pop(answer, None)
+
+
+def _copy(outcome: EStopOutcome) -> EStopOutcome:
+    """A snapshot: acks heard after the sender stopped waiting change nothing the caller reads."""
+    return EStopOutcome(
+        outcome.matched,
+        dict(outcome.acks),
+        set(outcome.alive),
+        outcome.first_put_ns,
+        dict(outcome.confirmed),
+        dict(outcome.expected),
+    )
 
 
 def _wait_matching(publisher: zenoh.Publisher, deadline: float) -> bool:
@@ -317,27 +383,31 @@ def _wait_matching(publisher: zenoh.Publisher, deadline: float) -> bool:
 def _estop(args: argparse.Namespace) -> int:
     release = bool(getattr(args, "release", False))
     what, prog = ("release", "marvin mission release") if release else ("e-stop", "marvin mission estop")
-    if not args.timeout > 0 or not args.reason or not args.sender:
+    if (args.timeout is not None and not args.timeout > 0) or not args.reason or not args.sender:
         print(f"{prog}: Expected --timeout > 0 and a non-empty --reason and --sender", file=sys.stderr)
         return 2
     # Its own instance per run: a gateway tells a repeat from a new e-stop by the header, and acks by source.
-    config = _runtime_config(args, instance=f"operator-{uuid.uuid4().hex[:8]}")
+    config = load_config(OperatorConfig, getattr(args, "settings", []), os.environ, prog="marvin")
+    config = replace_config(config, instance=f"operator-{uuid.uuid4().hex[:8]}")
+    timeout = args.timeout if args.timeout is not None else config.estop_wait_s
     with ServiceContext.open("operator", config) as ctx:
-        sender = EStopSender(ctx)
-        outcome = sender.send(release=release, sender=args.sender, reason=args.reason, timeout_s=args.timeout)
+        sender = EStopSender(ctx, config.gateways)
+        outcome = sender.send(release=release, sender=args.sender, reason=args.reason, timeout_s=timeout)
     if not outcome.matched:
         print(
-            f"{prog}: no gateway subscribes to {sender.keys[release]} (waited {args.timeout:g} s): nothing was "
+            f"{prog}: no gateway subscribes to {sender.keys[release]} (waited {timeout:g} s): nothing was "
             f"{'released' if release else 'stopped'}",
             file=sys.stderr,
         )
         return 1
-    return _report(prog, what, outcome, args.timeout)
+    return _report(prog, what, outcome, timeout)
 
 
 def _report(prog: str, what: str, outcome: EStopOutcome, timeout: float) -> int:
     ok = bool(outcome.acks)
-    for _instance, (ack, heard) in sorted(outcome.acks.items(), key=lambda item: item[0]):
+    if not outcome.expected:
+        print(f"{prog}: no gateways set (`gateways`): waited only for the gateways seen alive", file=sys.stderr)
+    for instance, (ack, heard) in sorted(outcome.acks.items(), key=lambda item: item[0]):
         drones = ", ".join(ack.sent_to) or "no drone"
         done = "emergency sent to" if ack.action == "engaged" else "released"
         took_ms = heard * 1e3 - outcome.first_put_ns * 1e-6
@@ -348,12 +418,27 @@ def _report(prog: str, what: str, outcome: EStopOutcome, timeout: float) -> int:
                 f"{prog}: {ack.header.source} could not send emergency to {failure.drone_id}: {failure.detail}",
                 file=sys.stderr,
             )
-    for instance in sorted(outcome.alive - outcome.acks.keys()):
+        if ack.action != "engaged":
+            continue
+        if instance in outcome.confirmed:
+            down_ms = outcome.confirmed[instance] * 1e3 - outcome.first_put_ns * 1e-6
+            confirmed = ", ".join(d.drone_id for d in ack.drones)
+            print(f"{what}: every drone of {ack.header.source} confirmed down in {down_ms:.1f} ms: {confirmed}")
+        for drone_id, why in sorted(outcome.unconfirmed(instance).items()):
+            ok = False
+            print(
+                f"{prog}: {ack.header.source}: {drone_id} not confirmed down within {timeout:g} s: {why}",
+                file=sys.stderr,
+            )
+    for instance in sorted(outcome.waiting_for() - outcome.acks.keys()):
         ok = False
-        print(
-            f"{prog}: gateway {GATEWAY_SERVICE}/{instance} is alive but did not acknowledge within {timeout:g} s",
-            file=sys.stderr,
-        )
+        if instance in outcome.alive:
+            silent = "is alive but did not acknowledge"
+        else:
+            silent = "is silent (no acknowledgement, no liveliness token)"
+        drones = outcome.expected.get(instance)
+        owned = f" (its drones {', '.join(drones)} unconfirmed)" if drones and what == "e-stop" else ""
+        print(f"{prog}: gateway {GATEWAY_SERVICE}/{instance} {silent} within {timeout:g} s{owned}", file=sys.stderr)
     if not outcome.acks:
         print(
             f"{prog}: no gateway acknowledged the {what} within {timeout:g} s: assume it did not happen",

@@ -36,6 +36,11 @@ class GatewayConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     """DroneStatus messages per second per drone."""
     guidance_service: Annotated[str, Meta(pattern=CHUNK_PATTERN, max_length=64)] = "apf"
     """Its liveliness tokens `marvin/<lab>/alive/<guidance_service>/*`: seen, then all gone -> land."""
+    state_dir: str = "runs/gateway/state"
+    """Where the latched e-stop is kept (`estop-<lab>-<instance>.latch`), so a restarted gateway is still
+    e-stopped; empty: kept in memory only (and by the peers it asks at start). In a container, a volume."""
+    latch_query_s: Annotated[float, Meta(gt=0.0, le=30.0)] = 1.0
+    """At start, how long to wait for the other gateways' latched e-stop (their answer on their ack key)."""
     link: LinkSettings = LinkSettings()
     safety: SafetySettings = SafetySettings()
 

@@ -5,11 +5,18 @@ socket; one timer thread (on `ctx.clock`) ticks the core and publishes each dron
 Bus callbacks (commands, e-stop, guidance liveliness) act inline, so a command or an e-stop reaches
 the drones' sockets without waiting for either thread. One lock serialises the core; UDP sends never
 block, so one slow drone never holds up another.
+
+The gateway listens to its own drones' command keys only, and answers on their reply keys only. The
+e-stop is latched (services/tello_gateway/latch.py): each e-stop or release is kept in `state_dir` and
+answered to a query on this gateway's ack key; at start the gateway takes the newest of what it kept and
+what the other gateways answer, so a gateway restarted while e-stopped comes up e-stopped. While engaged,
+the ack is published again whenever a drone's `confirmed down` changes.
 """
 
 from __future__ import annotations
 
 import collections
+import contextlib
 import logging
 import selectors
 import socket
@@ -17,10 +24,11 @@ import threading
 from typing import Any, Literal
 
 import msgspec
+import zenoh
 
-from schemas.common import Header
 from schemas.keys import Keys
-from schemas.system import EStop, EStopAck, EStopFailure, EStopRelease
+from schemas.registry import SchemaError, decode_checked, encode
+from schemas.system import EStop, EStopAck, EStopDrone, EStopFailure, EStopRelease
 from schemas.tello import CommandReply, DroneCommand, DroneStatus
 from services.common.bus import Bus, TypedPublisher
 from services.common.clock import Clock
@@ -28,6 +36,7 @@ from services.common.config import ConfigError
 from services.common.health import Health
 from services.tello_gateway.config import TICK_S, GatewayConfig
 from services.tello_gateway.core import GatewayCore
+from services.tello_gateway.latch import latch_path, newest, read_latch, write_latch
 from services.tello_gateway.link import Effect, Report, Send
 
 log = logging.getLogger("marvin.tello_gateway")
@@ -37,6 +46,8 @@ _STATE_KEY = "__state__"
 EStopAction = Literal["engaged", "released"]
 _ACKS_KEPT = 64
 """E-stops (and releases) remembered with their ack, so a repeat of one is answered without acting twice."""
+Answered = tuple[EStopAction, str, int]
+"""What an ack answers: the action and the message's `header.source` and `header.seq`."""
 
 
 class TelloGateway:
@@ -58,8 +69,14 @@ class TelloGateway:
         self._reply_pubs: dict[str, TypedPublisher[CommandReply]] = {}
         self._status_pubs: dict[str, TypedPublisher[DroneStatus]] = {}
         self._reported: dict[str, int] = {}
-        self._estop_acks: collections.OrderedDict[tuple[str, Header], EStopAck] = collections.OrderedDict()
+        self._estop_acks: collections.OrderedDict[Answered, EStopAck] = collections.OrderedDict()
+        self._latest_ack: EStopAck | None = None
+        """The latest e-stop or release acted on: what is latched, answered to a query on the ack key."""
+        self._ack_standing: tuple[tuple[str, str], ...] = ()
+        """Each drone's `down` in the last ack published: a change publishes it again."""
         self._ack_pub: TypedPublisher[EStopAck] | None = None
+        self._queryable: zenoh.Queryable | None = None
+        self.latch_path = latch_path(config.state_dir, config.lab, config.instance)
         self._closed = False
 
     # --- lifecycle ------------------------------------------------------------------------------
@@ -72,10 +89,11 @@ class TelloGateway:
         for drone_id in self.addresses:
             self._reply_pubs[drone_id] = self.bus.publisher(self.keys.reply(drone_id), CommandReply, block=True)
             self._status_pubs[drone_id] = self.bus.publisher(self.keys.status(drone_id), DroneStatus)
-        self.bus.subscribe(self.keys.command("*"), self._on_command, schema=DroneCommand)
-        self._ack_pub = self.bus.publisher(
-            self.keys.estop_ack(self.config.instance), EStopAck, block=True, express=True
-        )
+            self.bus.subscribe(self.keys.command(drone_id), self._on_command, schema=DroneCommand)
+        ack_key = self.keys.estop_ack(self.config.instance)
+        self._ack_pub = self.bus.publisher(ack_key, EStopAck, block=True, express=True)
+        self._restore_latch()
+        self._queryable = self.bus.session.declare_queryable(ack_key, self._on_latch_query)
         self.bus.subscribe(self.keys.estop(), self._on_estop, schema=EStop)
         self.bus.subscribe(self.keys.estop_release(), self._on_estop_release, schema=EStopRelease)
         self.bus.watch_liveliness(self.keys.alive(self.config.guidance_service, "*"), self._on_guidance)
@@ -110,6 +128,9 @@ class TelloGateway:
             return
         self._closed = True
         self._stop.set()
+        if self._queryable is not None:
+            with contextlib.suppress(zenoh.ZError):  # the session may be closing with it
+                self._queryable.undeclare()
         for thread in self._threads:
             thread.join(timeout=2.0)
         for sock in [*self._sockets.values(), self._state_socket]:
@@ -137,22 +158,143 @@ class TelloGateway:
 
     def _answer_estop(self, message: EStop | EStopRelease, action: EStopAction) -> None:
         """Act on every drone, then say so on this gateway's ack key. The sender repeats the same message
-        against loss until it hears the ack: a repeat (the same header) is answered again and acts on no
-        drone twice, while a new e-stop (a new header) sends `emergency` again."""
-        answered = (action, message.header)
+        against loss until it hears every drone confirmed down: a repeat (the same source and seq) acts on no
+        drone twice and is answered with the drones as they stand now, while a new e-stop (a new header)
+        sends `emergency` again."""
+        answered: Answered = (action, message.header.source, message.header.seq)
         effects: list[Effect] = []
         with self._lock:
             ack = self._estop_acks.get(answered)
             if ack is None:
                 ack, effects = self._act_on_estop(message, action)
-                self._estop_acks[answered] = ack
-                while len(self._estop_acks) > _ACKS_KEPT:
-                    self._estop_acks.popitem(last=False)
+                self._remember(answered, ack)
+                self._keep_latch(ack)
             else:
                 self.health.incr("estop_repeats")
+            ack = self._standing_now(ack)
+        self._put_ack(ack)
+        self._publish_reports(effects)
+
+    def _remember(self, answered: Answered, ack: EStopAck) -> None:
+        self._estop_acks[answered] = ack
+        while len(self._estop_acks) > _ACKS_KEPT:
+            self._estop_acks.popitem(last=False)
+        self._latest_ack = ack
+
+    def _standing_now(self, ack: EStopAck) -> EStopAck:
+        """Under the lock: `ack` with each drone's standing as it is now (engaged), remembered as published."""
+        if ack.action != "engaged":
+            self._ack_standing = ()
+            return ack
+        standing = self.core.estop_standing(self.clock.now_s())
+        drones = [EStopDrone(drone_id=d, down=down, detail=why[:1024]) for d, (down, why) in standing.items()]
+        self._ack_standing = tuple((d, down) for d, (down, _why) in standing.items())
+        return msgspec.structs.replace(ack, drones=drones)  # type: ignore[arg-type]
+
+    def _put_ack(self, ack: EStopAck) -> None:
         if self._ack_pub is not None:
             self._ack_pub.put(msgspec.structs.replace(ack, header=self._ack_pub.header()))
+
+    def _republish_if_changed(self) -> None:
+        """Engaged: a drone newly confirmed down (or up again) is told at once, not only at the next repeat."""
+        with self._lock:
+            ack = self._latest_ack
+            if ack is None or ack.action != "engaged":
+                return
+            standing = tuple((d, down) for d, (down, _why) in self.core.estop_standing(self.clock.now_s()).items())
+            if standing == self._ack_standing:
+                return
+            ack = self._standing_now(ack)
+        self._put_ack(ack)
+
+    # --- the latch ------------------------------------------------------------------------------
+    def _keep_latch(self, ack: EStopAck) -> None:
+        """Under the lock: the e-stop or release on the state volume, before it is acknowledged."""
+        if self.latch_path is None:
+            return
+        try:
+            write_latch(self.latch_path, ack)
+        except OSError as exc:
+            self.health.incr("latch_errors")
+            log.error("the e-stop is not kept across a restart: cannot write %s: %s", self.latch_path, exc)
+
+    def _restore_latch(self) -> None:
+        """At start: the newest of what this gateway kept and what the other gateways latched; engaged, the
+        e-stop is on again before any bus command is taken."""
+        records: list[EStopAck] = []
+        if self.latch_path is not None:
+            try:
+                kept = read_latch(self.latch_path)
+            except (OSError, ValueError) as exc:
+                # A record that cannot be read may be an e-stop: only an operator's release may clear it.
+                log.error("latched e-stop unreadable, taken as engaged until released: %s", exc)
+                kept = self._unreadable_latch(str(exc))
+            if kept is not None:
+                records.append(kept)
+        records += self._peer_latches()
+        decided = newest(records)
+        if decided is None:
+            return
+        self._latest_ack = decided
+        self._estop_acks[(decided.action, decided.answers_source, decided.answers_seq)] = decided
+        if decided.action != "engaged":
+            return
+        with self._lock:
+            effects = self._decided(self.core.estop(True, f"latched: {decided.reason}", self.clock.now_s()))
+        self.health.incr("estops_latched")
+        log.warning(
+            "e-stop latched (by %s from %s: %s): emergency to every drone until an operator releases it",
+            decided.sender or "?",
+            decided.answers_source,
+            decided.reason or "?",
+        )
         self._publish_reports(effects)
+
+    def _unreadable_latch(self, why: str) -> EStopAck:
+        assert self._ack_pub is not None, "the ack publisher is declared before the latch is read"
+        now_ns, wall_ns = self.clock.now_ns(), self.clock.wall_ns()
+        return EStopAck(
+            header=self._ack_pub.header(),
+            answers_source=f"tello_gateway/{self.config.instance}"[:128],
+            answers_seq=0,
+            action="engaged",
+            sent_to=[],
+            sent_mono_ns=now_ns,
+            sent_wall_ns=wall_ns,
+            answers_wall_ns=wall_ns,
+            sender="tello_gateway",
+            reason=f"latch file unreadable: {why}"[:1024],
+        )
+
+    def _peer_latches(self) -> list[EStopAck]:
+        """What the other gateways latched: their answers on their ack keys within `latch_query_s`."""
+        own = self.keys.estop_ack(self.config.instance)
+        found: list[EStopAck] = []
+        try:
+            replies = self.bus.session.get(self.keys.estop_ack("*"), timeout=self.config.latch_query_s)
+            for reply in replies:
+                if reply.ok is None or str(reply.ok.key_expr) == own:
+                    continue
+                try:
+                    found.append(decode_checked(reply.ok.payload.to_bytes(), EStopAck))
+                except SchemaError:
+                    self.health.incr("bad_latch_replies")
+        except zenoh.ZError as exc:
+            log.warning("could not ask the other gateways for a latched e-stop: %s", exc)
+        return found
+
+    def _on_latch_query(self, query: zenoh.Query) -> None:
+        with self._lock:
+            ack = self._latest_ack
+            if ack is not None:
+                ack = self._standing_now(ack) if ack.action == "engaged" else ack
+        if ack is None:
+            return
+        try:
+            header = self._ack_pub.header() if self._ack_pub is not None else ack.header
+            query.reply(self.keys.estop_ack(self.config.instance), encode(msgspec.structs.replace(ack, header=header)))
+        except zenoh.ZError:
+            self.health.incr("latch_reply_errors")
 
     def _act_on_estop(self, message: EStop | EStopRelease, action: EStopAction) -> tuple[EStopAck, list[Effect]]:
         """Under the lock: the core's e-stop (or release), its datagrams sent at once, the ack that says so."""
@@ -189,6 +331,9 @@ class TelloGateway:
             failed=[EStopFailure(drone_id=d, detail=why[:1024]) for d, why in failed.items()],
             sent_mono_ns=sent_mono_ns,
             sent_wall_ns=sent_wall_ns,
+            answers_wall_ns=message.header.stamp_wall_ns,
+            sender=message.sender,
+            reason=message.reason,
         )
         return ack, effects
 
@@ -233,12 +378,8 @@ class TelloGateway:
 
     def _publish_reply(self, report: Report) -> None:
         publisher = self._reply_pubs.get(report.drone_id)
-        if publisher is None:  # a command for a drone we do not have: answered on its own key
-            try:
-                publisher = self.bus.publisher(self.keys.reply(report.drone_id), CommandReply, block=True)
-            except ValueError:
-                return
-            self._reply_pubs[report.drone_id] = publisher
+        if publisher is None:  # never: the core reports on its own drones only
+            return
         publisher.put(report.reply(publisher.header(frame_id="drone")))
         self.health.incr(f"replies_{report.outcome}")
 
@@ -283,6 +424,7 @@ class TelloGateway:
                 with self._lock:
                     effects = self._decided(self.core.tick(now))
                 self._publish_reports(effects)
+                self._republish_if_changed()
                 if now >= next_status:
                     next_status = max(next_status + period, now)
                     self.publish_status()

@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from schemas import EStop, MissionControl
-from schemas.system import EStopAck, EStopRelease
+from schemas.system import EStopAck, EStopDrone, EStopRelease
 from services.common.config import RuntimeConfig
 from services.common.service import ServiceContext
 from tests.waiting import wait_until
@@ -33,11 +33,12 @@ def marvin(*args: str) -> subprocess.CompletedProcess[str]:
 
 class StandIn:
     """Hears e-stops and releases as `tello_gateway/<instance>` and acks each after ignoring the first
-    `ignore` puts (a lost datagram); `answer=False`: alive and subscribed, but never acks."""
+    `ignore` puts (a lost datagram); `answer=False`: alive and subscribed, but never acks. Its drones d1 and
+    d2 are confirmed down from the `down_after`-th e-stop put it answers on (None: d2 never is)."""
 
-    def __init__(self, ctx: ServiceContext[RuntimeConfig], ignore: int, answer: bool) -> None:
+    def __init__(self, ctx: ServiceContext[RuntimeConfig], ignore: int, answer: bool, down_after: int | None) -> None:
         self.heard: list[EStop | EStopRelease] = []
-        self._ignore, self._answer = ignore, answer
+        self._ignore, self._answer, self._down_after = ignore, answer, down_after
         self._lock = threading.Lock()
         self._ack = ctx.bus.publisher(ctx.keys.estop_ack(ctx.config.instance), EStopAck, block=True)
         ctx.bus.subscribe(ctx.keys.estop(), lambda m, _k: self._on(m, "engaged"), schema=EStop)
@@ -48,6 +49,8 @@ class StandIn:
             self.heard.append(message)
             if not self._answer or len(self.heard) <= self._ignore:
                 return
+            answered = len(self.heard) - self._ignore
+        down = self._down_after is not None and answered >= self._down_after
         self._ack.put(
             EStopAck(
                 header=self._ack.header(),
@@ -57,14 +60,26 @@ class StandIn:
                 sent_to=["d1", "d2"],
                 sent_mono_ns=1,
                 sent_wall_ns=2,
+                drones=[
+                    EStopDrone(drone_id="d1", down="confirmed down", detail="on the floor"),
+                    EStopDrone(
+                        drone_id="d2",
+                        down="confirmed down" if down else "unconfirmed",
+                        detail="on the floor" if down else "still airborne after 0.1 s (h 80 cm)",
+                    ),
+                ]
+                if action == "engaged"
+                else [],
             )
         )
 
 
 @contextmanager
-def gateway(lab: str, instance: str = "gw7", ignore: int = 0, answer: bool = True) -> Iterator[StandIn]:
+def gateway(
+    lab: str, instance: str = "gw7", ignore: int = 0, answer: bool = True, down_after: int | None = 1
+) -> Iterator[StandIn]:
     with ServiceContext.open("tello_gateway", RuntimeConfig(lab=lab, instance=instance)) as ctx:
-        yield StandIn(ctx, ignore, answer)
+        yield StandIn(ctx, ignore, answer, down_after)
 
 
 def new_lab() -> str:
@@ -137,3 +152,65 @@ def test_unknown_and_bad_flags_are_refused() -> None:
     assert marvin("mission", "estop", "--timeout", "0").returncode == 2
     assert marvin("mission", "release", "--reason", "").returncode == 2
     assert marvin("schemas", "export", "--bogus").returncode == 2
+
+
+def test_estop_waits_until_every_drone_is_confirmed_down() -> None:
+    lab = new_lab()
+    with gateway(lab, down_after=3) as standin:
+        done = marvin("mission", "estop", "--reason", "drill", "--lab", lab)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "every drone of tello_gateway/gw7 confirmed down in" in done.stdout
+    assert len(standin.heard) >= 3  # repeated until the third answer confirmed d2
+
+
+def test_estop_with_a_drone_never_confirmed_down_fails_naming_it_and_why() -> None:
+    lab = new_lab()
+    with gateway(lab, down_after=None):
+        done = marvin("mission", "estop", "--timeout", "1", "--reason", "drill", "--lab", lab)
+    assert done.returncode == 1, done.stdout + done.stderr
+    assert "tello_gateway/gw7: d2 not confirmed down within 1 s: unconfirmed: still airborne" in done.stderr
+    assert "d1 not confirmed" not in done.stderr
+
+
+def test_an_expected_gateway_that_is_silent_fails_the_estop_and_is_named() -> None:
+    """A gateway cut off from the router is invisible: only the lab's list says it should have answered."""
+    lab = new_lab()
+    expected = '{"gw7": ["d1", "d2"], "gw-far": ["d3"]}'
+    with gateway(lab):
+        done = marvin("mission", "estop", "--timeout", "1", "--lab", lab, "--gateways", expected)
+    assert done.returncode == 1, done.stdout + done.stderr
+    assert "every drone of tello_gateway/gw7 confirmed down" in done.stdout
+    assert "gateway tello_gateway/gw-far is silent" in done.stderr and "its drones d3 unconfirmed" in done.stderr
+
+
+def test_an_expected_drone_its_gateway_does_not_report_is_not_confirmed() -> None:
+    lab = new_lab()
+    with gateway(lab):
+        done = marvin("mission", "estop", "--timeout", "1", "--lab", lab, "--gateways", '{"gw7": ["d1", "d2", "d4"]}')
+    assert done.returncode == 1, done.stdout + done.stderr
+    assert "tello_gateway/gw7: d4 not confirmed down within 1 s: not reported by its gateway" in done.stderr
+
+
+def test_an_older_gateways_ack_confirms_nothing() -> None:
+    """A minor-3 gateway's ack has no `drones`: it may say `emergency sent`, never that a drone is down."""
+    lab = new_lab()
+    with ServiceContext.open("tello_gateway", RuntimeConfig(lab=lab, instance="old")) as ctx:
+        ack = ctx.bus.publisher(ctx.keys.estop_ack("old"), EStopAck, block=True)
+
+        def answer(message: EStop, _key: str) -> None:
+            ack.put(
+                EStopAck(
+                    header=ack.header(),
+                    answers_source=message.header.source,
+                    answers_seq=message.header.seq,
+                    action="engaged",
+                    sent_to=["d1"],
+                    sent_mono_ns=1,
+                    sent_wall_ns=2,
+                )
+            )
+
+        ctx.bus.subscribe(ctx.keys.estop(), answer, schema=EStop)
+        done = marvin("mission", "estop", "--timeout", "1", "--lab", lab)
+    assert done.returncode == 1, done.stdout + done.stderr
+    assert "emergency sent to d1" in done.stdout and "reports no drone's standing" in done.stderr

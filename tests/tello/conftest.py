@@ -6,6 +6,7 @@ import threading
 import uuid
 from collections.abc import Iterator
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import pytest
 
@@ -47,7 +48,7 @@ class Lab:
 
 
 @pytest.fixture
-def lab(request: pytest.FixtureRequest) -> Iterator[Lab]:
+def lab(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[Lab]:
     overrides = getattr(request, "param", {})
     world, lock, clock, stop = World(), threading.RLock(), ManualClock(), threading.Event()
     addresses = {d: (f"127.0.0.{i + 2}", 0) for i, d in enumerate(DRONES)}
@@ -61,6 +62,7 @@ def lab(request: pytest.FixtureRequest) -> Iterator[Lab]:
         drones=drones,
         state_port=0,
         listen_host="127.0.0.1",
+        state_dir=str(tmp_path / "state"),
         safety=SafetySettings(**{"watchdog_s": 0.0, **overrides}),
     )
     try:
