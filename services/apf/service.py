@@ -16,6 +16,8 @@ Restarts: the running mission is checkpointed to `checkpoint.dir` every cycle (s
 a service that starts and finds a checkpoint of a running mission younger than `checkpoint.resume_s`
 resumes it (no takeoff; a PhaseChanged per chaser says so), else deletes it and starts clean. A stop on a
 signal aborts the mission (every chaser lands) like any other end: only a crash leaves one to resume.
+E-stop (keys.estop() EStop): the mission ends at once with its MissionSummary and no command is sent (the
+gateways refuse them all); a `start` is refused until an EStopRelease, and a release resumes nothing.
 Health: counters `cycles`, `commands`, `events`, `holds`, `missions`, `plot_errors`, `bad_control`;
 gauges `cycle_ms`, `chasers_active`.
 """
@@ -31,6 +33,7 @@ from schemas.common import Header
 from schemas.frames import quaternion_xyzw
 from schemas.keys import concrete_chunk
 from schemas.mission import Event, GuidanceRecord, MissionControl, MissionEvent, PhaseChanged, TargetMotion
+from schemas.system import EStop, EStopRelease
 from schemas.tello import CommandReply, DroneCommand, DroneStatus, Go
 from schemas.tracker import ChaserStates
 from schemas.vision import TargetObservation
@@ -106,6 +109,10 @@ class ApfService:
         bus.subscribe(keys.status("*"), self._on_status, schema=DroneStatus, queue=64)
         bus.subscribe(keys.reply("*"), self._on_reply, schema=CommandReply, queue=64)
         bus.subscribe(keys.mission_control(), self._on_control, schema=MissionControl, queue=8)
+        self.estopped = False
+        """Set by an EStop, cleared by an EStopRelease: no mission starts in between."""
+        bus.subscribe(keys.estop(), self._on_estop, schema=EStop, queue=8)
+        bus.subscribe(keys.estop_release(), self._on_estop_release, schema=EStopRelease, queue=8)
 
     # ---- inputs (worker threads) ---------------------------------------------------------------
 
@@ -165,6 +172,10 @@ class ApfService:
         if message.command == "abort":
             self.abort("aborted by mission control")
             return
+        if self.estopped:
+            self.ctx.health.incr("starts_refused_estopped")
+            self.ctx.log.warning("mission %s not started: the e-stop is engaged", message.mission_id)
+            return
         chaser_ids = list(message.chaser_ids) or list(self.ctx.config.chaser_ids)
         try:
             for chaser_id in chaser_ids:
@@ -205,6 +216,26 @@ class ApfService:
             self.ctx.log.info("mission %s aborted: %s", mission_id, reason)
             self._publish(out, mission_id)
             self.save_checkpoint()
+
+    def _on_estop(self, message: EStop, _key: str) -> None:
+        self.estopped = True
+        reason = f"e-stop by {message.sender}: {message.reason}"
+        with self._output_lock:
+            with self.lock:
+                if not self.guidance.running:
+                    return
+                out = self.guidance.abort(self.ctx.clock.now_s(), reason)
+                mission_id = self.guidance.mission_id
+            # Every gateway refuses commands while e-stopped, and a landing must not follow the release.
+            out.commands.clear()
+            self.ctx.log.warning("mission %s ended: %s", mission_id, reason)
+            self._publish(out, mission_id)
+        self.save_checkpoint()
+
+    def _on_estop_release(self, message: EStopRelease, _key: str) -> None:
+        # Nothing resumes: the mission the e-stop ended stays ended until a new `start`.
+        self.estopped = False
+        self.ctx.log.info("e-stop released by %s: %s", message.sender, message.reason)
 
     # ---- checkpoint -----------------------------------------------------------------------------
 
