@@ -116,6 +116,8 @@ services:
     environment:
       MARVIN_ZENOH_CONFIG: ${ZENOH_CONFIG:-}
       MARVIN_INSTANCE: "0"
+      # The latched e-stop (docs/decisions/0014-latched-estop.md), on a volume the stack declares.
+      MARVIN_STATE_DIR: /var/lib/marvin/state
     # The drones answer on UDP 8889 and push state to port 8890 of the sender's address.
     network_mode: host
 
@@ -127,6 +129,7 @@ services:
       # role's ROLE.pem, ROLE-key.pem and ca.pem from `marvin certs`); read only with ZENOH_CONFIG set.
       - ../zenoh:/etc/marvin/zenoh:ro
       - ${MARVIN_CERTS_DIR:-/etc/marvin/certs}:/etc/marvin/certs:ro
+      - state:/var/lib/marvin/state
 
   sim-lab:
     <<: *service

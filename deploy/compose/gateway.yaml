@@ -11,3 +11,13 @@ services:
       MARVIN_CLOCK: ${MARVIN_CLOCK:-wall}
       MARVIN_DRONES: ${TELLO_DRONES:?set TELLO_DRONES to id=address for each drone, e.g. d1=192.168.10.11,d2=192.168.10.12}
       MARVIN_LISTEN_HOST: ${TELLO_LISTEN_HOST:-0.0.0.0}
+      # Each gateway board its own name: it keys the board's e-stop acknowledgement, and the operator's
+      # `gateways` setting lists the boards by it.
+      MARVIN_INSTANCE: ${GATEWAY_INSTANCE:?set GATEWAY_INSTANCE to this gateway board's name, e.g. gw-a (one per board)}
+      # The latched e-stop on the state volume: a restarted container is still e-stopped.
+      MARVIN_STATE_DIR: /var/lib/marvin/state
+    volumes:
+      - state:/var/lib/marvin/state
+
+volumes:
+  state:

@@ -42,6 +42,7 @@ BOARD_VARIABLES = {
     "CAMERA_EXTRINSICS": "[[1,0,0,0.5],[0,1,0,0],[0,0,1,0.25],[0,0,0,1]]",
     "MOTIVE_ADDRESS": "10.9.8.2",
     "TELLO_DRONES": "d1=10.9.8.11,d2=10.9.8.12",
+    "GATEWAY_INSTANCE": "gw-a",
 }
 REQUIRED = {
     "router": set(),
@@ -49,7 +50,7 @@ REQUIRED = {
     "vision": {"ROUTER_ENDPOINT", "CAMERA_EXTRINSICS"},
     "tracker": {"ROUTER_ENDPOINT", "MOTIVE_ADDRESS"},
     "apf": {"ROUTER_ENDPOINT"},
-    "gateway": {"ROUTER_ENDPOINT", "TELLO_DRONES"},
+    "gateway": {"ROUTER_ENDPOINT", "TELLO_DRONES", "GATEWAY_INSTANCE"},
 }
 """Per board file: the variables it must refuse to run without."""
 IMAGE_NAMES = bake_images()

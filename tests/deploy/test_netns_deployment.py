@@ -53,6 +53,7 @@ VARIABLES = {
     "MOTIVE_LOCAL_ADDRESS": f"{NET}.32",
     "MOTIVE_MULTICAST": "false",
     "TELLO_DRONES": f"d1={NET}.21,d2={NET}.22,d3={NET}.23",
+    "GATEWAY_INSTANCE": "gw-a",
     "TELLO_LISTEN_HOST": f"{NET}.34",
     "SIM_TESTS": "1",
     "SIM_DRONE_BASE": f"{NET}.21",
