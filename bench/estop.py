@@ -1,12 +1,20 @@
 """E-stop latency through a router, across network namespaces: from the operator's first put of an EStop
-to the `emergency` datagram arriving on each simulated drone's UDP socket.
+to the `emergency` datagram arriving on each simulated drone's UDP socket, and to the gateway's
+acknowledgement that every drone is `confirmed down` (its own state shows it on the floor).
 
 Four namespaces on one bridge (tools/netns.py NetLab): the Zenoh router; the Tello gateway (the real
 service, a Zenoh client); the simulated Tellos (sim/tello) on their own addresses; the operator (a Zenoh
 client, `services.operator.EStopSender`, as `marvin mission estop` uses it). Each round: a plain put to a
 probe subscriber in the gateway's namespace (the baseline: the same router, the same hops), an e-stop
-waited for until acknowledged, then a release. Namespaces share the machine's monotonic clock, so a
-put's timestamp and a datagram's arrival are compared directly. Needs root and iproute2.
+waited for until every drone is acknowledged confirmed down, then a release. The drones stand on the
+floor, so the confirmation is the first state packet after the e-stop (the drills in
+tests/deploy/test_estop_drills.py e-stop flying drones). Namespaces share the machine's monotonic clock,
+so a put's timestamp and a datagram's arrival are compared directly. Needs root and iproute2.
+
+The same roles serve the drills: `drones` takes `loss <p>` on its stdin (that share of the datagrams to
+the drones lost) and prints `landed <drone> <ns> <auto-landings>` as each comes down; `guidance` (a
+stand-in APF holding a guidance token, as in the lab) takes every drone off, prints `airborne`, and
+sends a takeoff to `d1` for each `takeoff` line on its stdin, printing the reply.
 
     sudo .venv/bin/python bench/estop.py [--rounds 50]
 """
@@ -38,7 +46,11 @@ HOSTS = {
     "gateway": [f"{NET}.34"],
     "drones": list(DRONE_IPS.values()),
     "operator": [f"{NET}.40"],
+    "apf": [f"{NET}.33"],
 }
+GATEWAY_INSTANCE = "gw-a"
+EXPECTED_GATEWAYS = {GATEWAY_INSTANCE: sorted(DRONE_IPS)}
+"""The lab's `gateways` setting for the operator: the one gateway and its drones."""
 PING_KEY = "marvin/{lab}/bench/ping"
 """Outside the registry on purpose: the probe reads it raw, so the baseline is Zenoh and the router only."""
 
@@ -71,7 +83,11 @@ def _until_stdin_closes() -> None:
 
 # --- the processes, each in its namespace -------------------------------------------------------
 def run_drones(_args: argparse.Namespace) -> int:
-    """The simulated Tellos; prints `emergency <drone> <monotonic ns>` for each one as its socket gets it."""
+    """The simulated Tellos; prints `emergency <drone> <monotonic ns>` for each one as its socket gets it
+    (lost ones are not printed), and `landed <drone> <ns> <auto-landings>` each time one comes down.
+    A `loss <p>` line on stdin loses that share of the datagrams to the drones from then on."""
+    import numpy as np
+
     from services.common.clock import ManualClock
     from sim.lab import run_world
     from sim.tello.simulator import TelloSimulator
@@ -81,23 +97,103 @@ def run_drones(_args: argparse.Namespace) -> int:
     sim = TelloSimulator(world, lock, clock, {d: (ip, 8889) for d, ip in DRONE_IPS.items()})
     received = sim._on_datagram
     out = threading.Lock()
+    loss = {"rate": 0.0}
+    rng = np.random.default_rng(1)
 
     def stamped(drone_id: str, data: bytes, sender: tuple[str, int]) -> None:
-        if data.strip() == b"emergency":
-            now = time.monotonic_ns()
-            with out:
-                print(f"emergency {drone_id} {now}", flush=True)
+        with out:
+            if loss["rate"] > 0 and rng.random() < loss["rate"]:
+                return
+            if data.strip() == b"emergency":
+                print(f"emergency {drone_id} {time.monotonic_ns()}", flush=True)
         received(drone_id, data, sender)
+
+    def watch() -> None:
+        was = dict.fromkeys(DRONE_IPS, False)
+        while not stop.wait(0.01):
+            with lock:
+                now = {d: (sim.drones[d].mode != "landed", sim.drones[d].auto_landings) for d in DRONE_IPS}
+            for drone_id, (up, auto) in now.items():
+                if was[drone_id] and not up:
+                    with out:
+                        print(f"landed {drone_id} {time.monotonic_ns()} {auto}", flush=True)
+                was[drone_id] = up
 
     sim._on_datagram = stamped  # type: ignore[method-assign]
     sim.start()
     threading.Thread(target=run_world, args=(world, lock, clock, 0.01, 1.0, stop), daemon=True).start()
+    threading.Thread(target=watch, daemon=True).start()
     print("ready", flush=True)
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))
     try:
-        _until_stdin_closes()
+        for line in sys.stdin:
+            words = line.split()
+            if words[:1] == ["loss"]:
+                with out:
+                    loss["rate"] = float(words[1])
     finally:
         stop.set()
         sim.close()
+    return 0
+
+
+def run_guidance(args: argparse.Namespace) -> int:
+    """A stand-in APF: holds a guidance token (as the lab's APF does, so the gateway's defaults apply), takes
+    every drone off and prints `airborne`; each `takeoff` line on stdin sends d1 a takeoff and prints
+    `reply <outcome> <detail>`."""
+    from schemas.tello import CommandReply, DroneCommand, Takeoff
+    from services.common.config import RuntimeConfig, ZenohSettings
+    from services.common.service import ServiceContext
+
+    config = RuntimeConfig(
+        lab=args.lab, instance="standin", zenoh=ZenohSettings(mode="client", connect=[ROUTER], multicast_scouting=False)
+    )
+    replies: dict[int, CommandReply] = {}
+    heard = threading.Condition()
+
+    def on_reply(reply: CommandReply, _key: str) -> None:
+        with heard:
+            replies[reply.command_id] = reply
+            heard.notify_all()
+
+    with ServiceContext.open("apf", config) as ctx:
+        ctx.announce()
+        ctx.bus.subscribe(ctx.keys.reply("*"), on_reply, schema=CommandReply)
+        publishers = {d: ctx.bus.publisher(ctx.keys.command(d), DroneCommand, block=True) for d in DRONE_IPS}
+        ids = iter(range(time.time_ns() // 1_000_000, 2**62))
+
+        def send_takeoff(drone_id: str) -> int:
+            command_id = next(ids)
+            publisher = publishers[drone_id]
+            publisher.put(
+                DroneCommand(header=publisher.header(), drone_id=drone_id, command_id=command_id, action=Takeoff())
+            )
+            return command_id
+
+        def wait_reply(command_id: int, timeout_s: float) -> CommandReply | None:
+            with heard:
+                heard.wait_for(lambda: command_id in replies, timeout=timeout_s)
+                return replies.get(command_id)
+
+        time.sleep(1.0)  # the routes are learnt
+        pending = set(DRONE_IPS)
+        deadline = time.monotonic() + 60.0
+        while pending and time.monotonic() < deadline:
+            sent = {d: send_takeoff(d) for d in sorted(pending)}  # all at once: they climb together
+            for drone_id, command_id in sent.items():
+                reply = wait_reply(command_id, 25.0)
+                if reply is not None and reply.outcome == "ok":
+                    pending.discard(drone_id)
+            if pending:
+                time.sleep(1.0)  # not up yet (link, handshake): again
+        if pending:
+            print(f"bench/estop.py guidance: never airborne: {sorted(pending)}", file=sys.stderr)
+            return 1
+        print("airborne", flush=True)
+        for line in sys.stdin:
+            if line.strip() == "takeoff":
+                reply = wait_reply(send_takeoff("d1"), 25.0)
+                print("reply " + ("none" if reply is None else f"{reply.outcome} {reply.detail}"), flush=True)
     return 0
 
 
@@ -146,7 +242,7 @@ def run_operator(args: argparse.Namespace) -> int:
         if not up.wait(60.0):
             print(f"bench/estop.py operator: the drones never came up: {ready}", file=sys.stderr)
             return 1
-        sender = EStopSender(ctx)
+        sender = EStopSender(ctx, EXPECTED_GATEWAYS)
         ping = ctx.session.declare_publisher(PING_KEY.format(lab=args.lab), express=True)
         for index in range(args.rounds):
             ping.put(str(time.monotonic_ns()).encode())
@@ -159,6 +255,8 @@ def run_operator(args: argparse.Namespace) -> int:
                     "matched": outcome.matched,
                     "acks": {g: sorted(ack.sent_to) for g, (ack, _t) in outcome.acks.items()},
                     "failed": {g: [f.drone_id for f in ack.failed] for g, (ack, _t) in outcome.acks.items()},
+                    "unconfirmed": {g: outcome.unconfirmed(g) for g in outcome.acks} if not release else {},
+                    "confirmed_ns": {g: round(at * 1e9) for g, at in outcome.confirmed.items()},
                 }
                 print(json.dumps(line), flush=True)
         ping.undeclare()
@@ -184,6 +282,10 @@ class Result:
                 if starts[index] <= at < starts[index + 1]:
                     rounds[index].setdefault(drone, []).append(at)
         return rounds
+
+    def confirmed_ms(self) -> list[float]:
+        """Per e-stop: first put -> the ack saying every drone is confirmed down heard by the operator, in ms."""
+        return [(max(e["confirmed_ns"].values()) - e["first_put_ns"]) * 1e-6 for e in self.estops if e["confirmed_ns"]]
 
     def latencies_ms(self) -> tuple[list[float], list[float]]:
         """(every drone's datagram, the last drone of each e-stop), e-stop put -> arrival, in ms."""
@@ -243,6 +345,17 @@ def _wait_line(lines: list[str], text: str, process: subprocess.Popen, timeout_s
         time.sleep(0.05)
 
 
+def gateway_environment(env: dict[str, str], state: Path) -> dict[str, str]:
+    """The gateway's settings: its drones, its board's instance and its state volume (a folder under `state`)."""
+    return {
+        **env,
+        "MARVIN_DRONES": ",".join(f"{d}={ip}" for d, ip in DRONE_IPS.items()),
+        "MARVIN_LISTEN_HOST": HOSTS["gateway"][0],
+        "MARVIN_INSTANCE": GATEWAY_INSTANCE,
+        "MARVIN_STATE_DIR": str(state / "gateway-state"),
+    }
+
+
 def measure(rounds: int, logs: Path) -> Result:
     """Run the four namespaces and `rounds` e-stops; logs of every process go under `logs`."""
     from tools.netns import NetLab
@@ -252,9 +365,7 @@ def measure(rounds: int, logs: Path) -> Result:
     python = sys.executable
     env = _client_env(lab)
     gateway_env = {
-        **env,
-        "MARVIN_DRONES": ",".join(f"{d}={ip}" for d, ip in DRONE_IPS.items()),
-        "MARVIN_LISTEN_HOST": HOSTS["gateway"][0],
+        **gateway_environment(env, logs),
         "MARVIN_SAFETY_WATCHDOG_S": "0",
         "MARVIN_SAFETY_ORPHAN_LAND_S": "0",
     }
@@ -313,14 +424,15 @@ def summary(result: Result) -> str:
 
     def row(name: str, values: list[float]) -> str:
         if not values:
-            return f"{name:<44} no samples"
+            return f"{name:<48} no samples"
         p50, p99 = percentile(values, 50), percentile(values, 99)
-        return f"{name:<44} p50 {p50:7.2f} ms  p99 {p99:7.2f} ms  max {max(values):7.2f} ms  n={len(values)}"
+        return f"{name:<48} p50 {p50:7.2f} ms  p99 {p99:7.2f} ms  max {max(values):7.2f} ms  n={len(values)}"
 
     return "\n".join(
         [
             row("e-stop put -> emergency on a drone socket", each),
             row("e-stop put -> emergency on the last drone", last),
+            row("e-stop put -> every drone confirmed down (ack)", result.confirmed_ms()),
             row("baseline: plain put -> subscriber (router)", result.pings_ms),
         ]
     )
@@ -332,6 +444,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--logs", default="/tmp/marvin-bench-estop")
     roles = parser.add_subparsers(dest="role")
     roles.add_parser("drones").set_defaults(func=run_drones)
+    guidance = roles.add_parser("guidance")
+    guidance.add_argument("--lab", required=True)
+    guidance.set_defaults(func=run_guidance)
     probe = roles.add_parser("probe")
     probe.add_argument("--lab", required=True)
     probe.set_defaults(func=run_probe)
