@@ -84,7 +84,8 @@ def _until_stdin_closes() -> None:
 # --- the processes, each in its namespace -------------------------------------------------------
 def run_drones(_args: argparse.Namespace) -> int:
     """The simulated Tellos; prints `emergency <drone> <monotonic ns>` for each one as its socket gets it
-    (lost ones are not printed), and `landed <drone> <ns> <auto-landings>` each time one comes down.
+    (lost ones are not printed), `autoland <drone> <ns>` as one starts landing itself (15 s without a
+    command), and `landed <drone> <ns> <auto-landings>` each time one comes down.
     A `loss <p>` line on stdin loses that share of the datagrams to the drones from then on."""
     import numpy as np
 
@@ -110,10 +111,15 @@ def run_drones(_args: argparse.Namespace) -> int:
 
     def watch() -> None:
         was = dict.fromkeys(DRONE_IPS, False)
+        autos = dict.fromkeys(DRONE_IPS, 0)
         while not stop.wait(0.01):
             with lock:
                 now = {d: (sim.drones[d].mode != "landed", sim.drones[d].auto_landings) for d in DRONE_IPS}
             for drone_id, (up, auto) in now.items():
+                if auto > autos[drone_id]:
+                    with out:
+                        print(f"autoland {drone_id} {time.monotonic_ns()}", flush=True)
+                    autos[drone_id] = auto
                 if was[drone_id] and not up:
                     with out:
                         print(f"landed {drone_id} {time.monotonic_ns()} {auto}", flush=True)
@@ -141,7 +147,7 @@ def run_guidance(args: argparse.Namespace) -> int:
     """A stand-in APF: holds a guidance token (as the lab's APF does, so the gateway's defaults apply), takes
     every drone off and prints `airborne`; each `takeoff` line on stdin sends d1 a takeoff and prints
     `reply <outcome> <detail>`."""
-    from schemas.tello import CommandReply, DroneCommand, Takeoff
+    from schemas.tello import CommandReply, DroneCommand, DroneStatus, Takeoff
     from services.common.config import RuntimeConfig, ZenohSettings
     from services.common.service import ServiceContext
 
@@ -149,7 +155,14 @@ def run_guidance(args: argparse.Namespace) -> int:
         lab=args.lab, instance="standin", zenoh=ZenohSettings(mode="client", connect=[ROUTER], multicast_scouting=False)
     )
     replies: dict[int, CommandReply] = {}
+    statuses = dict.fromkeys(DRONE_IPS, 0)
+    """DroneStatus messages heard per drone."""
     heard = threading.Condition()
+
+    def on_status(status: DroneStatus, _key: str) -> None:
+        with heard:
+            statuses[status.drone_id] = statuses.get(status.drone_id, 0) + 1
+            heard.notify_all()
 
     def on_reply(reply: CommandReply, _key: str) -> None:
         with heard:
@@ -159,6 +172,7 @@ def run_guidance(args: argparse.Namespace) -> int:
     with ServiceContext.open("apf", config) as ctx:
         ctx.announce()
         ctx.bus.subscribe(ctx.keys.reply("*"), on_reply, schema=CommandReply)
+        ctx.bus.subscribe(ctx.keys.status("*"), on_status, schema=DroneStatus)
         publishers = {d: ctx.bus.publisher(ctx.keys.command(d), DroneCommand, block=True) for d in DRONE_IPS}
         ids = iter(range(time.time_ns() // 1_000_000, 2**62))
 
@@ -192,6 +206,11 @@ def run_guidance(args: argparse.Namespace) -> int:
         print("airborne", flush=True)
         for line in sys.stdin:
             if line.strip() == "takeoff":
+                # A gateway just (re)started takes commands once it publishes d1's status: sent before, the
+                # takeoff would reach no subscriber.
+                with heard:
+                    seen = statuses["d1"]
+                    heard.wait_for(lambda seen=seen: statuses["d1"] > seen, timeout=30.0)
                 reply = wait_reply(send_takeoff("d1"), 25.0)
                 print("reply " + ("none" if reply is None else f"{reply.outcome} {reply.detail}"), flush=True)
     return 0
