@@ -1,6 +1,7 @@
 """The e-stop end to end: only a well-formed engaging EStop on its key makes the gateway send `emergency`,
-exactly once per drone, and the gateway acknowledges it naming those drones. `emergency` datagrams are
-counted where the simulated drones receive them."""
+to every drone until its state shows it down, and the gateway acknowledges it naming those drones. A repeat
+of the same message acts on no drone. `emergency` datagrams are counted where the simulated drones receive
+them."""
 
 from __future__ import annotations
 
@@ -88,17 +89,24 @@ def test_malformed_empty_and_false_payloads_on_the_estop_key_send_no_emergency(l
     assert lab.wait_reply(send(lab, "d2", Takeoff())).detail != "e-stop engaged"
 
 
-def test_a_real_estop_sends_one_emergency_per_drone_and_an_ack_naming_them(lab: Lab) -> None:
+def test_a_real_estop_sends_emergency_until_confirmed_down_and_a_repeat_acts_on_no_drone(lab: Lab) -> None:
     take_off_all(lab)
     emergencies = Emergencies(lab)
     acks = acks_of(lab)
     publisher = lab.ctx.bus.publisher(lab.ctx.keys.estop(), EStop, block=True)
     estop = EStop(header=publisher.header(), engaged=True, sender="alice@desk", reason="drill")
-    for _ in range(4):  # the operator's repeats against loss: the same message each time
+    publisher.put(estop)
+    down = lambda: any(a.drones and all(d.down == "confirmed down" for d in a.drones) for a in acks)  # noqa: E731
+    assert wait_until(down), [a.drones for a in acks[-1:]]
+    assert all(lab.sim.drones[d].mode == "landed" for d in DRONES)
+    # Re-sent while each fell (its state still airborne), and to each at least once.
+    sent = dict(emergencies.counts)
+    assert set(sent) == set(DRONES) and all(n >= 1 for n in sent.values()), sent
+    heard = len(acks)
+    for _ in range(3):  # the operator's repeats against loss: the same message each time
         publisher.put(estop)
-    assert wait_until(lambda: len(acks) == 4), f"{len(acks)} acks"
-    assert dict(emergencies.counts) == dict.fromkeys(DRONES, 1)
-    assert all(lab.sim.drones[d].mode in ("falling", "landed") for d in DRONES)
+    assert wait_until(lambda: len(acks) >= heard + 3), f"{len(acks)} acks"
+    assert dict(emergencies.counts) == sent  # a repeat acts on no drone, and a drone down gets nothing more
     for ack in acks:
         assert (ack.answers_source, ack.answers_seq) == (estop.header.source, estop.header.seq)
         assert (ack.action, sorted(ack.sent_to), ack.failed) == ("engaged", list(DRONES), [])
@@ -106,9 +114,10 @@ def test_a_real_estop_sends_one_emergency_per_drone_and_an_ack_naming_them(lab: 
     assert lab.ctx.health.count("estop_repeats") == 3
     assert lab.wait_reply(send(lab, "d2", Takeoff())).detail == "e-stop engaged"
 
-    # A new e-stop (a new header) is acted on again; a release on the release key lets commands through.
+    # A new e-stop (a new header) is acted on again, once per drone already down; a release on the release
+    # key lets commands through.
     publisher.put(EStop(header=publisher.header(), engaged=True, sender="alice@desk", reason="again"))
-    assert wait_until(lambda: emergencies.total() == 2 * len(DRONES))
+    assert wait_until(lambda: emergencies.total() == sum(sent.values()) + len(DRONES))
     releaser = lab.ctx.bus.publisher(lab.ctx.keys.estop_release(), EStopRelease, block=True)
     release = EStopRelease(header=releaser.header(), sender="alice@desk", reason="area clear")
     releaser.put(release)
@@ -116,7 +125,7 @@ def test_a_real_estop_sends_one_emergency_per_drone_and_an_ack_naming_them(lab: 
     released = next(a for a in acks if a.action == "released")
     assert (released.answers_seq, sorted(released.sent_to)) == (release.header.seq, list(DRONES))
     assert lab.wait_reply(send(lab, "d2", Takeoff())).outcome == "ok"
-    assert emergencies.total() == 2 * len(DRONES)
+    assert emergencies.total() == sum(sent.values()) + len(DRONES)
 
 
 def test_a_drone_that_cannot_be_sent_to_is_named_in_the_ack(lab: Lab) -> None:
@@ -148,10 +157,13 @@ def test_mission_estop_and_release_against_the_gateway(lab: Lab) -> None:
     assert stopped.returncode == 0, stopped.stdout + stopped.stderr
     assert "e-stop acknowledged by tello_gateway/0" in stopped.stdout
     assert "emergency sent to d1, d2, d3" in stopped.stdout
-    assert dict(emergencies.counts) == dict.fromkeys(DRONES, 1)
+    assert "every drone of tello_gateway/0 confirmed down in" in stopped.stdout
+    assert all(lab.sim.drones[d].mode == "landed" for d in DRONES)
+    sent = emergencies.total()
+    assert set(emergencies.counts) == set(DRONES)
     assert lab.wait_reply(send(lab, "d1", Takeoff())).detail == "e-stop engaged"
     released = marvin("mission", "release", "--lab", lab.ctx.config.lab, "--reason", "clear")
     assert released.returncode == 0, released.stdout + released.stderr
     assert "release acknowledged by tello_gateway/0" in released.stdout
     assert lab.wait_reply(send(lab, "d1", Takeoff())).outcome == "ok"
-    assert emergencies.total() == len(DRONES)
+    assert emergencies.total() == sent
