@@ -75,8 +75,8 @@ def client_env(config: Path | None, endpoint: str) -> dict[str, str]:
 
 
 # A peer: opens its session from the MARVIN_ZENOH_* settings, subscribes and watches, holds its tokens,
-# puts in order (again every `every_s` if given), prints each event as one JSON line, then holds everything
-# until its stdin closes.
+# answers its queryables, asks its gets (printing the answers), puts in order (again every `every_s` if
+# given), prints each event as one JSON line, then holds everything until its stdin closes.
 PEER = r"""
 import json, os, sys, threading, time
 import zenoh
@@ -105,11 +105,16 @@ for key in plan.get("watch", []):
     keep.append(session.liveliness().declare_subscriber(
         key, lambda s: say(alive=str(s.key_expr), put=s.kind == zenoh.SampleKind.PUT), history=True))
 keep += [session.liveliness().declare_token(key) for key in plan.get("tokens", [])]
+for key, answer in plan.get("queryables", []):
+    keep.append(session.declare_queryable(key, lambda q, key=key, answer=answer: q.reply(key, answer.encode())))
 publishers = {}
 for key, _ in plan.get("puts", []):  # declared, as every service's are
     if key not in publishers:
         publishers[key] = session.declare_publisher(key, congestion_control=zenoh.CongestionControl.BLOCK)
 say(ready=True)
+for key in plan.get("gets", []):
+    answers = [r.ok.payload.to_bytes().decode() for r in session.get(key, timeout=3.0) if r.ok is not None]
+    say(got=key, answers=answers)
 closed = threading.Event()
 threading.Thread(target=lambda: (sys.stdin.read(), closed.set()), daemon=True).start()
 while True:
@@ -466,3 +471,25 @@ def test_a_campaign_test_flies_end_to_end_on_the_secure_profile(tmp_path: Path) 
     # The deployment is what is tested: guidance's own word says the mission ran (the truth judges elsewhere).
     assert all(d["guidance_outcome"] in ("docked", "inspection_orbit") for d in test["drones"]), test
     assert test["contacts"] == []
+
+
+def test_a_gateway_answers_another_gateways_latch_query_and_a_vision_peer_gets_nothing(lab: SecureLab) -> None:
+    """The latched e-stop (decision 0014): a starting gateway asks the others' ack keys; the access control
+    lets gateways ask and answer there, and nobody else ask."""
+    latched = lab.peer("gateway", "gateway", {"queryables": [(f"{LAB}/estop/ack/gw-a", "latched-engaged")]})
+    assert latched.wait_for(lambda e: "ready" in e)
+    asking = lab.peer("gateway", "gateway", {"gets": [f"{LAB}/estop/ack/*"]})
+    assert asking.wait_for(lambda e: "got" in e)["answers"] == ["latched-engaged"]
+    vision = lab.peer("sim", "vision", {"gets": [f"{LAB}/estop/ack/*"]})
+    assert vision.wait_for(lambda e: "got" in e)["answers"] == []
+
+
+def test_the_apf_hears_an_operators_estop_and_its_release(lab: SecureLab) -> None:
+    """The APF ends its mission on the e-stop and starts none until the release: it must be let read both."""
+    apf = lab.peer("sim", "apf", {"subscribe": [f"{LAB}/estop", f"{LAB}/estop/release"]})
+    assert apf.wait_for(lambda e: "ready" in e)
+    lab.peer(
+        "desk", "operator", {"puts": [(f"{LAB}/estop", "estop-for-apf"), (f"{LAB}/estop/release", "release-for-apf")]}
+    )
+    assert apf.wait_for(lambda e: e.get("payload") == "release-for-apf")["key"] == f"{LAB}/estop/release"
+    assert "estop-for-apf" in apf.payloads(f"{LAB}/estop")
