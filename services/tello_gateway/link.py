@@ -187,6 +187,8 @@ class DroneLink:
         """When the e-stop engaged (None: not e-stopped)."""
         self.down_seen_s: float | None = None
         """E-stopped: when a state packet first showed the drone on the floor since (None: not seen down)."""
+        self.down_unsure_until_s = -1e18
+        """E-stopped: a state on the floor before this confirms nothing (a takeoff in flight may still lift)."""
         self.last_emergency_s = -1e18
         self.emergencies_sent = 0
         """`emergency` datagrams sent since the e-stop engaged."""
@@ -338,7 +340,7 @@ class DroneLink:
             # Only the drone's own state confirms it down: an `emergency` lost on the way leaves it flying.
             if state.h > 0:
                 self.down_seen_s = None
-            elif self.down_seen_s is None:
+            elif self.down_seen_s is None and now_s >= self.down_unsure_until_s:
                 self.down_seen_s = now_s
         if state.h > 0:
             self.flying = True
@@ -580,6 +582,11 @@ class DroneLink:
             self.estop_since_s = now_s
             self.down_seen_s = None
             self.emergencies_sent = 0
+            flight = self.in_flight
+            # A takeoff that reached the drone while this `emergency` is lost lifts it off a floor its state
+            # still shows: its motors spin up within NOT_STARTED_S of the datagram.
+            takeoff = flight is not None and flight.verb == "takeoff"
+            self.down_unsure_until_s = flight.last_sent_s + NOT_STARTED_S["takeoff"] if takeoff else -1e18
         self.last_emergency_s = now_s
         self.emergencies_sent += 1
         return self.emergency(now_s, reason)

@@ -203,3 +203,24 @@ def test_a_command_for_a_drone_it_does_not_own_gets_no_answer_from_this_gateway(
     command = DroneCommand(header=HEADER, drone_id="d9", command_id=1, action=Takeoff())
     assert core.submit(command, 0.0) == []
     assert core.counters["unknown_drones"] == 1
+
+
+def test_a_takeoff_in_flight_at_the_estop_is_not_confirmed_down_by_the_floor_it_lifts_off() -> None:
+    """The takeoff reached the drone, the e-stop's first `emergency` did not: its state reads the floor while
+    its motors spin up, and then it climbs. Only a floor seen NOT_STARTED_S after the takeoff confirms it."""
+    ips = {"d1": "10.0.0.2"}
+    drones = {"d1": TelloDrone("d1", (0.0, 0.0, -1.0), np.random.default_rng(0), floor_z_m=-1.0)}
+    loop = Loop(drones, GatewayCore(ips, LinkSettings(), SafetySettings(watchdog_s=0.0, orphan_land_s=0.0)))
+    loop.run(1.0)
+    loop.submit("d1", 1, Takeoff())
+    takeoff_at = loop.now_s
+    loop.loss_to_drone = 1.0  # from here on nothing reaches it: the takeoff did, the emergencies do not
+    loop.estop()
+    loop.run(0.3)
+    assert down(loop) == {"d1": "unconfirmed"} and drones["d1"].flying
+    loop.run(2.0)
+    assert down(loop) == {"d1": "unconfirmed"}
+    loop.loss_to_drone = 0.0
+    done_at = loop.run(5.0, until=lambda: down(loop) == {"d1": "confirmed down"})
+    assert down(loop) == {"d1": "confirmed down"} and drones["d1"].mode == "landed"
+    assert done_at - takeoff_at >= 3.0
