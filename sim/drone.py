@@ -173,6 +173,9 @@ class DroneParams:
     """100 % -> 0 % in this much flight (about 7 minutes)."""
     idle_drain_pct_per_s: float = 0.01
     auto_land_s: float = 15.0
+    """Hovering this long without a command, it lands itself: the Tello SDK 2.0 User Guide (Ryze, 2018), "Tello
+    will land automatically if there is no command for 15 seconds". The gateway's keep-alive holds normal
+    hovering drones up; an e-stopped drone gets none, so this backs the e-stop up when its link is gone."""
     forced_land_pct: int = 5
     takeoff_min_pct: int = 10
     ground_contact_m: float = 0.05
