@@ -117,3 +117,19 @@ def test_a_command_for_a_drone_of_another_gateway_gets_no_answer(lab: Lab) -> No
     marker = send(lab, "d1", Takeoff())  # sent after it: once this one is answered, d9's would have been
     assert lab.wait_reply(marker).outcome == "ok"
     assert answers == [] and lab.gateway.core.counters["unknown_drones"] == 0
+
+
+def test_a_latch_file_that_cannot_be_read_comes_up_estopped(lab: Lab) -> None:
+    """A damaged record may have been an e-stop: only an operator's release clears it."""
+    path = lab.gateway.latch_path
+    assert path is not None
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_bytes(b"\x00 not a record")
+    gateway = _restarted(lab)
+    try:
+        assert gateway.core.estopped
+        assert lab.wait_reply(send(lab, "d1", Takeoff())).detail == "e-stop engaged"
+        _release(lab)
+        assert wait_until(lambda: not gateway.core.estopped)
+    finally:
+        lab.gateway.close()
