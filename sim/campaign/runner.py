@@ -264,10 +264,16 @@ def service_plan(lab: str, test_dir: Path, options: CampaignOptions) -> list[Ser
     return plan
 
 
+ANY_INSTANCE = "*"
+"""In an expected token: any instance of the service will do."""
+
+
 def expected_tokens(options: CampaignOptions) -> set[tuple[str, str]]:
     """The (service, instance) liveliness tokens of a test's services: one vision per camera, its instance
-    the camera's id (`cam0`, as the compose files name a vision board)."""
-    tokens = {(name, "0") for name in SERVICES if name != VISION}
+    the camera's id (`cam0`, as the compose files name a vision board). External services' gateway runs as
+    its board's own instance (each gateway board names its own, GATEWAY_INSTANCE): any will do."""
+    gateway = ANY_INSTANCE if options.external_services else "0"
+    tokens = {(name, gateway if name == "tello_gateway" else "0") for name in SERVICES if name != VISION}
     return tokens | {(VISION, camera) for camera in options.lab_world.camera_ids()}
 
 
@@ -358,17 +364,21 @@ def _wait_for_services(lab: SimLab, tokens: set[tuple[str, str]], timeout_s: flo
     alive: set[tuple[str, str]] = set()
     seen = threading.Event()
 
+    def absent() -> set[tuple[str, str]]:
+        up = {service for service, _instance in alive}
+        return {t for t in tokens if t not in alive and not (t[1] == ANY_INSTANCE and t[0] in up)}
+
     def on_change(key: str, is_alive: bool) -> None:
         token = tuple(key.split("/")[3:5])
         if is_alive:
             alive.add(token)  # type: ignore[arg-type]
         else:
             alive.discard(token)  # type: ignore[arg-type]
-        if alive >= tokens:
+        if not absent():
             seen.set()
 
     def missing() -> str:
-        names = sorted(f"{service}/{instance}" for service, instance in tokens - alive)
+        names = sorted(f"{service}/{instance}" for service, instance in absent())
         return f"services not up: missing {names}"
 
     lab.context.bus.watch_liveliness(lab.context.keys.alive("*", "*"), on_change)
