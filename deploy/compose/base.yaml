@@ -121,6 +121,8 @@ services:
       test: ["CMD", "marvin", "health", "tello_gateway", "--timeout", "5"]
     environment:
       MARVIN_INSTANCE: "0"
+      # The latched e-stop (docs/decisions/0014-latched-estop.md), on a volume the stack declares.
+      MARVIN_STATE_DIR: /var/lib/marvin/state
     # The drones answer on UDP 8889 and push state to port 8890 of the sender's address.
     network_mode: host
 
@@ -132,6 +134,7 @@ services:
       # board's three files from `marvin certs export ROLE` (ca.pem, ROLE.pem, ROLE-key.pem).
       - ../zenoh:/etc/marvin/zenoh:ro
       - ${MARVIN_CERTS_DIR:-/etc/marvin/certs}:/etc/marvin/certs:ro
+      - state:/var/lib/marvin/state
 
   sim-lab:
     <<: *service
