@@ -121,7 +121,7 @@ services:
       test: ["CMD", "marvin", "health", "tello_gateway", "--timeout", "5"]
     environment:
       MARVIN_INSTANCE: "0"
-      # The latched e-stop (docs/decisions/0014-latched-estop.md), on a volume the stack declares.
+      # The latched e-stop (docs/decisions/0015-latched-estop.md), on a volume the stack declares.
       MARVIN_STATE_DIR: /var/lib/marvin/state
     # The drones answer on UDP 8889 and push state to port 8890 of the sender's address.
     network_mode: host

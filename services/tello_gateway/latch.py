@@ -1,4 +1,4 @@
-"""The latched e-stop (docs/decisions/0014-latched-estop.md): what a gateway keeps of its last e-stop or
+"""The latched e-stop (docs/decisions/0015-latched-estop.md): what a gateway keeps of its last e-stop or
 release, on its state volume and in the answer its queryable gives on its own ack key, and how a gateway
 that starts decides from what it kept and what its peers latched.
 

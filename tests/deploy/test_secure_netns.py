@@ -564,7 +564,7 @@ def test_a_campaign_test_flies_end_to_end_on_the_secure_profile(tmp_path: Path) 
 
 
 def test_a_gateway_answers_another_gateways_latch_query_and_a_vision_peer_gets_nothing(lab: SecureLab) -> None:
-    """The latched e-stop (decision 0014): a starting gateway asks the others' ack keys; the access control
+    """The latched e-stop (decision 0015): a starting gateway asks the others' ack keys; the access control
     lets gateways ask and answer there, and nobody else ask."""
     latched = lab.peer("gateway", "gateway", {"queryables": [(f"{LAB}/estop/ack/gw-a", "latched-engaged")]})
     assert latched.wait_for(lambda e: "ready" in e)
