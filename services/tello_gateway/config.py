@@ -35,7 +35,11 @@ class GatewayConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     status_rate_hz: Annotated[float, Meta(ge=5.0, le=100.0)] = 10.0
     """DroneStatus messages per second per drone."""
     guidance_service: Annotated[str, Meta(pattern=CHUNK_PATTERN, max_length=64)] = "apf"
-    """Its liveliness tokens `marvin/<lab>/alive/<guidance_service>/*`: seen, then all gone -> land."""
+    """The guidance service whose liveliness token the gateway watches (with `guidance_instance`)."""
+    guidance_instance: Annotated[str, Meta(pattern=CHUNK_PATTERN, max_length=64)] = "0"
+    """The one guidance instance the gateway answers to: its token `marvin/<lab>/alive/<guidance_service>/
+    <guidance_instance>` seen, then gone -> hover, then land (`safety.guidance_grace_s`). Any other token,
+    a second APF's or a stranger's, keeps no drone up."""
     link: LinkSettings = LinkSettings()
     safety: SafetySettings = SafetySettings()
 

@@ -2,7 +2,8 @@
 
 Safety, on top of each `DroneLink`'s command rules:
 - watchdog: a flying drone that has had nothing to do and no command from guidance for `watchdog_s`
-  is told `stop` (hover), once per silence; the link's keep-alive then stops it landing itself;
+  is told `stop` (hover), once per silence, and is landed once that silence reaches `command_timeout_s`,
+  whether a guidance token is alive or not (a hung guidance holds its token and commands nothing);
 - guidance gone: once a guidance liveliness token has been seen, the last one vanishing stops every
   flying drone where it is (`stop`, its queued command dropped) and lands it if no guidance token is back
   within `guidance_grace_s` (a restarted APF resumes its mission within that time);
@@ -30,6 +31,13 @@ class SafetySettings(msgspec.Struct, frozen=True, kw_only=True, forbid_unknown_f
 
     watchdog_s: OptionalSeconds = 2.0
     """No command from guidance for this long with nothing to do -> `stop` (hover); 0: off."""
+    command_timeout_s: OptionalSeconds = 12.0
+    """No command from guidance for this long with nothing to do -> land, guidance token or not; 0: off.
+    Above the APF's longest deliberate silence to a flying chaser (10 s: `HELD_KEEPALIVE_S`, the `stop`
+    it sends a held chaser, and `mission.pending_timeout_s`, after which a docked one lands) plus one
+    cycle and the bus, so guidance at its normal cadence never trips it; below the 15 s after which a
+    Tello lands itself, which the gateway's keep-alive prevents: a hung guidance lands the drones no
+    later than a Tello alone would."""
     orphan_land_s: OptionalSeconds = 10.0
     """Flying, no guidance liveliness token and no command for this long -> land; 0: off (hover for ever)."""
     guidance_grace_s: OptionalSeconds = 10.0
@@ -66,10 +74,13 @@ class GatewayCore:
         self.guidance_lost_s: float | None = None
         """When the last guidance token went (None while one is held, or before any was seen)."""
         self._started_s: float | None = None
+        self.notices: list[str] = []
+        """What the watchdog did on its own since the shell last took them (`take_notices`), for its log."""
         self.counters: dict[str, int] = {
             "unknown_sources": 0,
             "unknown_drones": 0,
             "watchdog_stops": 0,
+            "watchdog_landings": 0,
             "battery_landings": 0,
             "guidance_lost_landings": 0,
             "guidance_lost_holds": 0,
@@ -121,6 +132,10 @@ class GatewayCore:
                 effects += link.hover(now_s, "guidance gone: hovering until it is back")
         return effects
 
+    def take_notices(self) -> list[str]:
+        notices, self.notices = self.notices, []
+        return notices
+
     # --- UDP inputs -------------------------------------------------------------------------------
     def on_reply(self, drone_id: str, sender_ip: str, data: bytes, now_s: float) -> list[Effect]:
         """A datagram on drone `drone_id`'s socket; one from any other address is not its reply."""
@@ -156,16 +171,25 @@ class GatewayCore:
         return []
 
     def _watchdog(self, drone_id: str, link: DroneLink, now_s: float) -> list[Effect]:
-        limit = self.safety.watchdog_s
-        if limit <= 0 or self.watchdog_fired[drone_id] or not link.flying or link.forced_reason or link.estopped:
+        """`stop` after `watchdog_s` of silence, then land at `command_timeout_s` of the same silence."""
+        if not link.flying or link.forced_reason or link.estopped:
             return []
         busy = link.pending is not None or (link.in_flight is not None and link.in_flight.command_id is not None)
-        quiet_since = max(self.last_guidance_s[drone_id], link.idle_since_s)
-        if busy or now_s - quiet_since < limit:
+        quiet_s = now_s - max(self.last_guidance_s[drone_id], link.idle_since_s)
+        if busy:
+            return []
+        land_after = self.safety.command_timeout_s
+        if 0 < land_after <= quiet_s:
+            self.counters["watchdog_landings"] += 1
+            self.notices.append(f"{drone_id} landing: no command from guidance for {quiet_s:.1f} s")
+            return link.force_land(now_s, f"no command from guidance for {quiet_s:.1f} s")
+        hover_after = self.safety.watchdog_s
+        if hover_after <= 0 or self.watchdog_fired[drone_id] or quiet_s < hover_after:
             return []
         self.watchdog_fired[drone_id] = True
         self.counters["watchdog_stops"] += 1
-        return link.hover(now_s, f"no command from guidance for {now_s - quiet_since:.1f} s")
+        self.notices.append(f"{drone_id} hovering: no command from guidance for {quiet_s:.1f} s")
+        return link.hover(now_s, f"no command from guidance for {quiet_s:.1f} s")
 
     def _orphaned(self, drone_id: str, link: DroneLink, now_s: float, started_s: float) -> list[Effect]:
         limit = self.safety.orphan_land_s

@@ -78,7 +78,8 @@ class TelloGateway:
         )
         self.bus.subscribe(self.keys.estop(), self._on_estop, schema=EStop)
         self.bus.subscribe(self.keys.estop_release(), self._on_estop_release, schema=EStopRelease)
-        self.bus.watch_liveliness(self.keys.alive(self.config.guidance_service, "*"), self._on_guidance)
+        guidance = self.keys.alive(self.config.guidance_service, self.config.guidance_instance)
+        self.bus.watch_liveliness(guidance, self._on_guidance)
         for name, target in (("gateway-rx", self._receive_loop), ("gateway-timer", self._timer_loop)):
             thread = threading.Thread(target=target, name=name, daemon=True)
             thread.start()
@@ -282,6 +283,9 @@ class TelloGateway:
                 now = self.clock.now_s()
                 with self._lock:
                     effects = self._decided(self.core.tick(now))
+                    notices = self.core.take_notices()
+                for notice in notices:
+                    log.warning("watchdog: %s", notice)
                 self._publish_reports(effects)
                 if now >= next_status:
                     next_status = max(next_status + period, now)

@@ -61,7 +61,7 @@ def lab(request: pytest.FixtureRequest) -> Iterator[Lab]:
         drones=drones,
         state_port=0,
         listen_host="127.0.0.1",
-        safety=SafetySettings(**{"watchdog_s": 0.0, **overrides}),
+        safety=SafetySettings(**{"watchdog_s": 0.0, "command_timeout_s": 0.0, **overrides}),
     )
     try:
         with ServiceContext.open("tello_gateway", config, clock=clock) as ctx:

@@ -22,7 +22,11 @@ def cmd(command_id: int, action: object, drone_id: str = "d1") -> DroneCommand:
 
 def ready_core(link_timeout_s: float = 1000.0, **safety: float) -> GatewayCore:
     settings = LinkSettings(link_timeout_s=link_timeout_s)
-    core = GatewayCore({"d1": IP, "d2": "10.0.0.3"}, settings, SafetySettings(**{"watchdog_s": 0.0, **safety}))
+    core = GatewayCore(
+        {"d1": IP, "d2": "10.0.0.3"},
+        settings,
+        SafetySettings(**{"watchdog_s": 0.0, "command_timeout_s": 0.0, **safety}),
+    )
     assert Send("d1", "command") in core.tick(0.0)
     core.on_reply("d1", IP, b"ok", 0.01)
     core.on_reply("d2", "10.0.0.3", b"ok", 0.01)
@@ -122,6 +126,63 @@ def test_watchdog_stops_an_idle_flying_drone_once() -> None:
     core.on_reply("d1", IP, b"ok", 5.01)
     assert "stop" not in sends(core.tick(8.0))
     assert core.counters["watchdog_stops"] == 1
+
+
+def test_watchdog_hovers_then_lands_a_silent_drone_though_guidance_holds_its_token() -> None:
+    """A hung guidance keeps its liveliness token and commands nothing: the token keeps no drone up."""
+    core = ready_core(watchdog_s=2.0, command_timeout_s=12.0)
+    core.guidance_liveliness("marvin/x/alive/apf/0", True, 0.0)
+    core.submit(cmd(1, Takeoff()), 0.0)
+    core.on_reply("d1", IP, b"ok", 3.0)
+    assert "stop" in sends(core.tick(5.0))
+    core.on_reply("d1", IP, b"ok", 5.01)
+    assert "land" not in sends(stream(core, 5.1, 14.9, h=80))
+    assert sends(core.tick(15.0)) == ["land"]
+    assert core.counters["watchdog_stops"] == 1 and core.counters["watchdog_landings"] == 1
+    assert core.links["d1"].forced_reason.startswith("no command from guidance for 12.0 s")
+    assert core.take_notices() == [
+        "d1 hovering: no command from guidance for 2.0 s",
+        "d1 landing: no command from guidance for 12.0 s",
+    ]
+    assert core.take_notices() == []
+
+
+def test_a_command_within_command_timeout_s_keeps_the_drone_up() -> None:
+    core = ready_core(watchdog_s=2.0, command_timeout_s=12.0)
+    core.guidance_liveliness("marvin/x/alive/apf/0", True, 0.0)
+    core.submit(cmd(1, Takeoff()), 0.0)
+    core.on_reply("d1", IP, b"ok", 3.0)
+    stream(core, 3.0, 13.0, h=80)
+    core.submit(cmd(2, Stop()), 13.0)  # the APF's keep-alive `stop` to a held chaser
+    core.on_reply("d1", IP, b"ok", 13.05)
+    stream(core, 13.1, 24.9, h=80)
+    assert core.counters["watchdog_landings"] == 0
+    core.tick(25.1)
+    assert core.counters["watchdog_landings"] == 1 and core.links["d1"].forced_reason
+
+
+def test_the_watchdog_lands_no_drone_busy_with_a_command() -> None:
+    """The silence counts from the end of guidance's last command: a long `go` is not silence."""
+    core = ready_core(watchdog_s=0.0, command_timeout_s=12.0)
+    core.submit(cmd(1, Takeoff()), 0.0)
+    core.on_reply("d1", IP, b"ok", 3.0)
+    core.guidance_liveliness("marvin/x/alive/apf/0", True, 3.0)
+    core.submit(cmd(2, Go(x_cm=500, y_cm=0, z_cm=0, speed_cmps=10)), 4.0)  # 50 s of flight
+    assert "land" not in sends(stream(core, 4.0, 30.0, h=80, vgx=1))
+    core.on_reply("d1", IP, b"ok", 30.0)
+    stream(core, 30.1, 41.9, h=80)
+    assert core.counters["watchdog_landings"] == 0
+    core.tick(42.05)
+    assert core.counters["watchdog_landings"] == 1
+
+
+def test_command_timeout_s_zero_keeps_a_silent_guided_drone_hovering() -> None:
+    core = ready_core(watchdog_s=2.0, command_timeout_s=0.0)
+    core.guidance_liveliness("marvin/x/alive/apf/0", True, 0.0)
+    core.submit(cmd(1, Takeoff()), 0.0)
+    core.on_reply("d1", IP, b"ok", 3.0)
+    assert "land" not in sends(stream(core, 3.0, 60.0, h=80))
+    assert core.counters["watchdog_landings"] == 0
 
 
 def test_a_flying_drone_without_guidance_is_landed_after_orphan_land_s() -> None:

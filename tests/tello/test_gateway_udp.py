@@ -111,6 +111,35 @@ def test_watchdog_hovers_and_keepalive_stops_self_landing(lab: Lab) -> None:
     token.undeclare()
 
 
+@pytest.mark.parametrize("lab", [{"watchdog_s": 1.0, "command_timeout_s": 6.0}], indirect=True)
+def test_a_live_but_silent_guidance_keeps_no_drone_up(lab: Lab) -> None:
+    # A hung APF holds its token and commands nothing: hover after watchdog_s, landed by the gateway at
+    # command_timeout_s of silence, before the Tello would land itself.
+    token = lab.ctx.session.liveliness().declare_token(lab.ctx.keys.alive("apf", "0"))
+    assert wait_until(lambda: lab.gateway.core.guidance_seen)
+    take_off_all(lab)
+    last_command_s = max(lab.gateway.core.last_guidance_s.values())
+    assert wait_until(lambda: lab.gateway.core.counters["watchdog_stops"] == 3, 5.0)
+    assert wait_until(lambda: not any(lab.sim.drones[d].flying for d in DRONES), 15.0)
+    landed_s = lab.clock.now_s()
+    assert lab.gateway.core.counters["watchdog_landings"] == 3
+    assert all(lab.sim.drones[d].auto_landings == 0 for d in DRONES)
+    assert last_command_s + 6.0 <= landed_s < last_command_s + 6.0 + 8.0  # a Tello's land takes a few seconds
+    token.undeclare()
+
+
+def test_only_the_named_guidance_instance_counts_as_guidance(lab: Lab) -> None:
+    others = [
+        lab.ctx.session.liveliness().declare_token(lab.ctx.keys.alive("apf", "1")),
+        lab.ctx.session.liveliness().declare_token(lab.ctx.keys.alive("rogue", "0")),
+    ]
+    named = lab.ctx.session.liveliness().declare_token(lab.ctx.keys.alive("apf", "0"))
+    assert wait_until(lambda: lab.gateway.core.guidance_seen)
+    assert lab.gateway.core.guidance_tokens == {lab.ctx.keys.alive("apf", "0")}
+    for token in [named, *others]:
+        token.undeclare()
+
+
 @pytest.mark.parametrize("lab", [{"watchdog_s": 1.0, "orphan_land_s": 6.0}], indirect=True)
 def test_drones_flying_with_no_guidance_at_all_are_landed(lab: Lab) -> None:
     # No guidance token was ever seen (the gateway restarted mid-flight while guidance was down too):
