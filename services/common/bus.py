@@ -36,20 +36,34 @@ CONNECT_RETRY = {"period_init_ms": 500, "period_max_ms": 2000, "period_increase_
 (or back) is reached within about 2 s: inside the 5 s a supervisor's restart takes."""
 
 
+LEASE_KEEP_ALIVES = 4
+"""Zenoh's `transport/link/tx/keep_alive`: keep-alives sent per lease, so a link that is merely quiet is
+never taken for a dead one, while a frozen or unplugged peer is noticed within one lease."""
+
+OPEN_TIMEOUT_MS = 1000
+"""Zenoh's `transport/unicast/open_timeout`: how long one endpoint's link may take to open before the next
+is tried. Zenoh's 10 s would keep a client dialling a router that is cut off (a pulled cable answers no
+SYN, a frozen router no handshake) for 10 s before it tries the second router; a lab LAN opens a TLS link
+in well under 100 ms, even to a Pi."""
+
+
 def zenoh_config(config: RuntimeConfig) -> zenoh.Config:
     """The session's Zenoh config. Without a file: the zenoh settings. With `zenoh.config`: the file, and on
     top of it only the settings given explicitly (TOML, env, flag) or changed in code, so a TLS client file
-    saying `mode: "client"` stays a client whatever the defaults say."""
+    saying `mode: "client"` stays a client whatever the defaults say. The lease and the open timeout are
+    the exceptions: always `zenoh.lease_ms` and OPEN_TIMEOUT_MS, file or not, since how soon a lost router
+    or board is noticed, and the second router reached, is a safety figure (docs/decisions/
+    0015-router-failover.md), not a detail a TLS file should change by leaving it out."""
     settings = config.zenoh
     if not settings.config:
         conf = zenoh.Config()
-        chosen = {"mode", "connect", "listen", "multicast_scouting", "lease_ms"}
+        chosen = {"mode", "connect", "listen", "multicast_scouting"}
     else:
         conf = zenoh.Config.from_file(settings.config)
         explicit, default = explicit_settings(config), ZenohSettings()
         chosen = {
             name
-            for name in ("mode", "connect", "listen", "multicast_scouting", "lease_ms")
+            for name in ("mode", "connect", "listen", "multicast_scouting")
             if f"zenoh.{name}" in explicit or getattr(settings, name) != getattr(default, name)
         }
     if "mode" in chosen:
@@ -60,10 +74,9 @@ def zenoh_config(config: RuntimeConfig) -> zenoh.Config:
         conf.insert_json5("listen/endpoints", json.dumps(settings.listen))
     if "multicast_scouting" in chosen:
         conf.insert_json5("scouting/multicast/enabled", json.dumps(settings.multicast_scouting))
-    if "lease_ms" in chosen:
-        conf.insert_json5("transport/link/tx/lease", str(settings.lease_ms))
-        # Keep-alive a few times per lease so a frozen peer is noticed within one lease.
-        conf.insert_json5("transport/link/tx/keep_alive", "4")
+    conf.insert_json5("transport/link/tx/lease", str(settings.lease_ms))
+    conf.insert_json5("transport/link/tx/keep_alive", str(LEASE_KEEP_ALIVES))
+    conf.insert_json5("transport/unicast/open_timeout", str(OPEN_TIMEOUT_MS))
     return conf
 
 

@@ -160,8 +160,9 @@ def test_a_zenoh_config_file_wins_over_the_defaults(tmp_path: Path) -> None:
     conf = zenoh_config(load_config(RuntimeConfig, [], {"MARVIN_ZENOH_CONFIG": str(path)}))
     assert _get(conf, "mode") == "client"
     assert _get(conf, "scouting/multicast/enabled") is False
-    assert _get(conf, "transport/link/tx/lease") == 7000
     assert _get(conf, "connect/endpoints") == ["tcp/192.0.2.1:7447"]
+    # Not the lease: how soon a lost router is noticed is `zenoh.lease_ms`, whatever a file says.
+    assert _get(conf, "transport/link/tx/lease") == ZenohSettings().lease_ms == 2000
 
 
 def test_only_settings_given_explicitly_or_changed_in_code_override_the_file(tmp_path: Path) -> None:
