@@ -8,7 +8,7 @@ services:
   apf:
     extends: {file: base.yaml, service: apf}
     environment:
-      MARVIN_ZENOH_CONNECT: ${ROUTER_ENDPOINT:?set ROUTER_ENDPOINT to the router board, e.g. tcp/10.0.0.10:7447}
+      MARVIN_ZENOH_CONNECT: ${ROUTER_ENDPOINT:?set ROUTER_ENDPOINT to both router boards, e.g. tcp/10.0.0.10:7447,tcp/10.0.0.11:7447}
       MARVIN_CLOCK: ${MARVIN_CLOCK:-wall}
 
 volumes:

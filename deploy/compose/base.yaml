@@ -32,8 +32,10 @@ services:
   router:
     image: eclipse/zenoh:1.10.2
     # Plain TCP, for a closed lab network; secure-router.yaml is the same router with mutual TLS and
-    # access control.
-    command: ["--cfg", "scouting/multicast/enabled:false"]
+    # access control. The lease, keep-alives and open timeout are every session's (services/common/bus.py):
+    # its clients notice a lost router within 2 s and reach the second one (docs/decisions/0015).
+    command: ["--cfg", "scouting/multicast/enabled:false", "--cfg", "transport/link/tx/lease:2000",
+              "--cfg", "transport/link/tx/keep_alive:4", "--cfg", "transport/unicast/open_timeout:1000"]
     ports:
       - "7447:7447"  # Zenoh, the only port anything uses
     restart: unless-stopped
@@ -148,6 +150,7 @@ services:
       - ${MARVIN_CERTS_DIR:-/etc/marvin/certs}:/etc/marvin/certs:ro
     restart: unless-stopped
     logging: *logging
+
 
 # Each stack that runs a service with a volume declares the volume again: Compose takes top-level
 # volumes from the file it runs, not from the one a service extends.

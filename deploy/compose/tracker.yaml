@@ -7,7 +7,7 @@ services:
   tracker-bridge:
     extends: {file: base.yaml, service: tracker-bridge}
     environment:
-      MARVIN_ZENOH_CONNECT: ${ROUTER_ENDPOINT:?set ROUTER_ENDPOINT to the router board, e.g. tcp/10.0.0.10:7447}
+      MARVIN_ZENOH_CONNECT: ${ROUTER_ENDPOINT:?set ROUTER_ENDPOINT to both router boards, e.g. tcp/10.0.0.10:7447,tcp/10.0.0.11:7447}
       MARVIN_CLOCK: ${MARVIN_CLOCK:-wall}
       MARVIN_SERVER_ADDRESS: ${MOTIVE_ADDRESS:?set MOTIVE_ADDRESS to the Motive PC's address on the lab LAN}
       MARVIN_LOCAL_ADDRESS: ${MOTIVE_LOCAL_ADDRESS:-0.0.0.0}

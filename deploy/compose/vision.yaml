@@ -10,7 +10,7 @@ services:
   vision:
     extends: {file: base.yaml, service: vision}
     environment:
-      MARVIN_ZENOH_CONNECT: ${ROUTER_ENDPOINT:?set ROUTER_ENDPOINT to the router board, e.g. tcp/10.0.0.10:7447}
+      MARVIN_ZENOH_CONNECT: ${ROUTER_ENDPOINT:?set ROUTER_ENDPOINT to both router boards, e.g. tcp/10.0.0.10:7447,tcp/10.0.0.11:7447}
       MARVIN_CLOCK: ${MARVIN_CLOCK:-wall}
       MARVIN_SOURCE: ${VISION_SOURCE:-realsense}
       # Camera -> APF (4x4, row-major), measured in the lab (docs/lab.md).

@@ -38,7 +38,8 @@ if compose_binary() is None:
 
 # Test values for the board files' variables; none is the simulator's.
 BOARD_VARIABLES = {
-    "ROUTER_ENDPOINT": "tcp/10.9.8.7:7447",
+    "ROUTER_ENDPOINT": "tcp/10.9.8.7:7447,tcp/10.9.8.8:7447",
+    "FIRST_ROUTER_ENDPOINT": "tcp/10.9.8.7:7447",
     "CAMERA_EXTRINSICS": "[[1,0,0,0.5],[0,1,0,0],[0,0,1,0.25],[0,0,0,1]]",
     "MOTIVE_ADDRESS": "10.9.8.2",
     "TELLO_DRONES": "d1=10.9.8.11,d2=10.9.8.12",
@@ -46,6 +47,8 @@ BOARD_VARIABLES = {
 REQUIRED = {
     "router": set(),
     "secure-router": set(),
+    "second-router": {"FIRST_ROUTER_ENDPOINT"},
+    "secure-second-router": {"FIRST_ROUTER_ENDPOINT"},
     "vision": {"ROUTER_ENDPOINT", "CAMERA_EXTRINSICS"},
     "tracker": {"ROUTER_ENDPOINT", "MOTIVE_ADDRESS"},
     "apf": {"ROUTER_ENDPOINT"},
@@ -128,10 +131,10 @@ def test_router_and_the_four_services_are_there() -> None:
     assert four <= {s.command[0] for s in dev.values() if s.command}
     assert sorted(s.command[0] for stack in BOARDS for s in _project(stack)) == sorted(four)
     routers = [s.name for stack in BOARDS for s in stack.services() if s not in _project(stack)]
-    assert sorted(routers) == ["router", "secure-router"]
+    assert sorted(routers) == ["router", "second-router", "secure-router", "secure-second-router"]
 
 
-ROUTER_BOARDS = ("router", "secure-router")
+ROUTER_BOARDS = ("router", "secure-router", "second-router", "secure-second-router")
 
 
 @pytest.mark.parametrize("stack", [s for s in BOARDS if s.path.stem not in ROUTER_BOARDS], ids=lambda s: s.name)
@@ -265,7 +268,8 @@ def test_every_service_limits_its_logs(stack: Stack, service: ComposeService) ->
 @pytest.mark.parametrize("stack", STACKS, ids=[s.name for s in STACKS])
 def test_only_the_router_publishes_a_port_and_only_zenohs(stack: Stack) -> None:
     published = {s.name: s.published_ports for s in stack.services() if s.published_ports}
-    assert published in ({}, {"router": ["7447"]}, {"secure-router": ["7447"]}), f"{stack.name} publishes {published}"
+    routers = ({name: ["7447"]} for name in ROUTER_BOARDS)
+    assert published in ({}, *routers), f"{stack.name} publishes {published}"
 
 
 def test_the_example_lists_every_variable_the_board_files_read() -> None:
