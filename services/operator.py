@@ -21,6 +21,7 @@ import tempfile
 import threading
 import time
 import uuid
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -57,6 +58,12 @@ def register_router(parser: argparse.ArgumentParser) -> None:
         "--listen", default=None, help="endpoint(s), comma separated (default tcp/0.0.0.0:7447; --secure: the config's)"
     )
     parser.add_argument(
+        "--connect",
+        default=None,
+        help="the lab's other router(s) to dial, comma separated: the second router names the first "
+        "(docs/decisions/0015-router-failover.md)",
+    )
+    parser.add_argument(
         "--secure",
         type=Path,
         default=None,
@@ -72,8 +79,9 @@ def register_router(parser: argparse.ArgumentParser) -> None:
     parser.set_defaults(func=_run_router, runtime_flags=True)
 
 
-def secure_router_config(certs: Path, config: Path, listen: list[str]) -> zenoh.Config:
-    """`config` with its TLS files taken from `certs` and, if given, its listen endpoints replaced.
+def secure_router_config(certs: Path, config: Path, listen: list[str], connect: Sequence[str] = ()) -> zenoh.Config:
+    """`config` with its TLS files taken from `certs` and, if given, its listen endpoints replaced and the
+    other routers it dials (`connect`, tls/ ones: the link carries the lab's messages) set.
     ConfigError for a missing file or a listen endpoint that is not tls/: a plain TCP port beside the
     TLS one would take clients with no certificate."""
     if not config.is_file():
@@ -84,23 +92,30 @@ def secure_router_config(certs: Path, config: Path, listen: list[str]) -> zenoh.
     plain = [endpoint for endpoint in listen if not endpoint.startswith("tls/")]
     if plain:
         raise ConfigError(f"--listen {','.join(plain)}: the secure router listens on tls/ endpoints only")
+    plain = [endpoint for endpoint in connect if not endpoint.startswith("tls/")]
+    if plain:
+        raise ConfigError(f"--connect {','.join(plain)}: the secure router dials tls/ endpoints only")
     conf = zenoh.Config.from_file(str(config))
     for setting, name in _SECURE_FILES.items():
         conf.insert_json5(f"transport/link/tls/{setting}", json.dumps(str((certs / name).resolve())))
     if listen:
         conf.insert_json5("listen/endpoints", json.dumps(listen))
+    if connect:
+        conf.insert_json5("connect/endpoints", json.dumps(list(connect)))
     return conf
 
 
 def _run_router(args: argparse.Namespace) -> int:
     listen = args.listen.split(",") if args.listen else []
+    connect = args.connect.split(",") if args.connect else []
     if args.secure is None:
         config = _runtime_config(args, instance="router")
-        config = replace_config(
-            config, zenoh=msgspec.structs.replace(config.zenoh, mode="router", listen=listen or ["tcp/0.0.0.0:7447"])
+        zenoh_settings = msgspec.structs.replace(
+            config.zenoh, mode="router", listen=listen or ["tcp/0.0.0.0:7447"], connect=connect or config.zenoh.connect
         )
+        config = replace_config(config, zenoh=zenoh_settings)
         return _serve_router(config, ", ".join(config.zenoh.listen))
-    conf = secure_router_config(args.secure, args.config or SECURE_CONFIG, listen)
+    conf = secure_router_config(args.secure, args.config or SECURE_CONFIG, listen, connect)
     endpoints = json.loads(conf.get_json("listen/endpoints"))
     # The session reads its config from a file: the resolved one lives as long as the router, readable by it only.
     fd, path = tempfile.mkstemp(prefix="marvin-router-", suffix=".json5")

@@ -1,0 +1,110 @@
+"""The secure profile's two routers (docs/decisions/0015-router-failover.md) across network namespaces:
+both run deploy/zenoh/router.json5 (`marvin router --secure`), the second dialling the first with the
+router certificate, which names both hosts. What must hold: messages a role may send cross from one
+router's clients to the other's, what it may not is still dropped (the access control is the same on
+both: the router a client is on checks it), and with the first router killed, clients listing both
+routers reach each other through the second: the operator's e-stop reaches the gateway.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("cryptography", reason="the secure profile's certificates need the `certs` extra")
+
+from tests.deploy.compose import ROOT
+from tests.deploy.test_secure_netns import Peer, _pythonpath, client_env, client_file, make_certs, stop
+from tools.netns import NetLab, unavailable
+
+pytestmark = [pytest.mark.netns, pytest.mark.skipif(unavailable() is not None, reason=f"{unavailable()}")]
+
+NET = "10.77.53"
+HOSTS = {"router": [f"{NET}.10"], "second-router": [f"{NET}.11"], "gateway": [f"{NET}.34"], "desk": [f"{NET}.40"]}
+FIRST, SECOND = f"tls/{NET}.10:7447", f"tls/{NET}.11:7447"
+LAB = "marvin/orion"
+
+
+def start_router(net: NetLab, host: str, certs: Path, listen: str, log: Path, *extra: str) -> subprocess.Popen[bytes]:
+    """`marvin router --secure` on `host`, returned once it says it listens."""
+    argv = [sys.executable, "-m", "services.cli", "router", "--secure", str(certs), "--listen", listen, *extra]
+    with open(log, "wb") as handle:
+        router = subprocess.Popen(
+            [*net.exec_prefix(host), *argv],
+            env={"PATH": "/usr/bin:/bin", "PYTHONPATH": _pythonpath(), "PYTHONUNBUFFERED": "1"},
+            stdout=handle,
+            stderr=subprocess.STDOUT,
+            cwd=ROOT,
+        )
+    deadline = time.monotonic() + 30
+    while "listening on" not in log.read_text():
+        if router.poll() is not None or time.monotonic() > deadline:
+            router.kill()
+            raise AssertionError(f"the secure router did not start: {log.read_text()[-2000:]}")
+        time.sleep(0.1)
+    return router
+
+
+class Lab:
+    def __init__(self, net: NetLab, root: Path) -> None:
+        self.net, self.root = net, root
+        self.certs = make_certs(root / "certs", [f"{NET}.10", f"{NET}.11"])
+        self.peers: list[Peer] = []
+        self.first = start_router(net, "router", self.certs, FIRST, root / "router.log")
+        self.second = start_router(net, "second-router", self.certs, SECOND, root / "second.log", "--connect", FIRST)
+
+    def peer(self, host: str, role: str, endpoints: str, plan: dict) -> Peer:
+        config = client_file(role, self.certs, self.root / "zenoh")
+        peer = Peer(
+            self.net.exec_prefix(host), client_env(config, endpoints), plan, self.root / f"{role}-{len(self.peers)}.log"
+        )
+        self.peers.append(peer)
+        assert peer.wait_for(lambda e: "open" in e)["open"] == "ok", peer.events
+        peer.wait_for(lambda e: "ready" in e)
+        return peer
+
+
+@pytest.fixture
+def lab(tmp_path: Path) -> Iterator[Lab]:
+    with NetLab(HOSTS) as net:
+        made = None
+        try:
+            made = Lab(net, tmp_path)
+            yield made
+        finally:
+            if made is not None:
+                for peer in made.peers:
+                    peer.close()
+                stop(made.second)
+                stop(made.first)
+
+
+def test_each_routers_clients_reach_the_others_within_the_same_access_control(lab: Lab) -> None:
+    watching = {"subscribe": [f"{LAB}/estop", f"{LAB}/apf/cmd/*"], "watch": [f"{LAB}/alive/apf/*"]}
+    gateway = lab.peer("gateway", "gateway", FIRST, watching)
+    everything = lab.peer("gateway", "sim", FIRST, {"subscribe": [f"{LAB}/**"]})
+    lab.peer("desk", "apf", SECOND, {"tokens": [f"{LAB}/alive/apf/0"], "puts": [(f"{LAB}/apf/cmd/d1", "apf-cmd")]})
+    gateway.wait_for(lambda e: e.get("alive") == f"{LAB}/alive/apf/0" and e["put"])
+    gateway.wait_for(lambda e: e.get("payload") == "apf-cmd")
+    lab.peer("desk", "operator", SECOND, {"puts": [(f"{LAB}/estop", "operator-estop")]})
+    gateway.wait_for(lambda e: e.get("payload") == "operator-estop")
+    forbidden = [(f"{LAB}/estop", "vision-estop"), (f"{LAB}/apf/cmd/d1", "vision-cmd")]
+    lab.peer("desk", "vision", SECOND, {"puts": [*forbidden, (f"{LAB}/vision/cam0/observation", "vision-own")]})
+    everything.wait_for(lambda e: e.get("payload") == "vision-own")  # its own key, put after the forbidden ones
+    assert not {"vision-estop", "vision-cmd"} & set(gateway.payloads() + everything.payloads())
+
+
+def test_with_the_first_router_killed_the_estop_reaches_the_gateway_through_the_second(lab: Lab) -> None:
+    both = f"{FIRST},{SECOND}"
+    gateway = lab.peer("gateway", "gateway", both, {"subscribe": [f"{LAB}/estop"]})
+    lab.first.kill()
+    lost_at = time.monotonic()
+    operator = lab.peer("desk", "operator", both, {"puts": [(f"{LAB}/estop", "estop-after-the-loss")], "every_s": 0.2})
+    gateway.wait_for(lambda e: e.get("payload") == "estop-after-the-loss", timeout_s=15.0)
+    print(f"\nsecure, first router killed: the e-stop at the gateway {time.monotonic() - lost_at:.2f} s after the loss")
+    operator.close()
