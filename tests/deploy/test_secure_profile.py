@@ -103,13 +103,25 @@ GUARDED = {
 }
 
 
+RELAY = "router"
+"""The lab's other router (decision 0015): it passes on what its own clients were allowed, under this same
+file, so it may put any key; no role's certificate is it."""
+
+
 @pytest.mark.parametrize("key", sorted(GUARDED))
 def test_only_its_roles_put_on_a_guarded_key(key: str) -> None:
-    assert _allowed(_acl(), "put", "ingress", key) == GUARDED[key]
+    assert _allowed(_acl(), "put", "ingress", key) == GUARDED[key] | {RELAY}
 
 
 def test_only_the_apf_holds_the_guidance_token() -> None:
-    assert _allowed(_acl(), "liveliness_token", "ingress", K.alive("apf", "0")) == {"apf"}
+    assert _allowed(_acl(), "liveliness_token", "ingress", K.alive("apf", "0")) == {"apf", RELAY}
+
+
+def test_the_relay_is_the_router_certificate_alone() -> None:
+    acl = _acl()
+    relaying = {p["id"]: p["subjects"] for p in acl["policies"] if "router-relay" in p["rules"]}
+    assert relaying == {"router": ["router"]}
+    assert {s["id"]: s["cert_common_names"] for s in acl["subjects"]}["router"] == [RELAY]
 
 
 # What each role's service does today (names as in the services: tracker_bridge, tello_gateway).
