@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from services.cli import SUBCOMMANDS
+from services.tello_gateway.config import GatewayConfig
 from sim.camera.geometry import recommended_pose
 from tests.conftest import pyrealsense2_or_skip
 from tests.deploy.compose import (
@@ -317,3 +318,12 @@ def test_the_secure_router_runs_the_shipped_config_and_each_board_can_name_its_r
         secure = _board(stem, **BOARD_VARIABLES, ZENOH_CONFIG=role_file)
         assert secure.environment["MARVIN_ZENOH_CONFIG"] == role_file
         assert (ROOT / "deploy" / "zenoh" / f"{role}.json5").is_file()
+
+
+def test_the_gateway_watches_the_guidance_instance_the_apf_board_runs() -> None:
+    """The gateway answers to one guidance token (`guidance_service`/`guidance_instance`): the APF board's."""
+    apf, gateway = _board("apf", **BOARD_VARIABLES), _board("gateway", **BOARD_VARIABLES)
+    defaults = GatewayConfig()
+    service = gateway.environment.get("MARVIN_GUIDANCE_SERVICE", defaults.guidance_service)
+    instance = gateway.environment.get("MARVIN_GUIDANCE_INSTANCE", defaults.guidance_instance)
+    assert (service, instance) == (apf.command[0].removeprefix("marvin-"), apf.environment["MARVIN_INSTANCE"])
