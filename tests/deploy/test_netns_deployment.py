@@ -67,8 +67,10 @@ def _lab() -> dict[str, ComposeService]:
     dev = {s.name: s for s in load_compose(DEV_STACK, VARIABLES)}
     # The simulated camera's pose, as the development stack gives it, is this lab's measured one.
     variables = {**VARIABLES, "CAMERA_EXTRINSICS": dev["vision"].environment["MARVIN_EXTRINSICS_MATRIX"]}
-    # The plain-TCP lab: the secure profile's router board has a test of its own (test_secure_netns.py).
-    boards = [path for path in BOARD_FILES if path.stem != "secure-router"]
+    # The plain-TCP lab with one router: the secure profile's router board has a test of its own
+    # (test_secure_netns.py), and the second router's board its drills (test_router_drills.py).
+    tested_elsewhere = {"secure-router", "second-router", "secure-second-router"}
+    boards = [path for path in BOARD_FILES if path.stem not in tested_elsewhere]
     services = {s.name: s for path in boards for s in load_compose(path, variables)}
     lab = dev["sim-lab"]
     lab.environment["MARVIN_ZENOH_CONNECT"] = ROUTER  # on one host it is the loopback router; here, the board

@@ -12,8 +12,8 @@ service opens one. The drills and what each measures (wall clock, one machine):
   guidance heard again through the second router; then the e-stop given while that router is down: every
   drone down, and `marvin mission estop` acknowledged;
 - the first router's link cut (its cable, not the process): the same;
-- guidance frozen (SIGSTOP, its token held until its lease runs out): every drone landing within
-  `safety.command_timeout_s` + 2 s.
+- guidance frozen (SIGSTOP, its token held until its lease runs out), and hung with its token alive
+  (its loop stopped, its session not): every drone landing within `safety.command_timeout_s` + 2 s.
 Each prints its measured times (`pytest -s`); the assertions are the goals.
 """
 
@@ -62,7 +62,7 @@ LAND_GOAL_S = SafetySettings().command_timeout_s + 2.0
 
 # Guidance (see the module's docstring): one JSON line per event on stdout.
 DRIVER = r"""
-import json, os, sys, time
+import json, os, signal, sys, threading, time
 import zenoh
 from schemas.common import Header
 from schemas.registry import encode
@@ -76,6 +76,8 @@ prefix = f"marvin/{config.lab}"
 token = session.liveliness().declare_token(f"{prefix}/alive/apf/0")
 pubs = {d: session.declare_publisher(f"{prefix}/apf/cmd/{d}", congestion_control=zenoh.CongestionControl.BLOCK)
         for d in sys.argv[2].split(",")}
+hung = threading.Event()  # SIGUSR1: a hung guidance loop, its session (and token) alive
+signal.signal(signal.SIGUSR1, lambda *_: hung.set())
 seq = 0
 def send(drone, action):
     global seq
@@ -88,10 +90,13 @@ for drone in pubs:
 print(json.dumps({"takeoff": time.time()}), flush=True)
 time.sleep(8.0)  # a Tello's takeoff: a `stop` before it ends would cut it short
 print(json.dumps({"guiding": time.time()}), flush=True)
-while True:
+while not hung.is_set():
     for drone in pubs:
         send(drone, Stop())
     time.sleep(float(sys.argv[1]))
+print(json.dumps({"hung": time.time()}), flush=True)
+while True:
+    time.sleep(1)
 """
 
 # The operator's view: every DroneStatus and CommandReply, one JSON line each.
@@ -291,16 +296,26 @@ def test_the_first_routers_link_cut_mid_mission_then_the_estop(tmp_path: Path) -
         _estop_with_the_first_router_down(drill, "router link cut")
 
 
-def test_frozen_guidance_lands_every_drone(tmp_path: Path) -> None:
+@pytest.mark.parametrize(
+    ("how", "sign"),
+    [("frozen (SIGSTOP)", signal.SIGSTOP), ("hung, its token alive", signal.SIGUSR1)],
+    ids=["sigstop", "token-alive"],
+)
+def test_stalled_guidance_lands_every_drone(tmp_path: Path, how: str, sign: signal.Signals) -> None:
+    """SIGSTOP freezes the whole process, its Zenoh session too: its token goes with its lease. A hung loop
+    (SIGUSR1 to the driver) keeps the token: only `safety.command_timeout_s` lands the drones."""
     with rig(tmp_path) as drill:
         frozen_at = time.time()
-        os.kill(drill.processes["apf"].pid, signal.SIGSTOP)
+        os.kill(drill.processes["apf"].pid, sign)
         assert drill.wait(lambda: len(drill.landed_at(frozen_at)) == 3, LAND_GOAL_S + 10.0), "not every drone down"
         begun = drill.landing_begun_at(frozen_at)
         down = drill.landed_at(frozen_at)
         hovered = drill.hovered_at(frozen_at)
         print(
-            f"\nguidance frozen: hover {hovered - frozen_at if hovered else float('nan'):.2f} s, landing begun "
+            f"\nguidance {how}: hover {hovered - frozen_at if hovered else float('nan'):.2f} s, landing begun "
             f"{max(begun.values()) - frozen_at:.2f} s, every drone down {max(down.values()) - frozen_at:.2f} s"
         )
         assert max(begun.values()) - frozen_at <= LAND_GOAL_S
+        reasons = {e["status"]: e["error"] for e in drill.statuses(frozen_at) if e["error"].startswith("landing:")}
+        if sign == signal.SIGUSR1:  # the token is alive: nothing but the silence can have landed them
+            assert all(r.startswith("landing: no command from guidance") for r in reasons.values()), reasons
