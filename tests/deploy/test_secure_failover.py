@@ -3,11 +3,15 @@ both run deploy/zenoh/router.json5 (`marvin router --secure`), the second dialli
 router certificate, which names both hosts. What must hold: messages a role may send cross from one
 router's clients to the other's, what it may not is still dropped (the access control is the same on
 both: the router a client is on checks it), and with the first router killed, clients listing both
-routers reach each other through the second: the operator's e-stop reaches the gateway.
+routers reach each other through the second: the operator's e-stop reaches the gateway. With the first
+router frozen instead (its links stay open, silent), that takes the 2 s lease the secure files now run
+with, not Zenoh's 10 s.
 """
 
 from __future__ import annotations
 
+import os
+import signal
 import subprocess
 import sys
 import time
@@ -27,6 +31,9 @@ pytestmark = [pytest.mark.netns, pytest.mark.skipif(unavailable() is not None, r
 NET = "10.77.53"
 HOSTS = {"router": [f"{NET}.10"], "second-router": [f"{NET}.11"], "gateway": [f"{NET}.34"], "desk": [f"{NET}.40"]}
 FIRST, SECOND = f"tls/{NET}.10:7447", f"tls/{NET}.11:7447"
+FAILOVER_WITHIN_S = 6.0
+"""A lost router noticed within the 2 s lease, then the 1 s open timeout on it and the second's handshake,
+with room for a loaded machine; well under Zenoh's 10 s lease alone."""
 LAB = "marvin/orion"
 
 
@@ -99,12 +106,21 @@ def test_each_routers_clients_reach_the_others_within_the_same_access_control(la
     assert not {"vision-estop", "vision-cmd"} & set(gateway.payloads() + everything.payloads())
 
 
-def test_with_the_first_router_killed_the_estop_reaches_the_gateway_through_the_second(lab: Lab) -> None:
-    both = f"{FIRST},{SECOND}"
-    gateway = lab.peer("gateway", "gateway", both, {"subscribe": [f"{LAB}/estop"]})
-    lab.first.kill()
+@pytest.mark.parametrize("how", ["killed", "frozen"])
+def test_with_the_first_router_lost_the_estop_reaches_the_gateway_through_the_second(lab: Lab, how: str) -> None:
+    gateway = lab.peer("gateway", "gateway", f"{FIRST},{SECOND}", {"subscribe": [f"{LAB}/estop"]})
     lost_at = time.monotonic()
-    operator = lab.peer("desk", "operator", both, {"puts": [(f"{LAB}/estop", "estop-after-the-loss")], "every_s": 0.2})
-    gateway.wait_for(lambda e: e.get("payload") == "estop-after-the-loss", timeout_s=15.0)
-    print(f"\nsecure, first router killed: the e-stop at the gateway {time.monotonic() - lost_at:.2f} s after the loss")
-    operator.close()
+    if how == "killed":
+        lab.first.kill()
+    else:
+        os.kill(lab.first.pid, signal.SIGSTOP)
+    try:
+        # The operator's desk on the second router (its start-up counts in the time: an upper bound).
+        lab.peer("desk", "operator", SECOND, {"puts": [(f"{LAB}/estop", "estop-after-the-loss")], "every_s": 0.2})
+        gateway.wait_for(lambda e: e.get("payload") == "estop-after-the-loss", timeout_s=FAILOVER_WITHIN_S + 10.0)
+        took_s = time.monotonic() - lost_at
+        print(f"\nsecure, first router {how}: the e-stop at the gateway {took_s:.2f} s after")
+        assert took_s <= FAILOVER_WITHIN_S
+    finally:
+        if lab.first.poll() is None:
+            os.kill(lab.first.pid, signal.SIGCONT)
