@@ -31,9 +31,12 @@ x-service: &service
 services:
   router:
     image: eclipse/zenoh:1.10.2
-    # Plain TCP: the development stack's (compose.yaml), on one host. The lab's router board runs
-    # secure-router below (deploy/compose/router.yaml).
-    command: ["--cfg", "scouting/multicast/enabled:false"]
+    # Plain TCP: the development stack's (compose.yaml), on one host. The lab's router boards run
+    # secure-router below (deploy/compose/router.yaml). The lease, keep-alives and open timeout are every
+    # session's (services/common/bus.py): clients notice a lost router within 2 s and reach the other one
+    # (docs/decisions/0016-router-failover.md).
+    command: ["--cfg", "scouting/multicast/enabled:false", "--cfg", "transport/link/tx/lease:2000",
+              "--cfg", "transport/link/tx/keep_alive:4", "--cfg", "transport/unicast/open_timeout:1000"]
     ports:
       - "7447:7447"  # Zenoh, the only port anything uses
     restart: unless-stopped
@@ -158,6 +161,7 @@ services:
       - ${MARVIN_CERTS_DIR:-/etc/marvin/certs}:/etc/marvin/certs:ro
     restart: unless-stopped
     logging: *logging
+
 
 # Each stack that runs a service with a volume declares the volume again: Compose takes top-level
 # volumes from the file it runs, not from the one a service extends.

@@ -7,7 +7,7 @@ services:
   tello-gateway:
     extends: {file: base.yaml, service: tello-gateway}
     environment:
-      MARVIN_ZENOH_CONNECT: ${ROUTER_ENDPOINT:?set ROUTER_ENDPOINT to the router board, e.g. tls/10.0.0.10:7447}
+      MARVIN_ZENOH_CONNECT: ${ROUTER_ENDPOINT:?set ROUTER_ENDPOINT to both router boards, e.g. tls/10.0.0.10:7447,tls/10.0.0.11:7447}
       # The secure profile unless the lab opts out (INSECURE_BUS_REASON, boards.env): then this file is
       # ignored, the bus is plain TCP and the service logs a warning with the reason at every start.
       MARVIN_ZENOH_CONFIG: /etc/marvin/zenoh/gateway.json5

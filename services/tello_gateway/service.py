@@ -96,7 +96,8 @@ class TelloGateway:
         self._queryable = self.bus.session.declare_queryable(ack_key, self._on_latch_query)
         self.bus.subscribe(self.keys.estop(), self._on_estop, schema=EStop)
         self.bus.subscribe(self.keys.estop_release(), self._on_estop_release, schema=EStopRelease)
-        self.bus.watch_liveliness(self.keys.alive(self.config.guidance_service, "*"), self._on_guidance)
+        guidance = self.keys.alive(self.config.guidance_service, self.config.guidance_instance)
+        self.bus.watch_liveliness(guidance, self._on_guidance)
         for name, target in (("gateway-rx", self._receive_loop), ("gateway-timer", self._timer_loop)):
             thread = threading.Thread(target=target, name=name, daemon=True)
             thread.start()
@@ -423,6 +424,9 @@ class TelloGateway:
                 now = self.clock.now_s()
                 with self._lock:
                     effects = self._decided(self.core.tick(now))
+                    notices = self.core.take_notices()
+                for notice in notices:
+                    log.warning("watchdog: %s", notice)
                 self._publish_reports(effects)
                 self._republish_if_changed()
                 if now >= next_status:

@@ -14,6 +14,7 @@ import pytest
 import zenoh
 
 from services.cli import SUBCOMMANDS
+from services.tello_gateway.config import GatewayConfig
 from sim.camera.geometry import recommended_pose
 from tests.conftest import pyrealsense2_or_skip
 from tests.deploy.compose import (
@@ -39,7 +40,8 @@ if compose_binary() is None:
 
 # Test values for the board files' variables; none is the simulator's.
 BOARD_VARIABLES = {
-    "ROUTER_ENDPOINT": "tls/10.9.8.7:7447",
+    "ROUTER_ENDPOINT": "tls/10.9.8.7:7447,tls/10.9.8.8:7447",
+    "FIRST_ROUTER_ENDPOINT": "tls/10.9.8.7:7447",
     "CAMERA_EXTRINSICS": "[[1,0,0,0.5],[0,1,0,0],[0,0,1,0.25],[0,0,0,1]]",
     "MOTIVE_ADDRESS": "10.9.8.2",
     "TELLO_DRONES": "d1=10.9.8.11,d2=10.9.8.12",
@@ -47,6 +49,7 @@ BOARD_VARIABLES = {
 }
 REQUIRED = {
     "router": set(),
+    "second-router": {"FIRST_ROUTER_ENDPOINT"},
     "vision": {"ROUTER_ENDPOINT", "CAMERA_EXTRINSICS"},
     "tracker": {"ROUTER_ENDPOINT", "MOTIVE_ADDRESS"},
     "apf": {"ROUTER_ENDPOINT"},
@@ -129,10 +132,10 @@ def test_router_and_the_four_services_are_there() -> None:
     assert four <= {s.command[0] for s in dev.values() if s.command}
     assert sorted(s.command[0] for stack in BOARDS for s in _project(stack)) == sorted(four)
     routers = [s.name for stack in BOARDS for s in stack.services() if s not in _project(stack)]
-    assert sorted(routers) == ["router"]
+    assert sorted(routers) == ["router", "second-router"]
 
 
-ROUTER_BOARDS = ("router",)
+ROUTER_BOARDS = ("router", "second-router")
 
 
 @pytest.mark.parametrize("stack", [s for s in BOARDS if s.path.stem not in ROUTER_BOARDS], ids=lambda s: s.name)
@@ -267,7 +270,8 @@ def test_every_service_limits_its_logs(stack: Stack, service: ComposeService) ->
 @pytest.mark.parametrize("stack", STACKS, ids=[s.name for s in STACKS])
 def test_only_the_router_publishes_a_port_and_only_zenohs(stack: Stack) -> None:
     published = {s.name: s.published_ports for s in stack.services() if s.published_ports}
-    assert published in ({}, {"router": ["7447"]}), f"{stack.name} publishes {published}"
+    routers = ({name: ["7447"]} for name in ROUTER_BOARDS)
+    assert published in ({}, *routers), f"{stack.name} publishes {published}"
 
 
 def test_the_example_lists_every_variable_the_board_files_read() -> None:
@@ -331,3 +335,12 @@ def test_opting_out_of_the_secure_profile_takes_a_reason_that_every_board_gets()
         plain_lab = {**BOARD_VARIABLES, "ROUTER_ENDPOINT": "tcp/10.9.8.7:7447", "INSECURE_BUS_REASON": reason}
         board = _board(stem, **plain_lab)
         assert board.environment["MARVIN_ZENOH_INSECURE_REASON"] == reason
+
+
+def test_the_gateway_watches_the_guidance_instance_the_apf_board_runs() -> None:
+    """The gateway answers to one guidance token (`guidance_service`/`guidance_instance`): the APF board's."""
+    apf, gateway = _board("apf", **BOARD_VARIABLES), _board("gateway", **BOARD_VARIABLES)
+    defaults = GatewayConfig()
+    service = gateway.environment.get("MARVIN_GUIDANCE_SERVICE", defaults.guidance_service)
+    instance = gateway.environment.get("MARVIN_GUIDANCE_INSTANCE", defaults.guidance_instance)
+    assert (service, instance) == (apf.command[0].removeprefix("marvin-"), apf.environment["MARVIN_INSTANCE"])

@@ -65,15 +65,20 @@ SIM_GUARDED = {K.mission_control(): {"sim"}, K.clock(): {"sim"}, K.camera_frame(
 """What the simulated lab's router adds: its campaign is its own operator, and it drives clock and camera."""
 
 
+RELAY = "router"
+"""The lab's other router (decision 0016): it passes on what its own clients were allowed, under this same
+file, so it may put any key; no role's certificate is it."""
+
+
 @pytest.mark.parametrize("key", sorted(GUARDED))
 def test_only_its_roles_put_on_a_guarded_key(key: str) -> None:
-    assert _allowed(_acl(), "put", "ingress", key) == GUARDED[key]
-    assert _allowed(_acl(SIM_ROUTER), "put", "ingress", key) == GUARDED[key] | SIM_GUARDED.get(key, set())
+    assert _allowed(_acl(), "put", "ingress", key) == GUARDED[key] | {RELAY}
+    assert _allowed(_acl(SIM_ROUTER), "put", "ingress", key) == GUARDED[key] | SIM_GUARDED.get(key, set()) | {RELAY}
 
 
 def test_only_the_apf_holds_the_guidance_token() -> None:
-    assert _allowed(_acl(), "liveliness_token", "ingress", K.alive("apf", "0")) == {"apf"}
-    assert _allowed(_acl(SIM_ROUTER), "liveliness_token", "ingress", K.alive("apf", "0")) == {"apf"}
+    assert _allowed(_acl(), "liveliness_token", "ingress", K.alive("apf", "0")) == {"apf", RELAY}
+    assert _allowed(_acl(SIM_ROUTER), "liveliness_token", "ingress", K.alive("apf", "0")) == {"apf", RELAY}
 
 
 def test_the_recorder_reads_everything_and_puts_nothing_but_its_own_health() -> None:
@@ -91,8 +96,8 @@ def test_the_recorder_reads_everything_and_puts_nothing_but_its_own_health() -> 
 def test_the_sim_role_is_only_on_the_simulated_labs_router() -> None:
     lab, sim = _acl(), _acl(SIM_ROUTER)
     assert not [s for s in lab["subjects"] if set(s["cert_common_names"]) & set(SIM_ROLES)]
-    assert {cn for s in sim["subjects"] for cn in s["cert_common_names"]} == set(ALL_ROLES) - {"router"}
-    assert {cn for s in lab["subjects"] for cn in s["cert_common_names"]} == set(ROLES) - {"router"}
+    assert {cn for s in sim["subjects"] for cn in s["cert_common_names"]} == set(ALL_ROLES)
+    assert {cn for s in lab["subjects"] for cn in s["cert_common_names"]} == set(ROLES)
 
     # Beside the sim role's own entries the two routers are one: nothing else may drift apart.
     def without_sim(acl: dict) -> dict:
@@ -107,6 +112,13 @@ def test_the_sim_role_is_only_on_the_simulated_labs_router() -> None:
     lab_conf = json.loads(str(zenoh.Config.from_file(str(LAB_ROUTER))))
     sim_conf = json.loads(str(zenoh.Config.from_file(str(SIM_ROUTER))))
     assert {**sim_conf, "access_control": None} == {**lab_conf, "access_control": None}
+
+
+def test_the_relay_is_the_router_certificate_alone() -> None:
+    acl = _acl()
+    relaying = {p["id"]: p["subjects"] for p in acl["policies"] if "router-relay" in p["rules"]}
+    assert relaying == {"router": ["router"]}
+    assert {s["id"]: s["cert_common_names"] for s in acl["subjects"]}["router"] == [RELAY]
 
 
 # What each role's service does today (names as in the services: tracker_bridge, tello_gateway).
