@@ -1,27 +1,52 @@
 # One image per service, for linux/amd64 and linux/arm64: `docker buildx bake` (docker-bake.hcl names
 # them) passes EXTRA, that service's extras, comma-separated (apf, tracker and gateway stay free of
 # OpenVINO, OpenCV and torch; the vision image is `EXTRA=vision,realsense`).
-# Python 3.12, not the 3.11 the project also supports: pyrealsense2 publishes linux aarch64 wheels for
-# cp310 and cp312 only, so on 3.11 a Pi's vision image would have no camera. Debian bookworm (glibc 2.36),
-# the release `make check-arm64` emulates. tests/deploy/test_wheels.py checks that every image resolves to
-# binary wheels on both architectures for this base; only those are installed (no compiler in the image).
-FROM python:3.12-slim-bookworm
+#
+# Installs from a wheelhouse only, never from an index, so a lab builds it on a network with no internet:
+# `make wheelhouse PLATFORM=linux/amd64 PYTHON_VERSION=3.12` (on a machine with an index) writes
+# wheelhouse/linux-amd64-py3.12/, every image's binary wheels at the versions of constraints.txt; the build
+# takes the folder of its own architecture and Python. BASE_IMAGE is any Debian image with python3 and its
+# venv module: the official python image by default, or one made from Debian's own packages
+# (tests/docker/images.py) where no registry is reachable.
+# Python 3.12 by default, not the 3.11 the project also supports: pyrealsense2 publishes linux aarch64 wheels
+# for cp310 and cp312 only, so on 3.11 a Pi's vision image would have no camera. Debian bookworm (glibc
+# 2.36), the release `make check-arm64` emulates. tests/deploy/test_wheels.py checks that every image
+# resolves to binary wheels on both architectures for this base; only those are installed (no compiler).
+ARG BASE_IMAGE=python:3.12-slim-bookworm
 
+FROM ${BASE_IMAGE} AS build
 ARG EXTRA=apf
-ENV PYTHONDONTWRITEBYTECODE=1 PYTHONUNBUFFERED=1 PIP_NO_CACHE_DIR=1
-
-# librealsense needs libusb at import time; only an image with the realsense extra carries it.
-RUN case ",$EXTRA," in *,realsense,*|*,all,*) \
-        apt-get update && apt-get install -y --no-install-recommends libusb-1.0-0 && rm -rf /var/lib/apt/lists/*;; \
-    esac
-
-WORKDIR /opt/marvin
+ENV PYTHONDONTWRITEBYTECODE=1 PIP_NO_CACHE_DIR=1 PIP_DISABLE_PIP_VERSION_CHECK=1
+COPY wheelhouse /wheelhouse
+COPY constraints.txt /opt/marvin/
+WORKDIR /opt/marvin/src
 COPY pyproject.toml README.md ./
 COPY schemas ./schemas
 COPY services ./services
 COPY sim ./sim
-RUN pip install --only-binary=:all: ".[${EXTRA}]"
+# A venv: Debian's own Python refuses installs into the system's (PEP 668), and the final stage takes the
+# venv alone, without the wheelhouse or the sources.
+RUN set -e; \
+    wheels="/wheelhouse/linux-$(dpkg --print-architecture)-py$(python3 -c 'import sys; print("%d.%d" % sys.version_info[:2])')"; \
+    [ -d "$wheels" ] || { echo "no wheelhouse $wheels: run make wheelhouse for this platform and Python" >&2; exit 1; }; \
+    python3 -m venv /opt/marvin/venv; \
+    PIP_CONSTRAINT=/opt/marvin/constraints.txt /opt/marvin/venv/bin/pip install --no-index --find-links "$wheels" \
+        --only-binary=:all: --no-binary=marvin-z ".[${EXTRA}]"; \
+    /opt/marvin/venv/bin/pip uninstall --yes pip
 
+FROM ${BASE_IMAGE}
+ARG EXTRA=apf
+ENV PYTHONDONTWRITEBYTECODE=1 PYTHONUNBUFFERED=1 PATH=/opt/marvin/venv/bin:$PATH
+
+# librealsense needs libusb at import time; only an image with the realsense extra carries it. A base that
+# already has it (the local one tests/docker makes) needs no package index here.
+RUN case ",$EXTRA," in *,realsense,*|*,all,*) \
+        ldconfig -p | grep -q libusb-1.0 || { apt-get update && apt-get install -y --no-install-recommends \
+            libusb-1.0-0 && rm -rf /var/lib/apt/lists/*; };; \
+    esac
+
+COPY --from=build /opt/marvin/venv /opt/marvin/venv
+WORKDIR /opt/marvin
 # plugdev (gid 46, as on the Debian and Ubuntu hosts): the group the host's udev rule gives the RealSense
 # camera's USB node (deploy/udev/), so the vision service opens it without root or `privileged`.
 RUN useradd --create-home --uid 1000 --groups plugdev marvin

@@ -37,3 +37,31 @@ clean:
 .PHONY: check-arm64
 check-arm64:
 	tools/check_arm64.sh
+
+# Every image's binary wheels (docker-bake.hcl's EXTRA values together) at constraints.txt's versions, for one
+# platform and the images' Python, into wheelhouse/linux-<arch>-py<version>/, the folder the Dockerfile installs
+# from: made on a machine with a package index, then carried to a lab that builds with none. PYTHON_VERSION is
+# the base image's Python (3.12 for the official python image, 3.11 for Debian bookworm's own).
+PLATFORM ?= linux/amd64
+PYTHON_VERSION ?= 3.12
+# glibc 2.36 (Debian bookworm): every manylinux tag up to it runs in the images.
+GLIBC_MINOR ?= 36
+WHEEL_ARCH = $(if $(filter linux/arm64,$(PLATFORM)),aarch64,x86_64)
+IMAGE_EXTRAS = $(shell sed -n 's/.*EXTRA *= *"\([^"]*\)".*/\1/p' docker-bake.hcl | paste -sd, -)
+WHEELHOUSE = wheelhouse/$(subst /,-,$(PLATFORM))-py$(PYTHON_VERSION)
+
+.PHONY: wheelhouse test-docker
+wheelhouse: $(STAMP)
+	mkdir -p $(WHEELHOUSE)
+	$(PY) -m pip download --disable-pip-version-check --only-binary=:all: --dest $(WHEELHOUSE) \
+		--python-version $(PYTHON_VERSION) --platform manylinux2014_$(WHEEL_ARCH) \
+		$(foreach minor,$(shell seq 17 $(GLIBC_MINOR)),--platform manylinux_2_$(minor)_$(WHEEL_ARCH)) \
+		--constraint constraints.txt '.[$(IMAGE_EXTRAS)]' setuptools
+	rm -f $(WHEELHOUSE)/marvin_z-*
+
+# The container suite (tests/docker, marked `docker`): a local base image from Debian's packages, every image
+# built from the Dockerfile on it, and the stacks flown in containers. Needs root (it starts dockerd, and
+# installs Debian's docker.io when absent) or a running engine; it skips with the reason otherwise. Not part
+# of `make test`: it builds images and flies a campaign at real time.
+test-docker: $(STAMP)
+	$(PY) -m pytest -q -m docker tests/docker $(ARGS)

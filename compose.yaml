@@ -17,7 +17,8 @@ x-dev: &dev
 
 services:
   router:
-    extends: {file: deploy/compose/base.yaml, service: router}
+    # MARVIN_ROUTER=marvin: the project's own router image (offline labs: no eclipse/zenoh to pull).
+    extends: {file: deploy/compose/base.yaml, service: "${MARVIN_ROUTER:-zenoh}-router"}
 
   vision:
     extends: {file: deploy/compose/base.yaml, service: vision}

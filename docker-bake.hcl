@@ -27,7 +27,7 @@ function "image" {
 }
 
 group "default" {
-  targets = ["vision", "tracker-bridge", "apf", "tello-gateway", "sim-lab"]
+  targets = ["vision", "tracker-bridge", "apf", "tello-gateway", "sim-lab", "router"]
 }
 
 target "_common" {
@@ -68,4 +68,11 @@ target "sim-lab" {
   inherits = ["_common"]
   args     = { EXTRA = "sim" }
   tags     = [image("sim-lab")]
+}
+
+# The Zenoh router for labs without the official image (MARVIN_ROUTER=marvin): `marvin router`, the core only.
+target "router" {
+  inherits = ["_common"]
+  args     = { EXTRA = "router" }
+  tags     = [image("router")]
 }

@@ -64,10 +64,14 @@ def register_router(parser: argparse.ArgumentParser) -> None:
         help="mutual TLS and access control: the router's files from DIR (`marvin certs export router --out DIR`)",
     )
     parser.add_argument(
+        "-c",
         "--config",
         type=Path,
         default=None,
-        help=f"the secure router's Zenoh JSON5 (default {SECURE_CONFIG.relative_to(SECURE_CONFIG.parents[2])})",
+        help=(
+            f"the router's Zenoh JSON5; with --secure its TLS files are DIR's (default "
+            f"{SECURE_CONFIG.relative_to(SECURE_CONFIG.parents[2])}), without it served as written, as `zenohd -c`"
+        ),
     )
     parser.set_defaults(func=_run_router, runtime_flags=True)
 
@@ -96,6 +100,16 @@ def secure_router_config(certs: Path, config: Path, listen: list[str]) -> zenoh.
 
 def _run_router(args: argparse.Namespace) -> int:
     listen = args.listen.split(",") if args.listen else []
+    if args.secure is None and args.config is not None:
+        # The same files and flag as the official router image's (`zenohd -c FILE`), so a stack swaps one
+        # image for the other (MARVIN_ROUTER, deploy/compose/base.yaml) and keeps its command.
+        if not args.config.is_file():
+            raise ConfigError(f"--config {args.config}: no such file")
+        config = _runtime_config(args, instance="router")
+        zenoh_settings = msgspec.structs.replace(
+            config.zenoh, mode="router", config=str(args.config), listen=listen, connect=[], multicast_scouting=False
+        )
+        return _serve_router(replace_config(config, zenoh=zenoh_settings), f"{args.config}")
     if args.secure is None:
         config = _runtime_config(args, instance="router")
         config = replace_config(

@@ -28,16 +28,31 @@ x-service: &service
   restart: unless-stopped
   logging: *logging
 
+x-marvin-router: &marvin-router
+  # The router for a lab with no registry, or none holding the official image (MARVIN_ROUTER=marvin, the
+  # stacks extend `${MARVIN_ROUTER:-zenoh}-...`): `marvin router` in the project's own image, the
+  # eclipse-zenoh of constraints.txt (the official image's version), taking the same `-c FILE`.
+  image: ghcr.io/orion-lab/marvin-z-router:${MARVIN_VERSION:-0.1.0}
+  entrypoint: ["marvin", "router"]
+  env_file:
+    - ../lab.env
+
 services:
-  router:
+  zenoh-router:
     image: eclipse/zenoh:1.10.2
     # Plain TCP: the development stack's (compose.yaml), on one host. The lab's router board runs
-    # secure-router below (deploy/compose/router.yaml).
-    command: ["--cfg", "scouting/multicast/enabled:false"]
+    # zenoh-secure-router below (deploy/compose/router.yaml).
+    command: ["-c", "/etc/marvin/zenoh/plain-router.json5"]
     ports:
       - "7447:7447"  # Zenoh, the only port anything uses
+    volumes:
+      - ../zenoh:/etc/marvin/zenoh:ro
     restart: unless-stopped
     logging: *logging
+
+  marvin-router:
+    extends: zenoh-router
+    <<: *marvin-router
 
   vision:
     <<: *service
@@ -143,7 +158,7 @@ services:
     volumes:
       - runs:/var/lib/marvin/runs
 
-  secure-router:
+  zenoh-secure-router:
     # Mutual TLS and access control by certificate (deploy/zenoh/router.json5), with the router board's
     # trusted.pem, router.pem and router-key.pem from `marvin certs export router`.
     image: eclipse/zenoh:1.10.2
@@ -155,6 +170,10 @@ services:
       - ${MARVIN_CERTS_DIR:-/etc/marvin/certs}:/etc/marvin/certs:ro
     restart: unless-stopped
     logging: *logging
+
+  marvin-secure-router:
+    extends: zenoh-secure-router
+    <<: *marvin-router
 
 # Each stack that runs a service with a volume declares the volume again: Compose takes top-level
 # volumes from the file it runs, not from the one a service extends.

@@ -11,5 +11,6 @@ name: marvin-z-router
 
 services:
   router:
-    extends: {file: base.yaml, service: secure-router}
+    # MARVIN_ROUTER=marvin (boards.env): the project's own router image, the same files and command.
+    extends: {file: base.yaml, service: "${MARVIN_ROUTER:-zenoh}-secure-router"}
     command: ["-c", "/etc/marvin/zenoh/${INSECURE_BUS_REASON:+plain-}router.json5"]

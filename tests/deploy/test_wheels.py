@@ -45,6 +45,8 @@ KEY_PACKAGES = (
     "mcap",
 )
 """Those whose resolved versions the table shows."""
+CONSTRAINTS = ROOT / "constraints.txt"
+"""The versions every image installs (the Dockerfile and `make wheelhouse` read the same file)."""
 PIP_CACHE = Path(tempfile.gettempdir()) / "marvin-z-wheel-check-cache"
 """Outside the test's tmp dirs so a rerun takes the metadata it already fetched."""
 
@@ -52,7 +54,7 @@ _TARGET = re.compile(r'^target\s+"([^"]+)"\s*\{(.*?)^\}', re.MULTILINE | re.DOTA
 _EXTRA = re.compile(r'\bEXTRA\s*=\s*"([^"]*)"')
 _DEFAULT_GROUP = re.compile(r'^group\s+"default"\s*\{\s*targets\s*=\s*\[([^\]]*)\]', re.MULTILINE)
 _VERSION = re.compile(r'^variable\s+"VERSION"\s*\{\s*default\s*=\s*"([^"]+)"', re.MULTILINE)
-_FROM = re.compile(r"^FROM\s+python:(\d+\.\d+)-slim-(\w+)\s*$", re.MULTILINE)
+_BASE = re.compile(r"^ARG\s+BASE_IMAGE=python:(\d+\.\d+)-slim-(\w+)\s*$", re.MULTILINE)
 _NOT_FOUND = re.compile(r"Could not find a version that satisfies the requirement (\S+)(?: \(from ([^)]*)\))?")
 
 
@@ -70,9 +72,9 @@ def bake_images(text: str | None = None) -> dict[str, str]:
 
 
 def image_python() -> tuple[str, str]:
-    """The images' Python version and Debian release, from the Dockerfile's base image."""
-    found = _FROM.search((ROOT / "Dockerfile").read_text())
-    assert found, "the Dockerfile's base is not `python:X.Y-slim-RELEASE`"
+    """The images' Python version and Debian release, from the Dockerfile's default base image."""
+    found = _BASE.search((ROOT / "Dockerfile").read_text())
+    assert found, "the Dockerfile's default BASE_IMAGE is not `python:X.Y-slim-RELEASE`"
     return found.group(1), found.group(2)
 
 
@@ -145,7 +147,7 @@ def resolve(wheel: Path, image: str, extra: str, platform: str, cache: Path, tar
     machine = PLATFORMS[platform]
     command = [sys.executable, "-m", "pip", "install", "--dry-run", "--report", "-", "--quiet", "--ignore-installed"]
     command += ["--only-binary=:all:", "--python-version", python, "--target", str(target_dir)]
-    command += ["--cache-dir", str(cache), "--disable-pip-version-check"]
+    command += ["--cache-dir", str(cache), "--disable-pip-version-check", "--constraint", str(CONSTRAINTS)]
     for tag in platform_tags(machine, release):
         command += ["--platform", tag]
     done = subprocess.run([*command, f"{wheel}[{extra}]"], capture_output=True, text=True, timeout=600)
@@ -180,6 +182,8 @@ def project_wheel(out: Path) -> Path:
     source.mkdir()
     for line in (ROOT / "Dockerfile").read_text().splitlines():
         if line.startswith("COPY "):
+            if line.split()[-1].startswith("/"):
+                continue  # the wheelhouse and the constraints, not the project's sources
             for name in line.split()[1:-1]:
                 copy = shutil.copytree if (ROOT / name).is_dir() else shutil.copy2
                 copy(ROOT / name, source / name)
