@@ -2,12 +2,12 @@
 # them) passes EXTRA, that service's extras, comma-separated (apf, tracker and gateway stay free of
 # OpenVINO, OpenCV and torch; the vision image is `EXTRA=vision,realsense`).
 #
-# Installs from a wheelhouse only, never from an index, so a lab builds it on a network with no internet:
-# `make wheelhouse PLATFORM=linux/amd64 PYTHON_VERSION=3.12` (on a machine with an index) writes
-# wheelhouse/linux-amd64-py3.12/, every image's binary wheels at the versions of constraints.txt; the build
-# takes the folder of its own architecture and Python. BASE_IMAGE is any Debian image with python3 and its
-# venv module: the official python image by default, or one made from Debian's own packages
-# (tests/docker/images.py) where no registry is reachable.
+# Installs from a wheelhouse only, binary wheels at the versions of constraints.txt: so a lab builds it on a
+# network with no internet, `make wheelhouse PLATFORM=linux/amd64 PYTHON_VERSION=3.12` on a machine with an
+# index writes wheelhouse/linux-amd64-py3.12/, and the build takes the folder of its own architecture and
+# Python. Without that folder (a fresh clone, `docker compose up --build`) the build downloads the same
+# wheels from the index first. BASE_IMAGE is any Debian image with python3 and its venv module: the
+# official python image by default, or one made from Debian's own packages (tests/docker/engine.py).
 # Python 3.12 by default, not the 3.11 the project also supports: pyrealsense2 publishes linux aarch64 wheels
 # for cp310 and cp312 only, so on 3.11 a Pi's vision image would have no camera. Debian bookworm (glibc
 # 2.36), the release `make check-arm64` emulates. tests/deploy/test_wheels.py checks that every image
@@ -17,8 +17,8 @@ ARG BASE_IMAGE=python:3.12-slim-bookworm
 FROM ${BASE_IMAGE} AS build
 ARG EXTRA=apf
 ENV PYTHONDONTWRITEBYTECODE=1 PIP_NO_CACHE_DIR=1 PIP_DISABLE_PIP_VERSION_CHECK=1
-COPY wheelhouse /wheelhouse
-COPY constraints.txt /opt/marvin/
+# The wildcard lets a checkout without a wheelhouse build: the folder's contents, if any, beside the pins.
+COPY constraints.txt wheelhouse* /wheelhouse/
 WORKDIR /opt/marvin/src
 COPY pyproject.toml README.md ./
 COPY schemas ./schemas
@@ -28,10 +28,13 @@ COPY sim ./sim
 # venv alone, without the wheelhouse or the sources.
 RUN set -e; \
     wheels="/wheelhouse/linux-$(dpkg --print-architecture)-py$(python3 -c 'import sys; print("%d.%d" % sys.version_info[:2])')"; \
-    [ -d "$wheels" ] || { echo "no wheelhouse $wheels: run make wheelhouse for this platform and Python" >&2; exit 1; }; \
     python3 -m venv /opt/marvin/venv; \
-    PIP_CONSTRAINT=/opt/marvin/constraints.txt /opt/marvin/venv/bin/pip install --no-index --find-links "$wheels" \
-        --only-binary=:all: --no-binary=marvin-z ".[${EXTRA}]"; \
+    export PIP_CONSTRAINT=/wheelhouse/constraints.txt; \
+    if [ ! -d "$wheels" ]; then \
+        echo "no $wheels in the build context: downloading its wheels from the package index"; \
+        /opt/marvin/venv/bin/pip download --only-binary=:all: --dest "$wheels" ".[${EXTRA}]" setuptools; \
+    fi; \
+    /opt/marvin/venv/bin/pip install --no-index --find-links "$wheels" --only-binary=:all: ".[${EXTRA}]"; \
     /opt/marvin/venv/bin/pip uninstall --yes pip
 
 FROM ${BASE_IMAGE}

@@ -1,7 +1,8 @@
 """Suite-wide rules. `make check`, the fast loop, runs the tests not marked `integration` (pyproject's
-markers say what that is): a module in tests/system or tests/deploy is integration by default, as is a
+markers say what that is): a module in tests/system, tests/deploy or tests/docker is integration by default, as is a
 test marked slow or netns; elsewhere a module that starts services, opens sockets or loads a model marks
-itself with `pytestmark = pytest.mark.integration`. A new test anywhere else is in the fast loop.
+itself with `pytestmark = pytest.mark.integration`. A new test anywhere else is in the fast loop. The
+container suite (marked `docker`) runs only when selected: `make test-docker`.
 
 Hypothesis runs without its per-example deadline: a wall-clock limit a loaded machine fails by itself.
 The fast loop draws fewer examples (`--hypothesis-profile=check`); the suite draws Hypothesis' default.
@@ -22,14 +23,21 @@ settings.register_profile("check", deadline=None, max_examples=20)
 settings.load_profile("suite")
 
 TESTS = Path(__file__).resolve().parent
-INTEGRATION_DIRS = ("system", "deploy")
+INTEGRATION_DIRS = ("system", "deploy", "docker")
+NOT_ASKED_FOR_DOCKER = pytest.mark.skip(
+    reason="the container suite runs only when asked for: make test-docker (-m docker)"
+)
 
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    # The container suite builds images and flies a campaign in containers: `make test` leaves it out.
+    docker_asked = "docker" in (config.option.markexpr or "")
     for item in items:
         parts = Path(item.path).resolve().relative_to(TESTS).parts
         if parts[0] in INTEGRATION_DIRS or item.get_closest_marker("slow") or item.get_closest_marker("netns"):
             item.add_marker(pytest.mark.integration)
+        if item.get_closest_marker("docker") and not docker_asked:
+            item.add_marker(NOT_ASKED_FOR_DOCKER)
 
 
 def pyrealsense2_or_skip() -> ModuleType:
