@@ -75,10 +75,11 @@ def register_router(parser: argparse.ArgumentParser) -> None:
         "--listen", default=None, help="endpoint(s), comma separated (default tcp/0.0.0.0:7447; --secure: the config's)"
     )
     parser.add_argument(
+        "-e",
         "--connect",
         default=None,
-        help="the lab's other router(s) to dial, comma separated: the second router names the first "
-        "(docs/decisions/0016-router-failover.md)",
+        help="the lab's other router(s) to dial, comma separated, as `zenohd -e`: the second router names the "
+        "first (docs/decisions/0016-router-failover.md)",
     )
     parser.add_argument(
         "--secure",
@@ -88,10 +89,14 @@ def register_router(parser: argparse.ArgumentParser) -> None:
         help="mutual TLS and access control: the router's files from DIR (`marvin certs export router --out DIR`)",
     )
     parser.add_argument(
+        "-c",
         "--config",
         type=Path,
         default=None,
-        help=f"the secure router's Zenoh JSON5 (default {SECURE_CONFIG.relative_to(SECURE_CONFIG.parents[2])})",
+        help=(
+            f"the router's Zenoh JSON5; with --secure its TLS files are DIR's (default "
+            f"{SECURE_CONFIG.relative_to(SECURE_CONFIG.parents[2])}), without it served as written, as `zenohd -c`"
+        ),
     )
     parser.set_defaults(func=_run_router, runtime_flags=True)
 
@@ -127,6 +132,16 @@ def secure_router_config(certs: Path, config: Path, listen: list[str], connect: 
 def _run_router(args: argparse.Namespace) -> int:
     listen = args.listen.split(",") if args.listen else []
     connect = args.connect.split(",") if args.connect else []
+    if args.secure is None and args.config is not None:
+        # The same files and flag as the official router image's (`zenohd -c FILE`), so a stack swaps one
+        # image for the other (MARVIN_ROUTER, deploy/compose/base.yaml) and keeps its command.
+        if not args.config.is_file():
+            raise ConfigError(f"--config {args.config}: no such file")
+        config = _runtime_config(args, instance="router")
+        zenoh_settings = msgspec.structs.replace(
+            config.zenoh, mode="router", config=str(args.config), listen=listen, connect=connect, multicast_scouting=False
+        )
+        return _serve_router(replace_config(config, zenoh=zenoh_settings), f"{args.config}")
     if args.secure is None:
         config = _runtime_config(args, instance="router")
         zenoh_settings = msgspec.structs.replace(

@@ -28,19 +28,33 @@ x-service: &service
   restart: unless-stopped
   logging: *logging
 
+x-marvin-router: &marvin-router
+  # The router for a lab with no registry, or none holding the official image (MARVIN_ROUTER=marvin, the
+  # stacks extend `${MARVIN_ROUTER:-zenoh}-...`): `marvin router` in the project's own image, the
+  # eclipse-zenoh of constraints.txt (the official image's version), taking the same `-c FILE`.
+  image: ghcr.io/orion-lab/marvin-z-router:${MARVIN_VERSION:-0.1.0}
+  entrypoint: ["marvin", "router"]
+  env_file:
+    - ../lab.env
+
 services:
-  router:
+  zenoh-router:
     image: eclipse/zenoh:1.10.2
     # Plain TCP: the development stack's (compose.yaml), on one host. The lab's router boards run
-    # secure-router below (deploy/compose/router.yaml). The lease, keep-alives and open timeout are every
-    # session's (services/common/bus.py): clients notice a lost router within 2 s and reach the other one
-    # (docs/decisions/0016-router-failover.md).
-    command: ["--cfg", "scouting/multicast/enabled:false", "--cfg", "transport/link/tx/lease:2000",
-              "--cfg", "transport/link/tx/keep_alive:4", "--cfg", "transport/unicast/open_timeout:1000"]
+    # zenoh-secure-router below (deploy/compose/router.yaml). plain-router.json5 holds every session's lease,
+    # keep-alives and open timeout (services/common/bus.py): clients notice a lost router within 2 s and
+    # reach the other one (docs/decisions/0016-router-failover.md).
+    command: ["-c", "/etc/marvin/zenoh/plain-router.json5"]
     ports:
       - "7447:7447"  # Zenoh, the only port anything uses
+    volumes:
+      - ../zenoh:/etc/marvin/zenoh:ro
     restart: unless-stopped
     logging: *logging
+
+  marvin-router:
+    extends: zenoh-router
+    <<: *marvin-router
 
   vision:
     <<: *service
@@ -149,7 +163,7 @@ services:
     volumes:
       - runs:/var/lib/marvin/runs
 
-  secure-router:
+  zenoh-secure-router:
     # Mutual TLS and access control by certificate (deploy/zenoh/router.json5), with the router board's
     # trusted.pem, router.pem and router-key.pem from `marvin certs export router`.
     image: eclipse/zenoh:1.10.2
@@ -162,6 +176,9 @@ services:
     restart: unless-stopped
     logging: *logging
 
+  marvin-secure-router:
+    extends: zenoh-secure-router
+    <<: *marvin-router
 
 # Each stack that runs a service with a volume declares the volume again: Compose takes top-level
 # volumes from the file it runs, not from the one a service extends.

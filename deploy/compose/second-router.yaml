@@ -11,6 +11,7 @@ name: marvin-z-second-router
 
 services:
   second-router:
-    extends: {file: base.yaml, service: secure-router}
+    # MARVIN_ROUTER=marvin (boards.env): the project's own router image, the same files and command.
+    extends: {file: base.yaml, service: "${MARVIN_ROUTER:-zenoh}-secure-router"}
     command: ["-c", "/etc/marvin/zenoh/${INSECURE_BUS_REASON:+plain-}router.json5",
               "-e", "${FIRST_ROUTER_ENDPOINT:?set FIRST_ROUTER_ENDPOINT to the first router board, e.g. tls/10.0.0.10:7447}"]
