@@ -87,7 +87,11 @@ def flying_lab(count: int = 3, **safety: float) -> Loop:
     drones = {
         d: TelloDrone(d, (0.0, float(i), -1.0), np.random.default_rng(i), floor_z_m=-1.0) for i, d in enumerate(ips)
     }
-    core = GatewayCore(ips, LinkSettings(), SafetySettings(**{"watchdog_s": 0.0, "orphan_land_s": 0.0, **safety}))
+    core = GatewayCore(
+        ips,
+        LinkSettings(),
+        SafetySettings(**{"watchdog_s": 0.0, "command_timeout_s": 0.0, "orphan_land_s": 0.0, **safety}),
+    )
     loop = Loop(drones, core)
     loop.run(0.5)  # handshakes
     for k, drone_id in enumerate(ips):
