@@ -139,7 +139,12 @@ def _run_router(args: argparse.Namespace) -> int:
             raise ConfigError(f"--config {args.config}: no such file")
         config = _runtime_config(args, instance="router")
         zenoh_settings = msgspec.structs.replace(
-            config.zenoh, mode="router", config=str(args.config), listen=listen, connect=connect, multicast_scouting=False
+            config.zenoh,
+            mode="router",
+            config=str(args.config),
+            listen=listen,
+            connect=connect,
+            multicast_scouting=False,
         )
         return _serve_router(replace_config(config, zenoh=zenoh_settings), f"{args.config}")
     if args.secure is None:
