@@ -17,7 +17,8 @@ from services.operator import SECURE_CONFIG
 from tests.deploy.compose import BOARD_DIR, DEV_STACK, ROOT, compose_binary, load_compose, read_env_file
 
 DEPLOY = ROOT / "deploy" / "zenoh"
-CLIENT_FILES = sorted(p for p in DEPLOY.glob("*.json5") if p.name != "router.json5")
+ROUTER_FILES = ("router.json5", "sim-router.json5", "plain-router.json5")
+CLIENT_FILES = sorted(p for p in DEPLOY.glob("*.json5") if p.name not in ROUTER_FILES)
 LEASE_MS = ZenohSettings().lease_ms
 EXPECTED = {
     "transport/link/tx/lease": LEASE_MS,
@@ -61,9 +62,10 @@ def test_a_file_that_sets_a_lease_of_its_own_still_gets_the_settings_lease(tmp_p
     assert _effective(conf) == EXPECTED
 
 
-def test_the_secure_router_file_sets_the_lease_zenohd_reads() -> None:
+@pytest.mark.parametrize("name", ROUTER_FILES)
+def test_every_router_file_sets_the_lease_zenohd_reads(name: str) -> None:
     assert SECURE_CONFIG == DEPLOY / "router.json5"
-    assert _effective(zenoh.Config.from_file(str(SECURE_CONFIG))) == EXPECTED
+    assert _effective(zenoh.Config.from_file(str(DEPLOY / name))) == EXPECTED
 
 
 @pytest.mark.skipif(compose_binary() is None, reason="Docker Compose is not installed")
@@ -80,7 +82,9 @@ def test_the_plain_routers_of_every_stack_run_with_the_lease() -> None:
         assert routers, path
         for router in routers:
             if "-c" in router.command:
-                assert router.command[router.command.index("-c") + 1] == "/etc/marvin/zenoh/router.json5"
+                named = Path(router.command[router.command.index("-c") + 1])
+                assert named.parent == Path("/etc/marvin/zenoh") and named.name in ROUTER_FILES, router.command
+                assert _effective(zenoh.Config.from_file(str(DEPLOY / named.name))) == EXPECTED
                 continue
             given = [router.command[i + 1] for i, flag in enumerate(router.command) if flag == "--cfg"]
             assert set(flags) <= set(given), f"{path.name} {router.name}: {router.command}"
