@@ -32,10 +32,9 @@ import msgspec
 import zenoh
 from msgspec import Meta
 
-from schemas.keys import CHUNK_PATTERN
 from schemas.mission import MissionControl, MissionEvent, MissionSummary
 from schemas.system import EStop, EStopAck, EStopRelease
-from services.common.config import ConfigError, RuntimeConfig, load_config, replace_config
+from services.common.config import ChunkId, ConfigError, RuntimeConfig, load_config, replace_config
 from services.common.service import ServiceContext, install_signal_handlers
 
 log = logging.getLogger("marvin.operator")
@@ -49,7 +48,7 @@ def _runtime_config(args: argparse.Namespace, **overrides: object) -> RuntimeCon
 class OperatorConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     """`marvin mission estop|release`: which gateways the lab has and how long to wait for them."""
 
-    gateways: dict[Annotated[str, Meta(pattern=CHUNK_PATTERN, max_length=64)], list[str]] = {}
+    gateways: dict[ChunkId, list[str]] = {}
     """The lab's gateway boards: instance (each board's MARVIN_INSTANCE) -> its drones, as JSON, e.g.
     `{"gw-a": ["d1", "d2"], "gw-b": ["d3"]}` (or a TOML table). The e-stop waits for every one of them and
     every drone listed, and names the silent; empty: only the gateways seen alive are waited for."""
