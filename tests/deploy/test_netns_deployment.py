@@ -55,6 +55,7 @@ VARIABLES = {
     "TELLO_DRONES": f"d1={NET}.21,d2={NET}.22,d3={NET}.23",
     "GATEWAY_INSTANCE": "gw-a",
     "TELLO_LISTEN_HOST": f"{NET}.34",
+    "INSECURE_BUS_REASON": "the plain-profile drill, on the test's own namespaces",
     "SIM_TESTS": "1",
     "SIM_DRONE_BASE": f"{NET}.21",
     "SIM_NATNET_ADDRESS": f"{NET}.20",
@@ -70,7 +71,7 @@ def _lab() -> dict[str, ComposeService]:
     variables = {**VARIABLES, "CAMERA_EXTRINSICS": dev["vision"].environment["MARVIN_EXTRINSICS_MATRIX"]}
     # The plain-TCP lab with one router: the secure profile's router board has a test of its own
     # (test_secure_netns.py), and the second router's board its drills (test_router_drills.py).
-    tested_elsewhere = {"secure-router", "second-router", "secure-second-router"}
+    tested_elsewhere = {"second-router"}
     boards = [path for path in BOARD_FILES if path.stem not in tested_elsewhere]
     services = {s.name: s for path in boards for s in load_compose(path, variables)}
     lab = dev["sim-lab"]

@@ -193,6 +193,8 @@ def _gateway_env() -> dict[str, str]:
         "ROUTER_ENDPOINT": BOTH,
         "TELLO_DRONES": ",".join(f"{d}={NET}.{21 + k}" for k, d in enumerate(DRONES)),
         "TELLO_LISTEN_HOST": f"{NET}.34",
+        "GATEWAY_INSTANCE": "gw-a",
+        "INSECURE_BUS_REASON": "the plain-profile drill (the secure one: test_secure_failover.py)",
         "MARVIN_CLOCK": "wall",
     }
     (service,) = load_compose(BOARD_DIR / "gateway.yaml", variables)
@@ -212,8 +214,13 @@ def rig(tmp_path: Path) -> Iterator[Rig]:
             [str(bin_dir / "marvin"), "router", "--listen", SECOND],
             {**base, "MARVIN_ZENOH_CONNECT": FIRST},
         ),
-        ("drones", [str(bin_dir / "marvin"), "sim", "tello", "--drones", "3", "--bind-base", f"{NET}.21"], base),
-        ("tello-gateway", [str(bin_dir / "marvin-tello-gateway")], {**base, **_gateway_env(), "MARVIN_LAB": "drill"}),
+        ("drones", [str(bin_dir / "marvin"), "sim", "tello", "--drones", "3", "--drone-base", f"{NET}.21"], base),
+        (
+            "tello-gateway",
+            [str(bin_dir / "marvin-tello-gateway")],
+            # Its state volume (the latched e-stop) is the drill's own, not the board's /var/lib/marvin.
+            {**base, **_gateway_env(), "MARVIN_LAB": "drill", "MARVIN_STATE_DIR": str(tmp_path / "gateway-state")},
+        ),
         ("operator", [sys.executable, "-c", OBSERVER], client),
     ]
     processes: dict[str, subprocess.Popen[bytes]] = {}

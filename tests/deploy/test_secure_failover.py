@@ -94,7 +94,7 @@ def lab(tmp_path: Path) -> Iterator[Lab]:
 def test_each_routers_clients_reach_the_others_within_the_same_access_control(lab: Lab) -> None:
     watching = {"subscribe": [f"{LAB}/estop", f"{LAB}/apf/cmd/*"], "watch": [f"{LAB}/alive/apf/*"]}
     gateway = lab.peer("gateway", "gateway", FIRST, watching)
-    everything = lab.peer("gateway", "sim", FIRST, {"subscribe": [f"{LAB}/**"]})
+    everything = lab.peer("gateway", "recorder", FIRST, {"subscribe": [f"{LAB}/**"]})
     lab.peer("desk", "apf", SECOND, {"tokens": [f"{LAB}/alive/apf/0"], "puts": [(f"{LAB}/apf/cmd/d1", "apf-cmd")]})
     gateway.wait_for(lambda e: e.get("alive") == f"{LAB}/alive/apf/0" and e["put"])
     gateway.wait_for(lambda e: e.get("payload") == "apf-cmd")
