@@ -217,6 +217,12 @@ def _observer(net: NetLab, certs: Path, tmp: Path, plan: dict[str, list[str]], n
     return Peer(net.exec_prefix("desk"), env, plan, tmp / f"{name}.log", script=OBSERVER)
 
 
+DRAIN_S = 90.0
+"""How long a service may take to drain its queues after the fuzzers end: on a loaded 2-core machine the
+gateway was measured still counting (99.8 % of its puts) after 30 s. Waiting stops as soon as the counts
+are reached, so the bound costs time only where a service is slow."""
+
+
 def _accounted(health: ServiceHealth) -> int:
     """Messages a service took and dropped: refused as malformed, or evicted from a full queue unread."""
     return health.counters.get("bad_messages", 0) + health.counters.get("queue_dropped", 0)
@@ -226,13 +232,13 @@ def _health_of_every_service(
     net: NetLab, certs: Path, tmp: Path, name: str, until: dict[str, int] | None = None
 ) -> dict[str, ServiceHealth]:
     """Board role -> its service's latest well-formed health, read by a fresh observer: the first one of
-    each, or with `until`, the first whose accounted drops reach `until[role]` (30 s at most, then the
+    each, or with `until`, the first whose accounted drops reach `until[role]` (DRAIN_S at most, then the
     latest), since a service may still be draining its queues when the fuzzers end."""
     plan = {"subscribe": [K.health(s, "*") for s in SERVICES.values()], "watch": []}
     observer = _observer(net, certs, tmp, plan, name)
     keys = {K.health(service, CAMERA if role == "vision" else "0"): role for role, service in SERVICES.items()}
     latest: dict[str, ServiceHealth] = {}
-    deadline = time.monotonic() + 30
+    deadline = time.monotonic() + DRAIN_S
     try:
         seen = 0
         while True:

@@ -578,8 +578,9 @@ def test_the_apf_hears_an_operators_estop_and_its_release(lab: SecureLab) -> Non
     """The APF ends its mission on the e-stop and starts none until the release: it must be let read both."""
     apf = lab.peer("sim", "apf", {"subscribe": [f"{LAB}/estop", f"{LAB}/estop/release"]})
     assert apf.wait_for(lambda e: "ready" in e)
-    lab.peer(
-        "desk", "operator", {"puts": [(f"{LAB}/estop", "estop-for-apf"), (f"{LAB}/estop/release", "release-for-apf")]}
-    )
+    # Repeated, as `marvin mission estop` repeats until acknowledged: a fresh session's very first put can go
+    # before the router has told it of the subscriber, which is the client's race, not the access control's.
+    puts = [(f"{LAB}/estop", "estop-for-apf"), (f"{LAB}/estop/release", "release-for-apf")]
+    lab.peer("desk", "operator", {"puts": puts, "every_s": 0.2})
+    assert apf.wait_for(lambda e: e.get("payload") == "estop-for-apf")["key"] == f"{LAB}/estop"
     assert apf.wait_for(lambda e: e.get("payload") == "release-for-apf")["key"] == f"{LAB}/estop/release"
-    assert "estop-for-apf" in apf.payloads(f"{LAB}/estop")
