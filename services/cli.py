@@ -24,9 +24,9 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "export": ("services.ros2.bag", "convert a recording: `export ros2bag RUN.mcap --out DIR` writes a ROS 2 bag"),
     "ros2-bridge": ("services.ros2.bridge", "publish the bus live as ROS 2 topics in rmw_zenoh's format"),
     "settings": ("services.settings", "list a service's settings (default, env name), or count them"),
-    "record": ("services.record", "record every bus message (and the Foxglove 3-D scene) to MCAP"),
-    "replay": ("services.replay", "put an MCAP recording back onto a bus, on the bus clock"),
-    "view": ("services.view", "serve the lab's Foxglove 3-D scene live over Foxglove's WebSocket protocol"),
+    "record": ("services.recording.record", "record every bus message (and the Foxglove 3-D scene) to MCAP"),
+    "replay": ("services.recording.replay", "put an MCAP recording back onto a bus, on the bus clock"),
+    "view": ("services.recording.view", "serve the lab's Foxglove 3-D scene live over Foxglove's WebSocket protocol"),
 }
 # Modules that serve several subcommands name their registration function per subcommand.
 REGISTER_FUNCTIONS: dict[str, str] = {"mission": "register_mission", "router": "register_router"}

@@ -492,7 +492,7 @@ def measure_timing(recordings: list[Path]) -> dict:
     from schemas.tello import DroneCommand
     from schemas.vision import TargetObservation
     from services.apf.mission import MissionSettings
-    from services.replay import read_recording
+    from services.recording.replay import read_recording
 
     cycle_ns = round(MissionSettings().cycle_s * 1e9)
     vision: list[float] = []

@@ -44,7 +44,7 @@ from rosbags.rosbag2.storage_mcap import Channel, McapWriter, write_channel, wri
 from schemas.common import Message
 from schemas.registry import schema_for_key
 from services.common.config import ConfigError
-from services.replay import recording_parts
+from services.recording.replay import recording_parts
 from services.ros2.convert import Converter, RosMessage, offered_qos
 from services.ros2.rihs import rihs01
 from services.ros2.rmw_zenoh import Qos

@@ -18,8 +18,8 @@ from schemas.examples import EXAMPLES
 from schemas.registry import encode
 from services.common.config import RuntimeConfig
 from services.common.service import ServiceContext
-from services.record import McapRecorder, Recording, part_path, publish_time_ns
-from services.replay import read_recording
+from services.recording.record import McapRecorder, Recording, part_path, publish_time_ns
+from services.recording.replay import read_recording
 
 ROOT = Path(__file__).resolve().parents[2]
 LAB = "marvin/lab"

@@ -29,8 +29,8 @@ from services.apf.guidance import Guidance
 from services.common.clock import BusClock, ManualClock
 from services.common.config import RuntimeConfig
 from services.common.service import ServiceContext
-from services.record import Recording
-from services.replay import Recorded, Replayer, read_recording, with_clock, without_clock
+from services.recording.record import Recording
+from services.recording.replay import Recorded, Replayer, read_recording, with_clock, without_clock
 from tests.waiting import wait_until
 
 

@@ -14,8 +14,8 @@ import foxglove
 import pytest
 
 from schemas import ChaserStates, Header, RigidBodyState
-from services.scene import SCENE_TOPIC
-from services.view import LiveScene
+from services.recording.foxglove_scene import SCENE_TOPIC
+from services.recording.view import LiveScene
 
 websockets = pytest.importorskip("websockets")
 from google.protobuf import descriptor_pb2, descriptor_pool, message_factory  # noqa: E402
@@ -94,7 +94,7 @@ def test_live_view_serves_the_scene_over_the_foxglove_websocket_protocol() -> No
 def test_shipped_layout_is_the_generated_one() -> None:
     from pathlib import Path
 
-    from services.view import LAYOUT_PATH, layout
+    from services.recording.view import LAYOUT_PATH, layout
 
     shipped = json.loads((Path(__file__).resolve().parents[2] / LAYOUT_PATH).read_text())
     assert shipped == json.loads(layout())

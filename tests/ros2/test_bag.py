@@ -28,7 +28,7 @@ from services.cli import main
 from services.common.bus import Bus
 from services.common.clock import WallClock
 from services.common.health import Health
-from services.record import McapRecorder
+from services.recording.record import McapRecorder
 from services.ros2.bag import export_ros2bag
 from services.ros2.convert import offered_qos
 from services.ros2.rihs import rihs01

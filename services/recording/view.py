@@ -1,10 +1,10 @@
 """`marvin view`: the lab's Foxglove scene, live, over Foxglove's WebSocket protocol (foxglove-sdk's server).
 
-What a recording holds (services.record), served as it happens: every bus message on its key as JSON
-with its JSON Schema (camera frames as `<key>/color` JPEG images), and the 3-D scene of services.scene
-(protobuf Foxglove messages on `/marvin/...`). In Foxglove: Open connection > Foxglove WebSocket >
-ws://HOST:PORT, then import deploy/foxglove/marvin-layout.json (Layouts > Import from file); the same
-layout opens a recording (Open local file > FILE.mcap).
+What a recording holds (services.recording.record), served as it happens: every bus message on its key as
+JSON with its JSON Schema (camera frames as `<key>/color` JPEG images), and the 3-D scene of
+services.recording.foxglove_scene (protobuf Foxglove messages on `/marvin/...`). In Foxglove: Open
+connection > Foxglove WebSocket > ws://HOST:PORT, then import deploy/foxglove/marvin-layout.json (Layouts >
+Import from file); the same layout opens a recording (Open local file > FILE.mcap).
 """
 
 from __future__ import annotations
@@ -24,8 +24,8 @@ from schemas.common import Message
 from schemas.registry import SchemaError, decode_for_key
 from services.common.config import ConfigError, RuntimeConfig, load_config
 from services.common.service import ServiceContext, install_signal_handlers
-from services.record import json_record
-from services.scene import SceneBuilder, SceneOutput
+from services.recording.foxglove_scene import SceneBuilder, SceneOutput
+from services.recording.record import json_record
 
 log = logging.getLogger("marvin.view")
 
@@ -142,7 +142,7 @@ def layout(lab: str = "lab", camera_id: str = "cam0", chaser_ids: tuple[str, ...
     in the image panel's settings."""
     import foxglove.layouts as fl
 
-    from services.scene import DISTANCE_TOPIC, LOG_TOPIC, SCENE_TOPIC, detections_topic
+    from services.recording.foxglove_scene import DISTANCE_TOPIC, LOG_TOPIC, SCENE_TOPIC, detections_topic
 
     image_topic = f"marvin/{lab}/sim/camera/{camera_id}/frame/color"
     three_d = fl.ThreeDeePanel(

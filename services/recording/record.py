@@ -3,7 +3,7 @@
 Each bus message goes on a channel named by its key (`marvin/<lab>/...`), as JSON (msgspec's) with its
 JSON Schema (the same export as schemas/json), message encoding `json`, schema encoding `jsonschema`.
 A camera frame (RgbdFrame) goes on `<key>/color` as a foxglove.CompressedImage (JPEG, JSON); its depth is
-left out to keep recordings small. Beside them, unless switched off, the 3-D scene of services.scene
+left out to keep recordings small. Beside them, unless switched off, the 3-D scene of services.recording.foxglove_scene
 (protobuf Foxglove messages on `/marvin/...` topics).
 
 Times: `log_time` is when the recorder received the message (epoch ns, its wall clock);
@@ -239,7 +239,7 @@ class Recording:
         self._jpeg_quality = jpeg_quality
         self._scene = None
         if scene:
-            from services.scene import SceneBuilder
+            from services.recording.foxglove_scene import SceneBuilder
 
             self._scene = SceneBuilder()
         self._lock = threading.Lock()

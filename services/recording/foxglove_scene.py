@@ -2,8 +2,8 @@
 
 `SceneBuilder.on_message(key, message, log_time_ns)` returns what the message changes, as `SceneOutput`s
 (a topic, a Foxglove message or a JSON dict, and the log time). The recorder writes them into every
-recording (services.record) and `marvin view` serves them live (services.view), so both show the same
-scene. Topics (independent of the lab, so one Foxglove layout fits every lab):
+recording (services.recording.record) and `marvin view` serves them live (services.recording.view), so
+both show the same scene. Topics (independent of the lab, so one Foxglove layout fits every lab):
 
 /marvin/scene                       SceneUpdate: entity `target` (the model as guidance built it: the body box,
                                     attractive nodes green, repulsive red, ports blue; from GuidanceRecord),

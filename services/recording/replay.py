@@ -1,4 +1,4 @@
-"""`marvin replay FILE.mcap`: puts a recording (services.record) back onto a bus, paced as it was received.
+"""`marvin replay FILE.mcap`: puts a recording (services.recording.record) back onto a bus, paced as it was received.
 
 Each recorded bus message (a JSON channel whose key has a schema in the registry: not the `.../color`
 images nor the scene) is published again, unchanged (its header, stamps and source as recorded), on its

@@ -14,7 +14,7 @@ from schemas.examples import EXAMPLES
 from schemas.frames import WORLD_TO_APF, apf_from_body, quaternion_xyzw
 from schemas.mission import Failed, MissionEvent
 from schemas.vision import RgbdFrame, TargetObservation
-from services.scene import (
+from services.recording.foxglove_scene import (
     DISTANCE_TOPIC,
     LOG_TOPIC,
     SCENE_TOPIC,
