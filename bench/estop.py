@@ -4,7 +4,7 @@ acknowledgement that every drone is `confirmed down` (its own state shows it on 
 
 Four namespaces on one bridge (tools/netns.py NetLab): the Zenoh router; the Tello gateway (the real
 service, a Zenoh client); the simulated Tellos (sim/tello) on their own addresses; the operator (a Zenoh
-client, `services.operator.EStopSender`, as `marvin mission estop` uses it). Each round: a plain put to a
+client, `services.desk.operator.EStopSender`, as `marvin mission estop` uses it). Each round: a plain put to a
 probe subscriber in the gateway's namespace (the baseline: the same router, the same hops), an e-stop
 waited for until every drone is acknowledged confirmed down, then a release. The drones stand on the
 floor, so the confirmation is the first state packet after the e-stop (the drills in
@@ -239,7 +239,7 @@ def run_operator(args: argparse.Namespace) -> int:
     from schemas.tello import DroneStatus
     from services.common.config import RuntimeConfig, ZenohSettings
     from services.common.service import ServiceContext
-    from services.operator import EStopSender
+    from services.desk.operator import EStopSender
 
     config = RuntimeConfig(
         lab=args.lab,

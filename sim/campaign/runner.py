@@ -25,7 +25,7 @@ from schemas.tello import CommandReply, DroneStatus
 from schemas.tracker import ChaserStates
 from schemas.vision import TargetObservation
 from services.common.config import RuntimeConfig, env_for, replace_config
-from services.settings import config_class
+from services.desk.settings import config_class
 from sim.camera.frontend import SyntheticCamera
 from sim.campaign.judge import CrashRecord, DockingJudge, DockTruth, first_crashes, judged_outcome
 from sim.campaign.labsetup import LabWorld, addresses, build_lab, lab_cameras, tracker_settings

@@ -20,7 +20,7 @@ import zenoh
 from schemas.common import Header
 from schemas.keys import Keys
 from schemas.system import ServiceHealth
-from services.health_check import judge
+from services.desk.health_check import judge
 
 ROOT = Path(__file__).resolve().parents[2]
 

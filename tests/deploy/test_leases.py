@@ -13,7 +13,7 @@ import zenoh
 
 from services.common.bus import LEASE_KEEP_ALIVES, OPEN_TIMEOUT_MS, zenoh_config
 from services.common.config import RuntimeConfig, ZenohSettings, load_config
-from services.operator import SECURE_CONFIG
+from services.desk.operator import SECURE_CONFIG
 from tests.deploy.compose import BOARD_DIR, DEV_STACK, ROOT, compose_binary, load_compose, read_env_file
 
 DEPLOY = ROOT / "deploy" / "zenoh"

@@ -15,7 +15,8 @@ pytest.importorskip("cryptography", reason="the secure profile's certificates ne
 from cryptography import x509
 from cryptography.x509.oid import ExtendedKeyUsageOID
 
-from services.certs import (
+from services.cli import main
+from services.desk.certs import (
     CA_KEY,
     CERTIFICATE_VALIDITY,
     CRL,
@@ -25,7 +26,6 @@ from services.certs import (
     CertificateAuthority,
     common_name,
 )
-from services.cli import main
 
 
 def _chain(path: Path) -> list[x509.Certificate]:

@@ -25,7 +25,7 @@ pytest.importorskip("cryptography", reason="the secure profile's certificates ne
 from schemas.keys import Keys
 from schemas.registry import TOPICS, decode_checked, schema_for_key
 from schemas.system import ServiceHealth
-from services.certs import ROLES, ROUTER
+from services.desk.certs import ROLES, ROUTER
 from tests.deploy.compose import ROOT
 from tests.deploy.test_secure_netns import (
     SIM_CAMERA,

@@ -30,7 +30,7 @@ pytest.importorskip("cryptography", reason="the secure profile's certificates ne
 
 from cryptography import x509
 
-from services.certs import CERTIFICATE_VALIDITY, ROLES, SIM_ROLES, CertificateAuthority, LabCA, write_files
+from services.desk.certs import CERTIFICATE_VALIDITY, ROLES, SIM_ROLES, CertificateAuthority, LabCA, write_files
 from tests.deploy.compose import ROOT
 from tools.netns import NetLab, unavailable
 

@@ -14,9 +14,9 @@ import zenoh
 pytest.importorskip("cryptography", reason="the secure profile's certificates need the `certs` extra")
 
 from schemas.keys import Keys
-from services.certs import ALL_ROLES, ROLES, SIM_ROLES
 from services.cli import main
-from services.operator import SECURE_CONFIG
+from services.desk.certs import ALL_ROLES, ROLES, SIM_ROLES
+from services.desk.operator import SECURE_CONFIG
 
 DEPLOY = SECURE_CONFIG.parent
 K = Keys("orion")

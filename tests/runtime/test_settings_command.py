@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from services.cli import main
-from services.settings import CONFIGS
+from services.desk.settings import CONFIGS
 
 ROOT = Path(__file__).resolve().parents[2]
 NOT_IN_THE_APF_BOARDS_INSTALL = (

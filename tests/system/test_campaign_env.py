@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from services.common.config import ConfigError, env_for, load_config
-from services.settings import config_class
+from services.desk.settings import config_class
 from services.tello_gateway.config import GatewayConfig
 from sim.campaign.labsetup import PAPER_TRACKER_TRACK, LabWorld
 from sim.campaign.runner import CampaignOptions, service_env, service_plan

@@ -57,7 +57,7 @@ class OperatorConfig(RuntimeConfig, kw_only=True, forbid_unknown_fields=True):
     acknowledgement) before it gives up and exits 1 naming who is not; `--timeout` overrides it."""
 
 
-SECURE_CONFIG = Path(__file__).resolve().parents[1] / "deploy" / "zenoh" / "router.json5"
+SECURE_CONFIG = Path(__file__).resolve().parents[2] / "deploy" / "zenoh" / "router.json5"
 """The secure profile's router config in a source checkout (an installed image passes --config)."""
 # transport/link/tls/<field> -> the file of a `marvin certs` folder that replaces the config's path.
 _SECURE_FILES = {
