@@ -165,7 +165,7 @@ def cycle_case(chasers: int, detections: int, rng: np.random.Generator, quick: b
 
 def guidance_cycle_case(quick: bool) -> None:
     """The core's full cycle (state machine, docking checker, events, record) for the lab's 3 chasers."""
-    from sim.scene import chaser_states, mockup_observation, status
+    from sim.sample_messages import chaser_states, mockup_observation, status
 
     guidance = Guidance(SETTINGS, itertools.count(1))
     guidance.start("bench", ["d1", "d2", "d3"], 0.0)

@@ -1,4 +1,4 @@
-"""Hand-made inputs for the APF tests: the lab mock-up's messages (`sim.scene`, re-exported here for the
+"""Hand-made inputs for the APF tests: the lab mock-up's messages (`sim.sample_messages`, re-exported here for the
 tests), the orientation and flight of a yawed drone, and an ideal point-mass lab.
 """
 
@@ -18,7 +18,7 @@ from services.apf.settings import GuidanceSettings
 from services.tracker_bridge.config import DEFAULT_MOTIVE_TO_APF
 from services.tracker_bridge.core import CoreSettings, TrackerCore
 from sim.natnet.frames import to_motive_quaternion
-from sim.scene import Quaternion, chaser_states, header, mockup_observation, status
+from sim.sample_messages import Quaternion, chaser_states, header, mockup_observation, status
 from sim.world import MockupGeometry, rotation_zyx
 
 INSET = CORNER_INSET

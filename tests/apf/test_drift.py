@@ -9,7 +9,7 @@ from schemas.frames import WORLD_TO_APF
 from services.apf.drift import DriftMonitor, DriftSettings, surface_below_m
 from services.apf.settings import GuidanceSettings
 from sim.drone import TelloDrone, lab_drone_params
-from sim.scene import status as drone_status
+from sim.sample_messages import status as drone_status
 from sim.tello.sdk import drone_state
 from tests.apf.scene import PointMassLab
 

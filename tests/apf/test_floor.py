@@ -11,7 +11,7 @@ from schemas.tello import Go
 from services.apf.guidance import Guidance
 from services.apf.integrate import MIN_HEIGHT_CM, above_floor
 from services.apf.settings import GuidanceSettings
-from sim.scene import chaser_states, mockup_observation, status
+from sim.sample_messages import chaser_states, mockup_observation, status
 
 ABOVE_THE_PORT = np.array([1.0, 0.0, -0.8])
 """In front of the +x port and 0.8 m above it (APF z points down): the field pulls the chaser down."""

@@ -31,7 +31,7 @@ from sim.campaign.labsetup import PAPER_TRACKER_TRACK, TRACKER_TRACK, tracker_se
 from sim.campaign.montecarlo import LabMocap, run_closed_loop
 from sim.campaign.runner import CampaignOptions, service_env
 from sim.campaign.scenarios import scenario_for
-from sim.scene import mockup_observation
+from sim.sample_messages import mockup_observation
 from sim.world import MockupGeometry
 from tests.apf.scene import flown_apf_m, status
 from tests.apf.test_guard import _moving, _seen_with_phantom, frozen_next_to_a_panel
@@ -40,7 +40,7 @@ from tests.apf.test_mission import PORT, Script, goes
 pytestmark = pytest.mark.integration
 
 _CENTROID = np.zeros(3)
-"""The mock-up's centroid in the APF frame as sim.scene builds it: the lab's origin."""
+"""The mock-up's centroid in the APF frame as sim.sample_messages builds it: the lab's origin."""
 
 FEATURES = (
     "panel_guard",

@@ -13,7 +13,7 @@ import numpy as np
 from schemas.frames import WORLD_TO_APF
 from schemas.vision import Detection, TargetObservation, TargetPoint
 from services.apf import rotation
-from sim.scene import INSET, header
+from sim.sample_messages import INSET, header
 from sim.world import MockupGeometry, Target
 
 D435I = 0.08 / (447.0 * 0.050)
