@@ -29,9 +29,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from schemas.common import Header
 from schemas.vision import Detection, TargetObservation, TargetPoint
 from services.apf import field
+from services.apf.centroid import estimate_body
 from services.apf.field import Gains, chaser_acceleration, field_acceleration
 from services.apf.guidance import Guidance, compute_commands
-from services.apf.model import build_target_model, estimate_body
+from services.apf.model import build_target_model
 from services.apf.settings import GuidanceSettings
 
 GAINS = Gains()

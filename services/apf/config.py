@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import msgspec
 
+from services.apf.centroid import CentroidSettings
 from services.apf.checkpoint import CheckpointSettings
 from services.apf.drift import DriftSettings
 from services.apf.field import Gains
@@ -15,7 +16,7 @@ from services.apf.fusion import FusionSettings
 from services.apf.guard import GuardSettings
 from services.apf.integrate import CommandSettings
 from services.apf.mission import MissionSettings
-from services.apf.model import CentroidSettings, ModelSettings
+from services.apf.model import ModelSettings
 from services.apf.motion import MotionSettings
 from services.apf.ports import PortSettings
 from services.apf.settings import GuidanceMode, GuidanceSettings

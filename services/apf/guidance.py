@@ -20,6 +20,7 @@ from schemas.mission import ChaserGuidance, Event, MissionSummary
 from schemas.tello import Action, CommandReply, DroneStatus, Go, Land, Stop, Takeoff
 from schemas.tracker import ChaserStates
 from schemas.vision import TargetObservation
+from services.apf.centroid import CentroidFilter
 from services.apf.departures import (
     AwaitFix,
     ClearBelow,
@@ -37,7 +38,7 @@ from services.apf.guard_step import guard_move, keepout_of, plan_guard
 from services.apf.health import check_health
 from services.apf.integrate import above_floor, apf_move_m
 from services.apf.mission import AIRBORNE, ChaserProgress, check_orbit_exit
-from services.apf.model import CentroidFilter, TargetModel
+from services.apf.model import TargetModel
 from services.apf.motion import MotionEstimate
 from services.apf.ports import PortPlanner
 from services.apf.settings import GuidanceSettings

@@ -20,16 +20,9 @@ import numpy as np
 
 from schemas.mission import Event, Hold
 from schemas.vision import TargetObservation, TargetPoint
+from services.apf.centroid import CentroidFilter, CentroidSettings, estimate_body
 from services.apf.fusion import FusionSettings, camera_position
-from services.apf.model import (
-    CentroidFilter,
-    CentroidSettings,
-    TargetModel,
-    TargetModelError,
-    build_target_model,
-    estimate_body,
-    without_chaser_points,
-)
+from services.apf.model import TargetModel, TargetModelError, build_target_model, without_chaser_points
 from services.apf.motion import MotionEstimate, MotionSettings, MotionTracker
 from services.apf.ports import BodyPose, body_pose
 from services.apf.settings import GuidanceSettings

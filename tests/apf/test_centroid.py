@@ -16,16 +16,10 @@ import pytest
 from schemas.frames import WORLD_TO_APF
 from schemas.tracker import ChaserStates, RigidBodyState
 from schemas.vision import TargetObservation, TargetPoint
+from services.apf.centroid import BodyEstimate, CentroidFilter, CentroidSettings, estimate_body
 from services.apf.config import ApfConfig, guidance_settings
 from services.apf.guidance import Guidance
-from services.apf.model import (
-    BodyEstimate,
-    CentroidFilter,
-    CentroidSettings,
-    ModelSettings,
-    build_target_model,
-    estimate_body,
-)
+from services.apf.model import ModelSettings, build_target_model
 from services.apf.settings import GuidanceSettings
 from services.common.config import config_from_mapping
 from services.vision.boxes import Boxes

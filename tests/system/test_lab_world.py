@@ -62,7 +62,7 @@ def test_the_table_compares_per_chaser_and_per_test_with_the_papers_own_counts()
 
 
 def test_the_lab_mock_up_is_built_a_few_cm_off_the_drawing_guidance_is_given() -> None:
-    from services.apf.model import NOMINAL_BODY_SIZE_M
+    from services.apf.centroid import NOMINAL_BODY_SIZE_M
 
     scenario = scenario_for(1, faults="none")
     ideal, lab = build_world(scenario), build_world(scenario, LabWorld(calibration_seed=4))

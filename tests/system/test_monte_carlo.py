@@ -202,7 +202,7 @@ def test_the_lab_camera_tells_guidance_where_it_is_and_the_body_estimate_lands_o
     import numpy as np
 
     from schemas.frames import WORLD_TO_APF
-    from services.apf.model import CentroidFilter, CentroidSettings, estimate_body
+    from services.apf.centroid import CentroidFilter, CentroidSettings, estimate_body
     from sim.campaign.labsetup import LabWorld, build_world
     from sim.campaign.montecarlo import observe
     from sim.perception.model import PerceptionModel
