@@ -15,8 +15,9 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from sim.campaign.runner import CampaignOptions, run_test
+from sim.campaign.runner import run_test
 from sim.campaign.scenarios import TABLE_2, scenario_for
+from sim.campaign.service_plan import CampaignOptions
 
 BUDGET_S = 600.0
 

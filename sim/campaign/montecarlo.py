@@ -52,7 +52,8 @@ from sim.campaign.labsetup import (
     tracker_track,
 )
 from sim.campaign.radio import Radio
-from sim.campaign.runner import LANDING_WAIT_S, TestResult, build_result
+from sim.campaign.results import TestResult, build_result
+from sim.campaign.runner import LANDING_WAIT_S
 from sim.campaign.scenarios import DRONE_IDS, Scenario
 from sim.campaign.truth import TruthRecorder
 from sim.drone import TelloDrone

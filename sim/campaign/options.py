@@ -19,8 +19,8 @@ import numpy as np
 from services.common.config import RuntimeConfig, load_config
 from sim.campaign.chaos import Chaos, parse_kills
 from sim.campaign.labsetup import LabWorld, addresses
-from sim.campaign.runner import CampaignOptions
 from sim.campaign.scenarios import SUITES, Scenario, random_scenario, scenario_for
+from sim.campaign.service_plan import CampaignOptions
 
 if TYPE_CHECKING:
     from sim.campaign.parallel import MonteCarloEngine

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from services.apf.guard import GuardSettings
 from sim.campaign.labsetup import LabWorld
 from sim.campaign.montecarlo import run_closed_loop
-from sim.campaign.runner import TestResult
+from sim.campaign.results import TestResult
 from sim.campaign.scenarios import Scenario
 from sim.perception.model import PerceptionModel
 

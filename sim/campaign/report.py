@@ -10,7 +10,7 @@ from pathlib import Path
 
 from sim.campaign.judge import percentiles
 from sim.campaign.motion import NO_ESTIMATE
-from sim.campaign.runner import TestResult
+from sim.campaign.results import TestResult
 from sim.campaign.scenarios import rates_label
 
 LONG = {"docked": "Docked", "inspection_orbit": "Inspection Orbit", "failed": "Failed", "unfinished": "Unfinished"}

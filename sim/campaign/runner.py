@@ -5,180 +5,38 @@ The campaign is the lab's operator: it sets the scenario up, waits for every ser
 token, lets simulated time run, starts the mission with MissionControl, and scores every chaser from the
 world's truth: what the APF's MissionSummary says is kept beside it, and a dock counts only when the truth
 judge (sim.campaign.judge) agrees; separations, contacts and crashes are the world's too.
+
+What it starts, with which settings, is sim.campaign.service_plan's; the records it returns are
+sim.campaign.results'.
 """
 
 from __future__ import annotations
 
 import json
 import logging
-import math
 import threading
 import time
 import uuid
-from collections.abc import Callable, Iterable
-from dataclasses import dataclass, field
-from pathlib import Path
-from typing import Any
+from collections.abc import Callable
 
 from schemas.mission import Docked, Failed, MissionControl, MissionEvent, MissionSummary, PhaseChanged, TargetMotion
 from schemas.tello import CommandReply, DroneStatus
 from schemas.tracker import ChaserStates
 from schemas.vision import TargetObservation
-from services.common.config import RuntimeConfig, env_for, replace_config
-from services.desk.settings import config_class
+from services.common.config import RuntimeConfig, replace_config
 from sim.camera.frontend import SyntheticCamera
-from sim.campaign.judge import CrashRecord, DockingJudge, DockTruth, first_crashes, judged_outcome
-from sim.campaign.labsetup import LabWorld, addresses, build_lab, lab_cameras, tracker_settings
+from sim.campaign.judge import DockingJudge
+from sim.campaign.labsetup import build_lab, lab_cameras
 from sim.campaign.motion import MotionRecorder, TargetTruth
-from sim.campaign.processes import ServiceProcess, ServiceSet
+from sim.campaign.processes import ServiceSet
 from sim.campaign.recorder import McapRecorder
+from sim.campaign.results import TestResult, build_result
 from sim.campaign.scenarios import DRONE_IDS, Scenario
+from sim.campaign.service_plan import ANY_INSTANCE, CampaignOptions, expected_tokens, service_plan
 from sim.campaign.truth import TruthRecorder
 from sim.lab import SimLab
 
 log = logging.getLogger("marvin.campaign")
-
-SERVICES = ("tello_gateway", "tracker_bridge", "vision", "apf")
-
-
-@dataclass
-class CampaignOptions:
-    out_dir: Path
-    rate: float = 1.0
-    preset: str = "paper"
-    timeout_sim_s: float = 300.0
-    startup_timeout_s: float = 90.0
-    record: bool = True
-    drone_base: str = "127.0.0.2"
-    natnet_address: str = "127.0.0.1"
-    gateway_address: str = "127.0.0.1"
-    """Where the gateway binds its Tello state port (8890) and command sockets."""
-    chaos: Callable[[TestRun], None] | None = None
-    """Called every 0.2 s (real time) while the mission runs: the reliability checks' hook."""
-    external_services: bool = False
-    """The services run elsewhere (compose, network namespaces): wait for them instead of starting them."""
-    runtime: RuntimeConfig | None = None
-    """Bus settings of the lab's own session; with external services its `lab` names the lab."""
-    service_settings: dict[str, dict[str, Any]] = field(default_factory=dict)
-    """Extra settings per service or per process (`vision-cam1`), as in TOML (`{"apf": {"guard":
-    {"clearance_m": 0.4}}}`), applied over the campaign's own."""
-    lab_world: LabWorld = field(default_factory=LabWorld)
-    guidance: str = "full"
-    """The APF's `guidance` setting: full (MARVIN-Z) or paper (the paper's algorithm alone)."""
-
-
-@dataclass
-class DroneResult:
-    id: str
-    outcome: str
-    """By the truth: docked only when guidance said so and the world agrees (sim.campaign.judge)."""
-    reason: str = ""
-    time_to_dock_s: float | None = None
-    min_sep_m: float | None = None
-    min_panel_m: float | None = None
-    guidance_outcome: str = ""
-    """What the APF's MissionSummary said (empty: as `outcome`, for results built by hand)."""
-    guidance_reason: str = ""
-    truth: DockTruth | None = None
-    """The world at guidance's Docked event, None when guidance never docked this chaser."""
-    crash: str = ""
-    """What the chaser crashed into, if it did (a crash after its dock leaves it docked)."""
-
-    @property
-    def disagrees(self) -> bool:
-        """The truth's word differs from guidance's: a dock it does not confirm, or a crash guidance called
-        something else (an inspection orbit, "down on its own", unfinished)."""
-        return (self.guidance_outcome, self.guidance_reason) != (self.outcome, self.reason)
-
-    def to_json(self) -> dict:
-        out = {k: v for k, v in vars(self).items() if k != "truth"}
-        return {**out, "truth": self.truth.to_json() if self.truth is not None else None}
-
-
-@dataclass
-class TestResult:
-    test: int
-    layout: str
-    yaw_dps: float
-    faults: list[str]
-    drones: list[DroneResult]
-    contacts: list[str]
-    sim_duration_s: float
-    wall_s: float
-    paper_outcome: list[str]
-    messages_recorded: int = 0
-    service_restarts: dict[str, int] = field(default_factory=dict)
-    lab_holds: int = 0
-    """Times the lab stood still for a late drone status or mocap frame (sim/lab.py hold_checks)."""
-    lab_slowdowns: int = 0
-    """Times the lab's stepping fell behind and lowered its pace."""
-    lab_max_lag_s: float = 0.0
-    """The most real seconds the lab's clock was ever behind its pace."""
-    lab_lag_episodes: int = 0
-    """Stretches in which the lab's clock fell more than 0.1 s behind its pace (sim.lab.LAG_EPISODE_S)."""
-    observation_ages_s: list[float] = field(default_factory=list)
-    """Per move the gateway sent: how old the newest observation behind it was as its datagram left."""
-    mocap_ages_s: list[float] = field(default_factory=list)
-    """Likewise for the moved drone's mocap fix."""
-    error: str = ""
-    pitch_dps: float = 0.0
-    roll_dps: float = 0.0
-    cameras: dict[str, dict] | None = None
-    """Per camera, over the mission: frames rendered per simulated second, the skipped ones, and its vision
-    service's observations per simulated second (the campaign only; the Monte Carlo has no frames)."""
-    target_motion: dict | None = None
-    """The estimate against the truth (sim.campaign.motion.MotionRecorder.summary; the campaign only)."""
-
-    def to_json(self) -> dict:
-        return {
-            "test": self.test,
-            "layout": self.layout,
-            "yaw_dps": self.yaw_dps,
-            "faults": self.faults,
-            "drones": [d.to_json() for d in self.drones],
-            "disagreements": self.disagreements(),
-            "contacts": self.contacts,
-            "sim_duration_s": round(self.sim_duration_s, 2),
-            "wall_s": round(self.wall_s, 2),
-            "paper_outcome": self.paper_outcome,
-            "messages_recorded": self.messages_recorded,
-            "service_restarts": self.service_restarts,
-            "lab_holds": self.lab_holds,
-            "lab_slowdowns": self.lab_slowdowns,
-            "lab_max_lag_s": round(self.lab_max_lag_s, 3),
-            "lab_lag_episodes": self.lab_lag_episodes,
-            "command_input_age_s": input_age_summary(self.observation_ages_s, self.mocap_ages_s),
-            "error": self.error,
-            "pitch_dps": self.pitch_dps,
-            "roll_dps": self.roll_dps,
-            **({"cameras": self.cameras} if self.cameras is not None else {}),
-            **({"target_motion": self.target_motion} if self.target_motion is not None else {}),
-        }
-
-    @property
-    def tumbling(self) -> bool:
-        return self.pitch_dps != 0.0 or self.roll_dps != 0.0
-
-    def disagreements(self) -> list[dict]:
-        """Every chaser guidance calls docked and the truth does not, with the truth's reason."""
-        return [
-            {"drone": d.id, "guidance": d.guidance_outcome, "truth": d.outcome, "reason": d.reason}
-            for d in self.drones
-            if d.disagrees
-        ]
-
-
-def input_age_summary(observation_ages_s: list[float], mocap_ages_s: list[float]) -> dict:
-    """p50 and p99 of the input ages of the moves sent (seconds), and how many moves they cover."""
-
-    def stats(ages: list[float]) -> dict:
-        if not ages:
-            return {"moves": 0, "p50": None, "p99": None}
-        ordered = sorted(ages)
-        p50, p99 = (round(ordered[min(len(ordered) - 1, int(q * len(ordered)))], 3) for q in (0.5, 0.99))
-        return {"moves": len(ordered), "p50": p50, "p99": p99}
-
-    return {"observation": stats(observation_ages_s), "mocap": stats(mocap_ages_s)}
 
 
 class InputAges:
@@ -241,99 +99,6 @@ class CameraRates:
 
     def close(self) -> None:
         self._subscription.undeclare()
-
-
-VISION = "vision"
-
-
-def vision_name(index: int) -> str:
-    """Camera `index`'s vision process: cam0's is `vision` (the one-camera lab's name, so its drills and
-    logs stay), the others' `vision-cam<k>`."""
-    return VISION if index == 0 else f"{VISION}-cam{index}"
-
-
-def service_plan(lab: str, test_dir: Path, options: CampaignOptions) -> list[ServiceProcess]:
-    """The processes one test starts: the gateway, the tracker bridge, one vision per camera, the APF."""
-    plan = []
-    for name in SERVICES:
-        if name != VISION:
-            plan.append(ServiceProcess(name, service_env(name, lab, test_dir, options), test_dir / f"{name}.log"))
-            continue
-        for index in range(options.lab_world.cameras):
-            process = vision_name(index)
-            env = service_env(VISION, lab, test_dir, options, camera=index)
-            plan.append(ServiceProcess(process, env, test_dir / f"{process}.log", module_of=VISION))
-    return plan
-
-
-ANY_INSTANCE = "*"
-"""In an expected token: any instance of the service will do."""
-
-
-def expected_tokens(options: CampaignOptions) -> set[tuple[str, str]]:
-    """The (service, instance) liveliness tokens of a test's services: one vision per camera, its instance
-    the camera's id (`cam0`, as the compose files name a vision board). External services' gateway runs as
-    its board's own instance (each gateway board names its own, GATEWAY_INSTANCE): any will do."""
-    gateway = ANY_INSTANCE if options.external_services else "0"
-    tokens = {(name, gateway if name == "tello_gateway" else "0") for name in SERVICES if name != VISION}
-    return tokens | {(VISION, camera) for camera in options.lab_world.camera_ids()}
-
-
-def service_settings(
-    name: str, lab: str, test_dir: Path, options: CampaignOptions, *, camera: int = 0
-) -> dict[str, Any]:
-    """The settings (as in TOML) the campaign gives a service; `camera` picks the vision service's camera
-    (its own board: its own instance, camera id and calibrated extrinsics)."""
-    if name == VISION and not 0 <= camera < options.lab_world.cameras:
-        raise ValueError(f"Expected a camera in 0..{options.lab_world.cameras - 1}, got {camera}")
-    where = addresses(options.drone_base, options.natnet_address)
-    camera_id = options.lab_world.camera_ids()[camera]
-    shared = {"lab": lab, "instance": camera_id if name == VISION else "0", "clock": "bus", "log": {"level": "INFO"}}
-    own: dict[str, Any]
-    if name == "tello_gateway":
-        own = {
-            "drones": {drone: f"{host}:{port}" for drone, (host, port) in where.drones.items()},
-            "listen_host": options.gateway_address,
-        }
-    elif name == "tracker_bridge":
-        own = {
-            "server_address": where.natnet_host,
-            "command_port": where.natnet_command_port,
-            "local_address": "127.0.0.1",
-            "multicast": False,
-            **tracker_settings(options.guidance),
-        }
-    elif name == VISION:
-        pose = options.lab_world.camera_poses_for_vision()[camera]
-        own = {
-            "source": "synthetic",
-            "camera_id": camera_id,
-            "extrinsics": {"matrix": pose.camera_to_apf_matrix().round(6).tolist()},
-        }
-    elif name == "apf":
-        own = {
-            "mission": {"preset": options.preset},
-            "guidance": options.guidance,
-            "plot_dir": str(test_dir),
-            "chaser_ids": list(DRONE_IDS),
-        }
-    else:
-        raise ValueError(f"Expected one of {SERVICES}, got {name!r}")
-    return shared | own
-
-
-def service_env(name: str, lab: str, test_dir: Path, options: CampaignOptions, *, camera: int = 0) -> dict[str, str]:
-    """A service's MARVIN_* environment: its settings through `env_for`, so every variable is one its config
-    declares (ConfigError otherwise); the extra settings of the service, then of its process (`vision-cam1`),
-    over the campaign's."""
-    config = config_class(name)
-    extra = [options.service_settings.get(name, {})]
-    if name == VISION and camera:
-        extra.append(options.service_settings.get(vision_name(camera), {}))
-    env = env_for(config, service_settings(name, lab, test_dir, options, camera=camera))
-    for settings in extra:
-        env |= env_for(config, settings)
-    return env
 
 
 class TestRun:
@@ -619,62 +384,3 @@ def _result(
         error=error,
         missing_reason=error or "no summary",
     )
-
-
-def build_result(
-    scenario: Scenario,
-    summary: MissionSummary | None,
-    truth: TruthRecorder,
-    *,
-    sim_duration_s: float,
-    wall_s: float,
-    judge: DockingJudge,
-    error: str = "",
-    missing_reason: str = "no summary",
-    crashes: Iterable[CrashRecord] | None = None,
-) -> TestResult:
-    """A test's result judged by the truth: what the APF's summary says is kept as guidance's word, the
-    outcome is the judge's (a dock the world does not confirm, or any crash before it, fails the chaser);
-    separations and contacts are the truth recorder's. `crashes`: crash records (None: the truth recorder's
-    world's, `World.crashes`)."""
-    outcomes = {c.chaser_id: c for c in summary.chasers} if summary else {}
-    crashed = first_crashes(truth.crashes if crashes is None else crashes)
-    drones = []
-    for drone_id in DRONE_IDS:
-        said = outcomes.get(drone_id)
-        guidance_outcome = said.outcome if said else "unfinished"
-        guidance_reason = said.reason if said else missing_reason
-        dock, crash = judge.docks.get(drone_id), crashed.get(drone_id)
-        outcome, reason = judged_outcome(guidance_outcome, guidance_reason, dock, crash)
-        drones.append(
-            DroneResult(
-                id=drone_id,
-                outcome=outcome,
-                reason=reason,
-                time_to_dock_s=_rounded(said.time_to_dock_s) if said and outcome == "docked" else None,
-                min_sep_m=_rounded(truth.min_pair_m.get(drone_id)),
-                min_panel_m=_rounded(truth.min_panel_m.get(drone_id)),
-                guidance_outcome=guidance_outcome,
-                guidance_reason=guidance_reason,
-                truth=dock,
-                crash=crash.what if crash is not None else "",
-            )
-        )
-    return TestResult(
-        test=scenario.test,
-        layout=scenario.layout,
-        yaw_dps=scenario.yaw_dps,
-        faults=[f.label() for f in scenario.faults],
-        drones=drones,
-        contacts=list(truth.contacts),
-        sim_duration_s=sim_duration_s,
-        wall_s=wall_s,
-        paper_outcome=list(scenario.paper_outcome),
-        error=error,
-        pitch_dps=scenario.pitch_dps,
-        roll_dps=scenario.roll_dps,
-    )
-
-
-def _rounded(value: float | None) -> float | None:
-    return None if value is None or not math.isfinite(value) else round(float(value), 3)

@@ -10,8 +10,10 @@ from typing import TYPE_CHECKING
 
 from sim.campaign.labsetup import LabWorld
 from sim.campaign.live import LiveProgress
-from sim.campaign.runner import CampaignOptions, TestResult, TestRun, run_test
+from sim.campaign.results import TestResult
+from sim.campaign.runner import TestRun, run_test
 from sim.campaign.scenarios import Scenario
+from sim.campaign.service_plan import CampaignOptions
 
 if TYPE_CHECKING:
     from sim.campaign.parallel import MonteCarloEngine

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from sim.campaign.labsetup import LabWorld
 from sim.campaign.report import format_table, monte_carlo_stats, plot_time_to_dock, write_summary
-from sim.campaign.runner import TestResult, input_age_summary
+from sim.campaign.results import TestResult, input_age_summary
 from sim.lab import real_time_at
 
 

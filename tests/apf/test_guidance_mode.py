@@ -29,8 +29,8 @@ from services.common.config import ConfigError, build_parser, load_config
 from services.common.health import Health
 from sim.campaign.labsetup import PAPER_TRACKER_TRACK, TRACKER_TRACK, tracker_settings
 from sim.campaign.montecarlo import LabMocap, run_closed_loop
-from sim.campaign.runner import CampaignOptions, service_env
 from sim.campaign.scenarios import scenario_for
+from sim.campaign.service_plan import CampaignOptions, service_env
 from sim.sample_messages import mockup_observation
 from sim.world import MockupGeometry
 from tests.apf.scene import flown_apf_m, status

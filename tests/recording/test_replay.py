@@ -217,8 +217,9 @@ def test_guidance_rerun_on_a_recorded_campaign_test_takes_the_same_decisions(tmp
     and action, every Go axis equal. Each cycle is computed from the inputs its record lists, at the
     receive times and the clock the APF used, so nothing of the arrival order the recorder happened to
     see, and so nothing of the machine's load, reaches the comparison."""
-    from sim.campaign.runner import CampaignOptions, run_test
+    from sim.campaign.runner import run_test
     from sim.campaign.scenarios import scenario_for
+    from sim.campaign.service_plan import CampaignOptions
 
     # Addresses of its own: the default ones are the end-to-end campaign test's.
     options = CampaignOptions(

@@ -10,8 +10,9 @@ import pytest
 from mcap.reader import make_reader
 
 from sim.campaign.report import format_table, write_summary
-from sim.campaign.runner import CampaignOptions, run_test
+from sim.campaign.runner import run_test
 from sim.campaign.scenarios import scenario_for
+from sim.campaign.service_plan import CampaignOptions
 
 pytestmark = pytest.mark.slow
 

@@ -12,8 +12,8 @@ from services.common.config import ConfigError, env_for, load_config
 from services.desk.settings import config_class
 from services.tello_gateway.config import GatewayConfig
 from sim.campaign.labsetup import PAPER_TRACKER_TRACK, LabWorld
-from sim.campaign.runner import CampaignOptions, service_env, service_plan
 from sim.campaign.scenarios import DRONE_IDS
+from sim.campaign.service_plan import CampaignOptions, service_env, service_plan
 
 
 def _configs(options: CampaignOptions, test_dir: Path) -> dict[str, object]:

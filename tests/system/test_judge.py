@@ -14,7 +14,7 @@ from schemas.mission import ChaserOutcome, Docked, MissionEvent, MissionSummary
 from sim.campaign import runner
 from sim.campaign.judge import DockingJudge
 from sim.campaign.report import format_table, monte_carlo_stats, write_summary
-from sim.campaign.runner import build_result
+from sim.campaign.results import build_result
 from sim.campaign.scenarios import scenario_for
 from sim.campaign.truth import TruthRecorder
 from sim.collision import Crash as WorldCrash

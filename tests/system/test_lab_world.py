@@ -7,7 +7,7 @@ import pytest
 
 from sim.campaign.labsetup import LabWorld, build_world, parse_target_at
 from sim.campaign.report import comparison, format_table
-from sim.campaign.runner import DroneResult, TestResult
+from sim.campaign.results import DroneResult, TestResult
 from sim.campaign.scenarios import TABLE_2, scenario_for
 from sim.natnet.frames import TARGET_NAME, snapshot
 from sim.world import MockupGeometry

@@ -13,8 +13,9 @@ from mcap.reader import make_reader
 
 from services.apf.mission import MissionSettings
 from sim.campaign.chaos import Chaos, Kill
-from sim.campaign.runner import CampaignOptions, run_test
+from sim.campaign.runner import run_test
 from sim.campaign.scenarios import scenario_for
+from sim.campaign.service_plan import CampaignOptions
 
 pytestmark = pytest.mark.slow
 

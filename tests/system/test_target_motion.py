@@ -12,7 +12,7 @@ import pytest
 from schemas.common import Header
 from schemas.frames import WORLD_TO_APF, quaternion_xyzw
 from schemas.mission import TargetMotion
-from sim.campaign import runner
+from sim.campaign import results
 from sim.campaign.motion import (
     HALF_TURN_Z,
     NO_ESTIMATE,
@@ -137,13 +137,13 @@ def test_the_figure_is_written_with_estimates(tmp_path: Path) -> None:
     assert (tmp_path / "target_motion.png").stat().st_size > 20_000
 
 
-def _result(test: int, *, pitch: float, motion: dict | None) -> runner.TestResult:
-    return runner.TestResult(
+def _result(test: int, *, pitch: float, motion: dict | None) -> results.TestResult:
+    return results.TestResult(
         test=test,
         layout="Scattered",
         yaw_dps=1.0,
         faults=[],
-        drones=[runner.DroneResult(d, "docked") for d in ("d1", "d2", "d3")],
+        drones=[results.DroneResult(d, "docked") for d in ("d1", "d2", "d3")],
         contacts=[],
         sim_duration_s=30.0,
         wall_s=30.0,

@@ -8,8 +8,9 @@ from pathlib import Path
 import pytest
 
 from sim.campaign.labsetup import LabWorld
-from sim.campaign.runner import CampaignOptions, run_test
+from sim.campaign.runner import run_test
 from sim.campaign.scenarios import scenario_for
+from sim.campaign.service_plan import CampaignOptions
 
 pytestmark = pytest.mark.slow
 

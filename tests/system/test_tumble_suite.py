@@ -18,8 +18,8 @@ from sim.campaign.cli import register
 from sim.campaign.labsetup import LabWorld
 from sim.campaign.montecarlo import run_closed_loop
 from sim.campaign.options import selected_scenarios
-from sim.campaign.runner import CampaignOptions, expected_tokens, service_env, service_plan
 from sim.campaign.scenarios import LAYOUTS, TUMBLE, scenario_for
+from sim.campaign.service_plan import CampaignOptions, expected_tokens, service_env, service_plan
 from sim.perception.model import PerceptionModel
 
 
