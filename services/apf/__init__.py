@@ -7,8 +7,8 @@ with the target), `final_approach` (measured moves in to the face), `integrate` 
 (per-chaser state machine), `guard` (the panel guard), `drift` (mocap against the drone), `checkpoint`
 (the mission a restart resumes), `settings` (`GuidanceSettings`, what the core reads) and `guidance` (one
 cycle over the latest inputs), which runs its steps in order: `health`, `target_input`, `docking`,
-`field_step`, `guard_step`, `departures`, over `state`. The service shell is `services.apf.service`
-(`marvin-apf`, `__main__`), its settings `config` (`ApfConfig`), its Figure 9 `plot`.
+`field_step`, `guard_step`, `departures`, over `state`. The service shell is `service` (`marvin-apf`,
+`__main__`), its settings `config` (`ApfConfig`), its Figure 9 `plot`.
 """
 
 from services.apf.field import COINCIDENT_M, Gains, chaser_acceleration, field_acceleration, hill_acceleration
