@@ -1,6 +1,6 @@
-"""A package's `__init__` docstring that maps its modules names every one of them, in backticks, so the
-map stays true when a module is added, moved or split (issue 34: `services/apf`'s map once omitted 7 of
-its 22 modules). Read from the source with `ast`; nothing is imported."""
+"""Every package's `__init__` docstring in services/ and sim/ maps its modules: it names every one of them,
+in backticks, so the map stays true when a module is added, moved or split (issue 34: `services/apf`'s map
+once omitted 7 of its 22 modules). Read from the source with `ast`; nothing is imported."""
 
 from __future__ import annotations
 
@@ -10,8 +10,10 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-MAPPED = ("services", "services/apf", "services/desk", "services/recording", "sim", "sim/campaign")
-"""The packages whose docstring is a map of their modules."""
+MAPPED = sorted(
+    str(p.parent.relative_to(ROOT)) for top in ("services", "sim") for p in (ROOT / top).rglob("__init__.py")
+)
+"""Every package of services/ and sim/: each docstring is a map of its modules."""
 
 
 def children(package: Path) -> list[str]:

@@ -1,6 +1,7 @@
 """MARVIN-Z's bus in ROS 2's standard message types: one converter (`convert`), a bag exporter (`bag`,
 `marvin export ros2bag`) and a live bridge onto rmw_zenoh's key space (`bridge`, `marvin ros2-bridge`),
-whose wire format is `rmw_zenoh`'s. The ROS side's setup is docs/ros2.md.
+whose wire format is `rmw_zenoh`'s; `rihs` computes the RIHS01 type hashes and `typestore` holds the message
+definitions. The ROS side's setup is docs/ros2.md.
 
 Minimum versions on the ROS side: ROS 2 Jazzy with rmw_zenoh_cpp 0.2.4 (the first binary sync carrying
 it is 0.2.5), any Kilted release (0.6.0 on), Rolling from 0.6.0. Those read the positional attachment

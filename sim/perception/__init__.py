@@ -1,4 +1,5 @@
 """The Monte Carlo's camera: a measurement model of the vision pipeline, calibrated on it.
 
-sim/perception/model.py holds the model, tools/calibrate_perception.py fits it.
+`model` holds the model, `geometry` what the lab camera can see of a scene of boxes (ray casting);
+tools/calibrate_perception.py fits the model.
 """

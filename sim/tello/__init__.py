@@ -1,1 +1,2 @@
-"""Simulated Tello drones over the real SDK: the UDP front-end (`simulator`) and its text codec (`sdk`)."""
+"""Simulated Tello drones over the real SDK: the UDP front-end (`simulator`) and its text codec (`sdk`);
+`cli` is `marvin sim tello`."""

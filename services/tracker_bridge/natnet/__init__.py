@@ -1,13 +1,13 @@
 """NatNet (OptiTrack Motive) wire codec: one message per module, symmetric serialize/deserialize.
 
-wire.py        bounds-checked Reader / Writer, NatNetDecodeError, Version
-packet.py      message ids and the 4-byte header
-commands.py    CONNECT, KEEPALIVE, REQUEST_MODELDEF, REQUEST / RESPONSE strings
-server_info.py NAT_SERVERINFO
-model_def.py   NAT_MODELDEF (data descriptions)
-bodies.py      rigid bodies, skeletons, assets, markers (parts of a frame)
-frame.py       NAT_FRAMEOFDATA for the 3.0, 3.1, 4.0 and 4.1 layouts
-codec.py       decode(datagram, version) / encode(...) by message id
+`wire`        bounds-checked Reader / Writer, NatNetDecodeError, Version
+`packet`      message ids and the 4-byte header
+`commands`    CONNECT, KEEPALIVE, REQUEST_MODELDEF, REQUEST / RESPONSE strings
+`server_info` NAT_SERVERINFO
+`model_def`   NAT_MODELDEF (data descriptions)
+`bodies`      rigid bodies, skeletons, assets, markers (parts of a frame)
+`frame`       NAT_FRAMEOFDATA for the 3.0, 3.1, 4.0 and 4.1 layouts
+`codec`       decode(datagram, version) / encode(...) by message id
 """
 
 from services.tracker_bridge.natnet.bodies import RigidBody
