@@ -29,9 +29,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from schemas.common import Header
 from schemas.vision import Detection, TargetObservation, TargetPoint
 from services.apf import field
+from services.apf.centroid import estimate_body
 from services.apf.field import Gains, chaser_acceleration, field_acceleration
 from services.apf.guidance import Guidance, compute_commands
-from services.apf.model import build_target_model, estimate_body
+from services.apf.model import build_target_model
 from services.apf.settings import GuidanceSettings
 
 GAINS = Gains()
@@ -165,7 +166,7 @@ def cycle_case(chasers: int, detections: int, rng: np.random.Generator, quick: b
 
 def guidance_cycle_case(quick: bool) -> None:
     """The core's full cycle (state machine, docking checker, events, record) for the lab's 3 chasers."""
-    from sim.scene import chaser_states, mockup_observation, status
+    from sim.sample_messages import chaser_states, mockup_observation, status
 
     guidance = Guidance(SETTINGS, itertools.count(1))
     guidance.start("bench", ["d1", "d2", "d3"], 0.0)
