@@ -97,6 +97,10 @@ def malformed_payloads(key: str, count: int = POOL_SIZE, seed: int = 0) -> list[
     return list(found)
 
 
+DRAIN_S = 3.0
+"""How long the fuzzer keeps its session open after its last put, for its transmit queue to empty."""
+
+
 def fuzz(session: Any, keys: Sequence[str], puts_per_key: int, seed: int = 0) -> int:
     """Put `puts_per_key` malformed payloads on each key, round robin; returns how many were put."""
     import zenoh
@@ -109,6 +113,9 @@ def fuzz(session: Any, keys: Sequence[str], puts_per_key: int, seed: int = 0) ->
             pool = pools[key]
             publisher.put(pool[index % len(pool)])
             sent += 1
+    # Closing a session drops what its transmit queue still holds, so the last few thousand puts of a flood
+    # would never leave: give the queue time to drain first (BLOCK keeps it bounded, so it drains quickly).
+    time.sleep(DRAIN_S)
     for publisher in publishers.values():
         publisher.undeclare()
     return sent
