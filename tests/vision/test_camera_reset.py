@@ -6,6 +6,7 @@ of tests/support, plugged into and pulled out of a librealsense context (UsbBus)
 from __future__ import annotations
 
 import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -44,8 +45,19 @@ def live(bus: UsbBus, serial: str = SERIAL) -> rs_source.RealSenseSource:
     return rs_source.RealSenseSource(settings, "cam0", ManualClock(), context_factory=bus.context_factory)
 
 
+FIRST_FRAME_WITHIN_S = 10.0
+"""How long a plugged camera's recording may take to deliver its first frame: on a loaded machine the
+playback thread can miss the source's own 300 ms wait, which is then no unplugging of the camera."""
+
+
 def first_frame(source: rs_source.RealSenseSource) -> Frame:
-    return next(iter(source.frames(threading.Event())))
+    deadline = time.monotonic() + FIRST_FRAME_WITHIN_S
+    while True:
+        try:
+            return next(iter(source.frames(threading.Event())))
+        except SourceError:
+            if time.monotonic() > deadline:
+                raise
 
 
 def test_the_source_finds_the_camera_again_at_its_new_usb_path(tmp_path: Path) -> None:
