@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from schemas.mission import ChaserGuidance, Event, MissionSummary
+from schemas.mission import ChaserGuidance, Docked, Event, MissionSummary
 from schemas.tello import Action, CommandReply, DroneStatus, Go, Land, Stop, Takeoff
 from schemas.tracker import ChaserStates
 from schemas.vision import TargetObservation
@@ -109,6 +109,7 @@ class Guidance:
         self._last_sent_s: dict[str, float] = {}
         """Per chaser, when guidance last sent it a command (the Tello's auto-land counts from the last one)."""
         self._keepalives = 0
+        self._halted_at_dock = 0
 
     # ---- read by the service, its health report and tests ------------------------------------
 
@@ -197,6 +198,11 @@ class Guidance:
     def keepalives(self) -> int:
         """`stop`s sent to chasers guidance held for HELD_KEEPALIVE_S, over the service's life."""
         return self._keepalives
+
+    @property
+    def halted_at_dock(self) -> int:
+        """`stop`s sent to chasers that docked mid-move, over the service's life."""
+        return self._halted_at_dock
 
     @property
     def last_issued_id(self) -> int:
@@ -388,7 +394,10 @@ class Guidance:
                     (float(positions[k, 0]), float(positions[k, 1]), float(positions[k, 2]))
                 )
                 out.events += check_orbit_exit(mission.chasers[cid], positions[k], now_s, s)
-        out.events += dock(mission, model, snapshot, self._inputs.flying, now_s, s)
+        docking_events = dock(mission, model, snapshot, self._inputs.flying, now_s, s)
+        out.events += docking_events
+        if self.settings.guard.enabled:
+            self._halt_docked(docking_events, now_s, out)
         # After the docking checker, which resets the dt of a chaser it takes out of an inspection orbit.
         dt = np.array([mission.chasers[cid].dt_s for cid in ids])
         yaw = np.array([self._inputs.heading(cid) for cid in ids])
@@ -515,6 +524,18 @@ class Guidance:
             dt_s=progress.dt_s,
             command=None if go is None else (go.x_cm, go.y_cm, go.z_cm, go.speed_cmps),
         )
+
+    def _halt_docked(self, events: list[Event], now_s: float, out: CycleOutput) -> None:
+        """A chaser that docks mid-move is told `stop` (the guard's, off in paper mode): the move that brought
+        it within range goes on towards the face, and a slow final leg (a 0.34 m Go at 15 cm/s is 2 s of
+        flight) plus its overshoot carries it into the body after the dock. It departs once stopped."""
+        for event in events:
+            if not isinstance(event, Docked):
+                continue
+            progress = self._mission.chasers[event.chaser_id]
+            if progress.pending_id is not None and not progress.landing_sent:
+                self._halted_at_dock += 1
+                out.commands.append(self._send(progress, Stop(), now_s))
 
     def _depart(self, model: TargetModel | None, now_s: float, out: CycleOutput) -> None:
         """Land each docked chaser: straight down where that column is clear (departures.landing_move),

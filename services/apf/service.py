@@ -427,6 +427,7 @@ class ApfService:
                 late = self.guidance.late_observations
                 chaser_points = self.guidance.chaser_points
                 timeouts_flown, keepalives = self.guidance.timeouts_flown, self.guidance.keepalives
+                halted_at_dock = self.guidance.halted_at_dock
                 mission_id = self.guidance.mission_id
                 motion = self.guidance.motion
             self._publish(out, mission_id, ages)
@@ -440,6 +441,7 @@ class ApfService:
         self.ctx.health.gauge("chaser_points", float(chaser_points))
         self.ctx.health.gauge("timeouts_flown", float(timeouts_flown))
         self.ctx.health.gauge("keepalives", float(keepalives))
+        self.ctx.health.gauge("halted_at_dock", float(halted_at_dock))
 
 
 def _points(array: object) -> list[tuple[float, float, float]]:

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from schemas.mission import Docked, Failed, Frozen, Hold, InspectionOrbit, MissionSummary, PhaseChanged
-from schemas.tello import CommandReply, Go, Land, Takeoff
+from schemas.tello import CommandReply, Go, Land, Stop, Takeoff
 from schemas.vision import TargetObservation
 from services.apf.drift import DriftSettings
 from services.apf.guidance import CycleOutput, Guidance
@@ -119,6 +119,39 @@ def test_docking_freezes_the_others_then_lands_the_docked_chaser() -> None:
     out = script.step()
     assert set(goes(out)) == {"d2", "d3"}
     assert script.guidance.occupied == {}, "lab mode: the port is free once the docked drone has left"
+
+
+def _dock_mid_move(**kw) -> tuple[Script, CycleOutput]:
+    """d1 sent a move on its way in and never answered (still flying it) docks: the cycle it docks in."""
+    script = Script({"d1": (1.5, 0.0, -0.2)}, **kw)
+    assert "d1" in goes(script.step(reply=False))
+    script.positions["d1"] = PORT + np.array((0.3, 0.0, 0.0))
+    script.step(2, reply=False)
+    assert script.phase("d1") == "docked"
+    docked = [o for o in script.outputs if any(isinstance(e, Docked) for e in o.events)]
+    assert len(docked) == 1
+    return script, docked[0]
+
+
+def test_a_chaser_that_docks_mid_move_is_stopped_then_departs() -> None:
+    script, docked = _dock_mid_move()
+    assert [type(c.action) for c in docked.commands if c.drone_id == "d1"] == [Stop]
+    assert script.guidance.halted_at_dock == 1
+    script.reply(docked)  # the stop answered: d1 is idle, and departs
+    assert any(c.drone_id == "d1" for c in script.step().commands)
+
+
+def test_a_chaser_docking_while_idle_gets_no_stop() -> None:
+    script = Script({"d1": tuple(PORT + np.array((0.3, 0.0, 0.0)))})
+    script.step(2)
+    assert script.phase("d1") == "docked"
+    assert not any(isinstance(c.action, Stop) for c in script.all_commands)
+
+
+def test_paper_guidance_does_not_stop_a_chaser_that_docks_mid_move() -> None:
+    script, docked = _dock_mid_move(guidance="paper")
+    assert [type(c.action) for c in docked.commands if c.drone_id == "d1"] == [Land]  # the paper's landing
+    assert script.guidance.halted_at_dock == 0
 
 
 def test_newer_preset_needs_ten_cycles_within_0_3_m() -> None:
