@@ -26,10 +26,17 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "settings": ("services.desk.settings", "list a service's settings (default, env name), or count them"),
     "record": ("services.recording.record", "record every bus message (and the Foxglove 3-D scene) to MCAP"),
     "replay": ("services.recording.replay", "put an MCAP recording back onto a bus, on the bus clock"),
+    "capture": ("services.vision.lab_tools", "record colour, depth and the target's pose at each frame, for labelling"),
+    "label": ("services.vision.lab_tools", "YOLO labels for captured frames from the measured mock-up and the depth"),
     "view": ("services.recording.view", "serve the lab's Foxglove 3-D scene live over Foxglove's WebSocket protocol"),
 }
 # Modules that serve several subcommands name their registration function per subcommand.
-REGISTER_FUNCTIONS: dict[str, str] = {"mission": "register_mission", "router": "register_router"}
+REGISTER_FUNCTIONS: dict[str, str] = {
+    "mission": "register_mission",
+    "router": "register_router",
+    "capture": "register_capture",
+    "label": "register_label",
+}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
