@@ -28,6 +28,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "replay": ("services.recording.replay", "put an MCAP recording back onto a bus, on the bus clock"),
     "capture": ("services.vision.lab_tools", "record colour, depth and the target's pose at each frame, for labelling"),
     "label": ("services.vision.lab_tools", "YOLO labels for captured frames from the measured mock-up and the depth"),
+    "detector": ("tools.detector_cli", "score the detector on a labelled set (from a checkout: tools/)"),
     "view": ("services.recording.view", "serve the lab's Foxglove 3-D scene live over Foxglove's WebSocket protocol"),
 }
 # Modules that serve several subcommands name their registration function per subcommand.

@@ -142,15 +142,20 @@ def average_precision(
     return average_precision_of(match_class(detections, truths, class_index, iou))
 
 
-def bootstrap_means(matches: list[ClassMatches], rounds: int, seed: int = 0) -> np.ndarray:
-    """(rounds,) mAP over `matches`' classes on resamples of the images (drawn with replacement, as many as
-    there are): how much the figure owes to which images the set happened to hold. The resamples depend only on
-    `seed` and the image count, so two models' rounds on the same images pair up: their difference, round by
-    round, is the paired spread of the difference."""
+def bootstrap_aps(matches: list[ClassMatches], rounds: int, seed: int = 0) -> np.ndarray:
+    """(rounds, classes) AP of each of `matches`' classes on resamples of the images (drawn with replacement, as
+    many as there are): how much each figure owes to which images the set happened to hold. The resamples
+    depend only on `seed` and the image count, so two models' rounds on the same images pair up."""
     count = len(matches[0].truths_per_image)
     rng = np.random.default_rng(seed)
-    out = np.empty(rounds)
+    out = np.empty((rounds, len(matches)))
     for r in range(rounds):
         weights = np.bincount(rng.integers(0, count, count), minlength=count).astype(np.float64)
-        out[r] = np.nanmean([average_precision_of(m, weights) for m in matches])
+        out[r] = [average_precision_of(m, weights) for m in matches]
     return out
+
+
+def bootstrap_means(matches: list[ClassMatches], rounds: int, seed: int = 0) -> np.ndarray:
+    """(rounds,) mAP over `matches`' classes on `bootstrap_aps`' resamples: two models' rounds on the same
+    images pair up, so their difference, round by round, is the paired spread of the difference."""
+    return np.nanmean(bootstrap_aps(matches, rounds, seed), axis=1)

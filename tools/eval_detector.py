@@ -8,6 +8,8 @@ Each mAP comes with its 95 % interval over bootstrap resamples of the images (`-
 figure is which 600 scenes the set holds. `--baseline` scores a second model on the same images and prints the
 difference with a paired interval, the one to read before calling a new model better or level.
 
+`marvin detector eval --data DIR` scores the same way on a rendered split or on a lab's labelled capture.
+
 Held-out: tools/gen_dataset.py --split heldout (own seeds, other geometry ranges). Campaign: the lab's
 mock-up (sim.world defaults) through sim.camera's LabCameraRig at 1-4 m around the recommended pose with
 the target at 24 yaw angles: renders the training set never contained.
@@ -24,12 +26,15 @@ from pathlib import Path
 import numpy as np
 
 from schemas.vision import PART_CLASSES
+from services.vision.capture import CaptureDir
+from services.vision.labelled import read_yolo
 from sim.camera.geometry import D435I_COLOR_848X480, RECOMMENDED_CAMERA_POSITION_M, CameraPose
 from sim.camera.rig import LabCameraRig
 from sim.world import Target
 from tools.detect_utils import (
     ClassMatches,
     average_precision_of,
+    bootstrap_aps,
     bootstrap_means,
     box_iou,
     decode,
@@ -103,6 +108,28 @@ def rendered_set(data_dir: Path, split: str = "heldout", count: int = 0) -> tupl
     return images, [labels[labels[:, 0] == i, 1:] for i in range(len(images))]
 
 
+def capture_set(
+    capture_dir: Path, input_hw: tuple[int, int], labels: str = "labels"
+) -> tuple[np.ndarray, list[np.ndarray]]:
+    """A folder `marvin capture` wrote and `marvin label` labelled: every frame with a label file in
+    `capture_dir/labels` (flagged frames have none), letterboxed, and its truth rows in input pixels."""
+    capture = CaptureDir(capture_dir)
+    intrinsics = capture.read_calibration().intrinsics
+    images, truths = [], []
+    for index in capture.indices():
+        path = capture.root / labels / f"{index:06d}.txt"
+        if not path.exists():
+            continue
+        canvas, scale, (px, py) = letterbox(capture.read_frame(index).color_bgr, input_hw)
+        rows = read_yolo(path, intrinsics.width, intrinsics.height)
+        rows[:, 1:] = rows[:, 1:] * scale + (px, py, px, py)
+        images.append(canvas)
+        truths.append(rows)
+    if not images:
+        raise ValueError(f"Expected labelled frames in {capture_dir / labels}, got none: run `marvin label` first")
+    return np.stack(images), truths
+
+
 def campaign_set(input_hw: tuple[int, int]) -> tuple[np.ndarray, list[np.ndarray]]:
     """The lab mock-up at the campaign camera's direction, 1-4 m away, 24 yaw angles each."""
     images, truths = [], []
@@ -135,17 +162,24 @@ def report(
     aps = {}
     matches: list[ClassMatches] = []
     paired: list[ClassMatches] = []
+    counts = {}
     for c, cls in enumerate(PART_CLASSES):
-        n = int(sum((t[:, 0] == c).sum() for t in truths))
-        if n:
+        counts[cls] = int(sum((t[:, 0] == c).sum() for t in truths))
+        if counts[cls]:
             matches.append(match_class(detections, truths, c))
             aps[cls] = average_precision_of(matches[-1])
             if baseline is not None:
                 paired.append(match_class(baseline, truths, c))
-        print(f"  {name:9s} {cls:12s} AP@0.5 {aps.get(cls, float('nan')):.3f}  ({n} boxes)")
+    per_class = bootstrap_aps(matches, rounds) if rounds and matches else None
+    for cls, n in counts.items():
+        line = f"  {name:9s} {cls:12s} AP@0.5 {aps.get(cls, float('nan')):.3f}  ({n} boxes)"
+        if per_class is not None and cls in aps:
+            low, high = np.nanpercentile(per_class[:, list(aps).index(cls)], [2.5, 97.5])
+            line += f"  95 % {low:.3f}-{high:.3f}"
+        print(line)
     mean = float(np.mean(list(aps.values())))
     spread = ""
-    resampled = bootstrap_means(matches, rounds) if rounds and matches else None
+    resampled = np.nanmean(per_class, axis=1) if per_class is not None else None
     if resampled is not None:
         low, high = np.percentile(resampled, [2.5, 97.5])
         spread = f" (95 % over {rounds} image resamples: {low:.3f}-{high:.3f})"

@@ -39,13 +39,15 @@ class LabelSummary:
     correction_px: tuple[float, float] | None
 
 
+def yolo_line(class_index: int, box_px: tuple[float, float, float, float], width: int, height: int) -> str:
+    """One YOLO label line of a pixel box (x1, y1, x2, y2) in a frame `width` x `height`."""
+    x1, y1, x2, y2 = box_px
+    cx, cy, w, h = (x1 + x2) / 2 / width, (y1 + y2) / 2 / height, (x2 - x1) / width, (y2 - y1) / height
+    return f"{class_index} {cx:.6f} {cy:.6f} {w:.6f} {h:.6f}"
+
+
 def yolo_lines(labels: FrameLabels, width: int, height: int) -> list[str]:
-    lines = []
-    for label in labels.labels:
-        x1, y1, x2, y2 = label.box_px
-        cx, cy, w, h = (x1 + x2) / 2 / width, (y1 + y2) / 2 / height, (x2 - x1) / width, (y2 - y1) / height
-        lines.append(f"{label.class_index} {cx:.6f} {cy:.6f} {w:.6f} {h:.6f}")
-    return lines
+    return [yolo_line(label.class_index, label.box_px, width, height) for label in labels.labels]
 
 
 def read_yolo(path: Path, width: int, height: int) -> np.ndarray:
