@@ -57,3 +57,15 @@ def attitudes(count: int) -> list[Target]:
     return [
         Target(yaw_rad=2 * np.pi * k / count, pitch_rad=0.3 * np.sin(1.7 * k), roll_rad=0.25 * k) for k in range(count)
     ]
+
+
+class ShotPoses:
+    """The simulated target's true pose at each frame, as the mocap would give it."""
+
+    name = "mocap"
+
+    def __init__(self, shots: list[Shot]) -> None:
+        self._by_seq = {shot.frame.seq: shot.target_to_apf for shot in shots}
+
+    def pose_at(self, frame: Frame) -> np.ndarray | None:
+        return self._by_seq.get(frame.seq)

@@ -13,23 +13,10 @@ import pytest
 from schemas.common import Header
 from schemas.tracker import ChaserStates, RigidBodyState
 from services.vision.capture import CaptureDir, CaptureError, FixedPlacement, LatestTargetPose, record
-from services.vision.frames import Frame
 from services.vision.labelled import label_capture, read_yolo
 from services.vision.mockup import PAPER_MOCKUP, load_mockup
-from tests.mockup.scenes import LabScene, Shot, attitudes
+from tests.mockup.scenes import LabScene, Shot, ShotPoses, attitudes
 from tools.detect_utils import box_iou
-
-
-class ShotPoses:
-    """The simulated target's true pose at each frame, as the mocap would give it."""
-
-    name = "mocap"
-
-    def __init__(self, shots: list[Shot]) -> None:
-        self._by_seq = {shot.frame.seq: shot.target_to_apf for shot in shots}
-
-    def pose_at(self, frame: Frame) -> np.ndarray | None:
-        return self._by_seq.get(frame.seq)
 
 
 @pytest.fixture(scope="module")

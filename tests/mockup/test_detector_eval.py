@@ -8,24 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from services.vision.capture import CaptureDir, record
-from services.vision.labelled import label_capture
-from services.vision.mockup import PAPER_MOCKUP, load_mockup
-from tests.mockup.scenes import LabScene, attitudes
-from tests.mockup.test_capture import ShotPoses
+from tests.mockup.conftest import INPUT_HW
 from tools.eval_detector import capture_set, report
-
-INPUT_HW = (256, 448)
-
-
-@pytest.fixture(scope="module")
-def labelled_capture(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    scene = LabScene(camera=0, seed=5)
-    shots = [scene.shot(target) for target in attitudes(8)]
-    out = CaptureDir(tmp_path_factory.mktemp("capture"))
-    record((s.frame for s in shots), ShotPoses(shots), out, scene.camera_to_apf, budget=len(shots))
-    label_capture(out, load_mockup(PAPER_MOCKUP))
-    return out.root
 
 
 def as_detections(truths: list[np.ndarray]) -> list[np.ndarray]:
