@@ -66,6 +66,19 @@ class MockupGeometry:
         return parts
 
 
+SECOND_MOCKUP = MockupGeometry(
+    body_size_m=(0.4, 0.4, 0.55),
+    panel_size_m=(0.25, 0.8, 0.02),
+    panel_gap_m=0.08,
+    antenna_size_m=(0.03, 0.03, 0.2),
+    thruster_size_m=(0.14, 0.14, 0.06),
+)
+"""A mock-up the detector never saw, the stand-in for a lab's own: a taller, narrower body (0.4 x 0.4 x 0.55 m
+against 0.5 x 0.4 x 0.4), longer and narrower wings (0.8 x 0.25 m against 0.6 x 0.3) further out, a thinner and
+longer mast, a flatter and wider nozzle; its look is sim.camera.materials.second_mockup_materials'. Built of
+boxes like the lab's, as the renderer draws only boxes. services/vision/mockups/second.toml is its file."""
+
+
 @dataclass
 class Target:
     """The mock-up on its motion platform, which turns it about its centroid at `position_m`.

@@ -1,7 +1,7 @@
 """A capture of the simulated lab, as `marvin capture` writes one, with the renderer's exact boxes beside it.
 
-    python -m tools.sim_capture --out /tmp/cap1 --camera 1 --frames 40 --seed 11
-    marvin label /tmp/cap1
+    python -m tools.sim_capture --out /tmp/cap1 --camera 1 --frames 40 --seed 11 [--mockup second]
+    marvin label /tmp/cap1 [--mockup services/vision/mockups/second.toml]
     python -m tools.sim_capture --score /tmp/cap1        # auto-labels against the renderer's boxes
     marvin detector eval --data /tmp/cap1                # the detector on the auto-labels
     marvin detector eval --data /tmp/cap1 --labels truth # ... on the renderer's boxes
@@ -28,9 +28,10 @@ from services.vision.capture import CaptureDir, record
 from services.vision.frames import Frame
 from services.vision.labelled import read_yolo, yolo_line
 from sim.camera.geometry import CAMERA_INTRINSICS, calibrated_pose, ring_poses
+from sim.camera.materials import lab_materials, second_mockup_materials
 from sim.camera.optics import lab_camera_realism
 from sim.camera.rig import LabCameraRig
-from sim.world import Target
+from sim.world import SECOND_MOCKUP, MockupGeometry, Target
 from tools.detect_utils import box_iou
 from tools.gen_dataset import MIN_VISIBLE_PX
 
@@ -52,10 +53,15 @@ def target_to_apf(target: Target) -> np.ndarray:
     return matrix
 
 
-def capture(out: Path, camera: int, frames: int, seed: int) -> None:
+MOCKUPS = {"paper": (MockupGeometry(), lab_materials), "second": (SECOND_MOCKUP, second_mockup_materials)}
+"""The simulated lab's mock-ups: geometry and looks (marvin label's files: services/vision/mockups/)."""
+
+
+def capture(out: Path, camera: int, frames: int, seed: int, mockup: str = "paper") -> None:
     true_pose = ring_poses(3)[camera]
     calibrated = calibrated_pose(true_pose, np.random.default_rng([seed, 0xCA1B]))
-    rig = LabCameraRig(CAMERA_INTRINSICS, true_pose, seed=seed, realism=lab_camera_realism())
+    geometry, looks = MOCKUPS[mockup]
+    rig = LabCameraRig(CAMERA_INTRINSICS, true_pose, seed=seed, realism=lab_camera_realism(), materials=looks(seed))
     rng = np.random.default_rng([seed, 0x5CA9])
     poses = TruePoses()
     truth_dir = out / "truth"
@@ -67,6 +73,7 @@ def capture(out: Path, camera: int, frames: int, seed: int) -> None:
         for seq in range(done, frames):
             limit = np.radians(35)
             target = Target(
+                geometry=geometry,
                 yaw_rad=rng.uniform(-np.pi, np.pi),
                 pitch_rad=rng.uniform(-limit, limit),
                 roll_rad=rng.uniform(-limit, limit),
@@ -132,11 +139,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--camera", type=int, default=0, choices=(0, 1, 2))
     parser.add_argument("--frames", type=int, default=40)
     parser.add_argument("--seed", type=int, default=11)
+    parser.add_argument("--mockup", choices=sorted(MOCKUPS), default="paper", help="which mock-up stands there")
     args = parser.parse_args(argv)
     if args.out is None and args.score is None:
         parser.error("Expected --out or --score")
     if args.out is not None:
-        capture(args.out, args.camera, args.frames, args.seed)
+        capture(args.out, args.camera, args.frames, args.seed, args.mockup)
     if args.score is not None:
         score(args.score)
     return 0

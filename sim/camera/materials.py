@@ -95,6 +95,20 @@ def lab_floor(rng: np.random.Generator) -> Material:
     return Material("floor", np.clip(tex, 0, 1), 0.5 / size, specular=0.05, shininess=5.0, hole_prob=0.01)
 
 
+def second_mockup_materials(seed: int = 0) -> dict[str, Material]:
+    """The second mock-up's (sim.world.SECOND_MOCKUP): silver foil, near-black cells half the size on a dark grid,
+    a red mast, a white nozzle; the same floor and drones as the lab's."""
+    rng = np.random.default_rng([seed, 2])
+    lab = lab_materials(seed)
+    return {
+        **lab,
+        "body": foil(rng, (0.78, 0.78, 0.8), crinkle_m=0.02),
+        "solar_panel": solar_cells(rng, (0.12, 0.1, 0.1), grid_bgr=(0.35, 0.35, 0.38), cell_m=0.05),
+        "antenna": painted(rng, (0.15, 0.15, 0.75)),
+        "thruster": painted(rng, (0.85, 0.85, 0.85), specular=0.3),
+    }
+
+
 def lab_materials(seed: int = 0) -> dict[str, Material]:
     """The lab mock-up's materials by part class: gold foil body, blue cells, white antenna, dark thruster."""
     rng = np.random.default_rng(seed)

@@ -14,7 +14,7 @@ import numpy as np
 from schemas.vision import CameraIntrinsics
 from sim.camera.depth_model import DepthModel, DepthModelConfig, lab_depth_config
 from sim.camera.geometry import CameraPose, box_corners, project
-from sim.camera.materials import lab_materials
+from sim.camera.materials import Material, lab_materials
 from sim.camera.optics import CameraRealism, apply_glare
 from sim.camera.render import NEAR_M, GroundTruthBox, Light, Renderer, drone_box, floor_box, target_boxes
 from sim.world import Target
@@ -64,14 +64,16 @@ class LabCameraRig:
         depth_config: DepthModelConfig | None = None,
         seed: int = 0,
         realism: CameraRealism | None = None,
+        materials: dict[str, Material] | None = None,
     ) -> None:
         """`realism`: the lab camera's optics (sim.camera.optics.lab_camera_realism); None renders the ideal world.
-        `depth_config`: the depth model's; None: the lab's (`lab_depth_config`) with `realism`, else the ideal's."""
+        `depth_config`: the depth model's; None: the lab's (`lab_depth_config`) with `realism`, else the ideal's.
+        `materials`: the parts' looks by class (sim.camera.materials); None: the lab mock-up's."""
         if intrinsics.model != "none" and any(intrinsics.coeffs):
             raise ValueError(
                 f"Expected undistorted intrinsics for rendering, got {intrinsics.model} {intrinsics.coeffs}"
             )
-        self.materials = lab_materials(seed)
+        self.materials = materials or lab_materials(seed)
         self.lighting = lighting or LightingDrift()
         statics = [] if floor_depth_m is None else [floor_box(floor_depth_m, self.materials["floor"])]
         self.renderer = Renderer(intrinsics, pose, statics, background_bgr8, self.lighting.base)

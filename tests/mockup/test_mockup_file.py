@@ -8,12 +8,17 @@ import numpy as np
 import pytest
 
 from services.vision.mockup import PAPER_MOCKUP, MockupPart, load_mockup
-from sim.world import MockupGeometry
+from sim.world import SECOND_MOCKUP, MockupGeometry
 
 
-def test_the_shipped_mockup_is_the_simulated_worlds() -> None:
-    shipped = load_mockup(PAPER_MOCKUP)
-    world = MockupGeometry().parts()
+@pytest.mark.parametrize(
+    ("path", "geometry"),
+    [(PAPER_MOCKUP, MockupGeometry()), (PAPER_MOCKUP.with_name("second.toml"), SECOND_MOCKUP)],
+    ids=["paper", "second"],
+)
+def test_the_shipped_mockup_is_the_simulated_worlds(path: Path, geometry: MockupGeometry) -> None:
+    shipped = load_mockup(path)
+    world = geometry.parts()
     assert len(shipped.parts) == len(world)
     for mine, theirs in zip(shipped.parts, world, strict=True):
         assert mine.part == theirs.part
