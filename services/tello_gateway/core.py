@@ -193,7 +193,10 @@ class GatewayCore:
         if not link.flying or link.forced_reason or link.estopped:
             return []
         busy = link.pending is not None or (link.in_flight is not None and link.in_flight.command_id is not None)
-        quiet_s = now_s - max(self.last_guidance_s[drone_id], link.idle_since_s)
+        # Silence counts from this gateway's own start at the earliest: a gateway restarted under flying drones
+        # learns they fly from their state and has heard no guidance yet, which is no silence of guidance's.
+        started_s = self._started_s if self._started_s is not None else now_s
+        quiet_s = now_s - max(self.last_guidance_s[drone_id], link.idle_since_s, started_s)
         if busy:
             return []
         land_after = self.safety.command_timeout_s

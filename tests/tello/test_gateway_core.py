@@ -247,6 +247,22 @@ def test_a_restarted_gateway_says_nothing_of_a_drone_before_hearing_from_it() ->
     assert not silent.status_known("d1", 102.9) and silent.status_known("d1", 103.0)
 
 
+def test_a_gateway_restarted_under_flying_drones_counts_guidance_silence_from_its_own_start() -> None:
+    """The default watchdog: a gateway restarted mid-mission (its container killed and started again) hovers a
+    flying drone it has no command for yet, and lands it only after command_timeout_s of its own uptime, not
+    at once for a silence that began before it was started."""
+    core = GatewayCore({"d1": IP}, LinkSettings(link_timeout_s=3.0))
+    assert sends(core.tick(100.0)) == ["command"]
+    core.on_reply("d1", IP, b"ok", 100.05)
+    core.guidance_liveliness("apf/0", True, 100.05)  # the running APF's token, seen at once
+    assert sends(stream(core, 100.1, 102.5, h=80)) == ["stop"]  # hovering after watchdog_s
+    core.on_reply("d1", IP, b"ok", 102.5)
+    assert "land" not in sends(stream(core, 102.6, 111.9, h=80))
+    assert core.counters["watchdog_stops"] == 1 and core.counters["watchdog_landings"] == 0
+    assert "land" in sends(stream(core, 111.9, 112.2, h=80))
+    assert core.links["d1"].forced_reason.startswith("no command from guidance for 12.0 s")
+
+
 def test_estop_bypasses_everything_and_drops_the_queue() -> None:
     core = ready_core()
     core.submit(cmd(1, Takeoff()), 0.0)
