@@ -1,0 +1,227 @@
+"""The lab's boards in containers: deploy/compose/router.yaml, vision.yaml, tracker.yaml, apf.yaml and
+gateway.yaml, each its own compose project on its own Docker network as if on its own board, on the plain
+profile (INSECURE_BUS_REASON), fly campaign test 1 at real time through the router board. The simulated lab
+(compose.yaml's sim-lab, a project of its own) stands in for the hardware where the files expect it: the
+Tellos and Motive on the host's network, which the gateway and tracker boards share, as in the lab. The
+bridged boards (vision, apf) reach the router board's published port at the host's address on docker0, as
+a board reaches the router board's address on the lab LAN.
+
+Mid-mission, as the process drills (tests/system/test_reliability.py) do with kill -9 and a supervisor,
+each over before the next: the apf container's process killed -9 from the host (a crash: Docker's restart
+policy, `unless-stopped` in base.yaml, is the supervisor that starts it again), which resumes the mission
+from its checkpoint on the `state` volume; the gateway container's process killed the same way; the router
+board stopped (`docker compose stop router`) and started 3 s later. Not `docker compose kill`: Docker
+takes a container it was told to kill as stopped by hand and never restarts it. Not `docker compose
+restart apf` either: it stops the service with SIGTERM, and a stop on a signal aborts the mission and lands
+every chaser by design (services/apf/service.py), so no mission is left to hold through."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import signal
+import subprocess
+import time
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+from tests.deploy.compose import BOARD_DIR, DEV_STACK, ROOT, load_compose
+from tests.docker import engine as docker
+from tests.docker.conftest import FIGURES
+from tests.docker.test_single_host import _files, _inspect
+from tests.waiting import wait_until
+
+pytestmark = pytest.mark.docker
+
+BOARDS = {"router": "router", "vision": "vision", "tracker": "tracker-bridge", "apf": "apf", "gateway": "tello-gateway"}
+"""Board file (deploy/compose/<board>.yaml) -> the one service it runs."""
+BRIDGED = ("vision", "apf")
+"""The boards whose files keep Docker's own network (the others are on the host's, as the files say)."""
+LAB_PROJECT = "marvin-z-board-lab"
+MISSION_TIMEOUT_S = 600.0
+POLL_S = 1.0
+ROUTER_DOWN_S = 3.0
+"""How long the router board stays stopped, as the process drills' supervisor (tests/system/test_reliability)."""
+HEALTHY_AGAIN_S = 60.0
+"""How long a board may take to answer its healthcheck again after the drills."""
+RESTART_TIMEOUT_S = 60.0
+"""How long Docker's restart policy may take to start a crashed container again."""
+
+
+@dataclass(frozen=True)
+class Drill:
+    at_s: float
+    """Seconds after the simulated lab started."""
+    board: str
+    action: str
+
+
+DRILLS = (Drill(10.0, "apf", "crash"), Drill(20.0, "gateway", "crash"), Drill(30.0, "router", "stop"))
+"""Spread over test 1 (about 50 s at real time): a container is back within about 5 s, and a drone hovers
+for 10 s without guidance before its gateway lands it (services/tello_gateway/core.py)."""
+
+
+def _host_address() -> str:
+    """The host's address on Docker's bridge: every board reaches the router board's published port there."""
+    found = re.search(r"inet (\d+\.\d+\.\d+\.\d+)/", docker.run("ip", "-4", "-o", "addr", "show", "docker0").stdout)
+    assert found, "no IPv4 address on docker0"
+    return found.group(1)
+
+
+def _variables(certs: Path) -> dict[str, str]:
+    dev = {s.name: s for s in load_compose(DEV_STACK)}
+    return {
+        "INSECURE_BUS_REASON": "container suite on one host",
+        "MARVIN_ROUTER": "marvin",
+        "MARVIN_CERTS_DIR": str(certs),
+        "MARVIN_CLOCK": "bus",
+        "ROUTER_ENDPOINT": f"tcp/{_host_address()}:7447",
+        "VISION_SOURCE": "synthetic",
+        "CAMERA_EXTRINSICS": dev["vision"].environment["MARVIN_EXTRINSICS_MATRIX"],
+        "MOTIVE_ADDRESS": "127.0.0.1",
+        "MOTIVE_LOCAL_ADDRESS": "127.0.0.1",
+        "MOTIVE_MULTICAST": "false",
+        "TELLO_DRONES": "d1=127.0.0.2,d2=127.0.0.3,d3=127.0.0.4",
+        "TELLO_LISTEN_HOST": "127.0.0.1",
+        # The campaign takes any gateway board's e-stop acknowledgement (--external-services).
+        "GATEWAY_INSTANCE": "gw-a",
+        "SIM_TESTS": "1",
+        "SIM_RATE": "1",
+    }
+
+
+class Boards:
+    def __init__(self, compose: str, variables: dict[str, str], env_file: Path) -> None:
+        self.compose, self.variables, self.env_file = compose, variables, env_file
+
+    def __call__(self, board: str, *args: str, check: bool = True) -> str:
+        if board == "lab":
+            files = ["--project-name", LAB_PROJECT, "--file", str(DEV_STACK), "--profile", "sim"]
+        else:
+            files = ["--project-name", f"marvin-z-board-{board}", "--file", str(BOARD_DIR / f"{board}.yaml")]
+        command = [self.compose, *files, "--env-file", str(self.env_file), *args]
+        done = docker.run(*command, check=False, env={**os.environ, **self.variables}, cwd=ROOT)
+        assert not check or done.returncode == 0, f"{board}: compose {args} failed:\n{done.stdout}{done.stderr}"
+        return done.stdout
+
+    def container(self, board: str) -> str:
+        project = LAB_PROJECT if board == "lab" else f"marvin-z-board-{board}"
+        service = "sim-lab" if board == "lab" else BOARDS[board]
+        found = docker.run("docker", "ps", "-aq", "--filter", f"label=com.docker.compose.project={project}",
+                           "--filter", f"label=com.docker.compose.service={service}").stdout.split()  # fmt: skip
+        assert len(found) == 1, f"{board}: containers {found}"
+        return found[0]
+
+    def down(self) -> None:
+        for board in ["lab", *BOARDS]:
+            self(board, "down", "--volumes", "--remove-orphans", check=False)
+
+
+@pytest.fixture
+def boards(compose: str, images: dict[str, str], tmp_path: Path) -> Iterator[Boards]:
+    if os.geteuid() != 0:
+        pytest.skip("the crash drills kill -9 a container's process from the host, which needs root")
+    certs = tmp_path / "certs"
+    certs.mkdir()
+    variables = _variables(certs)
+    env_file = tmp_path / "boards.env"
+    env_file.write_text("".join(f"{name}={value}\n" for name, value in variables.items()))
+    stacks = Boards(compose, variables, env_file)
+    stacks.down()
+    try:
+        yield stacks
+    finally:
+        logs = [stacks(board, "logs", "--no-color", "--tail", "150", check=False) for board in ["lab", *BOARDS]]
+        (ROOT / "build").mkdir(exist_ok=True)
+        (ROOT / "build" / "docker-boards.log").write_text("\n".join(logs))
+        stacks.down()
+
+
+def _drill(boards: Boards, drill: Drill) -> None:
+    service = BOARDS[drill.board]
+    if drill.action == "crash":
+        container = boards.container(drill.board)
+        restarts = _inspect(container)["RestartCount"]
+        os.kill(_inspect(container)["State"]["Pid"], signal.SIGKILL)
+        deadline = time.monotonic() + RESTART_TIMEOUT_S
+        while (state := _inspect(container))["RestartCount"] == restarts or not state["State"]["Running"]:
+            assert time.monotonic() < deadline, f"Docker did not restart the crashed {drill.board} container"
+            time.sleep(0.2)
+    else:
+        boards(drill.board, "stop", service)
+        time.sleep(ROUTER_DOWN_S)
+        boards(drill.board, "start", service)
+
+
+def _health(container: str, command: list[str]) -> subprocess.CompletedProcess:
+    """The container's healthcheck run in it until it passes, for HEALTHY_AGAIN_S at most: its last answer."""
+    answers = [docker.run("docker", "exec", container, *command, check=False)]
+    wait_until(
+        lambda: (
+            answers[-1].returncode == 0
+            or bool(answers.append(docker.run("docker", "exec", container, *command, check=False)))
+        ),
+        timeout_s=HEALTHY_AGAIN_S,
+    )
+    return answers[-1]
+
+
+def test_the_boards_fly_test_1_through_the_router_across_networks_and_hold_through_restarts(boards: Boards) -> None:
+    for board in BOARDS:  # the router board first, as a lab starts it
+        boards(board, "up", "--detach", "--no-build")
+    networks = {board: set(_inspect(boards.container(board))["NetworkSettings"]["Networks"]) for board in BOARDS}
+    assert networks["tracker"] == networks["gateway"] == {"host"}
+    own = [networks[board] for board in (*BRIDGED, "router")]
+    assert all(len(n) == 1 for n in own) and len(set().union(*own)) == 3, f"boards share a network: {networks}"
+
+    boards("lab", "up", "--detach", "--no-build", "--no-deps", "sim-lab")
+    lab = boards.container("lab")
+    started = time.monotonic()
+    pending = list(DRILLS)
+    drilled = []
+    while _inspect(lab)["State"]["Running"]:
+        elapsed = time.monotonic() - started
+        assert elapsed < MISSION_TIMEOUT_S, f"test 1 did not end within {MISSION_TIMEOUT_S:.0f} s"
+        if pending and elapsed >= pending[0].at_s:
+            drill = pending.pop(0)
+            _drill(boards, drill)
+            drilled.append(f"{drill.board} {drill.action} at {elapsed:.0f} s")
+        time.sleep(POLL_S)
+    ended_s = time.monotonic() - started
+    assert not pending, f"the mission ended ({ended_s:.0f} s) before the drills {pending}"
+    FIGURES["board drills"] = f"{', '.join(drilled)}; the lab ended at {ended_s:.0f} s"
+    assert _inspect(lab)["State"]["ExitCode"] == 0, "the campaign reported an error (build/docker-boards.log)"
+
+    # Every board is up again and answers its own healthcheck, in its container, once its session is back
+    # through the restarted router (a client re-dials every 2 s at most, services/common/bus.py).
+    for board in BOARDS:
+        container = boards.container(board)
+        assert _inspect(container)["State"]["Running"], f"{board} is not running after the drills"
+        check = (_inspect(container)["Config"].get("Healthcheck") or {}).get("Test") or []
+        if check:
+            answer = _health(container, check[1:])
+            assert answer.returncode == 0, f"{board}'s healthcheck: {answer.stdout}{answer.stderr}"
+
+    for board in ("apf", "gateway"):
+        assert _inspect(boards.container(board))["RestartCount"] == 1, f"{board}: not restarted once by Docker"
+    apf_log = docker.run("docker", "logs", boards.container("apf"))
+    assert "resumed from a checkpoint" in apf_log.stdout + apf_log.stderr, "the restarted apf did not resume"
+
+    runs = _files(lab, "/var/lib/marvin/runs")
+    (summary_name,) = [name for name in runs if name.endswith("summary.json")]
+    summary = json.loads(runs[summary_name][1])
+    (test,) = summary["tests"]
+    FIGURES["test 1 on the boards, with restarts"] = (
+        f"docked by guidance {summary['truth']['docked_by_guidance']}, by the truth "
+        f"{summary['truth']['docked_by_truth']}/{len(test['drones'])}, contacts {summary['contacts']}, "
+        f"lab_max_lag_s {test['lab_max_lag_s']}"
+    )
+    # The deployment is what is tested, as in the process drills: guidance says each chaser's mission ran
+    # to its end (the truth's figures are reported above), and nothing touched.
+    outcomes = [d["guidance_outcome"] for d in test["drones"]]
+    assert all(o in ("docked", "inspection_orbit") for o in outcomes), test["drones"]
+    assert summary["contacts"] == 0 and summary["truth"]["crashes"] == 0
