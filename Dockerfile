@@ -25,7 +25,8 @@ COPY schemas ./schemas
 COPY services ./services
 COPY sim ./sim
 # A venv: Debian's own Python refuses installs into the system's (PEP 668), and the final stage takes the
-# venv alone, without the wheelhouse or the sources.
+# venv alone, without the wheelhouse or the sources. Nothing runs pip or setuptools there: Python 3.11's venv
+# seeds both (10 MB; 3.12's seeds pip alone), and both go.
 RUN set -e; \
     wheels="/wheelhouse/linux-$(dpkg --print-architecture)-py$(python3 -c 'import sys; print("%d.%d" % sys.version_info[:2])')"; \
     python3 -m venv /opt/marvin/venv; \
@@ -35,7 +36,7 @@ RUN set -e; \
         /opt/marvin/venv/bin/pip download --only-binary=:all: --dest "$wheels" ".[${EXTRA}]" setuptools; \
     fi; \
     /opt/marvin/venv/bin/pip install --no-index --find-links "$wheels" --only-binary=:all: ".[${EXTRA}]"; \
-    /opt/marvin/venv/bin/pip uninstall --yes pip
+    /opt/marvin/venv/bin/pip uninstall --yes setuptools pip
 
 FROM ${BASE_IMAGE}
 ARG EXTRA=apf
