@@ -1,6 +1,8 @@
 """The lab's boards in containers: deploy/compose/router.yaml, vision.yaml, tracker.yaml, apf.yaml and
-gateway.yaml, each its own compose project on its own Docker network as if on its own board, on the plain
-profile (INSECURE_BUS_REASON), fly campaign test 1 at real time through the router board. The simulated lab
+gateway.yaml, each its own compose project on its own Docker network as if on its own board, fly campaign
+test 1 at real time through the router board, on the plain profile (INSECURE_BUS_REASON) and on the secure
+one: each board's three files from `marvin certs export ROLE` in a MARVIN_CERTS_DIR of its own, the router
+board on deploy/zenoh/sim-router.json5 (the lab's router.json5 and the simulated lab's `sim` role). The simulated lab
 (compose.yaml's sim-lab, a project of its own) stands in for the hardware where the files expect it: the
 Tellos and Motive on the host's network, which the gateway and tracker boards share, as in the lab. The
 bridged boards (vision, apf) reach the router board's published port at the host's address on docker0, as
@@ -22,6 +24,7 @@ import os
 import re
 import signal
 import subprocess
+import sys
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -41,6 +44,11 @@ BOARDS = {"router": "router", "vision": "vision", "tracker": "tracker-bridge", "
 """Board file (deploy/compose/<board>.yaml) -> the one service it runs."""
 BRIDGED = ("vision", "apf")
 """The boards whose files keep Docker's own network (the others are on the host's, as the files say)."""
+ROLES = {"router": "router", "vision": "vision", "tracker": "tracker", "apf": "apf", "gateway": "gateway", "lab": "sim"}
+"""Board -> the role of its certificate on the secure profile (the simulated lab's: `sim`)."""
+PROFILES = ("plain", "secure")
+CONTAINER_UID = 1000
+"""The images' service user, who must read a board's certificate files."""
 LAB_PROJECT = "marvin-z-board-lab"
 MISSION_TIMEOUT_S = 600.0
 POLL_S = 1.0
@@ -72,14 +80,16 @@ def _host_address() -> str:
     return found.group(1)
 
 
-def _variables(certs: Path) -> dict[str, str]:
+def _variables(profile: str, certs: Path) -> dict[str, str]:
     dev = {s.name: s for s in load_compose(DEV_STACK)}
+    scheme = "tcp" if profile == "plain" else "tls"
+    plain = {"INSECURE_BUS_REASON": "container suite on one host"} if profile == "plain" else {}
     return {
-        "INSECURE_BUS_REASON": "container suite on one host",
+        **plain,
         "MARVIN_ROUTER": "marvin",
         "MARVIN_CERTS_DIR": str(certs),
         "MARVIN_CLOCK": "bus",
-        "ROUTER_ENDPOINT": f"tcp/{_host_address()}:7447",
+        "ROUTER_ENDPOINT": f"{scheme}/{_host_address()}:7447",
         "VISION_SOURCE": "synthetic",
         "CAMERA_EXTRINSICS": dev["vision"].environment["MARVIN_EXTRINSICS_MATRIX"],
         "MOTIVE_ADDRESS": "127.0.0.1",
@@ -94,17 +104,74 @@ def _variables(certs: Path) -> dict[str, str]:
     }
 
 
+def _certificates(work: Path) -> dict[str, Path]:
+    """`marvin certs init` (the router certificate naming the host's docker0 address, the `sim` role for the
+    simulated lab) and `marvin certs export` of each board's three files into a folder of its own, owned by
+    the containers' user: board ('lab' for the simulated lab) -> its MARVIN_CERTS_DIR."""
+    ca = work / "ca"
+    marvin = [sys.executable, "-m", "services.cli", "certs"]
+    docker.run(*marvin, "init", "--ca", str(ca), "--router-host", _host_address(), "--sim", cwd=ROOT)
+    folders = {}
+    for board, role in ROLES.items():
+        folders[board] = work / f"{board}-certs"
+        docker.run(*marvin, "export", role, "--ca", str(ca), "--out", str(folders[board]), cwd=ROOT)
+        for path in [folders[board], *folders[board].iterdir()]:
+            os.chown(path, CONTAINER_UID, CONTAINER_UID)
+    return folders
+
+
+def _secure_overrides(work: Path) -> dict[str, Path]:
+    """What the secure profile in one host needs beyond the board files: the router board serves the simulated
+    lab's router file (deploy/zenoh/sim-router.json5: router.json5 and the `sim` role, which the lab's router
+    has not), and the simulated lab dials it over TLS as `sim` (compose.yaml's sim-lab is plain)."""
+    zenoh = ROOT / "deploy" / "zenoh"
+    files = {
+        "router": {"services": {"router": {"command": ["-c", "/etc/marvin/zenoh/sim-router.json5"]}}},
+        "lab": {
+            "services": {
+                "sim-lab": {
+                    "environment": {
+                        "MARVIN_ZENOH_CONNECT": f"tls/{_host_address()}:7447",
+                        "MARVIN_ZENOH_CONFIG": "/etc/marvin/zenoh/sim.json5",
+                    },
+                    "volumes": [f"{zenoh}:/etc/marvin/zenoh:ro", "${MARVIN_CERTS_DIR}:/etc/marvin/certs:ro"],
+                }
+            }
+        },
+    }
+    paths = {}
+    for board, content in files.items():
+        paths[board] = work / f"{board}.secure.yaml"
+        paths[board].write_text(json.dumps(content))  # JSON is YAML
+    return paths
+
+
 class Boards:
-    def __init__(self, compose: str, variables: dict[str, str], env_file: Path) -> None:
-        self.compose, self.variables, self.env_file = compose, variables, env_file
+    def __init__(
+        self,
+        compose: str,
+        variables: dict[str, str],
+        env_file: Path,
+        certs: dict[str, Path] | None = None,
+        overrides: dict[str, Path] | None = None,
+        profile: str = "plain",
+    ) -> None:
+        self.compose, self.variables, self.env_file, self.profile = compose, variables, env_file, profile
+        self.certs, self.overrides = certs or {}, overrides or {}
+        """Per board: its own MARVIN_CERTS_DIR (the secure profile), an override file of the suite's."""
 
     def __call__(self, board: str, *args: str, check: bool = True) -> str:
         if board == "lab":
             files = ["--project-name", LAB_PROJECT, "--file", str(DEV_STACK), "--profile", "sim"]
         else:
             files = ["--project-name", f"marvin-z-board-{board}", "--file", str(BOARD_DIR / f"{board}.yaml")]
+        if board in self.overrides:
+            files += ["--file", str(self.overrides[board])]
         command = [self.compose, *files, "--env-file", str(self.env_file), *args]
-        done = docker.run(*command, check=False, env={**os.environ, **self.variables}, cwd=ROOT)
+        env = {**os.environ, **self.variables}
+        if board in self.certs:
+            env["MARVIN_CERTS_DIR"] = str(self.certs[board])  # the shell's value wins over the env file's
+        done = docker.run(*command, check=False, env=env, cwd=ROOT)
         assert not check or done.returncode == 0, f"{board}: compose {args} failed:\n{done.stdout}{done.stderr}"
         return done.stdout
 
@@ -121,23 +188,27 @@ class Boards:
             self(board, "down", "--volumes", "--remove-orphans", check=False)
 
 
-@pytest.fixture
-def boards(compose: str, images: dict[str, str], tmp_path: Path) -> Iterator[Boards]:
+@pytest.fixture(params=PROFILES)
+def boards(request: pytest.FixtureRequest, compose: str, images: dict[str, str], tmp_path: Path) -> Iterator[Boards]:
     if os.geteuid() != 0:
         pytest.skip("the crash drills kill -9 a container's process from the host, which needs root")
+    profile = request.param
     certs = tmp_path / "certs"
     certs.mkdir()
-    variables = _variables(certs)
+    variables = _variables(profile, certs)
     env_file = tmp_path / "boards.env"
     env_file.write_text("".join(f"{name}={value}\n" for name, value in variables.items()))
-    stacks = Boards(compose, variables, env_file)
+    if profile == "plain":
+        stacks = Boards(compose, variables, env_file)
+    else:
+        stacks = Boards(compose, variables, env_file, _certificates(tmp_path), _secure_overrides(tmp_path), profile)
     stacks.down()
     try:
         yield stacks
     finally:
         logs = [stacks(board, "logs", "--no-color", "--tail", "150", check=False) for board in ["lab", *BOARDS]]
         (ROOT / "build").mkdir(exist_ok=True)
-        (ROOT / "build" / "docker-boards.log").write_text("\n".join(logs))
+        (ROOT / "build" / f"docker-boards-{profile}.log").write_text("\n".join(logs))
         stacks.down()
 
 
@@ -193,7 +264,7 @@ def test_the_boards_fly_test_1_through_the_router_across_networks_and_hold_throu
         time.sleep(POLL_S)
     ended_s = time.monotonic() - started
     assert not pending, f"the mission ended ({ended_s:.0f} s) before the drills {pending}"
-    FIGURES["board drills"] = f"{', '.join(drilled)}; the lab ended at {ended_s:.0f} s"
+    FIGURES[f"board drills, {boards.profile} profile"] = f"{', '.join(drilled)}; the lab ended at {ended_s:.0f} s"
     assert _inspect(lab)["State"]["ExitCode"] == 0, "the campaign reported an error (build/docker-boards.log)"
 
     # Every board is up again and answers its own healthcheck, in its container, once its session is back
@@ -215,7 +286,7 @@ def test_the_boards_fly_test_1_through_the_router_across_networks_and_hold_throu
     (summary_name,) = [name for name in runs if name.endswith("summary.json")]
     summary = json.loads(runs[summary_name][1])
     (test,) = summary["tests"]
-    FIGURES["test 1 on the boards, with restarts"] = (
+    FIGURES[f"test 1 on the boards, {boards.profile} profile"] = (
         f"docked by guidance {summary['truth']['docked_by_guidance']}, by the truth "
         f"{summary['truth']['docked_by_truth']}/{len(test['drones'])}, contacts {summary['contacts']}, "
         f"lab_max_lag_s {test['lab_max_lag_s']}"
