@@ -63,12 +63,7 @@ def start_engine(log_dir: Path) -> Engine:
     if shutil.which("dockerd") is None:
         if shutil.which("apt-get") is None:
             raise DockerUnavailableError("no Docker engine, no dockerd and no apt-get to install Debian's docker.io")
-        installed = run("apt-get", "install", "-y", "-qq", "docker.io", timeout=900, check=False)
-        if installed.returncode != 0:
-            run("apt-get", "update", "-qq", timeout=600, check=False)
-            installed = run("apt-get", "install", "-y", "-qq", "docker.io", timeout=900, check=False)
-        if installed.returncode != 0:
-            raise DockerUnavailableError(f"apt-get install docker.io failed: {installed.stderr.strip()[-400:]}")
+        _apt_install("docker.io")
     log = (log_dir / "dockerd.log").open("w")
     process = subprocess.Popen(["dockerd"], stdout=log, stderr=subprocess.STDOUT)
     deadline = time.monotonic() + ENGINE_START_S
@@ -80,6 +75,16 @@ def start_engine(log_dir: Path) -> Engine:
         time.sleep(1)
     process.terminate()
     raise DockerUnavailableError(f"dockerd did not answer within {ENGINE_START_S:.0f} s; see {log.name}")
+
+
+def _apt_install(package: str) -> None:
+    """Debian's `package`, installed as root; the package lists are fetched first only when they are stale."""
+    installed = run("apt-get", "install", "-y", "-qq", package, timeout=900, check=False)
+    if installed.returncode != 0:
+        run("apt-get", "update", "-qq", timeout=600, check=False)
+        installed = run("apt-get", "install", "-y", "-qq", package, timeout=900, check=False)
+    if installed.returncode != 0:
+        raise DockerUnavailableError(f"apt-get install {package} failed: {installed.stderr.strip()[-400:]}")
 
 
 def compose_or_unavailable() -> str:
@@ -104,10 +109,15 @@ def make_base_image() -> str:
             raise DockerUnavailableError(
                 "no debootstrap, and no root apt-get to install it: cannot make the local base image"
             )
-        run("apt-get", "install", "-y", "-qq", "debootstrap", timeout=900)
+        _apt_install("debootstrap")
     with tempfile.TemporaryDirectory(prefix="marvin-base-") as work:
         root = Path(work) / "root"
-        run("debootstrap", "--variant=minbase", f"--include={BASE_PACKAGES}", "bookworm", str(root), timeout=1200)
+        made = run("debootstrap", "--variant=minbase", f"--include={BASE_PACKAGES}", "bookworm", str(root),
+                   timeout=1200, check=False)  # fmt: skip
+        if made.returncode != 0:
+            # The Debian mirror is the one thing outside this machine the base needs, as the package index is
+            # for the wheelhouse: without it no image can be built here at all.
+            raise DockerUnavailableError(f"debootstrap of bookworm failed (no Debian mirror?): {made.stdout[-400:]}")
         # No apt lists nor downloaded packages in the image: it never installs from Debian again.
         for cache in ("var/cache/apt/archives", "var/lib/apt/lists"):
             for item in (root / cache).glob("*.deb" if "archives" in cache else "*_*"):
