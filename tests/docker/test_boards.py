@@ -35,7 +35,7 @@ import pytest
 from tests.deploy.compose import BOARD_DIR, DEV_STACK, ROOT, load_compose
 from tests.docker import engine as docker
 from tests.docker.conftest import FIGURES
-from tests.docker.test_single_host import _files, _inspect
+from tests.docker.test_single_host import _files, _inspect, judge_flight
 from tests.waiting import wait_until
 
 pytestmark = pytest.mark.docker
@@ -265,7 +265,8 @@ def test_the_boards_fly_test_1_through_the_router_across_networks_and_hold_throu
     ended_s = time.monotonic() - started
     assert not pending, f"the mission ended ({ended_s:.0f} s) before the drills {pending}"
     FIGURES[f"board drills, {boards.profile} profile"] = f"{', '.join(drilled)}; the lab ended at {ended_s:.0f} s"
-    assert _inspect(lab)["State"]["ExitCode"] == 0, "the campaign reported an error (build/docker-boards.log)"
+    log = f"build/docker-boards-{boards.profile}.log"
+    assert _inspect(lab)["State"]["ExitCode"] == 0, f"the campaign reported an error ({log})"
 
     # Every board is up again and answers its own healthcheck, in its container, once its session is back
     # through the restarted router (a client re-dials every 2 s at most, services/common/bus.py).
@@ -279,8 +280,12 @@ def test_the_boards_fly_test_1_through_the_router_across_networks_and_hold_throu
 
     for board in ("apf", "gateway"):
         assert _inspect(boards.container(board))["RestartCount"] == 1, f"{board}: not restarted once by Docker"
-    apf_log = docker.run("docker", "logs", boards.container("apf"))
-    assert "resumed from a checkpoint" in apf_log.stdout + apf_log.stderr, "the restarted apf did not resume"
+    logs = {board: docker.run("docker", "logs", boards.container(board)) for board in BOARDS if board != "router"}
+    logs = {board: done.stdout + done.stderr for board, done in logs.items()}
+    assert "resumed from a checkpoint" in logs["apf"], "the restarted apf did not resume"
+    # Each service says at every start whether its bus is the plain one (services/common/bus.py).
+    warned = {board for board, text in logs.items() if "plain bus, not the secure profile" in text}
+    assert warned == (set(logs) if boards.profile == "plain" else set()), f"plain-bus warnings from {warned}"
 
     runs = _files(lab, "/var/lib/marvin/runs")
     (summary_name,) = [name for name in runs if name.endswith("summary.json")]
@@ -292,7 +297,5 @@ def test_the_boards_fly_test_1_through_the_router_across_networks_and_hold_throu
         f"lab_max_lag_s {test['lab_max_lag_s']}"
     )
     # The deployment is what is tested, as in the process drills: guidance says each chaser's mission ran
-    # to its end (the truth's figures are reported above), and nothing touched.
-    outcomes = [d["guidance_outcome"] for d in test["drones"]]
-    assert all(o in ("docked", "inspection_orbit") for o in outcomes), test["drones"]
-    assert summary["contacts"] == 0 and summary["truth"]["crashes"] == 0
+    # to its end (the truth's figures are reported above), and nothing touched; judged when the lab kept up.
+    judge_flight(test, summary)
