@@ -89,9 +89,19 @@ def judge_flight(test: dict, summary: dict) -> None:
             f"{FLIGHT_LAG_S:g} s watchdog: this machine is too loaded to fly at real time), so the chasers' "
             f"outcomes are not judged; every deployment check before them passed: {test['drones']}"
         )
-    outcomes = [d["guidance_outcome"] for d in test["drones"]]
-    assert len(outcomes) == 3 and all(o in ("docked", "inspection_orbit") for o in outcomes), test["drones"]
-    assert summary["contacts"] == 0 and summary["truth"]["crashes"] == 0
+    problems = flight_problems(test, summary)
+    assert not problems, problems
+
+
+def flight_problems(test: dict, summary: dict) -> str:
+    """What went wrong with the chasers by guidance's word and the contacts, empty when nothing did."""
+    ended = [(d["id"], d["guidance_outcome"], d["guidance_reason"]) for d in test["drones"]]
+    bad = [d for d in ended if d[1] not in ("docked", "inspection_orbit")]
+    problems = [f"{len(ended)} chasers, not 3"] if len(ended) != 3 else []
+    problems += [f"{i} {outcome} ({reason})" for i, outcome, reason in bad]
+    if summary["contacts"] or summary["truth"]["crashes"]:
+        problems.append(f"contacts {summary['contacts']}, crashes {summary['truth']['crashes']}")
+    return "; ".join(problems)
 
 
 @dataclass
