@@ -68,14 +68,15 @@ class Drill:
     action: str
 
 
-DRILLS = (Drill(10.0, "apf", "crash"), Drill(20.0, "gateway", "crash"), Drill(34.0, "router", "stop"))
+DRILLS = (Drill(10.0, "apf", "crash"), Drill(18.0, "gateway", "crash"), Drill(30.0, "router", "stop"))
 """Spread over test 1 (about 50 s at real time), each over before the next: a container is back within about
 5 s, and a drone hovers for 10 s without guidance before its gateway lands it (services/tello_gateway/core.py).
-The router's stop comes 14 s after the gateway's crash: the commands in flight when the gateway dies are never
+The router's stop comes 12 s after the gateway's crash: the commands in flight when the gateway dies are never
 answered, and guidance sends the next only after the mission's pending_timeout_s (10 s), so a router outage
 within those 10 s takes the drones past the gateway's 12 s command_timeout_s and lands them (seen with the
-router's stop at 31 s). Not the router first: stopped 10 s in, while the chasers take off, it failed every
-chaser (takeoff timeout, lost tracking)."""
+router's stop at 31 s, 10 s after the crash). Not the router first: stopped 10 s in, while the chasers take
+off, it failed every chaser (takeoff timeout, lost tracking). And by 30 s: a mission that goes well ends at
+about 33 s (a router's stop due at 34 s was missed twice)."""
 
 
 def _host_address() -> str:
