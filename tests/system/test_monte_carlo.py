@@ -14,9 +14,10 @@ from sim.campaign.scenarios import scenario_for
 
 def test_monte_carlo_reports_rates_separations_and_the_time_to_dock_plot(tmp_path: Path) -> None:
     """The README's "the test's run": seeded and deterministic, so the figure is exact. Guidance docks
-    every chaser of the 6 runs; the truth agrees with 12: five were docked by the paper checker's 0.5 m
-    while on their way in and stood 0.50-0.56 m from the true port, guidance's face estimate a few cm off;
-    run 4's d2 crashed into a panel of the turning target (0.17 m/s) after guidance docked it."""
+    every chaser of the 6 runs; the truth agrees with 10: eight were docked by the paper checker's 0.5 m
+    while on their way in, stopped there (a chaser that docks mid-move is told `stop`) and stood 0.50-0.56 m
+    from the true port, guidance's face estimate a few cm off. No contact: run 4's d2, whose last move
+    carried it on into a panel after guidance docked it, stops at the dock."""
     assert main(["campaign", "--monte-carlo", "6", "--seed", "4", "--out", str(tmp_path), "--quiet"]) == 0
     summary = json.loads((tmp_path / "summary.json").read_text())
     stats = summary["monte_carlo"]
@@ -24,12 +25,10 @@ def test_monte_carlo_reports_rates_separations_and_the_time_to_dock_plot(tmp_pat
     said = [d["guidance_outcome"] for t in summary["tests"] for d in t["drones"]].count("docked")
     assert (said, stats["truth"]["docked_by_guidance"]) == (18, 18), stats
     docked = [d["outcome"] for t in summary["tests"] for d in t["drones"]].count("docked")
-    assert (docked, stats["docking_rate"], stats["truth"]["docked_by_truth"]) == (12, 0.6667, 12), stats
-    assert stats["truth"]["disagreements"]["count"] == 6 and stats["failure_reasons"] == {"truth": 5, "crash": 1}
-    assert stats["inspection_orbit_rate"] == 0.0 and stats["failure_rate"] == 0.3333
-    assert stats["contacts"] == 1 and [c for t in summary["tests"] for c in t["contacts"]] == [
-        "d2-solar_panel crash at 0.17 m/s, t=34.4 s"
-    ]
+    assert (docked, stats["docking_rate"], stats["truth"]["docked_by_truth"]) == (10, 0.5556, 10), stats
+    assert stats["truth"]["disagreements"]["count"] == 8 and stats["failure_reasons"] == {"truth": 8}
+    assert stats["inspection_orbit_rate"] == 0.0 and stats["failure_rate"] == 0.4444
+    assert stats["contacts"] == 0 and [c for t in summary["tests"] for c in t["contacts"]] == []
     assert stats["min_chaser_separation_m"] > 0.25
     assert stats["time_to_dock_s"]["median"] > 0
     assert (tmp_path / "time_to_dock.png").stat().st_size > 5_000
@@ -133,13 +132,13 @@ def test_a_chaser_docked_above_the_target_flies_out_of_its_way_before_it_lands()
     from sim.campaign.montecarlo import run_closed_loop
     from sim.campaign.scenarios import random_scenario
 
-    # Run 174 of the tumbling Monte Carlo's seed 0 (ideal world): d1, landing straight down from where it
+    # Run 266 of the tumbling Monte Carlo's seed 0 (ideal world): d2, landing straight down from where it
     # docked, meets a panel of the target turning under it. The truth watches every landing to the floor.
     rng = np.random.default_rng(0)
-    scenario = [random_scenario(i + 1, rng, with_faults=False, tumble=True) for i in range(174)][-1]
+    scenario = [random_scenario(i + 1, rng, with_faults=False, tumble=True) for i in range(266)][-1]
     straight_down = run_closed_loop(scenario, guard=GuardSettings(clear_before_landing=False))
-    assert any(c.startswith("d1-solar_panel") for c in straight_down.contacts)
-    assert straight_down.drones[0].crash == "solar_panel" and straight_down.drones[0].guidance_outcome == "docked"
+    assert any(c.startswith("d2-solar_panel") for c in straight_down.contacts)
+    assert straight_down.drones[1].crash == "solar_panel" and straight_down.drones[1].guidance_outcome == "docked"
     cleared = run_closed_loop(scenario)
     assert cleared.contacts == [] and {d.guidance_outcome for d in cleared.drones} == {"docked"}
 
