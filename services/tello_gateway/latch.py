@@ -38,8 +38,16 @@ def write_latch(path: Path, ack: EStopAck) -> None:
     """Write, then rename over: a restart never finds half a record. OSError is the caller's to report."""
     path.parent.mkdir(parents=True, exist_ok=True)
     partial = path.with_name(path.name + ".partial")
-    partial.write_bytes(encode(ack))
+    with open(partial, "wb") as handle:
+        handle.write(encode(ack))
+        handle.flush()
+        os.fsync(handle.fileno())  # on the disk before the ack says it is kept, power cut or not
     os.replace(partial, path)
+    directory = os.open(path.parent, os.O_RDONLY)
+    try:
+        os.fsync(directory)  # and the rename with it
+    finally:
+        os.close(directory)
 
 
 def newest(records: list[EStopAck]) -> EStopAck | None:

@@ -46,7 +46,7 @@ _STATE_KEY = "__state__"
 EStopAction = Literal["engaged", "released"]
 _ACKS_KEPT = 64
 """E-stops (and releases) remembered with their ack, so a repeat of one is answered without acting twice."""
-Answered = tuple[EStopAction, str, int]
+Answered = tuple[EStopAction, str, int, int]
 """What an ack answers: the action and the message's `header.source` and `header.seq`."""
 
 
@@ -89,11 +89,14 @@ class TelloGateway:
         for drone_id in self.addresses:
             self._reply_pubs[drone_id] = self.bus.publisher(self.keys.reply(drone_id), CommandReply, block=True)
             self._status_pubs[drone_id] = self.bus.publisher(self.keys.status(drone_id), DroneStatus)
-            self.bus.subscribe(self.keys.command(drone_id), self._on_command, schema=DroneCommand)
         ack_key = self.keys.estop_ack(self.config.instance)
         self._ack_pub = self.bus.publisher(ack_key, EStopAck, block=True, express=True)
-        self._restore_latch()
+        # Answering before asking: gateways that start together (a lab powered up) hear each other's latch.
         self._queryable = self.bus.session.declare_queryable(ack_key, self._on_latch_query)
+        self._restore_latch()
+        # Only then the commands: a gateway restarted while e-stopped takes none before its latch is back.
+        for drone_id in self.addresses:
+            self.bus.subscribe(self.keys.command(drone_id), self._on_command, schema=DroneCommand)
         self.bus.subscribe(self.keys.estop(), self._on_estop, schema=EStop)
         self.bus.subscribe(self.keys.estop_release(), self._on_estop_release, schema=EStopRelease)
         guidance = self.keys.alive(self.config.guidance_service, self.config.guidance_instance)
@@ -162,10 +165,24 @@ class TelloGateway:
         against loss until it hears every drone confirmed down: a repeat (the same source and seq) acts on no
         drone twice and is answered with the drones as they stand now, while a new e-stop (a new header)
         sends `emergency` again."""
-        answered: Answered = (action, message.header.source, message.header.seq)
+        # The sender's wall stamp too: a sender restarted under the same source counts its seq from 0 again.
+        answered: Answered = (action, message.header.source, message.header.seq, message.header.stamp_wall_ns)
         effects: list[Effect] = []
         with self._lock:
             ack = self._estop_acks.get(answered)
+            latched = self._latest_ack
+            if (
+                ack is None
+                and action == "released"
+                and latched is not None
+                and latched.action == "engaged"
+                and message.header.stamp_wall_ns < latched.answers_wall_ns
+            ):
+                # A release stamped before the e-stop in force (another desk still repeating an old one)
+                # answers that old e-stop, not this one: the latch stays.
+                self.health.incr("stale_releases")
+                log.warning("release from %s older than the e-stop in force: ignored", message.header.source)
+                return
             if ack is None:
                 ack, effects = self._act_on_estop(message, action)
                 self._remember(answered, ack)
@@ -223,6 +240,7 @@ class TelloGateway:
         """At start: the newest of what this gateway kept and what the other gateways latched; engaged, the
         e-stop is on again before any bus command is taken."""
         records: list[EStopAck] = []
+        kept: EStopAck | None = None
         if self.latch_path is not None:
             try:
                 kept = read_latch(self.latch_path)
@@ -237,7 +255,11 @@ class TelloGateway:
         if decided is None:
             return
         self._latest_ack = decided
-        self._estop_acks[(decided.action, decided.answers_source, decided.answers_seq)] = decided
+        key = (decided.action, decided.answers_source, decided.answers_seq, decided.answers_wall_ns)
+        self._estop_acks[key] = decided
+        if decided is not kept:
+            with self._lock:
+                self._keep_latch(decided)  # learnt from another gateway: kept here too, for the next restart
         if decided.action != "engaged":
             return
         with self._lock:

@@ -5,6 +5,10 @@ drone it does not own."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
+import msgspec
+
 from schemas.system import EStop, EStopAck, EStopRelease
 from schemas.tello import CommandReply, DroneCommand, Takeoff
 from services.common.service import ServiceContext
@@ -133,3 +137,52 @@ def test_a_latch_file_that_cannot_be_read_comes_up_estopped(lab: Lab) -> None:
         assert wait_until(lambda: not gateway.core.estopped)
     finally:
         lab.gateway.close()
+
+
+def test_a_release_older_than_the_estop_in_force_leaves_it_latched(lab: Lab) -> None:
+    """Another desk still repeating a release it gave before this e-stop does not clear it."""
+    estop = _estop(lab)
+    assert wait_until(lambda: lab.gateway.core.estopped)
+    publisher = lab.ctx.bus.publisher(lab.ctx.keys.estop_release(), EStopRelease, block=True)
+    old = msgspec.structs.replace(publisher.header(), stamp_wall_ns=estop.header.stamp_wall_ns - 5_000_000_000)
+    publisher.put(EStopRelease(header=old, sender="bob@other-desk", reason="stale"))
+    assert wait_until(lambda: lab.gateway.health.count("stale_releases") == 1)
+    assert lab.gateway.core.estopped
+    _release(lab)
+    assert wait_until(lambda: not lab.gateway.core.estopped)
+
+
+def test_a_sender_restarted_under_the_same_source_and_seq_estops_again(lab: Lab) -> None:
+    """The same source and seq with a new wall stamp is a new e-stop (its sender restarted), not a repeat."""
+    estop = _estop(lab)
+    assert wait_until(lambda: lab.gateway.core.estopped)
+    _release(lab)
+    assert wait_until(lambda: not lab.gateway.core.estopped)
+    publisher = lab.ctx.bus.publisher(lab.ctx.keys.estop(), EStop, block=True)
+    later = msgspec.structs.replace(
+        estop.header, stamp_wall_ns=estop.header.stamp_wall_ns + 60_000_000_000, stamp_mono_ns=1
+    )
+    publisher.put(EStop(header=later, engaged=True, sender="alice@desk", reason="again"))
+    assert wait_until(lambda: lab.gateway.core.estopped)
+
+
+def test_an_estop_learnt_from_another_gateway_is_kept_in_its_own_file(lab: Lab, tmp_path: Path) -> None:
+    acks = _acks(lab)
+    _estop(lab)
+    assert wait_until(lambda: bool(acks))
+    config = GatewayConfig(
+        lab=lab.ctx.config.lab,
+        instance="gw-b",
+        drones={"d9": "127.0.0.9:9"},
+        listen_host="127.0.0.1",
+        state_port=0,
+        state_dir=str(tmp_path / "gw-b-state"),
+    )
+    with ServiceContext.open("tello_gateway", config, clock=lab.clock) as ctx:
+        other = TelloGateway(config, lab.clock, ctx.bus, ctx.keys, ctx.health)
+        other.start()
+        try:
+            assert other.core.estopped
+            assert other.latch_path is not None and other.latch_path.is_file()
+        finally:
+            other.close()
