@@ -53,7 +53,6 @@ ROLE_KEYS = {
         K.events(),
         K.guidance(),
         K.target_motion(),
-        K.estop(),
         K.mission_control(),
         K.health("apf", "0"),
     ],

@@ -387,7 +387,8 @@ def test_an_operator_estop_and_its_release_reach_the_gateway(lab: SecureLab) -> 
     operator.close()
 
 
-def test_the_apf_commands_drones_but_cannot_release_an_estop_or_speak_for_a_drone(lab: SecureLab) -> None:
+def test_the_apf_commands_drones_but_cannot_estop_release_or_speak_for_a_drone(lab: SecureLab) -> None:
+    """The e-stop is the operator's alone: guidance, which it stops, may neither give nor release it."""
     apf = lab.peer(
         "desk",
         "apf",
@@ -395,16 +396,16 @@ def test_the_apf_commands_drones_but_cannot_release_an_estop_or_speak_for_a_dron
             "puts": [
                 (f"{LAB}/estop/release", "apf-release"),
                 (f"{LAB}/tello/d1/status", "apf-status"),
-                (f"{LAB}/apf/cmd/d1", "apf-cmd"),
                 (f"{LAB}/estop", "apf-estop"),
+                (f"{LAB}/apf/cmd/d1", "apf-cmd"),
             ]
         },
     )
     assert lab.gateway.wait_for(lambda e: e.get("payload") == "apf-cmd")["key"] == f"{LAB}/apf/cmd/d1"
-    lab.gateway.wait_for(lambda e: e.get("payload") == "apf-estop")
-    _marker(lab, "apf-estop")
-    assert not {"apf-release", "apf-status"} & set(lab.everything.payloads())
-    assert "apf-release" not in lab.gateway.payloads()
+    _marker(lab, "apf-cmd")  # after the forbidden ones, on the same link
+    forbidden = {"apf-release", "apf-status", "apf-estop"}
+    assert not forbidden & set(lab.everything.payloads())
+    assert not forbidden & set(lab.gateway.payloads())
     apf.close()
 
 

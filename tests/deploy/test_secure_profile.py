@@ -50,7 +50,7 @@ GUARDED = {
     K.command("d1"): {"apf"},
     K.events(): {"apf"},
     K.guidance(): {"apf"},
-    K.estop(): {"apf", "operator"},
+    K.estop(): {"operator"},
     f"{K.estop()}/release": {"operator"},
     K.mission_control(): {"apf", "operator"},
     K.chasers(): {"tracker"},
