@@ -31,12 +31,15 @@ W, H = 64, 48
 K = CameraIntrinsics(width=W, height=H, fx=50.0, fy=50.0, ppx=32.0, ppy=24.0)
 SERIAL = "843112071234"
 BEFORE_RESET, AFTER_RESET = "/dev/bus/usb/002/007", "/dev/bus/usb/002/009"
+FRAMES = 90
+"""Frames in each camera's recording: 3 s of playback at 30 FPS, so a reader the machine's load holds up
+still finds one (a 4-frame recording was over before a loaded reader asked)."""
 
 
 def camera(tmp_path: Path, name: str, blue: int, serial: str, usb_port: str) -> Path:
     """A D435i-shaped recording whose every colour pixel has blue `blue`, so a frame names its camera."""
-    colors = [np.full((H, W, 3), (blue, 0, 0), np.uint8)] * 4
-    depths = [np.full((H, W), 1500, np.uint16)] * 4
+    colors = [np.full((H, W, 3), (blue, 0, 0), np.uint8)] * FRAMES
+    depths = [np.full((H, W), 1500, np.uint16)] * FRAMES
     return write_recording(tmp_path / name, colors, depths, K, K, serial=serial, usb_port=usb_port)
 
 
