@@ -13,7 +13,6 @@ from __future__ import annotations
 import os
 import signal
 import subprocess
-import sys
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -22,8 +21,8 @@ import pytest
 
 pytest.importorskip("cryptography", reason="the secure profile's certificates need the `certs` extra")
 
-from tests.deploy.compose import ROOT
-from tests.deploy.test_secure_netns import Peer, _pythonpath, client_env, client_file, make_certs, stop
+from tests.deploy.test_secure_netns import DEPLOY, Peer, client_env, client_file, make_certs, stop
+from tests.deploy.test_secure_netns import start_router as start_secure_router
 from tools.netns import NetLab, unavailable
 
 pytestmark = [pytest.mark.netns, pytest.mark.skipif(unavailable() is not None, reason=f"{unavailable()}")]
@@ -38,23 +37,8 @@ LAB = "marvin/orion"
 
 
 def start_router(net: NetLab, host: str, certs: Path, listen: str, log: Path, *extra: str) -> subprocess.Popen[bytes]:
-    """`marvin router --secure` on `host`, returned once it says it listens."""
-    argv = [sys.executable, "-m", "services.cli", "router", "--secure", str(certs), "--listen", listen, *extra]
-    with open(log, "wb") as handle:
-        router = subprocess.Popen(
-            [*net.exec_prefix(host), *argv],
-            env={"PATH": "/usr/bin:/bin", "PYTHONPATH": _pythonpath(), "PYTHONUNBUFFERED": "1"},
-            stdout=handle,
-            stderr=subprocess.STDOUT,
-            cwd=ROOT,
-        )
-    deadline = time.monotonic() + 30
-    while "listening on" not in log.read_text():
-        if router.poll() is not None or time.monotonic() > deadline:
-            router.kill()
-            raise AssertionError(f"the secure router did not start: {log.read_text()[-2000:]}")
-        time.sleep(0.1)
-    return router
+    """`marvin router --secure` with the lab's router.json5 on `host`, returned once it says it listens."""
+    return start_secure_router(net.exec_prefix(host), certs, listen, log, DEPLOY / "router.json5", *extra)
 
 
 class Lab:

@@ -209,10 +209,16 @@ class Peer:
 
 
 def start_router(
-    argv_prefix: list[str], certs: Path, listen: str, log: Path, config: Path = DEPLOY / "router.json5"
+    argv_prefix: list[str],
+    certs: Path,
+    listen: str,
+    log: Path,
+    config: Path = DEPLOY / "router.json5",
+    *extra: str,
 ) -> subprocess.Popen[bytes]:
-    """`marvin router --secure` with `config` (the lab's router by default), returned once it says it listens."""
-    command = ["router", "--secure", str(certs), "--listen", listen, "--config", str(config)]
+    """`marvin router --secure` with `config` (the lab's router by default) and `extra` flags, returned once it
+    says it listens."""
+    command = ["router", "--secure", str(certs), "--listen", listen, "--config", str(config), *extra]
     with open(log, "wb") as handle:
         router = subprocess.Popen(
             [*argv_prefix, sys.executable, "-m", "services.cli", *command],

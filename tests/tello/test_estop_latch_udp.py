@@ -50,6 +50,18 @@ def _restarted(lab: Lab, config: GatewayConfig | None = None) -> TelloGateway:
     return gateway
 
 
+def _second_gateway(lab: Lab, state_dir: str) -> GatewayConfig:
+    """Another gateway board of the same lab, owning a drone of its own (d9), its latch in `state_dir`."""
+    return GatewayConfig(
+        lab=lab.ctx.config.lab,
+        instance="gw-b",
+        drones={"d9": "127.0.0.9:9"},
+        listen_host="127.0.0.1",
+        state_port=0,
+        state_dir=state_dir,
+    )
+
+
 def test_the_ack_says_confirmed_down_only_once_each_drone_is_seen_on_the_floor(lab: Lab) -> None:
     take_off_all(lab)
     acks = _acks(lab)
@@ -94,14 +106,7 @@ def test_a_gateway_that_starts_beside_an_estopped_one_takes_the_estop_from_it(la
     _estop(lab)
     assert wait_until(lambda: bool(acks))
     # Another board, with nothing kept of its own (a fresh state volume): its peer's answer latches it.
-    config = GatewayConfig(
-        lab=lab.ctx.config.lab,
-        instance="gw-b",
-        drones={"d9": "127.0.0.9:9"},
-        listen_host="127.0.0.1",
-        state_port=0,
-        state_dir="",
-    )
+    config = _second_gateway(lab, "")
     with ServiceContext.open("tello_gateway", config, clock=lab.clock) as ctx:
         other = TelloGateway(config, lab.clock, ctx.bus, ctx.keys, ctx.health)
         other.start()
@@ -170,14 +175,7 @@ def test_an_estop_learnt_from_another_gateway_is_kept_in_its_own_file(lab: Lab, 
     acks = _acks(lab)
     _estop(lab)
     assert wait_until(lambda: bool(acks))
-    config = GatewayConfig(
-        lab=lab.ctx.config.lab,
-        instance="gw-b",
-        drones={"d9": "127.0.0.9:9"},
-        listen_host="127.0.0.1",
-        state_port=0,
-        state_dir=str(tmp_path / "gw-b-state"),
-    )
+    config = _second_gateway(lab, str(tmp_path / "gw-b-state"))
     with ServiceContext.open("tello_gateway", config, clock=lab.clock) as ctx:
         other = TelloGateway(config, lab.clock, ctx.bus, ctx.keys, ctx.health)
         other.start()
